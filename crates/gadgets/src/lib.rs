@@ -1,0 +1,1 @@
+//! Lower-bound environments of the paper (to come: see issue 4).

@@ -1,0 +1,1 @@
+//! The tracking game (to come: see issue 3).

@@ -1,0 +1,48 @@
+//! Exact geodesic geometry in polygonal domains.
+//!
+//! A [`Domain`] is a closed polygonal region (outer rings with holes, possibly
+//! several components), validated when it is built. It is triangulated by a
+//! constrained Delaunay triangulation ([`triangulation`]), on which rest an
+//! exact segment-visibility test and a visibility graph ([`visibility`]) and
+//! two independent exact shortest-path engines ([`shortest_path`]):
+//! [`VisibilityEngine`] (visibility graph plus A*, the reference) and
+//! [`MeshEngine`] (a Polyanya-style interval search over the triangulation,
+//! the fast one).
+//!
+//! ```
+//! # fn main() -> Result<(), Box<dyn std::error::Error>> {
+//! use std::sync::Arc;
+//! use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine};
+//! let square = |x0: f64, y0: f64, s: f64| vec![
+//!     Point::new(x0, y0), Point::new(x0 + s, y0),
+//!     Point::new(x0 + s, y0 + s), Point::new(x0, y0 + s)];
+//! let domain = Arc::new(Domain::new(square(0.0, 0.0, 10.0), vec![square(4.0, 4.0, 2.0)])?);
+//! let engine = MeshEngine::new(domain);
+//! let path = engine
+//!     .shortest_path(Point::new(1.0, 5.0), Point::new(9.0, 5.0))?
+//!     .expect("the two points are connected");
+//! // Around the hole: over the corner (4, 6) and (6, 6).
+//! let expected = 2.0 * (3.0f64 * 3.0 + 1.0).sqrt() + 2.0;
+//! assert!((path.length - expected).abs() < 1e-12);
+//! # Ok(()) }
+//! ```
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+#![deny(rustdoc::broken_intra_doc_links)]
+
+pub mod domain;
+pub mod io;
+pub mod predicates;
+pub mod shortest_path;
+pub mod triangulation;
+pub mod visibility;
+
+/// The point type of the crate: nalgebra's `Point2<f64>`.
+pub type Point = nalgebra::Point2<f64>;
+
+pub use domain::{Domain, DomainError, PolygonWithHoles, RingId, RingRole};
+pub use shortest_path::{
+    Endpoint, MeshEngine, Path, QueryError, ShortestPathEngine, VisibilityEngine,
+};
+pub use triangulation::PointLocation;
+pub use visibility::{Sight, VisibilityGraph};

@@ -1,0 +1,254 @@
+//! Exact geometric predicates.
+//!
+//! Every yes/no geometric decision of the crate goes through this module. The
+//! predicates are evaluated on *input* coordinates only (never on constructed
+//! points), with Shewchuk's adaptive-precision arithmetic from the `robust`
+//! crate, so their answers are exact for every finite `f64` input in the
+//! range that [`validate_coordinate`] accepts.
+
+use crate::Point;
+
+/// The exact side of a point relative to a directed line.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Orientation {
+    /// Strictly to the left (counterclockwise turn).
+    Left,
+    /// Exactly on the line.
+    Collinear,
+    /// Strictly to the right (clockwise turn).
+    Right,
+}
+
+/// Smallest non-zero magnitude a coordinate may have (2^-142, spade's limit).
+pub const MIN_COORDINATE: f64 = 1.793_662_034_335_766e-43;
+/// Largest magnitude a coordinate may have (2^201, spade's limit).
+pub const MAX_COORDINATE: f64 = 3.213_876_088_517_980_6e60;
+
+/// Why a coordinate cannot be used by the exact predicates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum CoordinateError {
+    /// NaN or an infinity.
+    #[error("coordinate is not finite")]
+    NotFinite,
+    /// Non-zero but smaller in magnitude than [`MIN_COORDINATE`].
+    #[error("coordinate magnitude is below 2^-142 (and not zero)")]
+    TooSmall,
+    /// Larger in magnitude than [`MAX_COORDINATE`].
+    #[error("coordinate magnitude exceeds 2^201")]
+    TooLarge,
+}
+
+/// Checks that a coordinate lies in the range the exact predicates handle.
+///
+/// ```
+/// use trackability_geometry::predicates::{validate_coordinate, CoordinateError};
+/// assert!(validate_coordinate(1.5).is_ok());
+/// assert_eq!(validate_coordinate(f64::NAN), Err(CoordinateError::NotFinite));
+/// ```
+///
+/// # Errors
+/// The reason the coordinate is rejected.
+pub fn validate_coordinate(c: f64) -> Result<(), CoordinateError> {
+    if !c.is_finite() {
+        Err(CoordinateError::NotFinite)
+    } else if c != 0.0 && c.abs() < MIN_COORDINATE {
+        Err(CoordinateError::TooSmall)
+    } else if c.abs() > MAX_COORDINATE {
+        Err(CoordinateError::TooLarge)
+    } else {
+        Ok(())
+    }
+}
+
+/// Twice the signed area of the triangle (a, b, c), computed exactly in sign:
+/// positive when c lies left of the directed line a→b.
+#[inline]
+pub fn orient2d_value(a: Point, b: Point, c: Point) -> f64 {
+    robust::orient2d(
+        robust::Coord { x: a.x, y: a.y },
+        robust::Coord { x: b.x, y: b.y },
+        robust::Coord { x: c.x, y: c.y },
+    )
+}
+
+/// The exact side of `c` relative to the directed line `a → b`.
+///
+/// ```
+/// use trackability_geometry::{Point, predicates::{orient, Orientation}};
+/// let (a, b) = (Point::new(0.0, 0.0), Point::new(1.0, 0.0));
+/// assert_eq!(orient(a, b, Point::new(0.3, 1e-300)), Orientation::Left);
+/// assert_eq!(orient(a, b, Point::new(7.0, 0.0)), Orientation::Collinear);
+/// ```
+#[inline]
+pub fn orient(a: Point, b: Point, c: Point) -> Orientation {
+    let v = orient2d_value(a, b, c);
+    if v > 0.0 {
+        Orientation::Left
+    } else if v < 0.0 {
+        Orientation::Right
+    } else {
+        Orientation::Collinear
+    }
+}
+
+/// Sign of [`orient2d_value`] as -1, 0 or 1.
+#[inline]
+pub fn orient_sign(a: Point, b: Point, c: Point) -> i8 {
+    match orient(a, b, c) {
+        Orientation::Left => 1,
+        Orientation::Collinear => 0,
+        Orientation::Right => -1,
+    }
+}
+
+/// Lexicographic comparison of two points (x first, then y). Exact.
+#[inline]
+pub fn lex_cmp(a: Point, b: Point) -> std::cmp::Ordering {
+    a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y))
+}
+
+/// For collinear points `a`, `b`, `p` with `a != b`, whether `p` lies in the
+/// closed segment `[a, b]`. Exact: on a line, order along the line is the
+/// lexicographic order (or its reverse).
+#[inline]
+pub fn collinear_between(a: Point, b: Point, p: Point) -> bool {
+    let (lo, hi) = if lex_cmp(a, b).is_le() {
+        (a, b)
+    } else {
+        (b, a)
+    };
+    lex_cmp(lo, p).is_le() && lex_cmp(p, hi).is_le()
+}
+
+/// For collinear points, whether `p` lies strictly beyond `b` as seen from `a`
+/// (on the ray a→b, past b). Exact.
+#[inline]
+pub fn collinear_beyond(a: Point, b: Point, p: Point) -> bool {
+    let ab = lex_cmp(a, b);
+    let bp = lex_cmp(b, p);
+    ab != std::cmp::Ordering::Equal && ab == bp
+}
+
+/// How two closed segments meet.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SegmentIntersection {
+    /// No common point.
+    None,
+    /// They cross at a single point interior to both.
+    Proper,
+    /// They share exactly one point that is an endpoint of at least one.
+    Touching,
+    /// They are collinear and share a segment of positive length.
+    Overlap,
+}
+
+/// Exact classification of how segments `[a, b]` and `[c, d]` meet.
+pub fn segment_intersection(a: Point, b: Point, c: Point, d: Point) -> SegmentIntersection {
+    let o1 = orient_sign(a, b, c);
+    let o2 = orient_sign(a, b, d);
+    let o3 = orient_sign(c, d, a);
+    let o4 = orient_sign(c, d, b);
+    if o1 == 0 && o2 == 0 {
+        // Collinear (or degenerate): compare along the line.
+        let (ab_lo, ab_hi) = ordered(a, b);
+        let (cd_lo, cd_hi) = ordered(c, d);
+        let lo = if lex_cmp(ab_lo, cd_lo).is_ge() {
+            ab_lo
+        } else {
+            cd_lo
+        };
+        let hi = if lex_cmp(ab_hi, cd_hi).is_le() {
+            ab_hi
+        } else {
+            cd_hi
+        };
+        return match lex_cmp(lo, hi) {
+            std::cmp::Ordering::Less => SegmentIntersection::Overlap,
+            std::cmp::Ordering::Equal => SegmentIntersection::Touching,
+            std::cmp::Ordering::Greater => SegmentIntersection::None,
+        };
+    }
+    if o1 * o2 > 0 || o3 * o4 > 0 {
+        return SegmentIntersection::None;
+    }
+    if o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0 {
+        SegmentIntersection::Proper
+    } else {
+        SegmentIntersection::Touching
+    }
+}
+
+fn ordered(a: Point, b: Point) -> (Point, Point) {
+    if lex_cmp(a, b).is_le() {
+        (a, b)
+    } else {
+        (b, a)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    #[test]
+    fn orientation_is_exact_for_nearly_collinear_points() {
+        // A classic failure case of naive floating point evaluation.
+        let a = p(0.5, 0.5);
+        let b = p(12.0, 12.0);
+        let c = p(24.0, 24.0);
+        assert_eq!(orient(a, b, c), Orientation::Collinear);
+        let c2 = p(24.0, 24.000000000000004);
+        assert_eq!(orient(a, b, c2), Orientation::Left);
+    }
+
+    #[test]
+    fn segment_intersection_cases() {
+        use SegmentIntersection::*;
+        let o = p(0.0, 0.0);
+        assert_eq!(
+            segment_intersection(o, p(2.0, 2.0), p(0.0, 2.0), p(2.0, 0.0)),
+            Proper
+        );
+        assert_eq!(
+            segment_intersection(o, p(2.0, 0.0), p(1.0, 0.0), p(1.0, 1.0)),
+            Touching
+        );
+        assert_eq!(
+            segment_intersection(o, p(2.0, 0.0), p(1.0, 0.0), p(3.0, 0.0)),
+            Overlap
+        );
+        assert_eq!(
+            segment_intersection(o, p(1.0, 0.0), p(1.0, 0.0), p(3.0, 0.0)),
+            Touching
+        );
+        assert_eq!(
+            segment_intersection(o, p(1.0, 0.0), p(2.0, 0.0), p(3.0, 0.0)),
+            None
+        );
+        assert_eq!(
+            segment_intersection(o, p(1.0, 1.0), p(0.0, 1.0), p(1.0, 2.0)),
+            None
+        );
+    }
+
+    #[test]
+    fn collinear_order_helpers() {
+        assert!(collinear_between(p(0.0, 0.0), p(2.0, 2.0), p(1.0, 1.0)));
+        assert!(!collinear_between(p(0.0, 0.0), p(2.0, 2.0), p(3.0, 3.0)));
+        assert!(collinear_beyond(p(0.0, 0.0), p(1.0, 1.0), p(3.0, 3.0)));
+        assert!(!collinear_beyond(p(0.0, 0.0), p(1.0, 1.0), p(0.5, 0.5)));
+        assert!(collinear_beyond(p(0.0, 5.0), p(0.0, 1.0), p(0.0, -3.0)));
+    }
+
+    #[test]
+    fn coordinate_limits() {
+        assert_eq!(validate_coordinate(1e-300), Err(CoordinateError::TooSmall));
+        assert_eq!(validate_coordinate(1e100), Err(CoordinateError::TooLarge));
+        assert!(validate_coordinate(0.0).is_ok());
+        assert!(validate_coordinate(-1e60).is_ok());
+    }
+}

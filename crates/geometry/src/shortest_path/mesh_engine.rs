@@ -1,0 +1,742 @@
+//! The fast engine: a Polyanya-style interval search over the triangulation.
+//!
+//! A search node is a *root* (the start or a turning vertex, with the
+//! length `g` of the best known path to it) and an interval of a triangle
+//! edge that the root sees, beyond which lies the triangle to expand. The
+//! interval is not stored as constructed points: it is the edge clipped by a
+//! window of two rays from the root, each ray a line through two input
+//! points. Every decision (which edges the window reaches, which vertex
+//! splits it, whether an interval ends exactly at a vertex where the path
+//! may turn) is therefore an exact orientation test on input points; only
+//! the A* priorities use floating-point interval endpoints.
+//!
+//! Successors of a node (Cui, Harabor and Grastien, "Compromise-free
+//! Pathfinding on a Navigation Mesh", IJCAI 2017), in triangle terms:
+//! * observable: the window projected through the triangle onto its other
+//!   two edges (split at the third vertex if the window contains it);
+//! * non-observable: where the interval ends exactly at a turning vertex
+//!   `y`, the region behind `y` (beyond the extension of the ray root→y,
+//!   up to the obstacle at `y`) is searched from `y` as a new root with
+//!   `g + |root y|`; at a pinch point the other free sectors are searched
+//!   from `y` too.
+//!
+//! The search never consults the visibility graph.
+
+use super::{anchor_endpoint, Endpoint, FxMap, MinKey, Path, QueryError, ShortestPathEngine};
+use crate::predicates::{orient, Orientation};
+use crate::triangulation::{Anchor, Triangulation, NONE};
+use crate::{Domain, Point};
+use std::collections::BinaryHeap;
+use std::sync::Arc;
+
+/// Relative tolerance of root-level pruning: a vertex reached as a root
+/// with `g` larger than its best known `g` by more than this fraction is not
+/// expanded again. Paths of mathematically equal length (common on grid
+/// maps) may differ in their last bits; this keeps both. A search-order
+/// tolerance only: no geometric decision depends on it.
+pub const ROOT_PRUNE_TOLERANCE: f64 = 1e-12;
+
+/// A ray of a window: the line through `a` and `b`, directed a→b outward
+/// from the root (the root lies on it).
+#[derive(Clone, Copy, Debug)]
+struct Ray {
+    a: Point,
+    b: Point,
+}
+
+impl Ray {
+    #[inline]
+    fn side(&self, p: Point) -> Orientation {
+        orient(self.a, self.b, p)
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Node {
+    root: u32,
+    /// Face to expand and the local index of `x` in it: the face was entered
+    /// across its edge x→y = (tri[li], tri[li + 1]); x is the left end.
+    face: u32,
+    li: u8,
+    /// The interval's left end is exactly x / right end exactly y.
+    left_at_x: bool,
+    right_at_y: bool,
+    right: Ray,
+    left: Ray,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Root {
+    p: Point,
+    vertex: u32,
+    parent: u32,
+    g: f64,
+}
+
+/// What a search does with a face reached from a root through a window.
+trait Sink {
+    /// Called when `face` is reached from `root` with all points in the
+    /// closed window visible (`window` None: the whole face is visible).
+    fn reach(
+        &mut self,
+        t: &Triangulation,
+        face: u32,
+        root: u32,
+        roots: &[Root],
+        window: Option<(Ray, Ray)>,
+    );
+    /// Lower bound on the total cost of anything reached through an interval.
+    fn heuristic(&self, root: Point, left: Point, right: Point) -> f64;
+    /// Whether the search may stop before popping an entry of priority `f`.
+    fn done(&mut self, f: f64) -> bool;
+}
+
+/// Shortest paths by a Polyanya-style interval search over the
+/// triangulation (see the module documentation).
+#[derive(Debug, Clone)]
+pub struct MeshEngine {
+    domain: Arc<Domain>,
+}
+
+impl MeshEngine {
+    /// An engine over the domain's triangulation (no further preprocessing).
+    pub fn new(domain: Arc<Domain>) -> Self {
+        Self { domain }
+    }
+}
+
+struct Search<'a> {
+    t: &'a Triangulation,
+    roots: Vec<Root>,
+    nodes: Vec<Node>,
+    heap: BinaryHeap<MinKey>,
+    best_g: FxMap<u32, f64>,
+    opened: FxMap<(u32, u32), f64>,
+    expanded: usize,
+}
+
+impl<'a> Search<'a> {
+    fn new(t: &'a Triangulation, start: Point, start_vertex: u32) -> Self {
+        let mut best_g = FxMap::default();
+        if start_vertex != NONE {
+            best_g.insert(start_vertex, 0.0);
+        }
+        Self {
+            t,
+            roots: vec![Root {
+                p: start,
+                vertex: start_vertex,
+                parent: NONE,
+                g: 0.0,
+            }],
+            nodes: Vec::new(),
+            heap: BinaryHeap::new(),
+            best_g,
+            opened: FxMap::default(),
+            expanded: 0,
+        }
+    }
+
+    fn interval(&self, n: &Node) -> (Point, Point) {
+        let tri = self.t.tri[n.face as usize];
+        let li = n.li as usize;
+        let (px, py) = (self.t.p(tri[li]), self.t.p(tri[(li + 1) % 3]));
+        let l = if n.left_at_x {
+            px
+        } else {
+            clip(n.left, px, py)
+        };
+        let r = if n.right_at_y {
+            py
+        } else {
+            clip(n.right, px, py)
+        };
+        (l, r)
+    }
+
+    fn push(&mut self, n: Node, sink: &impl Sink) {
+        let (l, r) = self.interval(&n);
+        let root = self.roots[n.root as usize];
+        let f = root.g + sink.heuristic(root.p, l, r);
+        self.nodes.push(n);
+        self.heap.push(MinKey(f, (self.nodes.len() - 1) as u32));
+    }
+
+    /// Seeds the search from the start's anchor.
+    fn seed(&mut self, anchor: Anchor, sink: &mut impl Sink) {
+        let s = self.roots[0].p;
+        let faces = self.t.anchor_faces(anchor);
+        for f in faces {
+            sink.reach(self.t, f, 0, &self.roots, None);
+            let tri = self.t.tri[f as usize];
+            for i in 0..3 {
+                let (y, x) = (tri[i], tri[(i + 1) % 3]);
+                let (py, px) = (self.t.p(y), self.t.p(x));
+                if orient(py, px, s) != Orientation::Left {
+                    continue;
+                }
+                let g = self.t.adj[f as usize][i];
+                if !self.t.is_free(g) {
+                    continue;
+                }
+                let n = Node {
+                    root: 0,
+                    face: g,
+                    li: self.t.local(g, x) as u8,
+                    left_at_x: true,
+                    right_at_y: true,
+                    right: Ray { a: s, b: py },
+                    left: Ray { a: s, b: px },
+                };
+                self.push(n, sink);
+            }
+        }
+    }
+
+    fn run(&mut self, sink: &mut impl Sink) {
+        while let Some(MinKey(f, idx)) = self.heap.pop() {
+            if sink.done(f) {
+                return;
+            }
+            let n = self.nodes[idx as usize];
+            let root = self.roots[n.root as usize];
+            if root.vertex != NONE {
+                if let Some(&b) = self.best_g.get(&root.vertex) {
+                    if root.g > b * (1.0 + ROOT_PRUNE_TOLERANCE) {
+                        continue;
+                    }
+                }
+            }
+            self.expanded += 1;
+            self.expand(n, sink);
+        }
+    }
+
+    fn expand(&mut self, n: Node, sink: &mut impl Sink) {
+        let t = self.t;
+        let h = n.face;
+        let tri = t.tri[h as usize];
+        let li = n.li as usize;
+        let (x, y, c) = (tri[li], tri[(li + 1) % 3], tri[(li + 2) % 3]);
+        let pc = t.p(c);
+        sink.reach(t, h, n.root, &self.roots, Some((n.right, n.left)));
+        let root_p = self.roots[n.root as usize].p;
+        let o_r = n.right.side(pc);
+        let o_l = n.left.side(pc);
+        // Observable successors. Left sub-edge across c→x (local li + 2),
+        // right sub-edge across y→c (local li + 1).
+        if o_r == Orientation::Left && o_l == Orientation::Right {
+            let ray_c = Ray { a: root_p, b: pc };
+            self.successor(
+                h,
+                (li + 2) % 3,
+                x,
+                n.root,
+                n.left_at_x,
+                true,
+                ray_c,
+                n.left,
+                sink,
+            );
+            self.successor(
+                h,
+                (li + 1) % 3,
+                c,
+                n.root,
+                true,
+                n.right_at_y,
+                n.right,
+                ray_c,
+                sink,
+            );
+        } else if o_r != Orientation::Left {
+            let at = o_r == Orientation::Collinear;
+            self.successor(
+                h,
+                (li + 2) % 3,
+                x,
+                n.root,
+                n.left_at_x,
+                at,
+                n.right,
+                n.left,
+                sink,
+            );
+        } else {
+            let at = o_l == Orientation::Collinear;
+            self.successor(
+                h,
+                (li + 1) % 3,
+                c,
+                n.root,
+                at,
+                n.right_at_y,
+                n.right,
+                n.left,
+                sink,
+            );
+        }
+        // Non-observable successors: turning at y (right) or x (left).
+        if n.right_at_y && t.turning[y as usize] && o_r != Orientation::Left {
+            self.turn(n, y, h, o_r, true, sink);
+        }
+        if n.left_at_x && t.turning[x as usize] && o_l != Orientation::Right {
+            self.turn(n, x, h, o_l, false, sink);
+        }
+        // Pinch points: the other free sectors of a turning end vertex.
+        if n.right_at_y && t.pinch[y as usize] {
+            self.open_other_sectors(n, y, h, sink);
+        }
+        if n.left_at_x && t.pinch[x as usize] {
+            self.open_other_sectors(n, x, h, sink);
+        }
+    }
+
+    /// Pushes the node for face h's local edge `edge`, entered into the
+    /// neighbour with `from` as its left end.
+    #[allow(clippy::too_many_arguments)]
+    fn successor(
+        &mut self,
+        h: u32,
+        edge: usize,
+        from: u32,
+        root: u32,
+        left_at_x: bool,
+        right_at_y: bool,
+        right: Ray,
+        left: Ray,
+        sink: &impl Sink,
+    ) {
+        let g = self.t.adj[h as usize][edge];
+        if !self.t.is_free(g) {
+            return;
+        }
+        let li = self.t.local(g, from) as u8;
+        self.push(
+            Node {
+                root,
+                face: g,
+                li,
+                left_at_x,
+                right_at_y,
+                right,
+                left,
+            },
+            sink,
+        );
+    }
+
+    /// A new root at vertex `v` reached from node `n`'s root; None if pruned.
+    fn new_root(&mut self, n: &Node, v: u32) -> Option<u32> {
+        let parent = self.roots[n.root as usize];
+        if parent.vertex == v {
+            return None;
+        }
+        let pv = self.t.p(v);
+        let g = parent.g + (pv - parent.p).norm();
+        let best = self.best_g.entry(v).or_insert(f64::INFINITY);
+        if g > *best * (1.0 + ROOT_PRUNE_TOLERANCE) {
+            return None;
+        }
+        if g < *best {
+            *best = g;
+        }
+        self.roots.push(Root {
+            p: pv,
+            vertex: v,
+            parent: n.root,
+            g,
+        });
+        Some((self.roots.len() - 1) as u32)
+    }
+
+    /// Turning at vertex `v` (the interval's right end y if `right`, else
+    /// its left end x): searches the region hidden behind `v`, from the
+    /// extension of the window ray through `v` around to the obstacle.
+    fn turn(
+        &mut self,
+        n: Node,
+        v: u32,
+        h: u32,
+        side_of_c: Orientation,
+        right: bool,
+        sink: &mut impl Sink,
+    ) {
+        let t = self.t;
+        let tri = t.tri[h as usize];
+        let li = n.li as usize;
+        let (x, c) = (tri[li], tri[(li + 2) % 3]);
+        let Some(r) = self.new_root(&n, v) else {
+            return;
+        };
+        let pv = t.p(v);
+        let pc = t.p(c);
+        let ext = if right { n.right } else { n.left };
+        // Is the extension strictly inside h? (c strictly beyond it.)
+        let inside = if right {
+            side_of_c == Orientation::Right
+        } else {
+            side_of_c == Orientation::Left
+        };
+        if inside {
+            let edge_vc = Ray { a: pv, b: pc };
+            if right {
+                // Root y sees h's part right of the extension: edge x→c, near c.
+                sink.reach(t, h, r, &self.roots, Some((edge_vc, ext)));
+                self.successor(h, (li + 2) % 3, x, r, false, true, edge_vc, ext, sink);
+            } else {
+                // Root x sees h's part left of the extension: edge c→y, near c.
+                sink.reach(t, h, r, &self.roots, Some((ext, edge_vc)));
+                self.successor(h, (li + 1) % 3, c, r, true, false, ext, edge_vc, sink);
+            }
+        }
+        // Rotate around v away from h (clockwise for y, counterclockwise for
+        // x) through free faces up to the obstacle; each is wholly visible.
+        let mut prev = h;
+        let mut edge = if right { (li + 1) % 3 } else { (li + 2) % 3 };
+        let limit = t.fan(v).len();
+        for _ in 0..limit {
+            let g = t.adj[prev as usize][edge];
+            if !t.is_free(g) {
+                break;
+            }
+            let j = t.local(g, v);
+            let gt = t.tri[g as usize];
+            let (a, b) = (gt[(j + 1) % 3], gt[(j + 2) % 3]);
+            let (pa, pb) = (t.p(a), t.p(b));
+            sink.reach(t, g, r, &self.roots, None);
+            self.successor(
+                g,
+                (j + 1) % 3,
+                b,
+                r,
+                true,
+                true,
+                Ray { a: pv, b: pa },
+                Ray { a: pv, b: pb },
+                sink,
+            );
+            prev = g;
+            edge = if right { j } else { (j + 2) % 3 };
+        }
+    }
+
+    /// At a pinch point, every free sector other than the one containing
+    /// face `h` is reachable through `v` (once per vertex, arrival sector
+    /// and best `g`).
+    fn open_other_sectors(&mut self, n: Node, v: u32, h: u32, sink: &mut impl Sink) {
+        let t = self.t;
+        let fan = t.fan(v);
+        let sectors = t.fan_sectors(v);
+        let Some(k) = fan.iter().position(|e| e.face == h) else {
+            return;
+        };
+        let arrival = sectors[k];
+        if sectors.iter().all(|&s| s == arrival || s == NONE) {
+            return;
+        }
+        let parent = self.roots[n.root as usize];
+        let g = parent.g + (t.p(v) - parent.p).norm();
+        if let Some(&old) = self.opened.get(&(v, arrival)) {
+            if g >= old * (1.0 - ROOT_PRUNE_TOLERANCE) {
+                return;
+            }
+        }
+        self.opened.insert((v, arrival), g);
+        let Some(r) = self.new_root(&n, v) else {
+            return;
+        };
+        let pv = t.p(v);
+        for (e, &s) in fan.iter().zip(sectors) {
+            if s == arrival || s == NONE {
+                continue;
+            }
+            let g = e.face;
+            let j = t.local(g, v);
+            let gt = t.tri[g as usize];
+            let (a, b) = (gt[(j + 1) % 3], gt[(j + 2) % 3]);
+            sink.reach(t, g, r, &self.roots, None);
+            self.successor(
+                g,
+                (j + 1) % 3,
+                b,
+                r,
+                true,
+                true,
+                Ray { a: pv, b: t.p(a) },
+                Ray { a: pv, b: t.p(b) },
+                sink,
+            );
+        }
+    }
+}
+
+/// The point where the ray's line meets segment [px, py] (floating point,
+/// clamped to the segment; used for priorities only).
+fn clip(ray: Ray, px: Point, py: Point) -> Point {
+    let d = ray.b - ray.a;
+    let cross = |u: nalgebra::Vector2<f64>, v: nalgebra::Vector2<f64>| u.x * v.y - u.y * v.x;
+    let den = cross(d, py - px);
+    if den == 0.0 {
+        return px;
+    }
+    let u = (-cross(d, px - ray.a) / den).clamp(0.0, 1.0);
+    px + (py - px) * u
+}
+
+/// Shortest distance from `root` to `goal` through the segment [l, r]
+/// (Polyanya's heuristic): reflect the goal when it lies on the root's side.
+fn through_interval(root: Point, l: Point, r: Point, goal: Point) -> f64 {
+    let e = r - l;
+    let side = |p: Point| e.x * (p.y - l.y) - e.y * (p.x - l.x);
+    let (sr, sg) = (side(root), side(goal));
+    let goal = if sr != 0.0 && sg != 0.0 && (sr > 0.0) == (sg > 0.0) {
+        // Reflect the goal across the line of the edge.
+        let len2 = e.norm_squared();
+        if len2 == 0.0 {
+            goal
+        } else {
+            let proj = l + e * ((goal - l).dot(&e) / len2);
+            proj + (proj - goal)
+        }
+    } else {
+        goal
+    };
+    // Does segment root→goal meet [l, r]?
+    let d = goal - root;
+    let den = d.x * e.y - d.y * e.x;
+    if den != 0.0 {
+        let u = ((l.x - root.x) * e.y - (l.y - root.y) * e.x) / den;
+        let v = ((l.x - root.x) * d.y - (l.y - root.y) * d.x) / den;
+        if (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v) {
+            return d.norm();
+        }
+    }
+    let via = |p: Point| (p - root).norm() + (goal - p).norm();
+    via(l).min(via(r))
+}
+
+/// Shortest distance from `root` to the segment [l, r].
+fn to_interval(root: Point, l: Point, r: Point) -> f64 {
+    let e = r - l;
+    let len2 = e.norm_squared();
+    if len2 == 0.0 {
+        return (l - root).norm();
+    }
+    let u = ((root - l).dot(&e) / len2).clamp(0.0, 1.0);
+    (l + e * u - root).norm()
+}
+
+fn in_window(window: Option<(Ray, Ray)>, p: Point) -> bool {
+    match window {
+        None => true,
+        Some((r, l)) => r.side(p) != Orientation::Right && l.side(p) != Orientation::Left,
+    }
+}
+
+struct GoalSink {
+    goal: Point,
+    faces: Vec<u32>,
+    best: f64,
+    best_root: u32,
+}
+
+impl Sink for GoalSink {
+    fn reach(
+        &mut self,
+        _t: &Triangulation,
+        face: u32,
+        root: u32,
+        roots: &[Root],
+        window: Option<(Ray, Ray)>,
+    ) {
+        if self.faces.contains(&face) && in_window(window, self.goal) {
+            let r = roots[root as usize];
+            let g = r.g + (self.goal - r.p).norm();
+            if g < self.best {
+                self.best = g;
+                self.best_root = root;
+            }
+        }
+    }
+    fn heuristic(&self, root: Point, left: Point, right: Point) -> f64 {
+        through_interval(root, left, right, self.goal)
+    }
+    fn done(&mut self, f: f64) -> bool {
+        f >= self.best
+    }
+}
+
+struct TargetsSink {
+    targets: Vec<Point>,
+    by_face: FxMap<u32, Vec<u32>>,
+    best: Vec<f64>,
+    pending: usize,
+    max_best: f64,
+}
+
+impl Sink for TargetsSink {
+    fn reach(
+        &mut self,
+        _t: &Triangulation,
+        face: u32,
+        root: u32,
+        roots: &[Root],
+        window: Option<(Ray, Ray)>,
+    ) {
+        let Some(list) = self.by_face.get(&face) else {
+            return;
+        };
+        let r = roots[root as usize];
+        for &i in list {
+            let p = self.targets[i as usize];
+            if in_window(window, p) {
+                let g = r.g + (p - r.p).norm();
+                let b = &mut self.best[i as usize];
+                if g < *b {
+                    if b.is_infinite() {
+                        self.pending -= 1;
+                    }
+                    *b = g;
+                }
+            }
+        }
+    }
+    fn heuristic(&self, root: Point, left: Point, right: Point) -> f64 {
+        to_interval(root, left, right)
+    }
+    fn done(&mut self, f: f64) -> bool {
+        if self.pending > 0 {
+            return false;
+        }
+        if f < self.max_best {
+            return false;
+        }
+        self.max_best = self
+            .best
+            .iter()
+            .copied()
+            .filter(|b| b.is_finite())
+            .fold(0.0, f64::max);
+        f >= self.max_best
+    }
+}
+
+impl MeshEngine {
+    /// Runs a search and also returns the number of expanded nodes.
+    fn path_with_stats(&self, from: Point, to: Point) -> Result<(Option<Path>, usize), QueryError> {
+        let t = self.domain.triangulation();
+        let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let b = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
+        if t.anchor_component(a) != t.anchor_component(b) {
+            return Ok((None, 0));
+        }
+        if from == to {
+            return Ok((
+                Some(Path {
+                    points: vec![from, to],
+                    length: 0.0,
+                }),
+                0,
+            ));
+        }
+        let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
+        let mut search = Search::new(t, from, start_vertex);
+        let mut sink = GoalSink {
+            goal: to,
+            faces: t.anchor_faces(b),
+            best: f64::INFINITY,
+            best_root: NONE,
+        };
+        search.seed(a, &mut sink);
+        search.run(&mut sink);
+        if sink.best_root == NONE {
+            return Ok((None, search.expanded));
+        }
+        let mut points = vec![to];
+        let mut r = sink.best_root;
+        while r != NONE {
+            points.push(search.roots[r as usize].p);
+            r = search.roots[r as usize].parent;
+        }
+        points.reverse();
+        Ok((
+            Some(Path {
+                points,
+                length: sink.best,
+            }),
+            search.expanded,
+        ))
+    }
+
+    /// Like [`ShortestPathEngine::shortest_path`], also returning how many
+    /// search nodes were expanded (for profiling).
+    ///
+    /// # Errors
+    /// As [`ShortestPathEngine::shortest_path`].
+    pub fn shortest_path_with_stats(
+        &self,
+        from: Point,
+        to: Point,
+    ) -> Result<(Option<Path>, usize), QueryError> {
+        self.path_with_stats(from, to)
+    }
+}
+
+impl ShortestPathEngine for MeshEngine {
+    fn domain(&self) -> &Domain {
+        &self.domain
+    }
+
+    fn shortest_path(&self, from: Point, to: Point) -> Result<Option<Path>, QueryError> {
+        Ok(self.path_with_stats(from, to)?.0)
+    }
+
+    fn distances_from(
+        &self,
+        from: Point,
+        targets: &[Point],
+    ) -> Result<Vec<Option<f64>>, QueryError> {
+        let t = self.domain.triangulation();
+        let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let comp = t.anchor_component(a);
+        let mut by_face: FxMap<u32, Vec<u32>> = FxMap::default();
+        let mut best = vec![f64::INFINITY; targets.len()];
+        let mut pending = 0;
+        let mut reachable = vec![false; targets.len()];
+        for (i, &p) in targets.iter().enumerate() {
+            let b = anchor_endpoint(&self.domain, p, Endpoint::Target(i))?;
+            if t.anchor_component(b) != comp {
+                continue;
+            }
+            reachable[i] = true;
+            if p == from {
+                best[i] = 0.0;
+                continue;
+            }
+            pending += 1;
+            for f in t.anchor_faces(b) {
+                by_face.entry(f).or_default().push(i as u32);
+            }
+        }
+        let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
+        let mut search = Search::new(t, from, start_vertex);
+        let mut sink = TargetsSink {
+            targets: targets.to_vec(),
+            by_face,
+            best,
+            pending,
+            max_best: 0.0,
+        };
+        if sink.pending > 0 {
+            search.seed(a, &mut sink);
+            search.run(&mut sink);
+        }
+        Ok(sink
+            .best
+            .into_iter()
+            .zip(reachable)
+            .map(|(b, r)| if r && b.is_finite() { Some(b) } else { None })
+            .collect())
+    }
+}

@@ -1,0 +1,224 @@
+//! Exact Euclidean shortest paths in a domain: two independent engines
+//! behind one trait.
+//!
+//! "Exact" means exact combinatorics (every decision an exact predicate on
+//! input points) with lengths as sums of `f64` square roots. Both engines
+//! return the same [`Path`] type; "no path" (the endpoints lie in different
+//! components of free space) is `Ok(None)`, an endpoint outside closed free
+//! space is an `Err`.
+
+mod mesh_engine;
+mod visibility_engine;
+
+pub use mesh_engine::MeshEngine;
+pub use visibility_engine::VisibilityEngine;
+
+use crate::triangulation::PointLocation;
+use crate::{Domain, Point};
+use std::fmt;
+
+/// A shortest path: its waypoints (start and goal included) and its length.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Path {
+    /// Waypoints from start to goal; consecutive points see each other.
+    pub points: Vec<Point>,
+    /// Euclidean length: the sum of the segment lengths.
+    pub length: f64,
+}
+
+impl Path {
+    /// A path through the given points, its length summed.
+    pub fn from_points(points: Vec<Point>) -> Self {
+        let length = polyline_length(&points);
+        Self { points, length }
+    }
+
+    /// The point at arc length `s` from the start (clamped to `[0, length]`):
+    /// players walk paths at unit speed.
+    ///
+    /// ```
+    /// use trackability_geometry::{Path, Point};
+    /// let p = Path::from_points(vec![Point::new(0.0, 0.0), Point::new(3.0, 0.0), Point::new(3.0, 4.0)]);
+    /// assert_eq!(p.point_at(5.0), Point::new(3.0, 2.0));
+    /// assert_eq!(p.point_at(-1.0), Point::new(0.0, 0.0));
+    /// assert_eq!(p.point_at(99.0), Point::new(3.0, 4.0));
+    /// ```
+    pub fn point_at(&self, s: f64) -> Point {
+        let mut rest = s.max(0.0);
+        for w in self.points.windows(2) {
+            let seg = (w[1] - w[0]).norm();
+            if rest <= seg {
+                if seg == 0.0 {
+                    return w[0];
+                }
+                return w[0] + (w[1] - w[0]) * (rest / seg);
+            }
+            rest -= seg;
+        }
+        self.points.last().copied().unwrap_or_else(Point::origin)
+    }
+
+    /// The start point.
+    pub fn start(&self) -> Point {
+        self.points[0]
+    }
+
+    /// The goal point.
+    pub fn goal(&self) -> Point {
+        self.points[self.points.len() - 1]
+    }
+}
+
+/// Sum of the segment lengths of a polyline.
+pub fn polyline_length(points: &[Point]) -> f64 {
+    points.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
+}
+
+/// Which endpoint of a query.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Endpoint {
+    /// The start point.
+    Start,
+    /// The goal point.
+    Goal,
+    /// Target `i` of a one-to-many query.
+    Target(usize),
+}
+
+impl fmt::Display for Endpoint {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Endpoint::Start => write!(f, "start"),
+            Endpoint::Goal => write!(f, "goal"),
+            Endpoint::Target(i) => write!(f, "target {i}"),
+        }
+    }
+}
+
+/// A query that cannot be answered because of its input.
+#[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
+pub enum QueryError {
+    /// An endpoint lies outside closed free space.
+    #[error("{endpoint} point ({}, {}) is not in free space: it is {}", point.x, point.y, describe(*location))]
+    NotInFreeSpace {
+        /// Which endpoint.
+        endpoint: Endpoint,
+        /// The point.
+        point: Point,
+        /// Where it lies.
+        location: PointLocation,
+    },
+    /// An endpoint has a non-finite coordinate.
+    #[error("{endpoint} point has a non-finite coordinate")]
+    NotFinite {
+        /// Which endpoint.
+        endpoint: Endpoint,
+    },
+}
+
+fn describe(l: PointLocation) -> &'static str {
+    match l {
+        PointLocation::Blocked => "inside an obstacle",
+        PointLocation::Outside => "outside the domain",
+        PointLocation::Free | PointLocation::Boundary => "in free space",
+    }
+}
+
+/// An exact shortest-path engine over a domain.
+pub trait ShortestPathEngine {
+    /// The domain searched.
+    fn domain(&self) -> &Domain;
+
+    /// The shortest path from `from` to `to`: `Ok(None)` when they lie in
+    /// different components of free space.
+    ///
+    /// # Errors
+    /// [`QueryError`] when an endpoint is not in closed free space.
+    fn shortest_path(&self, from: Point, to: Point) -> Result<Option<Path>, QueryError>;
+
+    /// Shortest-path lengths from one source to many targets (`None` for an
+    /// unreachable target). Cheaper per target than separate queries.
+    ///
+    /// # Errors
+    /// [`QueryError`] when the source or a target is not in closed free space.
+    fn distances_from(
+        &self,
+        from: Point,
+        targets: &[Point],
+    ) -> Result<Vec<Option<f64>>, QueryError>;
+
+    /// The geodesic distance between two points (`None`: unreachable).
+    ///
+    /// # Errors
+    /// As [`ShortestPathEngine::shortest_path`].
+    fn distance(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
+        Ok(self.shortest_path(from, to)?.map(|p| p.length))
+    }
+}
+
+/// Locates a query endpoint, as an error if it is not in closed free space.
+pub(crate) fn anchor_endpoint(
+    domain: &Domain,
+    p: Point,
+    endpoint: Endpoint,
+) -> Result<crate::triangulation::Anchor, QueryError> {
+    if !p.x.is_finite() || !p.y.is_finite() {
+        return Err(QueryError::NotFinite { endpoint });
+    }
+    domain
+        .triangulation()
+        .anchor(p)
+        .map_err(|location| QueryError::NotInFreeSpace {
+            endpoint,
+            point: p,
+            location,
+        })
+}
+
+/// A fast hasher for small integer keys (FxHash's multiply-rotate).
+#[derive(Default, Clone, Copy)]
+pub(crate) struct FxHasher(u64);
+
+impl std::hash::Hasher for FxHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+    fn write_u32(&mut self, i: u32) {
+        self.write_u64(u64::from(i));
+    }
+    fn write_u64(&mut self, i: u64) {
+        self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+    fn write_usize(&mut self, i: usize) {
+        self.write_u64(i as u64);
+    }
+}
+
+pub(crate) type FxMap<K, V> =
+    std::collections::HashMap<K, V, std::hash::BuildHasherDefault<FxHasher>>;
+
+/// A min-heap key: an `f64` priority ordered by `total_cmp`, smallest first.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct MinKey(pub f64, pub u32);
+
+impl Eq for MinKey {}
+
+impl PartialOrd for MinKey {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for MinKey {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
+    }
+}
+
+#[cfg(test)]
+mod tests;

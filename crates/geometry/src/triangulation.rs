@@ -1,0 +1,716 @@
+//! The constrained Delaunay triangulation of a domain and its face classes.
+//!
+//! spade triangulates the convex hull of all ring vertices with every ring
+//! edge as a constraint. Each triangle then gets a winding number by a flood
+//! fill from the outer face: crossing a constraint edge changes it by the
+//! number of ring edges running along that edge, counted with direction
+//! (outer rings counterclockwise add one to their left, holes clockwise
+//! subtract one inside). Free triangles have winding one. The same walk
+//! counts outer rings alone, which separates holes (blocked) from the
+//! exterior (outside). Winding numbers other than 0 and 1 reveal nesting
+//! errors, which the domain reports.
+//!
+//! After construction the triangulation is copied into flat arrays (vertex
+//! ids, neighbours, classes, vertex fans) that the searches read.
+
+use crate::domain::{rings_containing, CleanRing, DomainError, RingId, RingRole};
+use crate::predicates::{collinear_between, orient, Orientation};
+use crate::Point;
+use spade::handles::{FixedDirectedEdgeHandle, FixedVertexHandle};
+use spade::{
+    ConstrainedDelaunayTriangulation, HierarchyHintGenerator, PositionInTriangulation,
+    Triangulation as _,
+};
+use std::collections::HashMap;
+
+type Cdt =
+    ConstrainedDelaunayTriangulation<spade::Point2<f64>, (), (), (), HierarchyHintGenerator<f64>>;
+
+/// No face / no vertex.
+pub(crate) const NONE: u32 = u32::MAX;
+
+/// What a triangle of the triangulation is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FaceClass {
+    /// Inside free space.
+    Free,
+    /// Inside a hole.
+    Blocked,
+    /// Outside every outer ring (inside the convex hull), or the outer face.
+    Outside,
+}
+
+/// Where a point lies relative to a domain.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum PointLocation {
+    /// In the interior of free space.
+    Free,
+    /// On the boundary of free space (free: free space is closed).
+    Boundary,
+    /// Inside a hole.
+    Blocked,
+    /// Outside every outer ring.
+    Outside,
+}
+
+/// Where a point in closed free space sits in the triangulation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Anchor {
+    /// Interior of a free face.
+    Face(u32),
+    /// Interior of the edge `a → b`, which has `left` on its left and
+    /// `right` on its right (either may be non-free, not both).
+    Edge {
+        a: u32,
+        b: u32,
+        left: u32,
+        right: u32,
+    },
+    /// A vertex.
+    Vertex(u32),
+}
+
+/// One entry of a vertex fan: the out-edge to `target` and the face on its
+/// left (between this out-edge and the next one counterclockwise).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FanEntry {
+    pub target: u32,
+    pub face: u32,
+}
+
+/// The triangulation of a domain, classified.
+pub struct Triangulation {
+    cdt: Cdt,
+    pub(crate) points: Vec<Point>,
+    /// Vertex ids of each face, counterclockwise. Face 0 is spade's outer face.
+    pub(crate) tri: Vec<[u32; 3]>,
+    /// `adj[f][i]`: the face across edge i (from `tri[f][i]` to `tri[f][i+1]`).
+    pub(crate) adj: Vec<[u32; 3]>,
+    pub(crate) class: Vec<FaceClass>,
+    fan_start: Vec<u32>,
+    fan: Vec<FanEntry>,
+    /// Per fan entry: the free sector its face belongs to (NONE if not free).
+    fan_sector: Vec<u32>,
+    /// Vertices where a shortest path may bend: reflex corners of free space
+    /// and pinch points (several free sectors).
+    pub(crate) turning: Vec<bool>,
+    /// Vertices with two or more free sectors (pinch points).
+    pub(crate) pinch: Vec<bool>,
+    /// Connected component of closed free space, per free face.
+    pub(crate) component: Vec<u32>,
+    constraint_edges: usize,
+}
+
+impl std::fmt::Debug for Triangulation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Triangulation")
+            .field("vertices", &self.points.len())
+            .field("faces", &(self.tri.len() - 1))
+            .field("free_faces", &self.num_free_faces())
+            .finish()
+    }
+}
+
+fn key(p: Point) -> (u64, u64) {
+    (p.x.to_bits(), p.y.to_bits())
+}
+
+fn sp(p: Point) -> spade::Point2<f64> {
+    spade::Point2::new(p.x, p.y)
+}
+
+impl Triangulation {
+    pub(crate) fn build(rings: &[CleanRing]) -> Result<Self, DomainError> {
+        // Unique vertices (exact coordinates) and ring edges over them.
+        let mut ids: HashMap<(u64, u64), u32> = HashMap::new();
+        let mut points: Vec<Point> = Vec::new();
+        let mut ring_vids: Vec<Vec<u32>> = Vec::with_capacity(rings.len());
+        for ring in rings {
+            let vids = ring
+                .points
+                .iter()
+                .map(|&p| {
+                    *ids.entry(key(p)).or_insert_with(|| {
+                        points.push(p);
+                        (points.len() - 1) as u32
+                    })
+                })
+                .collect();
+            ring_vids.push(vids);
+        }
+        let mut edges: Vec<[usize; 2]> = Vec::new();
+        let mut edge_owner: HashMap<(u32, u32), (usize, usize)> = HashMap::new();
+        for (ri, vids) in ring_vids.iter().enumerate() {
+            let n = vids.len();
+            for k in 0..n {
+                let (a, b) = (vids[k], vids[(k + 1) % n]);
+                if a != b {
+                    edges.push([a as usize, b as usize]);
+                    edge_owner.entry((a.min(b), a.max(b))).or_insert((ri, k));
+                }
+            }
+        }
+        let mut conflict: Option<[usize; 2]> = None;
+        let cdt = Cdt::try_bulk_load_cdt(points.iter().map(|&p| sp(p)).collect(), edges, |e| {
+            conflict.get_or_insert(e);
+        })
+        .map_err(|e| DomainError::Triangulation(format!("{e:?}")))?;
+        if let Some([a, b]) = conflict {
+            return Err(crossing_error(
+                rings, &ring_vids, &points, a as u32, b as u32,
+            ));
+        }
+        if cdt.num_vertices() != points.len() {
+            return Err(DomainError::Triangulation(
+                "vertex deduplication mismatch".into(),
+            ));
+        }
+        let n_faces = cdt.num_all_faces();
+        let n_dir = cdt.num_directed_edges();
+        // Winding deltas per directed edge: rings along it minus rings against it.
+        let mut delta = vec![0i32; n_dir];
+        let mut delta_outer = vec![0i32; n_dir];
+        let mut cover: Vec<(u32, u32)> = vec![(NONE, NONE); n_dir / 2];
+        for (ri, vids) in ring_vids.iter().enumerate() {
+            let n = vids.len();
+            let is_outer = rings[ri].id.role == RingRole::Outer;
+            for k in 0..n {
+                let (a, b) = (vids[k], vids[(k + 1) % n]);
+                let pieces = walk_constraint(&cdt, &points, a, b)
+                    .ok_or_else(|| DomainError::Triangulation("constraint walk failed".into()))?;
+                for e in pieces {
+                    let idx = e.index();
+                    delta[idx] += 1;
+                    delta[idx ^ 1] -= 1;
+                    if is_outer {
+                        delta_outer[idx] += 1;
+                        delta_outer[idx ^ 1] -= 1;
+                    }
+                    let c = &mut cover[idx / 2];
+                    if c.0 == ri as u32 && c.1 != k as u32 {
+                        let ring = &rings[ri];
+                        return Err(DomainError::SelfIntersection {
+                            ring: ring.id,
+                            edge_a: ring.input_edge(c.1 as usize),
+                            edge_b: ring.input_edge(k),
+                            how: "overlap",
+                        });
+                    }
+                    if c.0 == NONE {
+                        *c = (ri as u32, k as u32);
+                    }
+                }
+            }
+        }
+        // Flat face arrays.
+        let mut tri = vec![[NONE; 3]; n_faces];
+        let mut adj = vec![[NONE; 3]; n_faces];
+        let mut face_edges = vec![[0usize; 3]; n_faces];
+        for face in cdt.inner_faces() {
+            let fi = face.fix().index();
+            let es = face.adjacent_edges();
+            for (i, e) in es.iter().enumerate() {
+                tri[fi][i] = e.from().fix().index() as u32;
+                adj[fi][i] = e.rev().face().fix().index() as u32;
+                face_edges[fi][i] = e.fix().index();
+            }
+        }
+        // Flood fill of winding numbers from the outer face (face 0).
+        let mut wind = vec![i32::MIN; n_faces];
+        let mut wind_outer = vec![0i32; n_faces];
+        wind[0] = 0;
+        let mut stack: Vec<usize> = Vec::new();
+        for e in cdt.directed_edges().filter(|e| e.face().is_outer()) {
+            // The outer face is on the left of `e`; the inner face on the left of e.rev().
+            let r = e.rev();
+            let g = r.face().fix().index();
+            if wind[g] == i32::MIN {
+                wind[g] = delta[r.fix().index()];
+                wind_outer[g] = delta_outer[r.fix().index()];
+                stack.push(g);
+            }
+        }
+        while let Some(f) = stack.pop() {
+            for i in 0..3 {
+                let g = adj[f][i] as usize;
+                if g == 0 || wind[g] != i32::MIN {
+                    continue;
+                }
+                let e = face_edges[f][i];
+                wind[g] = wind[f] - delta[e];
+                wind_outer[g] = wind_outer[f] - delta_outer[e];
+                stack.push(g);
+            }
+        }
+        let mut class = vec![FaceClass::Outside; n_faces];
+        for f in 1..n_faces {
+            let (outer, total) = (wind_outer[f], wind[f]);
+            let holes = outer - total;
+            class[f] = match (outer, holes) {
+                (0, 0) => FaceClass::Outside,
+                (1, 0) => FaceClass::Free,
+                (1, 1) => FaceClass::Blocked,
+                _ => {
+                    return Err(nesting_error(
+                        rings,
+                        centroid(&points, tri[f]),
+                        outer,
+                        holes,
+                    ))
+                }
+            };
+        }
+        let mut t = Self {
+            constraint_edges: cdt.num_constraints(),
+            cdt,
+            points,
+            tri,
+            adj,
+            class,
+            fan_start: Vec::new(),
+            fan: Vec::new(),
+            fan_sector: Vec::new(),
+            turning: Vec::new(),
+            pinch: Vec::new(),
+            component: Vec::new(),
+        };
+        t.build_fans();
+        t.build_components();
+        Ok(t)
+    }
+
+    fn build_fans(&mut self) {
+        let nv = self.points.len();
+        self.fan_start = Vec::with_capacity(nv + 1);
+        self.fan_start.push(0);
+        for v in self.cdt.vertices() {
+            for e in v.out_edges() {
+                self.fan.push(FanEntry {
+                    target: e.to().fix().index() as u32,
+                    face: e.face().fix().index() as u32,
+                });
+            }
+            self.fan_start.push(self.fan.len() as u32);
+        }
+        self.fan_sector = vec![NONE; self.fan.len()];
+        self.turning = vec![false; nv];
+        self.pinch = vec![false; nv];
+        for v in 0..nv {
+            let (s, e) = (self.fan_start[v] as usize, self.fan_start[v + 1] as usize);
+            let m = e - s;
+            let free: Vec<bool> = (s..e).map(|k| self.is_free(self.fan[k].face)).collect();
+            if free.iter().all(|&x| x) || free.iter().all(|&x| !x) {
+                if free.iter().all(|&x| x) {
+                    for k in s..e {
+                        self.fan_sector[k] = 0;
+                    }
+                }
+                continue;
+            }
+            // Start at a non-free face so that no run of free faces wraps around.
+            let start = (0..m).find(|&k| !free[k]).unwrap_or(0);
+            let mut sectors = 0u32;
+            let mut reflex = false;
+            let mut j = 1;
+            while j < m {
+                let first = (start + j) % m;
+                if !free[first] {
+                    j += 1;
+                    continue;
+                }
+                let mut last = first;
+                while j + 1 < m && free[(start + j + 1) % m] {
+                    j += 1;
+                    last = (start + j) % m;
+                }
+                let mut q = first;
+                loop {
+                    self.fan_sector[s + q] = sectors;
+                    if q == last {
+                        break;
+                    }
+                    q = (q + 1) % m;
+                }
+                // The sector spans from out-edge `first` counterclockwise to the out-edge after `last`.
+                let pv = self.points[v];
+                let w0 = self.points[self.fan[s + first].target as usize];
+                let w1 = self.points[self.fan[s + (last + 1) % m].target as usize];
+                reflex |= match orient(pv, w0, w1) {
+                    Orientation::Right => true,
+                    Orientation::Left => false,
+                    // Straight (180 degrees), or a full turn around a spike.
+                    Orientation::Collinear => (w0 - pv).dot(&(w1 - pv)) > 0.0,
+                };
+                sectors += 1;
+                j += 1;
+            }
+            self.turning[v] = sectors >= 2 || reflex;
+            self.pinch[v] = sectors >= 2;
+        }
+    }
+
+    fn build_components(&mut self) {
+        let n = self.tri.len();
+        let mut parent: Vec<u32> = (0..n as u32).collect();
+        fn find(p: &mut [u32], mut x: u32) -> u32 {
+            while p[x as usize] != x {
+                p[x as usize] = p[p[x as usize] as usize];
+                x = p[x as usize];
+            }
+            x
+        }
+        let union = |p: &mut Vec<u32>, a: u32, b: u32| {
+            let (ra, rb) = (find(p, a), find(p, b));
+            if ra != rb {
+                p[ra as usize] = rb;
+            }
+        };
+        for f in 1..n {
+            if !self.is_free(f as u32) {
+                continue;
+            }
+            for i in 0..3 {
+                let g = self.adj[f][i];
+                if self.is_free(g) {
+                    union(&mut parent, f as u32, g);
+                }
+            }
+        }
+        // Closed free space: faces meeting at a vertex are connected through it.
+        for v in 0..self.points.len() {
+            let mut first = NONE;
+            for k in self.fan_start[v]..self.fan_start[v + 1] {
+                let f = self.fan[k as usize].face;
+                if self.is_free(f) {
+                    if first == NONE {
+                        first = f;
+                    } else {
+                        union(&mut parent, first, f);
+                    }
+                }
+            }
+        }
+        self.component = (0..n as u32).map(|f| find(&mut parent, f)).collect();
+    }
+
+    /// Number of vertices.
+    pub fn num_vertices(&self) -> usize {
+        self.points.len()
+    }
+
+    /// Number of triangles (free or not).
+    pub fn num_faces(&self) -> usize {
+        self.tri.len() - 1
+    }
+
+    /// Number of free triangles.
+    pub fn num_free_faces(&self) -> usize {
+        self.class.iter().filter(|c| **c == FaceClass::Free).count()
+    }
+
+    /// Number of constraint edges (ring edges after splitting at vertices).
+    pub fn num_constraint_edges(&self) -> usize {
+        self.constraint_edges
+    }
+
+    /// Number of vertices where a shortest path may bend (reflex corners of
+    /// free space and pinch points).
+    pub fn num_turning_vertices(&self) -> usize {
+        self.turning.iter().filter(|&&t| t).count()
+    }
+
+    /// Position of vertex `v`.
+    pub fn vertex(&self, v: usize) -> Point {
+        self.points[v]
+    }
+
+    /// The triangles as vertex positions with their class.
+    pub fn triangles(&self) -> impl Iterator<Item = ([Point; 3], FaceClass)> + '_ {
+        (1..self.tri.len()).map(|f| (self.tri[f].map(|v| self.points[v as usize]), self.class[f]))
+    }
+
+    #[inline]
+    pub(crate) fn is_free(&self, f: u32) -> bool {
+        f != NONE && self.class[f as usize] == FaceClass::Free
+    }
+
+    #[inline]
+    pub(crate) fn p(&self, v: u32) -> Point {
+        self.points[v as usize]
+    }
+
+    /// The fan of vertex `v`, counterclockwise.
+    #[inline]
+    pub(crate) fn fan(&self, v: u32) -> &[FanEntry] {
+        &self.fan[self.fan_start[v as usize] as usize..self.fan_start[v as usize + 1] as usize]
+    }
+
+    /// Sector ids of the fan of `v` (parallel to [`Self::fan`]).
+    #[inline]
+    pub(crate) fn fan_sectors(&self, v: u32) -> &[u32] {
+        &self.fan_sector
+            [self.fan_start[v as usize] as usize..self.fan_start[v as usize + 1] as usize]
+    }
+
+    /// Local index (0..3) of vertex `v` in face `f`.
+    #[inline]
+    pub(crate) fn local(&self, f: u32, v: u32) -> usize {
+        let t = self.tri[f as usize];
+        if t[0] == v {
+            0
+        } else if t[1] == v {
+            1
+        } else {
+            2
+        }
+    }
+
+    /// Where `p` lies in the triangulation.
+    pub(crate) fn anchor(&self, p: Point) -> Result<Anchor, PointLocation> {
+        match self.cdt.locate(sp(p)) {
+            PositionInTriangulation::OnFace(f) => {
+                let f = f.index() as u32;
+                if self.is_free(f) {
+                    Ok(Anchor::Face(f))
+                } else {
+                    Err(self.class_location(f))
+                }
+            }
+            PositionInTriangulation::OnEdge(e) => {
+                let (a, b, left, right) = self.edge_info(e);
+                if self.is_free(left) || self.is_free(right) {
+                    Ok(Anchor::Edge { a, b, left, right })
+                } else {
+                    Err(self.worst(self.class_location(left), self.class_location(right)))
+                }
+            }
+            PositionInTriangulation::OnVertex(v) => {
+                let v = v.index() as u32;
+                if self.fan(v).iter().any(|e| self.is_free(e.face)) {
+                    Ok(Anchor::Vertex(v))
+                } else {
+                    let mut loc = PointLocation::Outside;
+                    for e in self.fan(v) {
+                        loc = self.worst(loc, self.class_location(e.face));
+                    }
+                    Err(loc)
+                }
+            }
+            PositionInTriangulation::OutsideOfConvexHull(_)
+            | PositionInTriangulation::NoTriangulation => Err(PointLocation::Outside),
+        }
+    }
+
+    fn edge_info(&self, e: FixedDirectedEdgeHandle) -> (u32, u32, u32, u32) {
+        let e = self.cdt.directed_edge(e);
+        (
+            e.from().fix().index() as u32,
+            e.to().fix().index() as u32,
+            e.face().fix().index() as u32,
+            e.rev().face().fix().index() as u32,
+        )
+    }
+
+    fn class_location(&self, f: u32) -> PointLocation {
+        match self.class[f as usize] {
+            FaceClass::Free => PointLocation::Free,
+            FaceClass::Blocked => PointLocation::Blocked,
+            FaceClass::Outside => PointLocation::Outside,
+        }
+    }
+
+    /// Of two non-free locations, the one closer to the domain (blocked).
+    fn worst(&self, a: PointLocation, b: PointLocation) -> PointLocation {
+        if a == PointLocation::Blocked || b == PointLocation::Blocked {
+            PointLocation::Blocked
+        } else {
+            PointLocation::Outside
+        }
+    }
+
+    /// Classifies a point: free, boundary, blocked or outside.
+    pub fn classify(&self, p: Point) -> PointLocation {
+        match self.anchor(p) {
+            Err(loc) => loc,
+            Ok(Anchor::Face(_)) => PointLocation::Free,
+            Ok(Anchor::Edge { left, right, .. }) => {
+                if self.is_free(left) && self.is_free(right) {
+                    PointLocation::Free
+                } else {
+                    PointLocation::Boundary
+                }
+            }
+            Ok(Anchor::Vertex(v)) => {
+                if self.fan(v).iter().all(|e| self.is_free(e.face)) {
+                    PointLocation::Free
+                } else {
+                    PointLocation::Boundary
+                }
+            }
+        }
+    }
+
+    /// The free faces whose closure contains the anchored point.
+    pub(crate) fn anchor_faces(&self, a: Anchor) -> Vec<u32> {
+        match a {
+            Anchor::Face(f) => vec![f],
+            Anchor::Edge { left, right, .. } => [left, right]
+                .into_iter()
+                .filter(|&f| self.is_free(f))
+                .collect(),
+            Anchor::Vertex(v) => self
+                .fan(v)
+                .iter()
+                .map(|e| e.face)
+                .filter(|&f| self.is_free(f))
+                .collect(),
+        }
+    }
+
+    /// The free-space component of an anchored point.
+    pub(crate) fn anchor_component(&self, a: Anchor) -> u32 {
+        self.anchor_faces(a)
+            .first()
+            .map_or(NONE, |&f| self.component[f as usize])
+    }
+}
+
+/// The sub-edges of the CDT that make up the constraint from `a` to `b`
+/// (split at vertices lying on it), as directed edges from `a` towards `b`.
+fn walk_constraint(
+    cdt: &Cdt,
+    points: &[Point],
+    a: u32,
+    b: u32,
+) -> Option<Vec<FixedDirectedEdgeHandle>> {
+    let (pa, pb) = (points[a as usize], points[b as usize]);
+    let mut out = Vec::new();
+    let mut v = a;
+    let mut guard = 0usize;
+    while v != b {
+        guard += 1;
+        if guard > points.len() {
+            return None;
+        }
+        let vh = cdt.vertex(FixedVertexHandle::from_index(v as usize));
+        let pv = points[v as usize];
+        let mut next = None;
+        for e in vh.out_edges() {
+            let w = e.to().fix().index() as u32;
+            let pw = points[w as usize];
+            if w == b
+                || (orient(pa, pb, pw) == Orientation::Collinear
+                    && pw != pv
+                    && collinear_between(pv, pb, pw))
+            {
+                next = Some((e.fix(), w));
+                if w == b {
+                    break;
+                }
+            }
+        }
+        let (e, w) = next?;
+        out.push(e);
+        v = w;
+    }
+    Some(out)
+}
+
+fn centroid(points: &[Point], t: [u32; 3]) -> Point {
+    let [a, b, c] = t.map(|v| points[v as usize]);
+    Point::new((a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0)
+}
+
+fn names(ids: &[RingId]) -> String {
+    ids.iter()
+        .map(ToString::to_string)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn nesting_error(rings: &[CleanRing], at: Point, outer: i32, holes: i32) -> DomainError {
+    let inside = rings_containing(rings, at);
+    let (x, y) = (at.x, at.y);
+    if outer >= 2 {
+        let ids: Vec<RingId> = inside
+            .into_iter()
+            .filter(|r| r.role == RingRole::Outer)
+            .collect();
+        DomainError::PolygonsOverlap {
+            rings: names(&ids),
+            x,
+            y,
+        }
+    } else if outer <= 0 {
+        let ring = inside
+            .into_iter()
+            .find(|r| r.role != RingRole::Outer)
+            .unwrap_or(RingId {
+                polygon: 0,
+                role: RingRole::Hole(0),
+            });
+        DomainError::HoleOutside { ring }
+    } else {
+        let _ = holes;
+        let ids: Vec<RingId> = inside
+            .into_iter()
+            .filter(|r| r.role != RingRole::Outer)
+            .collect();
+        DomainError::HolesOverlap {
+            rings: names(&ids),
+            x,
+            y,
+        }
+    }
+}
+
+/// The error for a constraint edge `a → b` that crosses another: finds the
+/// crossing pair of ring edges by brute force (only on this error path).
+fn crossing_error(
+    rings: &[CleanRing],
+    ring_vids: &[Vec<u32>],
+    points: &[Point],
+    a: u32,
+    b: u32,
+) -> DomainError {
+    use crate::predicates::{segment_intersection, SegmentIntersection};
+    let (pa, pb) = (points[a as usize], points[b as usize]);
+    let mut first: Option<(usize, usize)> = None;
+    for (ri, vids) in ring_vids.iter().enumerate() {
+        let n = vids.len();
+        for k in 0..n {
+            let (u, w) = (vids[k], vids[(k + 1) % n]);
+            if (u, w) == (a, b) || (u, w) == (b, a) {
+                first.get_or_insert((ri, k));
+            }
+        }
+    }
+    let Some((ra, ka)) = first else {
+        return DomainError::Triangulation("crossing constraint not found".into());
+    };
+    for (ri, vids) in ring_vids.iter().enumerate() {
+        let n = vids.len();
+        for k in 0..n {
+            let (u, w) = (points[vids[k] as usize], points[vids[(k + 1) % n] as usize]);
+            if segment_intersection(pa, pb, u, w) == SegmentIntersection::Proper {
+                let (ea, eb) = (rings[ra].input_edge(ka), rings[ri].input_edge(k));
+                return if ri == ra {
+                    DomainError::SelfIntersection {
+                        ring: rings[ra].id,
+                        edge_a: ea.min(eb),
+                        edge_b: ea.max(eb),
+                        how: "cross",
+                    }
+                } else {
+                    DomainError::RingsCross {
+                        a: rings[ra].id,
+                        b: rings[ri].id,
+                        edge_a: ea,
+                        edge_b: eb,
+                    }
+                };
+            }
+        }
+    }
+    DomainError::Triangulation("crossing edge not found".into())
+}

@@ -1,0 +1,483 @@
+//! Visibility in closed free space: an exact segment test and the
+//! visibility graph.
+//!
+//! [`Domain::sight`] walks the segment through the triangulation, deciding
+//! every step with exact orientation tests on input points: a segment may
+//! graze vertices, run along boundary edges and pass through pinch points.
+//!
+//! [`VisibilityGraph`] joins the turning vertices (reflex corners of free
+//! space and pinch points) that see each other, found by *triangular
+//! expansion* from each vertex: a search through the triangles that narrows
+//! an angular window bounded by rays through input vertices, so that every
+//! test is again an exact orientation test. Edges that cannot lie on a taut
+//! path (the segment enters the obstacle wedge at a reflex corner) are left
+//! out. [`naive_visibility_edges`] is the quadratic oracle it is tested
+//! against.
+
+use crate::predicates::{collinear_between, lex_cmp, orient, Orientation};
+use crate::triangulation::{Anchor, Triangulation, NONE};
+use crate::{Domain, Point};
+use petgraph::graph::{NodeIndex, UnGraph};
+
+/// How a segment relates to free space.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Sight {
+    /// Every point of the segment is in the interior of free space.
+    Clear,
+    /// The segment lies in closed free space and touches its boundary.
+    Grazing,
+    /// Some point of the segment is outside closed free space.
+    Blocked,
+}
+
+impl Sight {
+    /// Whether the segment lies in closed free space.
+    pub fn is_visible(self) -> bool {
+        self != Sight::Blocked
+    }
+}
+
+enum Walk {
+    AtVertex(u32),
+    /// Inside face `f`, having crossed its local edge `i` properly.
+    Crossed {
+        f: u32,
+        i: usize,
+    },
+    Done,
+    Blocked,
+}
+
+impl Domain {
+    /// Whether segment `[a, b]` lies in closed free space, exactly.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), trackability_geometry::DomainError> {
+    /// use trackability_geometry::{Domain, Point, Sight};
+    /// let sq = |x: f64, y: f64, s: f64| vec![Point::new(x, y), Point::new(x + s, y),
+    ///     Point::new(x + s, y + s), Point::new(x, y + s)];
+    /// let d = Domain::new(sq(0.0, 0.0, 4.0), vec![sq(1.0, 1.0, 2.0)])?;
+    /// assert_eq!(d.sight(Point::new(0.5, 0.5), Point::new(3.5, 0.5)), Sight::Clear);
+    /// assert_eq!(d.sight(Point::new(0.0, 1.0), Point::new(4.0, 1.0)), Sight::Grazing);
+    /// assert_eq!(d.sight(Point::new(0.5, 2.0), Point::new(3.5, 2.0)), Sight::Blocked);
+    /// # Ok(()) }
+    /// ```
+    pub fn sight(&self, a: Point, b: Point) -> Sight {
+        segment_sight(self.triangulation(), a, b)
+    }
+}
+
+pub(crate) fn segment_sight(t: &Triangulation, a: Point, b: Point) -> Sight {
+    let Ok(anchor_a) = t.anchor(a) else {
+        return Sight::Blocked;
+    };
+    let Ok(anchor_b) = t.anchor(b) else {
+        return Sight::Blocked;
+    };
+    let mut grazing = on_boundary(t, anchor_a) || on_boundary(t, anchor_b);
+    if a == b {
+        return if grazing {
+            Sight::Grazing
+        } else {
+            Sight::Clear
+        };
+    }
+    let mut state = match anchor_a {
+        Anchor::Vertex(v) => Walk::AtVertex(v),
+        Anchor::Face(f) => exit_face(t, f, a, b),
+        Anchor::Edge {
+            a: u,
+            b: w,
+            left,
+            right,
+        } => {
+            let (pu, pw) = (t.p(u), t.p(w));
+            match orient(pu, pw, b) {
+                Orientation::Left if t.is_free(left) => exit_face(t, left, a, b),
+                Orientation::Right if t.is_free(right) => exit_face(t, right, a, b),
+                Orientation::Collinear => {
+                    grazing |= !(t.is_free(left) && t.is_free(right));
+                    let end = if same_direction(a, b, pw) { w } else { u };
+                    if collinear_between(a, t.p(end), b) {
+                        Walk::Done
+                    } else {
+                        Walk::AtVertex(end)
+                    }
+                }
+                _ => return Sight::Blocked,
+            }
+        }
+    };
+    loop {
+        state = match state {
+            Walk::Done => break,
+            Walk::Blocked => return Sight::Blocked,
+            Walk::AtVertex(v) => {
+                let pv = t.p(v);
+                if pv == b {
+                    break;
+                }
+                grazing |= !t.fan(v).iter().all(|e| t.is_free(e.face));
+                match leave_vertex(t, v, a, b) {
+                    Some((next, graze)) => {
+                        grazing |= graze;
+                        next
+                    }
+                    None => return Sight::Blocked,
+                }
+            }
+            Walk::Crossed { f, i } => {
+                let tri = t.tri[f as usize];
+                if in_closed_triangle(t, tri, b) {
+                    break;
+                }
+                let r = tri[(i + 2) % 3];
+                let sr = orient(a, b, t.p(r));
+                if sr == Orientation::Collinear {
+                    Walk::AtVertex(r)
+                } else {
+                    let s0 = orient(a, b, t.p(tri[i]));
+                    // Exit through the edge whose endpoints lie on opposite sides.
+                    let exit = if sr == s0 { (i + 1) % 3 } else { (i + 2) % 3 };
+                    cross(t, f, exit)
+                }
+            }
+        };
+    }
+    if grazing {
+        Sight::Grazing
+    } else {
+        Sight::Clear
+    }
+}
+
+fn on_boundary(t: &Triangulation, a: Anchor) -> bool {
+    match a {
+        Anchor::Face(_) => false,
+        Anchor::Edge { left, right, .. } => !(t.is_free(left) && t.is_free(right)),
+        Anchor::Vertex(v) => !t.fan(v).iter().all(|e| t.is_free(e.face)),
+    }
+}
+
+/// Whether `p` lies on the ray from `a` through `b` beyond or at `a`, given
+/// that it is collinear: direction of a→p equals direction of a→b.
+fn same_direction(a: Point, b: Point, p: Point) -> bool {
+    lex_cmp(a, p) == lex_cmp(a, b)
+}
+
+fn in_closed_triangle(t: &Triangulation, tri: [u32; 3], q: Point) -> bool {
+    (0..3).all(|j| orient(t.p(tri[j]), t.p(tri[(j + 1) % 3]), q) != Orientation::Right)
+}
+
+/// Crossing the local edge `i` of face `f` properly into the neighbour.
+fn cross(t: &Triangulation, f: u32, i: usize) -> Walk {
+    let g = t.adj[f as usize][i];
+    if !t.is_free(g) {
+        return Walk::Blocked;
+    }
+    let from = t.tri[f as usize][(i + 1) % 3];
+    let gi = t.local(g, from);
+    Walk::Crossed { f: g, i: gi }
+}
+
+/// Leaving a face in which `a` lies (in its interior or on its boundary,
+/// with the segment entering the face): through a vertex or an edge.
+fn exit_face(t: &Triangulation, f: u32, a: Point, b: Point) -> Walk {
+    let tri = t.tri[f as usize];
+    if in_closed_triangle(t, tri, b) {
+        return Walk::Done;
+    }
+    let s = tri.map(|v| orient(a, b, t.p(v)));
+    for j in 0..3 {
+        if s[j] == Orientation::Collinear && t.p(tri[j]) != a && same_direction(a, b, t.p(tri[j])) {
+            return Walk::AtVertex(tri[j]);
+        }
+    }
+    for j in 0..3 {
+        if s[j] == Orientation::Right && s[(j + 1) % 3] == Orientation::Left {
+            return cross(t, f, j);
+        }
+    }
+    // Unreachable for a valid triangle.
+    Walk::Blocked
+}
+
+/// From a vertex `v` on the segment, the next step towards `b`; the flag says
+/// whether the step runs along a boundary edge.
+fn leave_vertex(t: &Triangulation, v: u32, a: Point, b: Point) -> Option<(Walk, bool)> {
+    let pv = t.p(v);
+    let fan = t.fan(v);
+    let m = fan.len();
+    for k in 0..m {
+        let w = fan[k].target;
+        let pw = t.p(w);
+        if orient(a, b, pw) == Orientation::Collinear && same_direction(pv, b, pw) {
+            let (left, right) = (fan[k].face, fan[(k + m - 1) % m].face);
+            if !t.is_free(left) && !t.is_free(right) {
+                return None;
+            }
+            let graze = !(t.is_free(left) && t.is_free(right));
+            let next = if collinear_between(pv, pw, b) {
+                Walk::Done
+            } else {
+                Walk::AtVertex(w)
+            };
+            return Some((next, graze));
+        }
+    }
+    for k in 0..m {
+        let (w0, w1) = (fan[k].target, fan[(k + 1) % m].target);
+        if orient(pv, t.p(w0), b) == Orientation::Left
+            && orient(pv, t.p(w1), b) == Orientation::Right
+        {
+            let f = fan[k].face;
+            if !t.is_free(f) {
+                return None;
+            }
+            let tri = t.tri[f as usize];
+            if in_closed_triangle(t, tri, b) {
+                return Some((Walk::Done, false));
+            }
+            // Cross the edge opposite v (from w0 to w1).
+            let i = t.local(f, w0);
+            return Some((cross(t, f, i), false));
+        }
+    }
+    None
+}
+
+/// A window of directions from an apex: between the ray apex→`right` and
+/// the ray apex→`left`, counterclockwise, closed.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Window {
+    pub right: Point,
+    pub left: Point,
+}
+
+/// Every vertex visible from `s` in closed free space (seen through the
+/// interior of triangles), by triangular expansion. Calls `visit` once per
+/// visible vertex (possibly more than once for the same vertex).
+pub(crate) fn expand_visible(
+    t: &Triangulation,
+    s: Point,
+    anchor: Anchor,
+    mut visit: impl FnMut(u32),
+) {
+    // Stack items: (face h, local index li of x in h, window): h is entered
+    // across its edge x→y = (tri[h][li], tri[h][li + 1]).
+    let mut stack: Vec<(u32, usize, Window)> = Vec::new();
+    let seed_face = |f: u32, stack: &mut Vec<(u32, usize, Window)>, visit: &mut dyn FnMut(u32)| {
+        let tri = t.tri[f as usize];
+        for v in tri {
+            visit(v);
+        }
+        for i in 0..3 {
+            let (y, x) = (tri[i], tri[(i + 1) % 3]);
+            let (py, px) = (t.p(y), t.p(x));
+            // Only edges that s looks across (s strictly on the face's side).
+            if orient(py, px, s) == Orientation::Left {
+                let g = t.adj[f as usize][i];
+                if t.is_free(g) {
+                    stack.push((
+                        g,
+                        t.local(g, x),
+                        Window {
+                            right: py,
+                            left: px,
+                        },
+                    ));
+                }
+            }
+        }
+    };
+    match anchor {
+        Anchor::Face(f) => seed_face(f, &mut stack, &mut visit),
+        Anchor::Edge { left, right, .. } => {
+            for f in [left, right] {
+                if t.is_free(f) {
+                    seed_face(f, &mut stack, &mut visit);
+                }
+            }
+        }
+        Anchor::Vertex(v) => {
+            for e in t.fan(v) {
+                if t.is_free(e.face) {
+                    seed_face(e.face, &mut stack, &mut visit);
+                }
+            }
+        }
+    }
+    while let Some((h, li, w)) = stack.pop() {
+        let tri = t.tri[h as usize];
+        let (x, c) = (tri[li], tri[(li + 2) % 3]);
+        let pc = t.p(c);
+        let o_r = orient(s, w.right, pc);
+        let o_l = orient(s, w.left, pc);
+        if o_r != Orientation::Right && o_l != Orientation::Left {
+            visit(c);
+        }
+        // Left sub-edge: across c→x (local li + 2); right sub-edge: across y→c (local li + 1).
+        let mut push = |edge: usize, from: u32, win: Window| {
+            let g = t.adj[h as usize][edge];
+            if t.is_free(g) {
+                stack.push((g, t.local(g, from), win));
+            }
+        };
+        if o_r == Orientation::Left && o_l == Orientation::Right {
+            push(
+                (li + 2) % 3,
+                x,
+                Window {
+                    right: pc,
+                    left: w.left,
+                },
+            );
+            push(
+                (li + 1) % 3,
+                c,
+                Window {
+                    right: w.right,
+                    left: pc,
+                },
+            );
+        } else if o_r != Orientation::Left {
+            push((li + 2) % 3, x, w);
+        } else {
+            push((li + 1) % 3, c, w);
+        }
+    }
+}
+
+/// The visibility graph over the turning vertices of a domain.
+#[derive(Clone, Debug)]
+pub struct VisibilityGraph {
+    /// The graph: node weights are vertex ids, edge weights lengths.
+    pub graph: UnGraph<u32, f64>,
+    node_of: Vec<Option<NodeIndex>>,
+}
+
+impl VisibilityGraph {
+    /// Builds the graph by triangular expansion from every turning vertex,
+    /// keeping only edges that are tangent at both ends.
+    pub fn build(domain: &Domain) -> Self {
+        let t = domain.triangulation();
+        let mut graph = UnGraph::default();
+        let mut node_of = vec![None; t.num_vertices()];
+        for v in 0..t.num_vertices() {
+            if t.turning[v] {
+                node_of[v] = Some(graph.add_node(v as u32));
+            }
+        }
+        let mut seen = vec![u32::MAX; t.num_vertices()];
+        for u in 0..t.num_vertices() as u32 {
+            let Some(nu) = node_of[u as usize] else {
+                continue;
+            };
+            let pu = t.p(u);
+            let mut found: Vec<u32> = Vec::new();
+            expand_visible(t, pu, Anchor::Vertex(u), |w| {
+                if w > u && seen[w as usize] != u && node_of[w as usize].is_some() {
+                    seen[w as usize] = u;
+                    found.push(w);
+                }
+            });
+            for w in found {
+                if tangent_at(t, u, w) && tangent_at(t, w, u) {
+                    let nw = node_of[w as usize].unwrap_or(nu);
+                    graph.add_edge(nu, nw, (t.p(w) - pu).norm());
+                }
+            }
+        }
+        Self { graph, node_of }
+    }
+
+    /// The graph node of vertex `v`, if it is a turning vertex.
+    pub fn node(&self, v: usize) -> Option<NodeIndex> {
+        self.node_of.get(v).copied().flatten()
+    }
+
+    /// Number of nodes.
+    pub fn num_nodes(&self) -> usize {
+        self.graph.node_count()
+    }
+
+    /// Number of edges.
+    pub fn num_edges(&self) -> usize {
+        self.graph.edge_count()
+    }
+
+    /// The edges as pairs of points.
+    pub fn segments<'a>(&'a self, domain: &'a Domain) -> impl Iterator<Item = (Point, Point)> + 'a {
+        let t = domain.triangulation();
+        self.graph.edge_indices().filter_map(move |e| {
+            let (a, b) = self.graph.edge_endpoints(e)?;
+            Some((
+                t.vertex(self.graph[a] as usize),
+                t.vertex(self.graph[b] as usize),
+            ))
+        })
+    }
+}
+
+/// Whether a taut path may use segment u–w while bending at `u`: the
+/// obstacle wedge at a reflex corner lies on one side of the line. Pinch
+/// points (several free sectors) allow every direction.
+pub(crate) fn tangent_at(t: &Triangulation, u: u32, w: u32) -> bool {
+    let fan = t.fan(u);
+    let m = fan.len();
+    let mut count = 0;
+    let mut bounds = (NONE, NONE);
+    for k in 0..m {
+        let free = t.is_free(fan[k].face);
+        let prev_free = t.is_free(fan[(k + m - 1) % m].face);
+        if free && !prev_free {
+            count += 1;
+            bounds.0 = fan[k].target; // sector starts here
+        }
+        if !free && prev_free {
+            bounds.1 = fan[k].target; // sector ends here
+        }
+    }
+    if count != 1 {
+        return true;
+    }
+    let (pu, pw) = (t.p(u), t.p(w));
+    let a = orient(pw, pu, t.p(bounds.0));
+    let b = orient(pw, pu, t.p(bounds.1));
+    !(a == Orientation::Left && b == Orientation::Right
+        || a == Orientation::Right && b == Orientation::Left)
+}
+
+/// The quadratic oracle: all pairs of turning vertices whose segment lies in
+/// closed free space (by [`Domain::sight`]). For tests only; O(n^2) walks.
+pub fn naive_visibility_edges(domain: &Domain) -> Vec<(usize, usize)> {
+    let t = domain.triangulation();
+    let nodes: Vec<usize> = (0..t.num_vertices()).filter(|&v| t.turning[v]).collect();
+    let mut out = Vec::new();
+    for (i, &u) in nodes.iter().enumerate() {
+        for &w in &nodes[i + 1..] {
+            if domain.sight(t.vertex(u), t.vertex(w)).is_visible() {
+                out.push((u, w));
+            }
+        }
+    }
+    out
+}
+
+/// Turning vertices visible from `s` (for queries), deduplicated.
+pub(crate) fn visible_turning(
+    t: &Triangulation,
+    s: Point,
+    anchor: Anchor,
+    stamp: &mut [u32],
+    mark: u32,
+) -> Vec<u32> {
+    let mut out = Vec::new();
+    expand_visible(t, s, anchor, |w| {
+        if t.turning[w as usize] && stamp[w as usize] != mark {
+            stamp[w as usize] = mark;
+            out.push(w);
+        }
+    });
+    out
+}
