@@ -54,13 +54,16 @@ impl Ray {
 #[derive(Clone, Copy, Debug)]
 struct Node {
     root: u32,
-    /// Face to expand and the local index of `x` in it: the face was entered
-    /// across its edge x→y = (tri[li], tri[li + 1]); x is the left end.
-    face: u32,
+    /// The free face the interval was seen through; the interval lies on
+    /// its local edge `li`, which runs from y to x (so x→y has the face
+    /// beyond on its left; x is the left end as seen from the root).
+    from: u32,
     li: u8,
     /// The interval's left end is exactly x / right end exactly y.
     left_at_x: bool,
     right_at_y: bool,
+    /// The face beyond is not free: the node only turns at its ends.
+    wall: bool,
     right: Ray,
     left: Ray,
 }
@@ -112,6 +115,8 @@ struct Search<'a> {
     heap: BinaryHeap<MinKey>,
     best_g: FxMap<u32, f64>,
     opened: FxMap<(u32, u32), f64>,
+    corners_seen:
+        std::collections::HashSet<(u32, u32, bool), std::hash::BuildHasherDefault<super::FxHasher>>,
     expanded: usize,
 }
 
@@ -133,14 +138,21 @@ impl<'a> Search<'a> {
             heap: BinaryHeap::new(),
             best_g,
             opened: FxMap::default(),
+            corners_seen: Default::default(),
             expanded: 0,
         }
     }
 
+    /// The ends x (left) and y (right) of a node's edge.
+    #[inline]
+    fn ends(&self, n: &Node) -> (u32, u32) {
+        let tri = self.t.tri[n.from as usize];
+        (tri[(n.li as usize + 1) % 3], tri[n.li as usize])
+    }
+
     fn interval(&self, n: &Node) -> (Point, Point) {
-        let tri = self.t.tri[n.face as usize];
-        let li = n.li as usize;
-        let (px, py) = (self.t.p(tri[li]), self.t.p(tri[(li + 1) % 3]));
+        let (x, y) = self.ends(n);
+        let (px, py) = (self.t.p(x), self.t.p(y));
         let l = if n.left_at_x {
             px
         } else {
@@ -154,41 +166,83 @@ impl<'a> Search<'a> {
         (l, r)
     }
 
-    fn push(&mut self, n: Node, sink: &impl Sink) {
+    /// Pushes the node for the local edge `li` of free face `from`, seen from
+    /// `root` through the window; a wall node when the face beyond is not free.
+    #[allow(clippy::too_many_arguments)]
+    fn push(
+        &mut self,
+        root: u32,
+        from: u32,
+        li: usize,
+        left_at_x: bool,
+        right_at_y: bool,
+        right: Ray,
+        left: Ray,
+        sink: &impl Sink,
+    ) {
+        let beyond = self.t.adj[from as usize][li];
+        let wall = !self.t.is_free(beyond);
+        if wall && !(left_at_x || right_at_y) {
+            return;
+        }
+        let n = Node {
+            root,
+            from,
+            li: li as u8,
+            left_at_x,
+            right_at_y,
+            wall,
+            right,
+            left,
+        };
         let (l, r) = self.interval(&n);
-        let root = self.roots[n.root as usize];
-        let f = root.g + sink.heuristic(root.p, l, r);
+        let rt = self.roots[root as usize];
+        let f = rt.g + sink.heuristic(rt.p, l, r);
         self.nodes.push(n);
         self.heap.push(MinKey(f, (self.nodes.len() - 1) as u32));
+    }
+
+    /// Makes the whole face `f` (counterclockwise `(v, a, b)` around root
+    /// vertex or start `v`'s position `pv`) visible from `root`: reports it
+    /// and pushes the node across its edge a→b.
+    fn whole_face(&mut self, root: u32, f: u32, a: u32, b: u32, sink: &mut impl Sink) {
+        let pv = self.roots[root as usize].p;
+        sink.reach(self.t, f, root, &self.roots, None);
+        let li = self.t.local(f, a);
+        let (pa, pb) = (self.t.p(a), self.t.p(b));
+        self.push(
+            root,
+            f,
+            li,
+            true,
+            true,
+            Ray { a: pv, b: pa },
+            Ray { a: pv, b: pb },
+            sink,
+        );
     }
 
     /// Seeds the search from the start's anchor.
     fn seed(&mut self, anchor: Anchor, sink: &mut impl Sink) {
         let s = self.roots[0].p;
-        let faces = self.t.anchor_faces(anchor);
-        for f in faces {
+        for f in self.t.anchor_faces(anchor) {
             sink.reach(self.t, f, 0, &self.roots, None);
             let tri = self.t.tri[f as usize];
             for i in 0..3 {
                 let (y, x) = (tri[i], tri[(i + 1) % 3]);
                 let (py, px) = (self.t.p(y), self.t.p(x));
-                if orient(py, px, s) != Orientation::Left {
-                    continue;
+                if orient(py, px, s) == Orientation::Left {
+                    self.push(
+                        0,
+                        f,
+                        i,
+                        true,
+                        true,
+                        Ray { a: s, b: py },
+                        Ray { a: s, b: px },
+                        sink,
+                    );
                 }
-                let g = self.t.adj[f as usize][i];
-                if !self.t.is_free(g) {
-                    continue;
-                }
-                let n = Node {
-                    root: 0,
-                    face: g,
-                    li: self.t.local(g, x) as u8,
-                    left_at_x: true,
-                    right_at_y: true,
-                    right: Ray { a: s, b: py },
-                    left: Ray { a: s, b: px },
-                };
-                self.push(n, sink);
             }
         }
     }
@@ -214,126 +268,45 @@ impl<'a> Search<'a> {
 
     fn expand(&mut self, n: Node, sink: &mut impl Sink) {
         let t = self.t;
-        let h = n.face;
-        let tri = t.tri[h as usize];
-        let li = n.li as usize;
-        let (x, y, c) = (tri[li], tri[(li + 1) % 3], tri[(li + 2) % 3]);
+        let (x, y) = self.ends(&n);
+        if n.right_at_y {
+            self.corner(n.root, y, n.from, true, sink);
+        }
+        if n.left_at_x {
+            self.corner(n.root, x, n.from, false, sink);
+        }
+        if n.wall {
+            return;
+        }
+        let h = t.adj[n.from as usize][n.li as usize];
+        let li = t.local(h, x);
+        let c = t.tri[h as usize][(li + 2) % 3];
         let pc = t.p(c);
         sink.reach(t, h, n.root, &self.roots, Some((n.right, n.left)));
         let root_p = self.roots[n.root as usize].p;
         let o_r = n.right.side(pc);
         let o_l = n.left.side(pc);
-        // Observable successors. Left sub-edge across c→x (local li + 2),
-        // right sub-edge across y→c (local li + 1).
+        // Observable successors: the left sub-edge c→x is h's local edge
+        // li + 2, the right sub-edge y→c its local edge li + 1.
+        let (el, er) = ((li + 2) % 3, (li + 1) % 3);
         if o_r == Orientation::Left && o_l == Orientation::Right {
             let ray_c = Ray { a: root_p, b: pc };
-            self.successor(
-                h,
-                (li + 2) % 3,
-                x,
-                n.root,
-                n.left_at_x,
-                true,
-                ray_c,
-                n.left,
-                sink,
-            );
-            self.successor(
-                h,
-                (li + 1) % 3,
-                c,
-                n.root,
-                true,
-                n.right_at_y,
-                n.right,
-                ray_c,
-                sink,
-            );
+            self.push(n.root, h, el, n.left_at_x, true, ray_c, n.left, sink);
+            self.push(n.root, h, er, true, n.right_at_y, n.right, ray_c, sink);
         } else if o_r != Orientation::Left {
             let at = o_r == Orientation::Collinear;
-            self.successor(
-                h,
-                (li + 2) % 3,
-                x,
-                n.root,
-                n.left_at_x,
-                at,
-                n.right,
-                n.left,
-                sink,
-            );
+            self.push(n.root, h, el, n.left_at_x, at, n.right, n.left, sink);
         } else {
             let at = o_l == Orientation::Collinear;
-            self.successor(
-                h,
-                (li + 1) % 3,
-                c,
-                n.root,
-                at,
-                n.right_at_y,
-                n.right,
-                n.left,
-                sink,
-            );
-        }
-        // Non-observable successors: turning at y (right) or x (left).
-        if n.right_at_y && t.turning[y as usize] && o_r != Orientation::Left {
-            self.turn(n, y, h, o_r, true, sink);
-        }
-        if n.left_at_x && t.turning[x as usize] && o_l != Orientation::Right {
-            self.turn(n, x, h, o_l, false, sink);
-        }
-        // Pinch points: the other free sectors of a turning end vertex.
-        if n.right_at_y && t.pinch[y as usize] {
-            self.open_other_sectors(n, y, h, sink);
-        }
-        if n.left_at_x && t.pinch[x as usize] {
-            self.open_other_sectors(n, x, h, sink);
+            self.push(n.root, h, er, at, n.right_at_y, n.right, n.left, sink);
         }
     }
 
-    /// Pushes the node for face h's local edge `edge`, entered into the
-    /// neighbour with `from` as its left end.
-    #[allow(clippy::too_many_arguments)]
-    fn successor(
-        &mut self,
-        h: u32,
-        edge: usize,
-        from: u32,
-        root: u32,
-        left_at_x: bool,
-        right_at_y: bool,
-        right: Ray,
-        left: Ray,
-        sink: &impl Sink,
-    ) {
-        let g = self.t.adj[h as usize][edge];
-        if !self.t.is_free(g) {
-            return;
-        }
-        let li = self.t.local(g, from) as u8;
-        self.push(
-            Node {
-                root,
-                face: g,
-                li,
-                left_at_x,
-                right_at_y,
-                right,
-                left,
-            },
-            sink,
-        );
-    }
-
-    /// A new root at vertex `v` reached from node `n`'s root; None if pruned.
-    fn new_root(&mut self, n: &Node, v: u32) -> Option<u32> {
-        let parent = self.roots[n.root as usize];
-        if parent.vertex == v {
-            return None;
-        }
+    /// A new root at vertex `v` reached from `parent`; None if pruned.
+    fn new_root(&mut self, parent: u32, v: u32) -> Option<u32> {
+        let pr = self.roots[parent as usize];
         let pv = self.t.p(v);
-        let g = parent.g + (pv - parent.p).norm();
+        let g = pr.g + (pv - pr.p).norm();
         let best = self.best_g.entry(v).or_insert(f64::INFINITY);
         if g > *best * (1.0 + ROOT_PRUNE_TOLERANCE) {
             return None;
@@ -344,129 +317,151 @@ impl<'a> Search<'a> {
         self.roots.push(Root {
             p: pv,
             vertex: v,
-            parent: n.root,
+            parent,
             g,
         });
         Some((self.roots.len() - 1) as u32)
     }
 
-    /// Turning at vertex `v` (the interval's right end y if `right`, else
-    /// its left end x): searches the region hidden behind `v`, from the
-    /// extension of the window ray through `v` around to the obstacle.
-    fn turn(
-        &mut self,
-        n: Node,
-        v: u32,
-        h: u32,
-        side_of_c: Orientation,
-        right: bool,
-        sink: &mut impl Sink,
-    ) {
+    /// The root sees turning vertex `v` at the right (`right`) or left end of
+    /// an interval lying in face `from`. Searches, from `v` as a new root,
+    /// the region hidden behind `v`: in `v`'s sector containing `from`, from
+    /// the extension of the ray root→v around to the obstacle (clockwise for
+    /// a right end, counterclockwise for a left end); and at a pinch point
+    /// every other free sector.
+    fn corner(&mut self, root: u32, v: u32, from: u32, right: bool, sink: &mut impl Sink) {
         let t = self.t;
-        let tri = t.tri[h as usize];
-        let li = n.li as usize;
-        let (x, c) = (tri[li], tri[(li + 2) % 3]);
-        let Some(r) = self.new_root(&n, v) else {
+        if !t.turning[v as usize] || self.roots[root as usize].vertex == v {
             return;
-        };
-        let pv = t.p(v);
-        let pc = t.p(c);
-        let ext = if right { n.right } else { n.left };
-        // Is the extension strictly inside h? (c strictly beyond it.)
-        let inside = if right {
-            side_of_c == Orientation::Right
-        } else {
-            side_of_c == Orientation::Left
-        };
-        if inside {
-            let edge_vc = Ray { a: pv, b: pc };
-            if right {
-                // Root y sees h's part right of the extension: edge x→c, near c.
-                sink.reach(t, h, r, &self.roots, Some((edge_vc, ext)));
-                self.successor(h, (li + 2) % 3, x, r, false, true, edge_vc, ext, sink);
-            } else {
-                // Root x sees h's part left of the extension: edge c→y, near c.
-                sink.reach(t, h, r, &self.roots, Some((ext, edge_vc)));
-                self.successor(h, (li + 1) % 3, c, r, true, false, ext, edge_vc, sink);
-            }
         }
-        // Rotate around v away from h (clockwise for y, counterclockwise for
-        // x) through free faces up to the obstacle; each is wholly visible.
-        let mut prev = h;
-        let mut edge = if right { (li + 1) % 3 } else { (li + 2) % 3 };
-        let limit = t.fan(v).len();
-        for _ in 0..limit {
-            let g = t.adj[prev as usize][edge];
-            if !t.is_free(g) {
-                break;
-            }
-            let j = t.local(g, v);
-            let gt = t.tri[g as usize];
-            let (a, b) = (gt[(j + 1) % 3], gt[(j + 2) % 3]);
-            let (pa, pb) = (t.p(a), t.p(b));
-            sink.reach(t, g, r, &self.roots, None);
-            self.successor(
-                g,
-                (j + 1) % 3,
-                b,
-                r,
-                true,
-                true,
-                Ray { a: pv, b: pa },
-                Ray { a: pv, b: pb },
-                sink,
-            );
-            prev = g;
-            edge = if right { j } else { (j + 2) % 3 };
+        if !self.corners_seen.insert((root, v, right)) {
+            return;
         }
-    }
-
-    /// At a pinch point, every free sector other than the one containing
-    /// face `h` is reachable through `v` (once per vertex, arrival sector
-    /// and best `g`).
-    fn open_other_sectors(&mut self, n: Node, v: u32, h: u32, sink: &mut impl Sink) {
-        let t = self.t;
         let fan = t.fan(v);
         let sectors = t.fan_sectors(v);
-        let Some(k) = fan.iter().position(|e| e.face == h) else {
+        let m = fan.len();
+        let Some(k_from) = fan.iter().position(|e| e.face == from) else {
             return;
         };
-        let arrival = sectors[k];
-        if sectors.iter().all(|&s| s == arrival || s == NONE) {
-            return;
-        }
-        let parent = self.roots[n.root as usize];
-        let g = parent.g + (t.p(v) - parent.p).norm();
-        if let Some(&old) = self.opened.get(&(v, arrival)) {
-            if g >= old * (1.0 - ROOT_PRUNE_TOLERANCE) {
-                return;
-            }
-        }
-        self.opened.insert((v, arrival), g);
-        let Some(r) = self.new_root(&n, v) else {
-            return;
-        };
+        let arrival = sectors[k_from];
+        let rp = self.roots[root as usize].p;
         let pv = t.p(v);
-        for (e, &s) in fan.iter().zip(sectors) {
-            if s == arrival || s == NONE {
-                continue;
+        let side = |w: u32| orient(rp, pv, t.p(w));
+        // Where the extension of root→v leaves v: inside fan face k, or along out-edge k.
+        let mut ext_face = None;
+        let mut ext_edge = None;
+        for k in 0..m {
+            let sk = side(fan[k].target);
+            if sk == Orientation::Collinear
+                && crate::predicates::collinear_beyond(rp, pv, t.p(fan[k].target))
+            {
+                ext_edge = Some(k);
+                break;
             }
-            let g = e.face;
-            let j = t.local(g, v);
-            let gt = t.tri[g as usize];
-            let (a, b) = (gt[(j + 1) % 3], gt[(j + 2) % 3]);
-            sink.reach(t, g, r, &self.roots, None);
-            self.successor(
-                g,
-                (j + 1) % 3,
-                b,
-                r,
-                true,
-                true,
-                Ray { a: pv, b: t.p(a) },
-                Ray { a: pv, b: t.p(b) },
-                sink,
-            );
+            if sk == Orientation::Right && side(fan[(k + 1) % m].target) == Orientation::Left {
+                ext_face = Some(k);
+                break;
+            }
+        }
+        let mut new_root: Option<u32> = None;
+        let ext = Ray { a: rp, b: pv };
+        let in_arrival = |k: usize| sectors[k] == arrival && sectors[k] != NONE;
+        let start = match (ext_face, ext_edge) {
+            (Some(k), _) if in_arrival(k) => Some((k, true)),
+            (_, Some(k)) => Some((k, false)),
+            _ => None,
+        };
+        if let Some((k, partial)) = start {
+            // Faces to rotate through, the first one possibly partial. The
+            // turn is taut only if the rotation meets the obstacle at v
+            // before it reaches the half-plane behind the ray (where r sees
+            // past v itself): `tight`.
+            let mut faces: Vec<(usize, bool)> = Vec::new();
+            let mut tight = false;
+            let step = |j: usize| if right { (j + m - 1) % m } else { (j + 1) % m };
+            // The far bounding out-edge of fan face j in the rotation direction.
+            let far = |j: usize| {
+                if right {
+                    fan[j].target
+                } else {
+                    fan[(j + 1) % m].target
+                }
+            };
+            let ahead = if right {
+                Orientation::Right
+            } else {
+                Orientation::Left
+            };
+            let mut j = if partial {
+                faces.push((k, true));
+                step(k)
+            } else if right {
+                (k + m - 1) % m
+            } else {
+                k
+            };
+            for _ in 0..m {
+                if !in_arrival(j) {
+                    tight = true;
+                    break;
+                }
+                faces.push((j, false));
+                if side(far(j)) != ahead {
+                    break;
+                }
+                j = step(j);
+            }
+            if !tight {
+                faces.clear();
+            }
+            if !faces.is_empty() {
+                let Some(r) = self.new_root(root, v) else {
+                    return;
+                };
+                new_root = Some(r);
+                for (j, part) in faces {
+                    let f = fan[j].face;
+                    let (a, b) = (fan[j].target, fan[(j + 1) % m].target);
+                    if part {
+                        let li = t.local(f, a);
+                        let (pa, pb) = (t.p(a), t.p(b));
+                        if right {
+                            let win = (Ray { a: pv, b: pa }, ext);
+                            sink.reach(t, f, r, &self.roots, Some(win));
+                            self.push(r, f, li, false, true, win.0, win.1, sink);
+                        } else {
+                            let win = (ext, Ray { a: pv, b: pb });
+                            sink.reach(t, f, r, &self.roots, Some(win));
+                            self.push(r, f, li, true, false, win.0, win.1, sink);
+                        }
+                    } else {
+                        self.whole_face(r, f, a, b, sink);
+                    }
+                }
+            }
+        }
+        if t.pinch[v as usize] {
+            let pr = self.roots[root as usize];
+            let g = pr.g + (pv - pr.p).norm();
+            if let Some(&old) = self.opened.get(&(v, arrival)) {
+                if g >= old * (1.0 - ROOT_PRUNE_TOLERANCE) {
+                    return;
+                }
+            }
+            self.opened.insert((v, arrival), g);
+            let r = match new_root {
+                Some(r) => r,
+                None => match self.new_root(root, v) {
+                    Some(r) => r,
+                    None => return,
+                },
+            };
+            for j in 0..m {
+                if sectors[j] == arrival || sectors[j] == NONE {
+                    continue;
+                }
+                self.whole_face(r, fan[j].face, fan[j].target, fan[(j + 1) % m].target, sink);
+            }
         }
     }
 }
