@@ -208,6 +208,18 @@ impl Domain {
     /// # Errors
     /// A [`DomainError`] naming the ring and vertex or edge at fault.
     pub fn from_polygons(polygons: Vec<PolygonWithHoles>) -> Result<Self, DomainError> {
+        Self::from_polygons_with(polygons, PinchPoints::Passable)
+    }
+
+    /// As [`Domain::from_polygons`], saying whether paths may cross pinch
+    /// points.
+    ///
+    /// # Errors
+    /// A [`DomainError`] naming the ring and vertex or edge at fault.
+    pub fn from_polygons_with(
+        polygons: Vec<PolygonWithHoles>,
+        pinch_points: PinchPoints,
+    ) -> Result<Self, DomainError> {
         if polygons.is_empty() {
             return Err(DomainError::Empty);
         }
@@ -226,7 +238,7 @@ impl Domain {
                 rings.push(clean_ring(id, hole, false)?);
             }
         }
-        let triangulation = Triangulation::build(&rings)?;
+        let triangulation = Triangulation::build(&rings, pinch_points)?;
         if polygons.len() > 1 {
             check_holes_inside_own_outer(&rings)?;
         }
@@ -250,7 +262,8 @@ impl Domain {
     /// A domain from boundary loops with free space on their left (as read
     /// from a navigation mesh): counterclockwise loops bound components,
     /// clockwise loops bound holes. Each hole is assigned to the innermost
-    /// counterclockwise loop that contains it.
+    /// counterclockwise loop that contains it. Pinch points are closed
+    /// ([`PinchPoints::Closed`]): mesh faces connect only through edges.
     ///
     /// # Errors
     /// A [`DomainError`]; polygon indices refer to counterclockwise loops in
@@ -292,6 +305,79 @@ impl Domain {
                         },
                     })
                 }
+            }
+        }
+        Self::from_polygons_with(polys, PinchPoints::Closed)
+    }
+
+    /// A domain from rings read with the even-odd rule, as grid-derived maps
+    /// mean them: a point is free when it lies inside an odd number of
+    /// rings. A ring inside no other bounds a component, a ring directly
+    /// inside it an obstacle, a ring inside an obstacle an island of free
+    /// space, and so on by nesting depth. Orientation is irrelevant.
+    ///
+    /// # Errors
+    /// A [`DomainError`]; ring `k` of the input is reported as the ring it
+    /// became.
+    pub fn from_rings_even_odd(rings: Vec<Vec<Point>>) -> Result<Self, DomainError> {
+        let n = rings.len();
+        if n == 0 {
+            return Err(DomainError::Empty);
+        }
+        let bbox = |r: &[Point]| {
+            r.iter().fold(
+                (
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                ),
+                |b, p| (b.0.min(p.x), b.1.min(p.y), b.2.max(p.x), b.3.max(p.y)),
+            )
+        };
+        let boxes: Vec<_> = rings.iter().map(|r| bbox(r)).collect();
+        let areas: Vec<f64> = rings.iter().map(|r| signed_area(r).abs()).collect();
+        // Candidate containers by bounding box, smallest area first.
+        let mut order: Vec<usize> = (0..n).collect();
+        order.sort_by(|&a, &b| areas[a].total_cmp(&areas[b]));
+        let mut parent = vec![usize::MAX; n];
+        for i in 0..n {
+            let bi = boxes[i];
+            for &j in &order {
+                if j == i || areas[j] < areas[i] {
+                    continue;
+                }
+                let bj = boxes[j];
+                if bj.0 > bi.0 || bj.1 > bi.1 || bj.2 < bi.2 || bj.3 < bi.3 {
+                    continue;
+                }
+                if rings[i].iter().find_map(|&p| point_in_ring(&rings[j], p)) == Some(true) {
+                    parent[i] = j;
+                    break;
+                }
+            }
+        }
+        // Nesting depth, parents before children (containers are larger).
+        let mut depth = vec![0usize; n];
+        let mut by_area: Vec<usize> = (0..n).collect();
+        by_area.sort_by(|&a, &b| areas[b].total_cmp(&areas[a]));
+        for &i in &by_area {
+            if parent[i] != usize::MAX {
+                depth[i] = depth[parent[i]] + 1;
+            }
+        }
+        // Even depth: an outer ring (polygon); odd: a hole of its parent's polygon.
+        let mut poly_of = vec![usize::MAX; n];
+        let mut polys: Vec<PolygonWithHoles> = Vec::new();
+        for i in 0..n {
+            if depth[i] % 2 == 0 {
+                poly_of[i] = polys.len();
+                polys.push(PolygonWithHoles::new(rings[i].clone(), Vec::new()));
+            }
+        }
+        for i in 0..n {
+            if depth[i] % 2 == 1 {
+                polys[poly_of[parent[i]]].holes.push(rings[i].clone());
             }
         }
         Self::from_polygons(polys)
@@ -342,7 +428,7 @@ impl Domain {
     }
 }
 
-pub use crate::triangulation::PointLocation;
+pub use crate::triangulation::{PinchPoints, PointLocation};
 
 fn normalize_zero(c: f64) -> f64 {
     if c == 0.0 {

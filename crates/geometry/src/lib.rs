@@ -44,5 +44,5 @@ pub use domain::{Domain, DomainError, PolygonWithHoles, RingId, RingRole};
 pub use shortest_path::{
     Endpoint, MeshEngine, Path, QueryError, ShortestPathEngine, VisibilityEngine,
 };
-pub use triangulation::PointLocation;
+pub use triangulation::{PinchPoints, PointLocation};
 pub use visibility::{Sight, VisibilityGraph};

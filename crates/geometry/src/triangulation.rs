@@ -40,6 +40,20 @@ pub enum FaceClass {
     Outside,
 }
 
+/// Whether a path may pass through a pinch point: a vertex where two
+/// separate sectors of free space meet (two holes touching at a corner).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum PinchPoints {
+    /// Free space is closed: a path may pass through the point from one
+    /// sector to another (the default for polygonal domains).
+    #[default]
+    Passable,
+    /// Sectors connect only through edges, as in a navigation mesh whose
+    /// faces touch at a vertex (Polyanya's semantics): a path may touch the
+    /// point but not cross from one sector to another there.
+    Closed,
+}
+
 /// Where a point lies relative to a domain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum PointLocation {
@@ -98,6 +112,8 @@ pub struct Triangulation {
     pub(crate) pinch: Vec<bool>,
     /// Connected component of closed free space, per free face.
     pub(crate) component: Vec<u32>,
+    /// Whether paths may cross pinch points.
+    pub(crate) pinch_points: PinchPoints,
     constraint_edges: usize,
 }
 
@@ -120,7 +136,10 @@ fn sp(p: Point) -> spade::Point2<f64> {
 }
 
 impl Triangulation {
-    pub(crate) fn build(rings: &[CleanRing]) -> Result<Self, DomainError> {
+    pub(crate) fn build(
+        rings: &[CleanRing],
+        pinch_points: PinchPoints,
+    ) -> Result<Self, DomainError> {
         // Unique vertices (exact coordinates) and ring edges over them.
         let mut ids: HashMap<(u64, u64), u32> = HashMap::new();
         let mut points: Vec<Point> = Vec::new();
@@ -245,19 +264,11 @@ impl Triangulation {
         let mut class = vec![FaceClass::Outside; n_faces];
         for f in 1..n_faces {
             let (outer, total) = (wind_outer[f], wind[f]);
-            let holes = outer - total;
-            class[f] = match (outer, holes) {
-                (0, 0) => FaceClass::Outside,
-                (1, 0) => FaceClass::Free,
-                (1, 1) => FaceClass::Blocked,
-                _ => {
-                    return Err(nesting_error(
-                        rings,
-                        centroid(&points, tri[f]),
-                        outer,
-                        holes,
-                    ))
-                }
+            class[f] = match total {
+                1 => FaceClass::Free,
+                0 if outer == 0 => FaceClass::Outside,
+                0 => FaceClass::Blocked,
+                _ => return Err(nesting_error(rings, centroid(&points, tri[f]), total)),
             };
         }
         let mut t = Self {
@@ -272,6 +283,7 @@ impl Triangulation {
             fan_sector: Vec::new(),
             turning: Vec::new(),
             pinch: Vec::new(),
+            pinch_points,
             component: Vec::new(),
         };
         t.build_fans();
@@ -344,7 +356,8 @@ impl Triangulation {
                 sectors += 1;
                 j += 1;
             }
-            self.turning[v] = sectors >= 2 || reflex;
+            let open = self.pinch_points == PinchPoints::Passable;
+            self.turning[v] = (open && sectors >= 2) || reflex;
             self.pinch[v] = sectors >= 2;
         }
     }
@@ -378,6 +391,9 @@ impl Triangulation {
         }
         // Closed free space: faces meeting at a vertex are connected through it.
         for v in 0..self.points.len() {
+            if self.pinch_points == PinchPoints::Closed {
+                break;
+            }
             let mut first = NONE;
             for k in self.fan_start[v]..self.fan_start[v + 1] {
                 let f = self.fan[k as usize].face;
@@ -391,6 +407,27 @@ impl Triangulation {
             }
         }
         self.component = (0..n as u32).map(|f| find(&mut parent, f)).collect();
+    }
+
+    /// Whether paths may cross pinch points.
+    pub fn pinch_points(&self) -> PinchPoints {
+        self.pinch_points
+    }
+
+    /// The sector of face `f` at vertex `v` (NONE if not free or not incident).
+    pub(crate) fn sector_at(&self, v: u32, f: u32) -> u32 {
+        let fan = self.fan(v);
+        fan.iter()
+            .position(|e| e.face == f)
+            .map_or(NONE, |k| self.fan_sectors(v)[k])
+    }
+
+    /// Whether crossing from face `a` to face `b` through their common
+    /// vertex `v` is allowed.
+    pub(crate) fn may_pass(&self, v: u32, a: u32, b: u32) -> bool {
+        self.pinch_points == PinchPoints::Passable
+            || !self.pinch[v as usize]
+            || self.sector_at(v, a) == self.sector_at(v, b)
     }
 
     /// Number of vertices.
@@ -417,6 +454,20 @@ impl Triangulation {
     /// free space and pinch points).
     pub fn num_turning_vertices(&self) -> usize {
         self.turning.iter().filter(|&&t| t).count()
+    }
+
+    /// Whether vertex `v` is a pinch point: two or more separate sectors of
+    /// free space meet there.
+    pub fn is_pinch(&self, v: usize) -> bool {
+        self.pinch[v]
+    }
+
+    /// The vertex at exactly position `p`, if any.
+    pub fn vertex_at(&self, p: Point) -> Option<usize> {
+        match self.cdt.locate(sp(p)) {
+            PositionInTriangulation::OnVertex(v) => Some(v.index()),
+            _ => None,
+        }
     }
 
     /// Position of vertex `v`.
@@ -628,10 +679,10 @@ fn names(ids: &[RingId]) -> String {
         .join(", ")
 }
 
-fn nesting_error(rings: &[CleanRing], at: Point, outer: i32, holes: i32) -> DomainError {
+fn nesting_error(rings: &[CleanRing], at: Point, total: i32) -> DomainError {
     let inside = rings_containing(rings, at);
     let (x, y) = (at.x, at.y);
-    if outer >= 2 {
+    if total >= 2 {
         let ids: Vec<RingId> = inside
             .into_iter()
             .filter(|r| r.role == RingRole::Outer)
@@ -641,25 +692,26 @@ fn nesting_error(rings: &[CleanRing], at: Point, outer: i32, holes: i32) -> Doma
             x,
             y,
         }
-    } else if outer <= 0 {
-        let ring = inside
-            .into_iter()
-            .find(|r| r.role != RingRole::Outer)
-            .unwrap_or(RingId {
-                polygon: 0,
-                role: RingRole::Hole(0),
-            });
-        DomainError::HoleOutside { ring }
     } else {
-        let _ = holes;
-        let ids: Vec<RingId> = inside
-            .into_iter()
+        let holes: Vec<RingId> = inside
+            .iter()
+            .copied()
             .filter(|r| r.role != RingRole::Outer)
             .collect();
-        DomainError::HolesOverlap {
-            rings: names(&ids),
-            x,
-            y,
+        let outers = inside.len() - holes.len();
+        if holes.len() > outers && outers == 0 || holes.len() == 1 {
+            DomainError::HoleOutside {
+                ring: holes.first().copied().unwrap_or(RingId {
+                    polygon: 0,
+                    role: RingRole::Hole(0),
+                }),
+            }
+        } else {
+            DomainError::HolesOverlap {
+                rings: names(&holes),
+                x,
+                y,
+            }
         }
     }
 }

@@ -38,7 +38,8 @@ impl Sight {
 }
 
 enum Walk {
-    AtVertex(u32),
+    /// At vertex v, having arrived through the given free face (NONE at the start).
+    AtVertex(u32, u32),
     /// Inside face `f`, having crossed its local edge `i` properly.
     Crossed {
         f: u32,
@@ -83,7 +84,7 @@ pub(crate) fn segment_sight(t: &Triangulation, a: Point, b: Point) -> Sight {
         };
     }
     let mut state = match anchor_a {
-        Anchor::Vertex(v) => Walk::AtVertex(v),
+        Anchor::Vertex(v) => Walk::AtVertex(v, NONE),
         Anchor::Face(f) => exit_face(t, f, a, b),
         Anchor::Edge {
             a: u,
@@ -101,7 +102,7 @@ pub(crate) fn segment_sight(t: &Triangulation, a: Point, b: Point) -> Sight {
                     if collinear_between(a, t.p(end), b) {
                         Walk::Done
                     } else {
-                        Walk::AtVertex(end)
+                        Walk::AtVertex(end, if t.is_free(left) { left } else { right })
                     }
                 }
                 _ => return Sight::Blocked,
@@ -112,13 +113,13 @@ pub(crate) fn segment_sight(t: &Triangulation, a: Point, b: Point) -> Sight {
         state = match state {
             Walk::Done => break,
             Walk::Blocked => return Sight::Blocked,
-            Walk::AtVertex(v) => {
+            Walk::AtVertex(v, arrival) => {
                 let pv = t.p(v);
                 if pv == b {
                     break;
                 }
                 grazing |= !t.fan(v).iter().all(|e| t.is_free(e.face));
-                match leave_vertex(t, v, a, b) {
+                match leave_vertex(t, v, arrival, a, b) {
                     Some((next, graze)) => {
                         grazing |= graze;
                         next
@@ -134,7 +135,7 @@ pub(crate) fn segment_sight(t: &Triangulation, a: Point, b: Point) -> Sight {
                 let r = tri[(i + 2) % 3];
                 let sr = orient(a, b, t.p(r));
                 if sr == Orientation::Collinear {
-                    Walk::AtVertex(r)
+                    Walk::AtVertex(r, f)
                 } else {
                     let s0 = orient(a, b, t.p(tri[i]));
                     // Exit through the edge whose endpoints lie on opposite sides.
@@ -190,7 +191,7 @@ fn exit_face(t: &Triangulation, f: u32, a: Point, b: Point) -> Walk {
     let s = tri.map(|v| orient(a, b, t.p(v)));
     for j in 0..3 {
         if s[j] == Orientation::Collinear && t.p(tri[j]) != a && same_direction(a, b, t.p(tri[j])) {
-            return Walk::AtVertex(tri[j]);
+            return Walk::AtVertex(tri[j], f);
         }
     }
     for j in 0..3 {
@@ -204,7 +205,14 @@ fn exit_face(t: &Triangulation, f: u32, a: Point, b: Point) -> Walk {
 
 /// From a vertex `v` on the segment, the next step towards `b`; the flag says
 /// whether the step runs along a boundary edge.
-fn leave_vertex(t: &Triangulation, v: u32, a: Point, b: Point) -> Option<(Walk, bool)> {
+fn leave_vertex(
+    t: &Triangulation,
+    v: u32,
+    arrival: u32,
+    a: Point,
+    b: Point,
+) -> Option<(Walk, bool)> {
+    let may = |f: u32| arrival == NONE || t.may_pass(v, arrival, f);
     let pv = t.p(v);
     let fan = t.fan(v);
     let m = fan.len();
@@ -216,11 +224,15 @@ fn leave_vertex(t: &Triangulation, v: u32, a: Point, b: Point) -> Option<(Walk, 
             if !t.is_free(left) && !t.is_free(right) {
                 return None;
             }
+            let via = if t.is_free(left) { left } else { right };
+            if !may(via) {
+                return None;
+            }
             let graze = !(t.is_free(left) && t.is_free(right));
             let next = if collinear_between(pv, pw, b) {
                 Walk::Done
             } else {
-                Walk::AtVertex(w)
+                Walk::AtVertex(w, via)
             };
             return Some((next, graze));
         }
@@ -231,7 +243,7 @@ fn leave_vertex(t: &Triangulation, v: u32, a: Point, b: Point) -> Option<(Walk, 
             && orient(pv, t.p(w1), b) == Orientation::Right
         {
             let f = fan[k].face;
-            if !t.is_free(f) {
+            if !t.is_free(f) || !may(f) {
                 return None;
             }
             let tri = t.tri[f as usize];
@@ -261,35 +273,40 @@ pub(crate) fn expand_visible(
     t: &Triangulation,
     s: Point,
     anchor: Anchor,
-    mut visit: impl FnMut(u32),
+    seed_filter: impl Fn(u32) -> bool,
+    mut visit: impl FnMut(u32, u32),
 ) {
     // Stack items: (face h, local index li of x in h, window): h is entered
     // across its edge x→y = (tri[h][li], tri[h][li + 1]).
     let mut stack: Vec<(u32, usize, Window)> = Vec::new();
-    let seed_face = |f: u32, stack: &mut Vec<(u32, usize, Window)>, visit: &mut dyn FnMut(u32)| {
-        let tri = t.tri[f as usize];
-        for v in tri {
-            visit(v);
-        }
-        for i in 0..3 {
-            let (y, x) = (tri[i], tri[(i + 1) % 3]);
-            let (py, px) = (t.p(y), t.p(x));
-            // Only edges that s looks across (s strictly on the face's side).
-            if orient(py, px, s) == Orientation::Left {
-                let g = t.adj[f as usize][i];
-                if t.is_free(g) {
-                    stack.push((
-                        g,
-                        t.local(g, x),
-                        Window {
-                            right: py,
-                            left: px,
-                        },
-                    ));
+    let seed_face =
+        |f: u32, stack: &mut Vec<(u32, usize, Window)>, visit: &mut dyn FnMut(u32, u32)| {
+            if !seed_filter(f) {
+                return;
+            }
+            let tri = t.tri[f as usize];
+            for v in tri {
+                visit(v, f);
+            }
+            for i in 0..3 {
+                let (y, x) = (tri[i], tri[(i + 1) % 3]);
+                let (py, px) = (t.p(y), t.p(x));
+                // Only edges that s looks across (s strictly on the face's side).
+                if orient(py, px, s) == Orientation::Left {
+                    let g = t.adj[f as usize][i];
+                    if t.is_free(g) {
+                        stack.push((
+                            g,
+                            t.local(g, x),
+                            Window {
+                                right: py,
+                                left: px,
+                            },
+                        ));
+                    }
                 }
             }
-        }
-    };
+        };
     match anchor {
         Anchor::Face(f) => seed_face(f, &mut stack, &mut visit),
         Anchor::Edge { left, right, .. } => {
@@ -314,7 +331,7 @@ pub(crate) fn expand_visible(
         let o_r = orient(s, w.right, pc);
         let o_l = orient(s, w.left, pc);
         if o_r != Orientation::Right && o_l != Orientation::Left {
-            visit(c);
+            visit(c, h);
         }
         // Left sub-edge: across c→x (local li + 2); right sub-edge: across y→c (local li + 1).
         let mut push = |edge: usize, from: u32, win: Window| {
@@ -349,11 +366,17 @@ pub(crate) fn expand_visible(
 }
 
 /// The visibility graph over the turning vertices of a domain.
+///
+/// A node is a turning vertex; where pinch points are closed
+/// ([`crate::PinchPoints::Closed`]), a pinch point gets one node per free
+/// sector, so that no path crosses it.
 #[derive(Clone, Debug)]
 pub struct VisibilityGraph {
     /// The graph: node weights are vertex ids, edge weights lengths.
     pub graph: UnGraph<u32, f64>,
     node_of: Vec<Option<NodeIndex>>,
+    sector_nodes: std::collections::HashMap<(u32, u32), NodeIndex>,
+    split: bool,
 }
 
 impl VisibilityGraph {
@@ -361,39 +384,89 @@ impl VisibilityGraph {
     /// keeping only edges that are tangent at both ends.
     pub fn build(domain: &Domain) -> Self {
         let t = domain.triangulation();
+        let split = t.pinch_points == crate::PinchPoints::Closed;
         let mut graph = UnGraph::default();
         let mut node_of = vec![None; t.num_vertices()];
-        for v in 0..t.num_vertices() {
-            if t.turning[v] {
-                node_of[v] = Some(graph.add_node(v as u32));
+        let mut sector_nodes = std::collections::HashMap::new();
+        // (vertex, sector or NONE) of each expansion source.
+        let mut sources: Vec<(u32, u32)> = Vec::new();
+        for v in 0..t.num_vertices() as u32 {
+            if !t.turning[v as usize] {
+                continue;
+            }
+            if split && t.pinch[v as usize] {
+                let mut ss: Vec<u32> = t
+                    .fan_sectors(v)
+                    .iter()
+                    .copied()
+                    .filter(|&s| s != NONE)
+                    .collect();
+                ss.sort_unstable();
+                ss.dedup();
+                for s in ss {
+                    sector_nodes.insert((v, s), graph.add_node(v));
+                    sources.push((v, s));
+                }
+            } else {
+                node_of[v as usize] = Some(graph.add_node(v));
+                sources.push((v, NONE));
             }
         }
-        let mut seen = vec![u32::MAX; t.num_vertices()];
-        for u in 0..t.num_vertices() as u32 {
-            let Some(nu) = node_of[u as usize] else {
+        let mut vg = Self {
+            graph,
+            node_of,
+            sector_nodes,
+            split,
+        };
+        let mut seen: std::collections::HashSet<NodeIndex> = std::collections::HashSet::new();
+        for (u, sector) in sources {
+            let pu = t.p(u);
+            let Some(nu) = vg.node_for(t, u, first_face(t, u, sector)) else {
                 continue;
             };
-            let pu = t.p(u);
-            let mut found: Vec<u32> = Vec::new();
-            expand_visible(t, pu, Anchor::Vertex(u), |w| {
-                if w > u && seen[w as usize] != u && node_of[w as usize].is_some() {
-                    seen[w as usize] = u;
-                    found.push(w);
+            let mut found: Vec<(u32, u32)> = Vec::new();
+            seen.clear();
+            let filter = |f: u32| sector == NONE || t.sector_at(u, f) == sector;
+            expand_visible(t, pu, Anchor::Vertex(u), filter, |w, f| {
+                if let Some(nw) = vg.node_for(t, w, f) {
+                    if nw.index() > nu.index() && seen.insert(nw) {
+                        found.push((w, f));
+                    }
                 }
             });
-            for w in found {
-                if tangent_at(t, u, w) && tangent_at(t, w, u) {
-                    let nw = node_of[w as usize].unwrap_or(nu);
-                    graph.add_edge(nu, nw, (t.p(w) - pu).norm());
+            let u_face = first_face(t, u, sector);
+            for (w, f) in found {
+                let Some(nw) = vg.node_for(t, w, f) else {
+                    continue;
+                };
+                if tangent_at(t, u, u_face, w) && tangent_at(t, w, f, u) {
+                    vg.graph.add_edge(nu, nw, (t.p(w) - pu).norm());
                 }
             }
         }
-        Self { graph, node_of }
+        vg
     }
 
-    /// The graph node of vertex `v`, if it is a turning vertex.
+    /// The node of turning vertex `v` as seen from free face `f` (which
+    /// decides the sector at a closed pinch point).
+    pub(crate) fn node_for(&self, t: &Triangulation, v: u32, f: u32) -> Option<NodeIndex> {
+        if self.split && t.pinch[v as usize] {
+            self.sector_nodes.get(&(v, t.sector_at(v, f))).copied()
+        } else {
+            self.node_of[v as usize]
+        }
+    }
+
+    /// The graph node of vertex `v`, if it is a turning vertex (for a closed
+    /// pinch point, its first sector's node).
     pub fn node(&self, v: usize) -> Option<NodeIndex> {
-        self.node_of.get(v).copied().flatten()
+        self.node_of.get(v).copied().flatten().or_else(|| {
+            self.sector_nodes
+                .iter()
+                .filter(|((w, _), _)| *w as usize == v)
+                .map(|(_, n)| *n)
+                .min()
+        })
     }
 
     /// Number of nodes.
@@ -419,26 +492,42 @@ impl VisibilityGraph {
     }
 }
 
-/// Whether a taut path may use segment u–w while bending at `u`: the
-/// obstacle wedge at a reflex corner lies on one side of the line. Pinch
-/// points (several free sectors) allow every direction.
-pub(crate) fn tangent_at(t: &Triangulation, u: u32, w: u32) -> bool {
+/// A free face of `v`'s fan in the given sector (any free one for NONE).
+fn first_face(t: &Triangulation, v: u32, sector: u32) -> u32 {
+    let fan = t.fan(v);
+    let sectors = t.fan_sectors(v);
+    (0..fan.len())
+        .find(|&k| t.is_free(fan[k].face) && (sector == NONE || sectors[k] == sector))
+        .map_or(NONE, |k| fan[k].face)
+}
+
+/// Whether a taut path may use segment u–w while bending at `u`, in the
+/// sector of `u` containing free face `f`: the obstacle wedge at a reflex
+/// corner lies on one side of the line. A passable pinch point allows every
+/// direction.
+pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
     let fan = t.fan(u);
+    let sectors = t.fan_sectors(u);
     let m = fan.len();
-    let mut count = 0;
+    if t.pinch[u as usize] && t.pinch_points == crate::PinchPoints::Passable {
+        return true;
+    }
+    let s = t.sector_at(u, f);
+    if s == NONE {
+        return true;
+    }
     let mut bounds = (NONE, NONE);
     for k in 0..m {
-        let free = t.is_free(fan[k].face);
-        let prev_free = t.is_free(fan[(k + m - 1) % m].face);
-        if free && !prev_free {
-            count += 1;
-            bounds.0 = fan[k].target; // sector starts here
+        let here = sectors[k] == s;
+        let before = sectors[(k + m - 1) % m] == s;
+        if here && !before {
+            bounds.0 = fan[k].target; // the sector starts at out-edge k
         }
-        if !free && prev_free {
-            bounds.1 = fan[k].target; // sector ends here
+        if !here && before {
+            bounds.1 = fan[k].target; // and ends at out-edge k
         }
     }
-    if count != 1 {
+    if bounds.0 == NONE || bounds.1 == NONE {
         return true;
     }
     let (pu, pw) = (t.p(u), t.p(w));
@@ -464,20 +553,30 @@ pub fn naive_visibility_edges(domain: &Domain) -> Vec<(usize, usize)> {
     out
 }
 
-/// Turning vertices visible from `s` (for queries), deduplicated.
-pub(crate) fn visible_turning(
+/// Graph nodes visible from `s` (for queries), deduplicated, with their
+/// vertex ids.
+pub(crate) fn visible_nodes(
+    g: &VisibilityGraph,
     t: &Triangulation,
     s: Point,
     anchor: Anchor,
-    stamp: &mut [u32],
-    mark: u32,
-) -> Vec<u32> {
+) -> Vec<(NodeIndex, u32)> {
     let mut out = Vec::new();
-    expand_visible(t, s, anchor, |w| {
-        if t.turning[w as usize] && stamp[w as usize] != mark {
-            stamp[w as usize] = mark;
-            out.push(w);
-        }
-    });
+    let mut seen = std::collections::HashSet::new();
+    expand_visible(
+        t,
+        s,
+        anchor,
+        |_| true,
+        |w, f| {
+            if t.turning[w as usize] {
+                if let Some(n) = g.node_for(t, w, f) {
+                    if seen.insert(n) {
+                        out.push((n, w));
+                    }
+                }
+            }
+        },
+    );
     out
 }

@@ -440,7 +440,7 @@ impl<'a> Search<'a> {
                 }
             }
         }
-        if t.pinch[v as usize] {
+        if t.pinch[v as usize] && t.pinch_points == crate::PinchPoints::Passable {
             let pr = self.roots[root as usize];
             let g = pr.g + (pv - pr.p).norm();
             if let Some(&old) = self.opened.get(&(v, arrival)) {

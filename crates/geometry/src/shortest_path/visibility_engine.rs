@@ -2,7 +2,7 @@
 
 use super::{anchor_endpoint, Endpoint, MinKey, Path, QueryError, ShortestPathEngine};
 use crate::triangulation::Anchor;
-use crate::visibility::{segment_sight, visible_turning, VisibilityGraph};
+use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
 use crate::{Domain, Point};
 use petgraph::visit::EdgeRef;
 use std::collections::BinaryHeap;
@@ -34,13 +34,9 @@ impl VisibilityEngine {
 
     fn endpoints_visible(&self, p: Point, anchor: Anchor) -> Vec<(usize, f64)> {
         let t = self.domain.triangulation();
-        let mut stamp = vec![0u32; t.num_vertices()];
-        visible_turning(t, p, anchor, &mut stamp, 1)
+        visible_nodes(&self.graph, t, p, anchor)
             .into_iter()
-            .filter_map(|v| {
-                let n = self.graph.node(v as usize)?;
-                Some((n.index(), (t.vertex(v as usize) - p).norm()))
-            })
+            .map(|(n, v)| (n.index(), (t.vertex(v as usize) - p).norm()))
             .collect()
     }
 

@@ -1,0 +1,172 @@
+//! The public maps of `TRACKABILITY_DATA` (see ../shared/data/README.md):
+//! the Iron Harvest answer key reproduced by both engines, and seeded
+//! queries on every `.poly` map with the engines agreeing. Skips visibly
+//! when the data is absent.
+
+mod common;
+
+use approx::assert_relative_eq;
+use std::sync::Arc;
+use trackability::geometry::io::{self, scenario};
+use trackability::geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
+
+fn random_free_points(d: &Domain, n: usize, seed: u64) -> Vec<Point> {
+    let mut rng = common::Rng(seed);
+    let (lo, hi) = d.bounding_box();
+    let mut out = Vec::with_capacity(n);
+    while out.len() < n {
+        let p = Point::new(
+            lo.x + rng.next_f64() * (hi.x - lo.x),
+            lo.y + rng.next_f64() * (hi.y - lo.y),
+        );
+        if d.contains(p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+#[test]
+fn iron_harvest_answer_key_is_reproduced_by_both_engines() {
+    let Some(dir) = common::data_dir("iron_harvest_answer_key") else {
+        return;
+    };
+    let mesh_path = dir.join("mesh/v3-scene_mp_2p_01.mesh");
+    let domain = Arc::new(io::load_domain(&mesh_path).expect("the v3 mesh loads"));
+    let scen = std::fs::read_to_string(dir.join("mesh/v3-scene_mp_2p_01.mesh.scen"))
+        .expect("scen readable");
+    let queries = scenario::parse_scen(&scen).expect("scen parses");
+    assert_eq!(queries.len(), 2000);
+    let mesh = MeshEngine::new(domain.clone());
+    let vis = VisibilityEngine::new(domain.clone());
+    let mut failures = Vec::new();
+    for (i, q) in queries.iter().enumerate() {
+        let expected = q.expected.expect("answer key has lengths");
+        for (name, engine) in [
+            ("mesh", &mesh as &dyn ShortestPathEngine),
+            ("visibility", &vis),
+        ] {
+            match engine.shortest_path(q.from, q.to) {
+                // The key is printed with 13 decimals.
+                Ok(Some(p)) if ((p.length - expected) / expected.max(1.0)).abs() <= 1e-9 => {}
+                other => failures.push(format!(
+                    "query {i} ({name}): expected {expected}, got {:?}",
+                    other.map(|o| o.map(|p| p.length))
+                )),
+            }
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "{} failures:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn polyanya_v2_arena_mesh_loads_and_agrees_with_the_poly_map() {
+    let Some(dir) = common::data_dir("v2_arena_mesh") else {
+        return;
+    };
+    let domain = Arc::new(io::load_domain(dir.join("mesh/v2-arena.mesh")).expect("v2 mesh loads"));
+    let mesh = MeshEngine::new(domain.clone());
+    let vis = VisibilityEngine::new(domain.clone());
+    let pts = random_free_points(&domain, 200, 7);
+    for q in pts.chunks(2) {
+        let a = mesh.shortest_path(q[0], q[1]).unwrap().map(|p| p.length);
+        let b = vis.shortest_path(q[0], q[1]).unwrap().map(|p| p.length);
+        match (a, b) {
+            (Some(a), Some(b)) => assert_relative_eq!(a, b, max_relative = 1e-9),
+            (a, b) => assert_eq!(a, b, "reachability differs for {q:?}"),
+        }
+    }
+}
+
+/// Maps small enough for the visibility engine (about 5k vertices).
+const SMALL: &[&str] = &["arena", "Denver_2_256", "brc202d", "AR0602SR", "300"];
+/// The large maps: the mesh engine only.
+const LARGE: &[&str] = &[
+    "CatwalkAlley",
+    "aurora",
+    "Berlin_0_1024",
+    "900",
+    "3000",
+    "6000",
+];
+
+#[test]
+fn small_poly_maps_engines_agree_on_seeded_queries() {
+    let Some(dir) = common::data_dir("small_poly_maps") else {
+        return;
+    };
+    let mut report = Vec::new();
+    for name in SMALL {
+        let domain =
+            Arc::new(io::load_domain(dir.join(format!("poly/{name}.poly"))).expect("map loads"));
+        let mesh = MeshEngine::new(domain.clone());
+        let vis = VisibilityEngine::new(domain.clone());
+        let pts = random_free_points(&domain, 60, 0x5eed ^ name.len() as u64);
+        for q in pts.chunks(2) {
+            let a = mesh.shortest_path(q[0], q[1]).unwrap();
+            let b = vis.shortest_path(q[0], q[1]).unwrap();
+            match (&a, &b) {
+                (Some(a), Some(b)) => {
+                    if ((a.length - b.length) / b.length).abs() > 1e-9 {
+                        report.push(format!(
+                            "{name}: {q:?}: mesh {} visibility {}",
+                            a.length, b.length
+                        ));
+                    }
+                    for w in a.points.windows(2) {
+                        assert!(
+                            domain.sight(w[0], w[1]).is_visible(),
+                            "{name}: mesh path leaves free space"
+                        );
+                    }
+                }
+                (None, None) => {}
+                _ => report.push(format!("{name}: {q:?}: reachability differs")),
+            }
+        }
+    }
+    assert!(report.is_empty(), "{}", report.join("\n"));
+}
+
+#[test]
+fn large_poly_maps_load_and_answer_seeded_queries() {
+    let Some(dir) = common::data_dir("large_poly_maps") else {
+        return;
+    };
+    for name in LARGE {
+        let domain =
+            Arc::new(io::load_domain(dir.join(format!("poly/{name}.poly"))).expect("map loads"));
+        let mesh = MeshEngine::new(domain.clone());
+        let pts = random_free_points(&domain, 10, 99);
+        let mut targets = Vec::new();
+        for q in pts.chunks(2) {
+            let p = mesh
+                .shortest_path(q[0], q[1])
+                .unwrap()
+                .expect("these maps are connected where sampled");
+            assert!(p.length >= (q[1] - q[0]).norm() * (1.0 - 1e-12));
+            for w in p.points.windows(2) {
+                assert!(
+                    domain.sight(w[0], w[1]).is_visible(),
+                    "{name}: path leaves free space"
+                );
+            }
+            targets.push((q[1], p.length));
+        }
+        // One source to many targets agrees with single queries.
+        let src = pts[0];
+        let many = mesh.distances_from(src, &pts).unwrap();
+        for (p, d) in pts.iter().zip(&many) {
+            let single = mesh.distance(src, *p).unwrap();
+            assert_eq!(d.is_some(), single.is_some());
+            if let (Some(a), Some(b)) = (d, single) {
+                assert_relative_eq!(*a, b, max_relative = 1e-9, epsilon = 1e-12);
+            }
+        }
+    }
+}
