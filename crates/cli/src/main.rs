@@ -1,1 +1,57 @@
-fn main() {}
+//! The `trackability` command line tool.
+//!
+//! Exit codes: 0 success; 1 a well-formed question with a negative answer
+//! (no path); 2 bad input, with a message naming the file, the place and the
+//! problem. `--json` puts only JSON on stdout; every JSON document carries
+//! `"schema": 1`.
+
+mod commands;
+mod format;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Exact geodesic geometry in polygonal domains and the tracking game under
+/// imprecise localization.
+#[derive(Parser, Debug)]
+#[command(name = "trackability", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// The shortest path between two points of a domain.
+    Path(commands::path::PathArgs),
+    /// Shortest-path lengths for a file of queries (CSV or .scen).
+    Distances(commands::distances::DistancesArgs),
+    /// The main job for now: a shortest path in an embedded domain, computed
+    /// by both engines, which must agree.
+    Demo(commands::demo::DemoArgs),
+}
+
+/// How a command ended, mapped to the exit code.
+pub(crate) enum Outcome {
+    /// Exit 0.
+    Ok,
+    /// Exit 1: a well-formed question with a negative answer.
+    Negative,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Path(a) => commands::path::run(a),
+        Command::Distances(a) => commands::distances::run(a),
+        Command::Demo(a) => commands::demo::run(a),
+    };
+    match result {
+        Ok(Outcome::Ok) => ExitCode::SUCCESS,
+        Ok(Outcome::Negative) => ExitCode::from(1),
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -538,15 +538,25 @@ pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
 }
 
 /// The quadratic oracle: all pairs of turning vertices whose segment lies in
-/// closed free space (by [`Domain::sight`]). For tests only; O(n^2) walks.
+/// closed free space (by [`Domain::sight`]) and is tangent at both ends, the
+/// edges a visibility graph must connect at no greater length. For tests
+/// only: O(n^2) walks. Meant for domains with passable pinch points.
 pub fn naive_visibility_edges(domain: &Domain) -> Vec<(usize, usize)> {
     let t = domain.triangulation();
-    let nodes: Vec<usize> = (0..t.num_vertices()).filter(|&v| t.turning[v]).collect();
+    let nodes: Vec<u32> = (0..t.num_vertices() as u32)
+        .filter(|&v| t.turning[v as usize])
+        .collect();
     let mut out = Vec::new();
     for (i, &u) in nodes.iter().enumerate() {
         for &w in &nodes[i + 1..] {
-            if domain.sight(t.vertex(u), t.vertex(w)).is_visible() {
-                out.push((u, w));
+            let (fu, fw) = (first_face(t, u, NONE), first_face(t, w, NONE));
+            if tangent_at(t, u, fu, w)
+                && tangent_at(t, w, fw, u)
+                && domain
+                    .sight(t.vertex(u as usize), t.vertex(w as usize))
+                    .is_visible()
+            {
+                out.push((u as usize, w as usize));
             }
         }
     }

@@ -656,10 +656,7 @@ impl MeshEngine {
         }
         points.reverse();
         Ok((
-            Some(Path {
-                points,
-                length: sink.best,
-            }),
+            Some(Path::from_points(points).without_collinear_waypoints()),
             search.expanded,
         ))
     }

@@ -33,6 +33,25 @@ impl Path {
         Self { points, length }
     }
 
+    /// The path without waypoints that lie exactly on the straight segment
+    /// between their neighbours (decided exactly); the length is summed anew.
+    pub fn without_collinear_waypoints(self) -> Self {
+        use crate::predicates::{collinear_between, orient, Orientation};
+        if self.points.len() <= 2 {
+            return self;
+        }
+        let mut out: Vec<Point> = vec![self.points[0]];
+        for i in 1..self.points.len() - 1 {
+            let (a, b, c) = (out[out.len() - 1], self.points[i], self.points[i + 1]);
+            if orient(a, b, c) == Orientation::Collinear && a != c && collinear_between(a, c, b) {
+                continue;
+            }
+            out.push(b);
+        }
+        out.push(self.points[self.points.len() - 1]);
+        Self::from_points(out)
+    }
+
     /// The point at arc length `s` from the start (clamped to `[0, length]`):
     /// players walk paths at unit speed.
     ///

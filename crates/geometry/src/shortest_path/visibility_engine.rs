@@ -132,7 +132,9 @@ impl ShortestPathEngine for VisibilityEngine {
                 .map(|&n| t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(n)] as usize)),
         );
         points.push(to);
-        Ok(Some(Path::from_points(points)))
+        Ok(Some(
+            Path::from_points(points).without_collinear_waypoints(),
+        ))
     }
 
     fn distances_from(

@@ -1,0 +1,64 @@
+//! `trackability path`: one shortest path.
+
+use super::{engine, load, EngineName};
+use crate::format::{num, parse_point, point_json};
+use crate::Outcome;
+use anyhow::Result;
+use std::path::PathBuf;
+
+/// Arguments of `trackability path`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct PathArgs {
+    /// Domain file (.geojson, .json, .wkt, .poly, .mesh).
+    #[arg(long)]
+    domain: PathBuf,
+    /// Start point `X,Y`.
+    #[arg(long, allow_hyphen_values = true)]
+    from: String,
+    /// Goal point `X,Y`.
+    #[arg(long, allow_hyphen_values = true)]
+    to: String,
+    /// Shortest-path engine.
+    #[arg(long, value_enum, default_value_t = EngineName::Mesh)]
+    engine: EngineName,
+    /// Print only JSON on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
+    let from = parse_point(&a.from, "--from")?;
+    let to = parse_point(&a.to, "--to")?;
+    let domain = load(&a.domain)?;
+    let e = engine(domain, a.engine);
+    match e.shortest_path(from, to)? {
+        Some(p) => {
+            if a.json {
+                let doc = serde_json::json!({
+                    "schema": 1,
+                    "status": "ok",
+                    "length": p.length,
+                    "points": p.points.iter().map(|&q| point_json(q)).collect::<Vec<_>>(),
+                });
+                println!("{doc}");
+            } else {
+                println!("length {}", num(p.length));
+                for q in &p.points {
+                    println!("{} {}", num(q.x), num(q.y));
+                }
+            }
+            Ok(Outcome::Ok)
+        }
+        None => {
+            if a.json {
+                println!(
+                    "{}",
+                    serde_json::json!({"schema": 1, "status": "unreachable"})
+                );
+            } else {
+                println!("unreachable");
+            }
+            Ok(Outcome::Negative)
+        }
+    }
+}
