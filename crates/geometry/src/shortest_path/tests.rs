@@ -1,1 +1,195 @@
+//! Hand-computed cases for both engines.
+use super::*;
+use crate::domain::PolygonWithHoles;
+use crate::{MeshEngine, VisibilityEngine};
+use approx::assert_relative_eq;
+use std::sync::Arc;
 
+fn p(x: f64, y: f64) -> Point {
+    Point::new(x, y)
+}
+
+fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<Point> {
+    vec![p(x0, y0), p(x1, y0), p(x1, y1), p(x0, y1)]
+}
+
+fn engines(d: Domain) -> (Arc<Domain>, MeshEngine, VisibilityEngine) {
+    let d = Arc::new(d);
+    (
+        d.clone(),
+        MeshEngine::new(d.clone()),
+        VisibilityEngine::new(d),
+    )
+}
+
+/// Both engines' lengths, checked to agree.
+fn both(m: &MeshEngine, v: &VisibilityEngine, a: Point, b: Point) -> Option<f64> {
+    let x = m.shortest_path(a, b).unwrap();
+    let y = v.shortest_path(a, b).unwrap();
+    match (&x, &y) {
+        (Some(x), Some(y)) => {
+            assert_relative_eq!(x.length, y.length, max_relative = 1e-12);
+            for w in x.points.windows(2).chain(y.points.windows(2)) {
+                assert!(
+                    m.domain().sight(w[0], w[1]).is_visible(),
+                    "segment {w:?} leaves free space"
+                );
+            }
+            assert_eq!(x.start(), a);
+            assert_eq!(x.goal(), b);
+            Some(x.length)
+        }
+        (None, None) => None,
+        _ => panic!("engines disagree on reachability: {x:?} vs {y:?}"),
+    }
+}
+
+#[test]
+fn square_hole() {
+    let (_, m, v) =
+        engines(Domain::new(rect(0.0, 0.0, 10.0, 10.0), vec![rect(4.0, 4.0, 6.0, 6.0)]).unwrap());
+    let l = both(&m, &v, p(1.0, 5.0), p(9.0, 5.0)).unwrap();
+    assert_relative_eq!(l, 2.0 * 10f64.sqrt() + 2.0, max_relative = 1e-15);
+    let path = m.shortest_path(p(1.0, 5.0), p(9.0, 5.0)).unwrap().unwrap();
+    assert_eq!(path.points.len(), 4);
+}
+
+#[test]
+fn l_shaped_room() {
+    let l_room = vec![
+        p(0.0, 0.0),
+        p(10.0, 0.0),
+        p(10.0, 4.0),
+        p(4.0, 4.0),
+        p(4.0, 10.0),
+        p(0.0, 10.0),
+    ];
+    let (_, m, v) = engines(Domain::new(l_room, vec![]).unwrap());
+    let l = both(&m, &v, p(9.0, 1.0), p(1.0, 9.0)).unwrap();
+    // Around the reflex corner (4, 4).
+    assert_relative_eq!(l, (25.0f64 + 9.0).sqrt() * 2.0, max_relative = 1e-15);
+}
+
+#[test]
+fn endpoints_on_edges_and_vertices() {
+    let (_, m, v) =
+        engines(Domain::new(rect(0.0, 0.0, 10.0, 10.0), vec![rect(4.0, 4.0, 6.0, 6.0)]).unwrap());
+    // On a hole's edge to the opposite edge.
+    let l = both(&m, &v, p(4.0, 5.0), p(6.0, 5.0)).unwrap();
+    assert_relative_eq!(l, 2.0 + 2.0, max_relative = 1e-15);
+    // From a hole vertex along its own edge, and to the outer corner.
+    assert_relative_eq!(both(&m, &v, p(4.0, 4.0), p(6.0, 4.0)).unwrap(), 2.0);
+    assert_relative_eq!(
+        both(&m, &v, p(4.0, 4.0), p(0.0, 0.0)).unwrap(),
+        32f64.sqrt()
+    );
+    assert_relative_eq!(both(&m, &v, p(4.0, 4.0), p(6.0, 6.0)).unwrap(), 4.0);
+}
+
+#[test]
+fn start_equals_goal() {
+    let (_, m, v) = engines(Domain::new(rect(0.0, 0.0, 1.0, 1.0), vec![]).unwrap());
+    assert_eq!(both(&m, &v, p(0.5, 0.5), p(0.5, 0.5)), Some(0.0));
+    assert_eq!(both(&m, &v, p(0.0, 0.0), p(0.0, 0.0)), Some(0.0));
+}
+
+#[test]
+fn pinch_point_is_passable_in_polygons_and_closed_in_meshes() {
+    // Two holes touching at (5, 5), each also touching the outer ring: the
+    // pinch point is the only passage from the bottom to the top.
+    let outer = rect(0.0, 0.0, 10.0, 10.0);
+    let holes = vec![rect(0.0, 5.0, 5.0, 9.0), rect(5.0, 1.0, 10.0, 5.0)];
+    let (_, m, v) = engines(Domain::new(outer.clone(), holes.clone()).unwrap());
+    let l = both(&m, &v, p(9.0, 0.5), p(1.0, 9.5)).unwrap();
+    // (9, 0.5) -> (5, 1) -> up x = 5 through the pinch -> (5, 9) -> (1, 9.5).
+    assert_relative_eq!(l, 2.0 * 16.25f64.sqrt() + 8.0, max_relative = 1e-12);
+    let closed = Domain::from_polygons_with(
+        vec![PolygonWithHoles::new(outer, holes)],
+        crate::PinchPoints::Closed,
+    )
+    .unwrap();
+    let (_, m, v) = engines(closed);
+    assert_eq!(
+        both(&m, &v, p(9.0, 0.5), p(1.0, 9.5)),
+        None,
+        "a closed pinch point separates the two sides"
+    );
+    // Touching the pinch point from one side is still allowed.
+    assert_relative_eq!(
+        both(&m, &v, p(9.0, 0.5), p(5.0, 5.0)).unwrap(),
+        16.25f64.sqrt() + 4.0,
+        max_relative = 1e-12
+    );
+}
+
+#[test]
+fn unreachable_and_outside() {
+    let d = Domain::from_polygons(vec![
+        PolygonWithHoles::new(rect(0.0, 0.0, 1.0, 1.0), vec![]),
+        PolygonWithHoles::new(rect(2.0, 0.0, 3.0, 1.0), vec![]),
+    ])
+    .unwrap();
+    let (_, m, v) = engines(d);
+    assert_eq!(both(&m, &v, p(0.5, 0.5), p(2.5, 0.5)), None);
+    for e in [&m as &dyn ShortestPathEngine, &v] {
+        let err = e.shortest_path(p(1.5, 0.5), p(0.5, 0.5)).unwrap_err();
+        assert!(matches!(
+            err,
+            QueryError::NotInFreeSpace {
+                endpoint: Endpoint::Start,
+                location: PointLocation::Outside,
+                ..
+            }
+        ));
+        assert_eq!(
+            err.to_string(),
+            "start point (1.5, 0.5) is not in free space: it is outside the domain"
+        );
+        let err = e.shortest_path(p(0.5, 0.5), p(f64::NAN, 0.5)).unwrap_err();
+        assert!(matches!(
+            err,
+            QueryError::NotFinite {
+                endpoint: Endpoint::Goal
+            }
+        ));
+    }
+    let (_, m, _) =
+        engines(Domain::new(rect(0.0, 0.0, 4.0, 4.0), vec![rect(1.0, 1.0, 2.0, 2.0)]).unwrap());
+    let err = m.shortest_path(p(0.5, 0.5), p(1.5, 1.5)).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("goal point (1.5, 1.5) is not in free space: it is inside an obstacle"),
+        "{err}"
+    );
+}
+
+#[test]
+fn one_source_many_targets_matches_single_queries() {
+    let (_, m, v) = engines(
+        Domain::new(
+            rect(0.0, 0.0, 10.0, 10.0),
+            vec![rect(2.0, 2.0, 4.0, 8.0), rect(6.0, 1.0, 8.0, 9.0)],
+        )
+        .unwrap(),
+    );
+    let targets = vec![
+        p(9.0, 5.0),
+        p(5.0, 5.0),
+        p(1.0, 1.0),
+        p(4.0, 5.0),
+        p(0.5, 0.5),
+    ];
+    let src = p(0.5, 0.5);
+    for e in [&m as &dyn ShortestPathEngine, &v] {
+        let many = e.distances_from(src, &targets).unwrap();
+        for (t, d) in targets.iter().zip(many) {
+            let single = both(&m, &v, src, *t);
+            assert_relative_eq!(
+                d.unwrap(),
+                single.unwrap(),
+                max_relative = 1e-12,
+                epsilon = 1e-15
+            );
+        }
+    }
+}

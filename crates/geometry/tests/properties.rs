@@ -1,0 +1,236 @@
+//! Property tests of the invariants over random domains: the engines
+//! agree, paths lie in free space, lengths are metric, a visible pair's
+//! length is the straight-line distance, and the visibility graph connects
+//! every pair that the brute-force oracle finds.
+
+use petgraph::algo::dijkstra;
+use proptest::prelude::*;
+use std::sync::Arc;
+use trackability_geometry::visibility::naive_visibility_edges;
+use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
+
+/// Star-shaped or convex holes, one per cell of a grid (so disjoint).
+fn star_domain() -> impl Strategy<Value = Domain> {
+    let cell = (
+        any::<bool>(),
+        1.0f64..4.5,
+        3usize..9,
+        any::<bool>(),
+        0.0f64..1.0,
+    );
+    (2usize..5, 2usize..5, prop::collection::vec(cell, 25)).prop_map(|(nx, ny, cells)| {
+        let s = 10.0;
+        let outer = vec![
+            Point::new(0.0, 0.0),
+            Point::new(nx as f64 * s, 0.0),
+            Point::new(nx as f64 * s, ny as f64 * s),
+            Point::new(0.0, ny as f64 * s),
+        ];
+        let mut holes = Vec::new();
+        for i in 0..nx {
+            for j in 0..ny {
+                let (present, r, k, star, phase) = cells[i * 5 + j];
+                if !present {
+                    continue;
+                }
+                let c = Point::new((i as f64 + 0.5) * s, (j as f64 + 0.5) * s);
+                let n = if star { 2 * k } else { k };
+                let ring = (0..n)
+                    .map(|m| {
+                        let a = (m as f64 + phase) / n as f64 * std::f64::consts::TAU;
+                        let rr = if star && m % 2 == 1 { r * 0.45 } else { r };
+                        Point::new(c.x + rr * a.cos(), c.y + rr * a.sin())
+                    })
+                    .collect();
+                holes.push(ring);
+            }
+        }
+        Domain::new(outer, holes).expect("cells keep holes disjoint")
+    })
+}
+
+/// Rectilinear obstacles on an integer grid: rectangles in 4x4 cells with
+/// margins 0 or 1, so that neighbours share edges and touch at corners
+/// (pinch points), with extra collinear vertices on long lines.
+fn grid_domain() -> impl Strategy<Value = Domain> {
+    let cell = (0u8..3, 0u8..2, 0u8..2, 0u8..2, 0u8..2);
+    (2usize..6, 2usize..5, prop::collection::vec(cell, 30)).prop_map(|(nx, ny, cells)| {
+        let s = 4.0;
+        let (w, h) = (nx as f64 * s, ny as f64 * s);
+        let outer = vec![
+            Point::new(-1.0, -1.0),
+            Point::new(w / 2.0, -1.0),
+            Point::new(w + 1.0, -1.0),
+            Point::new(w + 1.0, h + 1.0),
+            Point::new(-1.0, h + 1.0),
+        ];
+        let mut holes = Vec::new();
+        for i in 0..nx {
+            for j in 0..ny {
+                let (kind, a, b, c, d) = cells[i * 5 + j];
+                if kind == 0 {
+                    continue;
+                }
+                let (x0, x1) = (
+                    i as f64 * s + f64::from(a),
+                    (i + 1) as f64 * s - f64::from(b),
+                );
+                let (y0, y1) = (
+                    j as f64 * s + f64::from(c),
+                    (j + 1) as f64 * s - f64::from(d),
+                );
+                let mut ring = vec![Point::new(x0, y0)];
+                // Collinear vertices along the bottom edge.
+                for x in (x0 as i64 + 1)..(x1 as i64) {
+                    ring.push(Point::new(x as f64, y0));
+                }
+                ring.extend([Point::new(x1, y0), Point::new(x1, y1), Point::new(x0, y1)]);
+                holes.push(ring);
+            }
+        }
+        Domain::new(outer, holes).expect("grid obstacles form a valid domain")
+    })
+}
+
+fn free_points(d: &Domain, seed: u64, n: usize) -> Vec<Point> {
+    let (lo, hi) = d.bounding_box();
+    let mut s = seed | 1;
+    let mut rnd = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut out = Vec::new();
+    // Some ring vertices, then random points.
+    // (A vertex shared by obstacles all around it is not free: skip those.)
+    let ring_pts: Vec<Point> = d
+        .polygons()
+        .iter()
+        .flat_map(|p| p.holes.iter().flatten().copied())
+        .filter(|&p| d.contains(p))
+        .collect();
+    for k in 0..ring_pts.len().min(2) {
+        out.push(ring_pts[(seed as usize + 7 * k) % ring_pts.len()]);
+    }
+    let mut guard = 0;
+    while out.len() < n && guard < 100_000 {
+        guard += 1;
+        let p = Point::new(lo.x + rnd() * (hi.x - lo.x), lo.y + rnd() * (hi.y - lo.y));
+        if d.contains(p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+fn check_invariants(domain: Domain, seed: u64) -> Result<(), TestCaseError> {
+    let domain = Arc::new(domain);
+    let mesh = MeshEngine::new(domain.clone());
+    let vis = VisibilityEngine::new(domain.clone());
+    let pts = free_points(&domain, seed, 6);
+    let n = pts.len();
+    let mut dist = vec![vec![None; n]; n];
+    for i in 0..n {
+        for j in 0..n {
+            let (a, b) = (pts[i], pts[j]);
+            let m = mesh.shortest_path(a, b).unwrap();
+            let v = vis.shortest_path(a, b).unwrap();
+            match (&m, &v) {
+                (Some(m), Some(v)) => {
+                    let tol = 1e-9 * v.length.max(1.0);
+                    prop_assert!(
+                        (m.length - v.length).abs() <= tol,
+                        "engines disagree {a:?}->{b:?}: {} vs {}",
+                        m.length,
+                        v.length
+                    );
+                    for path in [m, v] {
+                        let sum: f64 = path.points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+                        prop_assert!((sum - path.length).abs() <= 1e-12 * sum.max(1.0));
+                        for w in path.points.windows(2) {
+                            prop_assert!(
+                                domain.sight(w[0], w[1]).is_visible(),
+                                "segment {w:?} leaves free space"
+                            );
+                        }
+                    }
+                    let straight = (b - a).norm();
+                    if domain.sight(a, b).is_visible() {
+                        prop_assert_eq!(m.length, straight);
+                        prop_assert_eq!(v.length, straight);
+                    } else {
+                        prop_assert!(
+                            m.length > straight,
+                            "blocked pair must be longer than straight"
+                        );
+                    }
+                    dist[i][j] = Some(m.length);
+                }
+                (None, None) => {}
+                _ => prop_assert!(false, "reachability differs for {a:?}->{b:?}"),
+            }
+        }
+    }
+    for i in 0..n {
+        for j in 0..n {
+            if let (Some(x), Some(y)) = (dist[i][j], dist[j][i]) {
+                prop_assert!((x - y).abs() <= 1e-9 * x.max(1.0), "asymmetric");
+            }
+            for k in 0..n {
+                if let (Some(ik), Some(ij), Some(jk)) = (dist[i][k], dist[i][j], dist[j][k]) {
+                    prop_assert!(ik <= ij + jk + 1e-9 * ik.max(1.0), "triangle inequality");
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+fn check_graph_against_oracle(domain: Domain) -> Result<(), TestCaseError> {
+    let vis = VisibilityEngine::new(Arc::new(domain));
+    let d = vis.domain();
+    let g = vis.graph();
+    for (a, b) in g.segments(d) {
+        prop_assert!(
+            d.sight(a, b).is_visible(),
+            "graph edge {a:?}-{b:?} is not visible"
+        );
+    }
+    let t = d.triangulation();
+    for (u, w) in naive_visibility_edges(d) {
+        let (nu, nw) = (g.node(u).unwrap(), g.node(w).unwrap());
+        let from_u = dijkstra(&g.graph, nu, Some(nw), |e| *e.weight());
+        let direct = (t.vertex(u) - t.vertex(w)).norm();
+        let got = from_u.get(&nw).copied().unwrap_or(f64::INFINITY);
+        prop_assert!(
+            got <= direct * (1.0 + 1e-12),
+            "oracle pair {u}-{w}: graph {got} > direct {direct}"
+        );
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    #[test]
+    fn invariants_hold_among_star_shaped_holes(d in star_domain(), seed in any::<u64>()) {
+        check_invariants(d, seed)?;
+    }
+
+    #[test]
+    fn invariants_hold_among_rectilinear_grid_obstacles(d in grid_domain(), seed in any::<u64>()) {
+        check_invariants(d, seed)?;
+    }
+
+    #[test]
+    fn visibility_graph_matches_brute_force_oracle_star(d in star_domain()) {
+        check_graph_against_oracle(d)?;
+    }
+
+    #[test]
+    fn visibility_graph_matches_brute_force_oracle_grid(d in grid_domain()) {
+        check_graph_against_oracle(d)?;
+    }
+}
