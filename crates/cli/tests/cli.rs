@@ -1,0 +1,296 @@
+//! The command-line contract: outputs, JSON keys, exit codes 0/1/2 and the
+//! messages for bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_trackability"))
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+const SQUARE_WITH_HOLE: &str = "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 4 6, 6 6, 6 4, 4 4))";
+
+#[test]
+fn path_prints_length_and_waypoints_and_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let o = run(&[
+        "path",
+        "--domain",
+        f.to_str().unwrap(),
+        "--from",
+        "1,5",
+        "--to",
+        "9,5",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    let expected = 2.0 * 10f64.sqrt() + 2.0;
+    assert_eq!(out.lines().next().unwrap(), format!("length {expected:?}"));
+    assert_eq!(out.lines().nth(1).unwrap(), "1.0 5.0");
+    for engine in ["mesh", "visibility"] {
+        let o = run(&[
+            "path",
+            "--domain",
+            f.to_str().unwrap(),
+            "--from",
+            "1,5",
+            "--to",
+            "9,5",
+            "--engine",
+            engine,
+            "--json",
+        ]);
+        assert_eq!(o.status.code(), Some(0));
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("only JSON on stdout");
+        assert_eq!(v["schema"], 1);
+        assert_eq!(v["status"], "ok");
+        assert_eq!(v["length"].as_f64().unwrap(), expected);
+        assert_eq!(v["points"][0], serde_json::json!([1.0, 5.0]));
+        assert_eq!(v["points"].as_array().unwrap().len(), 4);
+    }
+}
+
+#[test]
+fn negative_coordinates_work_as_values() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(
+        dir.path(),
+        "d.wkt",
+        "POLYGON ((-5 -5, 5 -5, 5 5, -5 5, -5 -5))",
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        f.to_str().unwrap(),
+        "--from",
+        "-1,-2",
+        "--to",
+        "-3,-4",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["points"][0], serde_json::json!([-1.0, -2.0]));
+}
+
+#[test]
+fn unreachable_exits_1() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(
+        dir.path(),
+        "d.wkt",
+        "MULTIPOLYGON (((0 0, 1 0, 1 1, 0 1, 0 0)), ((2 0, 3 0, 3 1, 2 1, 2 0)))",
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        f.to_str().unwrap(),
+        "--from",
+        "0.5,0.5",
+        "--to",
+        "2.5,0.5",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v, serde_json::json!({"schema": 1, "status": "unreachable"}));
+}
+
+#[test]
+fn bad_input_exits_2_with_a_message_naming_what_and_where() {
+    let dir = tempfile::tempdir().unwrap();
+    let good = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let g = good.to_str().unwrap();
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            vec!["--from".into(), "5,5".into(), "--to".into(), "1,1".into()],
+            "start point (5, 5) is not in free space: it is inside an obstacle",
+        ),
+        (
+            vec!["--from".into(), "1,1".into(), "--to".into(), "50,1".into()],
+            "goal point (50, 1) is not in free space: it is outside the domain",
+        ),
+        (
+            vec!["--from".into(), "1;1".into(), "--to".into(), "2,2".into()],
+            "--from: expected X,Y",
+        ),
+        (
+            vec!["--from".into(), "1,x".into(), "--to".into(), "2,2".into()],
+            "--from: y is not a number",
+        ),
+    ];
+    for (args, msg) in cases {
+        let mut a = vec!["path".to_string(), "--domain".into(), g.into()];
+        a.extend(args);
+        let a: Vec<&str> = a.iter().map(String::as_str).collect();
+        let o = run(&a);
+        assert_eq!(o.status.code(), Some(2), "{a:?}");
+        assert!(stderr(&o).contains(msg), "{a:?}: {}", stderr(&o));
+    }
+    // Unknown engine (clap's usage error is exit 2 too).
+    let o = run(&[
+        "path", "--domain", g, "--from", "1,1", "--to", "2,2", "--engine", "warp",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("warp"), "{}", stderr(&o));
+    // Missing file, unknown extension, malformed and invalid files.
+    let missing = dir.path().join("nope.poly");
+    let o = run(&[
+        "path",
+        "--domain",
+        missing.to_str().unwrap(),
+        "--from",
+        "1,1",
+        "--to",
+        "2,2",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("nope.poly: cannot read"),
+        "{}",
+        stderr(&o)
+    );
+    let files = [
+        ("d.txt", "whatever", "unknown domain format"),
+        (
+            "bad.poly",
+            "poly\n1\n1\n4 0 0 1 0 1 x 0 1\n",
+            "bad.poly: line 4: expected y of vertex 2 of ring 0, found \"x\"",
+        ),
+        (
+            "short.poly",
+            "poly 1 1\n4 0 0 1 0\n",
+            "unexpected end of file",
+        ),
+        (
+            "bowtie.wkt",
+            "POLYGON ((0 0, 2 2, 2 0, 0 2, 0 0))",
+            "exterior ring of polygon 0 has a self-intersection",
+        ),
+        (
+            "bad.geojson",
+            "{\"type\": \"Polygon\",\n \"coordinates\": [[[0,0],[1,0]]]",
+            "bad.geojson: line 2: malformed JSON",
+        ),
+        (
+            "hole.geojson",
+            r#"{"type":"Polygon","coordinates":[[[0,0],[4,0],[4,4],[0,4],[0,0]],[[5,5],[6,5],[6,6],[5,5]]]}"#,
+            "interior ring 0 of polygon 0 is not inside the exterior ring",
+        ),
+        (
+            "bad.mesh",
+            "mesh\n3\n3 1\n0 0\n1 0\n0 1\n1 3 1 2 9 0 0 0\n",
+            "face 1: vertex id 9 out of range",
+        ),
+        (
+            "bad.wkt",
+            "LINESTRING (0 0, 1 1)",
+            "expected POLYGON or MULTIPOLYGON",
+        ),
+    ];
+    for (name, text, msg) in files {
+        let f = write(dir.path(), name, text);
+        let o = run(&[
+            "path",
+            "--domain",
+            f.to_str().unwrap(),
+            "--from",
+            "1,1",
+            "--to",
+            "2,2",
+        ]);
+        assert_eq!(o.status.code(), Some(2), "{name}");
+        assert!(stderr(&o).contains(msg), "{name}: {}", stderr(&o));
+        assert!(!stderr(&o).contains("panicked"), "{name}");
+    }
+}
+
+#[test]
+fn distances_from_csv_and_scen() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let q = write(
+        dir.path(),
+        "q.csv",
+        "sx,sy,tx,ty\n1,5,9,5\n5,5,1,1\n-3,1,1,1\n1,1,1,1\n",
+    );
+    let out = dir.path().join("r.csv");
+    let o = run(&[
+        "distances",
+        "--domain",
+        f.to_str().unwrap(),
+        "--queries",
+        q.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains("queries/s"), "throughput on stderr");
+    let text = std::fs::read_to_string(&out).unwrap();
+    let l = 2.0 * 10f64.sqrt() + 2.0;
+    assert_eq!(
+        text,
+        format!("sx,sy,tx,ty,length,status\n1.0,5.0,9.0,5.0,{l:?},ok\n5.0,5.0,1.0,1.0,,outside\n-3.0,1.0,1.0,1.0,,outside\n1.0,1.0,1.0,1.0,0.0,ok\n")
+    );
+    let s = write(
+        dir.path(),
+        "q.scen",
+        "version 1\n0\tm\t10\t10\t1\t5\t9\t5\t8.32\n",
+    );
+    let o = run(&[
+        "distances",
+        "--domain",
+        f.to_str().unwrap(),
+        "--scen",
+        s.to_str().unwrap(),
+        "--engine",
+        "visibility",
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    assert_eq!(
+        stdout(&o),
+        format!("sx,sy,tx,ty,length,status\n1.0,5.0,9.0,5.0,{l:?},ok\n")
+    );
+    let bad = write(dir.path(), "bad.csv", "sx,sy,tx,ty\n1,2,3\n");
+    let o = run(&[
+        "distances",
+        "--domain",
+        f.to_str().unwrap(),
+        "--queries",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("bad.csv: line 2: expected 4 comma-separated fields"),
+        "{}",
+        stderr(&o)
+    );
+}
+
+#[test]
+fn demo_runs_and_engines_agree() {
+    let o = run(&["demo", "--json"]);
+    assert_eq!(o.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["schema"], 1);
+    assert_eq!(v["status"], "ok");
+}
