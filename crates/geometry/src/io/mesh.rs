@@ -176,9 +176,19 @@ fn domain_from_faces(points: &[Point], faces: &[Face]) -> Result<Domain, FormatE
     let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
     for f in faces {
         let n = f.vertices.len();
+        // Faces should be counterclockwise; accept clockwise ones (as in the
+        // version 3 format notes' own example) by their exact orientation.
+        let ccw = (0..n)
+            .map(|k| {
+                let [a, b, c] = [k, (k + 1) % n, (k + 2) % n].map(|i| points[f.vertices[i]]);
+                crate::predicates::orient(a, b, c)
+            })
+            .find(|o| *o != crate::predicates::Orientation::Collinear)
+            .is_none_or(|o| o == crate::predicates::Orientation::Left);
         for j in 0..n {
             if !f.open[j] {
                 let (a, b) = (f.vertices[(j + n - 1) % n], f.vertices[j]);
+                let (a, b) = if ccw { (a, b) } else { (b, a) };
                 if a == b {
                     continue;
                 }

@@ -131,3 +131,6 @@ pub fn load_domain(path: impl AsRef<Path>) -> Result<Domain, LoadError> {
         source,
     })
 }
+
+#[cfg(test)]
+mod tests;
