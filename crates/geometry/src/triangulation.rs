@@ -110,6 +110,10 @@ pub struct Triangulation {
     pub(crate) turning: Vec<bool>,
     /// Vertices with two or more free sectors (pinch points).
     pub(crate) pinch: Vec<bool>,
+    /// For a vertex with exactly one free sector that is not the whole fan:
+    /// the out-edge targets where the sector starts and ends
+    /// (counterclockwise); NONE otherwise.
+    pub(crate) sector_bounds: Vec<[u32; 2]>,
     /// Connected component of closed free space, per free face.
     pub(crate) component: Vec<u32>,
     /// Whether paths may cross pinch points.
@@ -283,6 +287,7 @@ impl Triangulation {
             fan_sector: Vec::new(),
             turning: Vec::new(),
             pinch: Vec::new(),
+            sector_bounds: Vec::new(),
             pinch_points,
             component: Vec::new(),
         };
@@ -307,6 +312,7 @@ impl Triangulation {
         self.fan_sector = vec![NONE; self.fan.len()];
         self.turning = vec![false; nv];
         self.pinch = vec![false; nv];
+        self.sector_bounds = vec![[NONE; 2]; nv];
         for v in 0..nv {
             let (s, e) = (self.fan_start[v] as usize, self.fan_start[v + 1] as usize);
             let m = e - s;
@@ -347,6 +353,10 @@ impl Triangulation {
                 let pv = self.points[v];
                 let w0 = self.points[self.fan[s + first].target as usize];
                 let w1 = self.points[self.fan[s + (last + 1) % m].target as usize];
+                self.sector_bounds[v] = [
+                    self.fan[s + first].target,
+                    self.fan[s + (last + 1) % m].target,
+                ];
                 reflex |= match orient(pv, w0, w1) {
                     Orientation::Right => true,
                     Orientation::Left => false,
@@ -359,6 +369,9 @@ impl Triangulation {
             let open = self.pinch_points == PinchPoints::Passable;
             self.turning[v] = (open && sectors >= 2) || reflex;
             self.pinch[v] = sectors >= 2;
+            if sectors != 1 {
+                self.sector_bounds[v] = [NONE; 2];
+            }
         }
     }
 

@@ -64,6 +64,9 @@ struct Node {
     right_at_y: bool,
     /// The face beyond is not free: the node only turns at its ends.
     wall: bool,
+    /// Bit 1: the corner at y was already visited for this root and side
+    /// (by the node this one continues); bit 2: likewise for x.
+    seen: u8,
     right: Ray,
     left: Ray,
 }
@@ -180,23 +183,47 @@ impl<'a> Search<'a> {
         left: Ray,
         sink: &impl Sink,
     ) {
+        if let Some(n) = self.make_node(root, from, li, left_at_x, right_at_y, right, left, 0) {
+            self.push_node(n, sink);
+        }
+    }
+
+    /// The node for the local edge `li` of free face `from`, or None for a
+    /// wall whose ends are not vertices (nothing to do there).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn make_node(
+        &self,
+        root: u32,
+        from: u32,
+        li: usize,
+        left_at_x: bool,
+        right_at_y: bool,
+        right: Ray,
+        left: Ray,
+        seen: u8,
+    ) -> Option<Node> {
         let beyond = self.t.adj[from as usize][li];
         let wall = !self.t.is_free(beyond);
         if wall && !(left_at_x || right_at_y) {
-            return;
+            return None;
         }
-        let n = Node {
+        Some(Node {
             root,
             from,
             li: li as u8,
             left_at_x,
             right_at_y,
             wall,
+            seen,
             right,
             left,
-        };
+        })
+    }
+
+    fn push_node(&mut self, n: Node, sink: &impl Sink) {
         let (l, r) = self.interval(&n);
-        let rt = self.roots[root as usize];
+        let rt = self.roots[n.root as usize];
         let f = rt.g + sink.heuristic(rt.p, l, r);
         self.nodes.push(n);
         self.heap.push(MinKey(f, (self.nodes.len() - 1) as u32));
@@ -266,39 +293,56 @@ impl<'a> Search<'a> {
         }
     }
 
-    fn expand(&mut self, n: Node, sink: &mut impl Sink) {
+    /// Expands a node; a chain of single successors (a window passing
+    /// through triangles without splitting) is followed at once, without the
+    /// heap: Polyanya's intermediate-node rule.
+    fn expand(&mut self, mut n: Node, sink: &mut impl Sink) {
         let t = self.t;
-        let (x, y) = self.ends(&n);
-        if n.right_at_y {
-            self.corner(n.root, y, n.from, true, sink);
-        }
-        if n.left_at_x {
-            self.corner(n.root, x, n.from, false, sink);
-        }
-        if n.wall {
-            return;
-        }
-        let h = t.adj[n.from as usize][n.li as usize];
-        let li = t.local(h, x);
-        let c = t.tri[h as usize][(li + 2) % 3];
-        let pc = t.p(c);
-        sink.reach(t, h, n.root, &self.roots, Some((n.right, n.left)));
-        let root_p = self.roots[n.root as usize].p;
-        let o_r = n.right.side(pc);
-        let o_l = n.left.side(pc);
-        // Observable successors: the left sub-edge c→x is h's local edge
-        // li + 2, the right sub-edge y→c its local edge li + 1.
-        let (el, er) = ((li + 2) % 3, (li + 1) % 3);
-        if o_r == Orientation::Left && o_l == Orientation::Right {
-            let ray_c = Ray { a: root_p, b: pc };
-            self.push(n.root, h, el, n.left_at_x, true, ray_c, n.left, sink);
-            self.push(n.root, h, er, true, n.right_at_y, n.right, ray_c, sink);
-        } else if o_r != Orientation::Left {
-            let at = o_r == Orientation::Collinear;
-            self.push(n.root, h, el, n.left_at_x, at, n.right, n.left, sink);
-        } else {
-            let at = o_l == Orientation::Collinear;
-            self.push(n.root, h, er, at, n.right_at_y, n.right, n.left, sink);
+        loop {
+            let (x, y) = self.ends(&n);
+            if n.right_at_y && n.seen & 1 == 0 {
+                self.corner(n.root, y, n.from, true, sink);
+            }
+            if n.left_at_x && n.seen & 2 == 0 {
+                self.corner(n.root, x, n.from, false, sink);
+            }
+            if n.wall {
+                return;
+            }
+            let seen = n.seen | u8::from(n.right_at_y) | (u8::from(n.left_at_x) << 1);
+            let h = t.adj[n.from as usize][n.li as usize];
+            let li = t.local(h, x);
+            let c = t.tri[h as usize][(li + 2) % 3];
+            let pc = t.p(c);
+            sink.reach(t, h, n.root, &self.roots, Some((n.right, n.left)));
+            let o_r = n.right.side(pc);
+            let o_l = n.left.side(pc);
+            // Observable successors: the left sub-edge c→x is h's local edge
+            // li + 2 (its left end is still x), the right sub-edge y→c its
+            // local edge li + 1 (its right end is still y).
+            let (el, er) = ((li + 2) % 3, (li + 1) % 3);
+            let next = if o_r == Orientation::Left && o_l == Orientation::Right {
+                let ray_c = Ray {
+                    a: self.roots[n.root as usize].p,
+                    b: pc,
+                };
+                let a = self.make_node(n.root, h, el, n.left_at_x, true, ray_c, n.left, seen & 2);
+                let b = self.make_node(n.root, h, er, true, n.right_at_y, n.right, ray_c, seen & 1);
+                for m in [a, b].into_iter().flatten() {
+                    self.push_node(m, sink);
+                }
+                None
+            } else if o_r != Orientation::Left {
+                let at = o_r == Orientation::Collinear;
+                self.make_node(n.root, h, el, n.left_at_x, at, n.right, n.left, seen & 2)
+            } else {
+                let at = o_l == Orientation::Collinear;
+                self.make_node(n.root, h, er, at, n.right_at_y, n.right, n.left, seen & 1)
+            };
+            match next {
+                Some(m) => n = m,
+                None => return,
+            }
         }
     }
 
@@ -333,6 +377,21 @@ impl<'a> Search<'a> {
         let t = self.t;
         if !t.turning[v as usize] || self.roots[root as usize].vertex == v {
             return;
+        }
+        // Quick test for a reflex corner with one sector starting at b0 and
+        // ending at b1: turning right at v is taut iff b0 lies strictly right
+        // of the line root→v, turning left iff b1 lies strictly left.
+        let [b0, b1] = t.sector_bounds[v as usize];
+        if b0 != NONE {
+            let (rp, pv) = (self.roots[root as usize].p, t.p(v));
+            let taut = if right {
+                orient(rp, pv, t.p(b0)) == Orientation::Right
+            } else {
+                orient(rp, pv, t.p(b1)) == Orientation::Left
+            };
+            if !taut {
+                return;
+            }
         }
         if !self.corners_seen.insert((root, v, right)) {
             return;
