@@ -26,9 +26,11 @@ enum Command {
     Path(commands::path::PathArgs),
     /// Shortest-path lengths for a file of queries (CSV or .scen).
     Distances(commands::distances::DistancesArgs),
-    /// The main job for now: a shortest path in an embedded domain, computed
-    /// by both engines, which must agree.
+    /// A shortest path in an embedded domain, computed by both engines,
+    /// which must agree.
     Demo(commands::demo::DemoArgs),
+    /// The main job: the paper's results, measured (rows of PAPER-NOTES.md).
+    Reproduce(commands::reproduce::ReproduceArgs),
 }
 
 /// How a command ended, mapped to the exit code.
@@ -45,6 +47,7 @@ fn main() -> ExitCode {
         Command::Path(a) => commands::path::run(a),
         Command::Distances(a) => commands::distances::run(a),
         Command::Demo(a) => commands::demo::run(a),
+        Command::Reproduce(a) => commands::reproduce::run(a),
     };
     match result {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

@@ -1,0 +1,488 @@
+//! The paper's results, measured: the rows of `trackability reproduce`
+//! (PAPER-NOTES.md, "Rows of reproduce"), for the plane game (T1, T1-slope,
+//! T2, T2-slope, T1-3d, T2-3d, T3, T4, R). Each row is measured from the
+//! trajectory of its run, which [`Run`] keeps for writing.
+
+use crate::bounds;
+use crate::sensor::{ReportPolicy, Sensor};
+use crate::simulation::{play, GameConfig, Outcome, RuleViolation};
+use crate::target::{Flee, Phase, RandomWalk, Tangent, Target};
+use crate::tracker::{self, Tracker};
+use crate::Vector;
+
+/// How a row's measurement is compared with its bound.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Holds iff measured <= bound + tolerance.
+    Upper,
+    /// Holds iff measured >= bound - tolerance.
+    Lower,
+    /// Holds iff |measured - bound| <= tolerance.
+    Approx,
+}
+
+impl Kind {
+    /// The JSON name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Upper => "upper",
+            Kind::Lower => "lower",
+            Kind::Approx => "approx",
+        }
+    }
+}
+
+/// One row of the table.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// Row id (T1, T1-slope, ...).
+    pub id: &'static str,
+    /// The setting in words.
+    pub setting: String,
+    /// Tracker name.
+    pub tracker: String,
+    /// Target name.
+    pub target: String,
+    /// lambda (None for absolute error or a slope over several).
+    pub lambda: Option<f64>,
+    /// Tracker speed.
+    pub sigma: f64,
+    /// The measured value.
+    pub measured: f64,
+    /// The bound.
+    pub bound: f64,
+    /// The tolerance, derived as the row says.
+    pub tolerance: f64,
+    /// How to compare.
+    pub kind: Kind,
+}
+
+impl Row {
+    /// Whether the row holds.
+    pub fn holds(&self) -> bool {
+        match self.kind {
+            Kind::Upper => self.measured <= self.bound + self.tolerance,
+            Kind::Lower => self.measured >= self.bound - self.tolerance,
+            Kind::Approx => (self.measured - self.bound).abs() <= self.tolerance,
+        }
+    }
+
+    /// The row as JSON with the contract's keys.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "id": self.id,
+            "setting": self.setting,
+            "tracker": self.tracker,
+            "target": self.target,
+            "lambda": self.lambda,
+            "sigma": self.sigma,
+            "measured": self.measured,
+            "bound": self.bound,
+            "tolerance": self.tolerance,
+            "kind": self.kind.name(),
+            "holds": self.holds(),
+        })
+    }
+}
+
+/// A recorded run behind one or more rows (2D or 3D samples flattened).
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// A file-name friendly label.
+    pub label: String,
+    /// Dimension.
+    pub dim: usize,
+    /// Rows of `t, p.., q.., o.., d`.
+    pub rows: Vec<Vec<f64>>,
+    /// Phase ends.
+    pub phase_ends: Vec<(f64, f64)>,
+}
+
+/// Run lengths.
+#[derive(Clone, Copy, Debug)]
+pub struct Scale {
+    /// Horizon of the rate runs (T1, T3).
+    pub rate_horizon: f64,
+    /// Horizon of the phase runs (T2, T4).
+    pub phase_horizon: f64,
+    /// Horizon of Rote's run (R), at least 10^4.
+    pub rote_horizon: f64,
+    /// Time step.
+    pub dt: f64,
+}
+
+impl Scale {
+    /// `reproduce --quick`.
+    pub fn quick() -> Self {
+        Self {
+            rate_horizon: 20.0,
+            phase_horizon: 30.0,
+            rote_horizon: 1e4,
+            dt: 0.01,
+        }
+    }
+    /// The full run.
+    pub fn full() -> Self {
+        Self {
+            rate_horizon: 200.0,
+            phase_horizon: 300.0,
+            rote_horizon: 1e5,
+            dt: 0.005,
+        }
+    }
+}
+
+/// A named target of the plane game in R^D.
+pub fn target_by_name<const D: usize>(
+    name: &str,
+    alpha: Option<f64>,
+    seed: u64,
+) -> Option<Box<dyn Target<D>>> {
+    Some(match name {
+        "tangent" => Box::new(Tangent),
+        "flee" => Box::new(Flee::new(ReportPolicy::Uniform, seed)),
+        "random-walk" => Box::new(RandomWalk::<D>::new(ReportPolicy::Uniform, seed)),
+        "phase" => Box::new(Phase::<D>::new(alpha)),
+        _ => return None,
+    })
+}
+
+/// Plays one game in R^D from P = 0, Q = (d0, 0, ..).
+///
+/// # Errors
+/// A broken rule.
+pub fn run_game<const D: usize>(
+    cfg: &GameConfig,
+    tracker: &mut dyn Tracker<D>,
+    target: &mut dyn Target<D>,
+) -> Result<Outcome<D>, RuleViolation> {
+    let p0 = Vector::<D>::zeros();
+    let mut q0 = Vector::<D>::zeros();
+    q0[0] = cfg.d0;
+    play(cfg, tracker, target, p0, q0)
+}
+
+fn record<const D: usize>(label: String, o: &Outcome<D>) -> Run {
+    let rows = o
+        .samples
+        .iter()
+        .map(|s| {
+            let mut r = vec![s.t];
+            r.extend(s.p.iter());
+            r.extend(s.q.iter());
+            r.extend(s.o.iter());
+            r.push(s.d);
+            r
+        })
+        .collect();
+    Run {
+        label,
+        dim: D,
+        rows,
+        phase_ends: o.phase_ends.clone(),
+    }
+}
+
+/// GreedyTrack's discretization slack per unit time: a step of length
+/// `sigma dt` toward a report at angle at most arcsin(1/lambda) from the
+/// target shortens the distance by at least `sigma dt sqrt(1 - 1/lambda^2)`
+/// minus `sigma^2 dt^2 / (2 lambda^2 (D - sigma dt))`, so over time t the
+/// continuous bound is exceeded by at most `t sigma^2 dt / (2 lambda^2 (D_min - sigma dt))`.
+/// (Where the distance fell below `2 sigma dt`, `d_min - sigma dt` is
+/// replaced by `sigma dt`: a conservative, finite slack.)
+pub fn greedy_slack_rate(lambda: f64, sigma: f64, dt: f64, d_min: f64) -> f64 {
+    sigma * sigma * dt / (2.0 * lambda * lambda * (d_min - sigma * dt).max(sigma * dt))
+}
+
+/// The result of `reproduce`: rows and the runs they were measured on.
+pub struct Report {
+    /// The rows, in table order.
+    pub rows: Vec<Row>,
+    /// The runs.
+    pub runs: Vec<Run>,
+}
+
+fn tracker<const D: usize>(name: &str) -> Box<dyn Tracker<D>> {
+    tracker::by_name::<D>(name).unwrap_or_else(|| Box::new(tracker::Greedy))
+}
+
+/// Measures every row. `progress` is called after each run with its label.
+///
+/// # Errors
+/// A broken rule in any run (which would be a bug: every strategy here
+/// keeps the rules).
+pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report, RuleViolation> {
+    let mut rows = Vec::new();
+    let mut runs = Vec::new();
+    let dt = scale.dt;
+    let base = GameConfig {
+        dt,
+        d0: 1.0,
+        sigma: 1.0,
+        ..GameConfig::default()
+    };
+    // T1 and T1-3d.
+    for (id, dim, lambdas) in [
+        ("T1", 2, &[1.5, 2.0, 4.0, 8.0, 16.0][..]),
+        ("T1-3d", 3, &[2.0, 4.0, 8.0][..]),
+    ] {
+        let targets: &[&str] = if dim == 2 {
+            &["tangent", "flee", "phase", "random-walk"]
+        } else {
+            &["tangent"]
+        };
+        for &target in targets {
+            for &l in lambdas {
+                let cfg = GameConfig {
+                    sensor: Sensor::Relative { lambda: l },
+                    horizon: scale.rate_horizon,
+                    ..base
+                };
+                let label = format!("{id}-{target}-greedy-lambda{l}");
+                let (rate, d_min, run) = if dim == 2 {
+                    let o = run_game::<2>(
+                        &cfg,
+                        &mut *tracker::<2>("greedy"),
+                        &mut *target_by_name::<2>(target, None, 1)
+                            .unwrap_or_else(|| Box::new(Tangent)),
+                    )?;
+                    (o.max_rate, o.d_min, record(label.clone(), &o))
+                } else {
+                    let o = run_game::<3>(
+                        &cfg,
+                        &mut *tracker::<3>("greedy"),
+                        &mut *target_by_name::<3>(target, None, 1)
+                            .unwrap_or_else(|| Box::new(Tangent)),
+                    )?;
+                    (o.max_rate, o.d_min, record(label.clone(), &o))
+                };
+                progress(&label);
+                runs.push(run);
+                rows.push(Row {
+                    id,
+                    setting: format!(
+                        "R^{dim}, relative error, sigma 1: max over t >= 10 dt of (D(t) - D(0))/t"
+                    ),
+                    tracker: "greedy".into(),
+                    target: target.into(),
+                    lambda: Some(l),
+                    sigma: 1.0,
+                    measured: rate,
+                    bound: bounds::greedy_rate(l),
+                    tolerance: greedy_slack_rate(l, 1.0, dt, d_min),
+                    kind: Kind::Upper,
+                });
+            }
+        }
+        if dim == 2 {
+            let (ls, ms): (Vec<f64>, Vec<f64>) = rows
+                .iter()
+                .filter(|r| r.id == "T1" && r.target == "tangent")
+                .map(|r| (r.lambda.unwrap_or(1.0), r.measured))
+                .unzip();
+            let bs: Vec<f64> = ls.iter().map(|&l| bounds::greedy_rate(l)).collect();
+            rows.push(Row {
+                id: "T1-slope",
+                setting: "slope of log(rate) on log(lambda), T1 tangent rows".into(),
+                tracker: "greedy".into(),
+                target: "tangent".into(),
+                lambda: None,
+                sigma: 1.0,
+                measured: bounds::log_log_slope(&ls, &ms),
+                bound: bounds::log_log_slope(&ls, &bs),
+                tolerance: 0.1,
+                kind: Kind::Approx,
+            });
+        }
+    }
+    // T2 and T2-3d.
+    for (id, dim, lambdas, trackers) in [
+        ("T2", 2, &[2.0, 4.0, 8.0, 16.0][..], tracker::TRACKERS),
+        ("T2-3d", 3, &[2.0, 4.0, 8.0][..], &["greedy"][..]),
+    ] {
+        for &tr in trackers {
+            for &l in lambdas {
+                let cfg = GameConfig {
+                    sensor: Sensor::Relative { lambda: l },
+                    horizon: scale.phase_horizon,
+                    ..base
+                };
+                let label = format!("{id}-phase-{tr}-lambda{l}");
+                let (rates, alpha, run) = phase_run(dim, &cfg, tr, None, &label)?;
+                progress(&label);
+                runs.push(run);
+                let bound = bounds::phase_rate(l, alpha, 1.0);
+                rows.push(Row {
+                    id,
+                    setting: format!("R^{dim}, phase target (alpha {alpha:.6}), sigma 1: min over completed phases of the per-phase rate"),
+                    tracker: tr.into(),
+                    target: "phase".into(),
+                    lambda: Some(l),
+                    sigma: 1.0,
+                    measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
+                    bound,
+                    tolerance: 0.01 * bound,
+                    kind: Kind::Lower,
+                });
+            }
+        }
+        if dim == 2 {
+            let (ls, ms): (Vec<f64>, Vec<f64>) = rows
+                .iter()
+                .filter(|r| r.id == "T2" && r.tracker == "greedy")
+                .map(|r| (r.lambda.unwrap_or(1.0), r.measured))
+                .unzip();
+            let bs: Vec<f64> = rows
+                .iter()
+                .filter(|r| r.id == "T2" && r.tracker == "greedy")
+                .map(|r| r.bound)
+                .collect();
+            rows.push(Row {
+                id: "T2-slope",
+                setting: "slope of log(rate) on log(lambda), T2 greedy rows".into(),
+                tracker: "greedy".into(),
+                target: "phase".into(),
+                lambda: None,
+                sigma: 1.0,
+                measured: bounds::log_log_slope(&ls, &ms),
+                bound: bounds::log_log_slope(&ls, &bs),
+                tolerance: 0.1,
+                kind: Kind::Approx,
+            });
+        }
+    }
+    // T3: sigma = sigma*(lambda) against every target.
+    for &l in &[2.0, 4.0, 8.0] {
+        let s = bounds::sigma_star(l);
+        for target in ["tangent", "flee", "phase", "random-walk"] {
+            let cfg = GameConfig {
+                sensor: Sensor::Relative { lambda: l },
+                sigma: s,
+                horizon: scale.rate_horizon,
+                ..base
+            };
+            let label = format!("T3-{target}-greedy-lambda{l}");
+            let mut tgt = target_by_name::<2>(target, None, 2).unwrap_or_else(|| Box::new(Tangent));
+            let o = run_game::<2>(&cfg, &mut tracker::Greedy, &mut *tgt)?;
+            progress(&label);
+            runs.push(record(label, &o));
+            rows.push(Row {
+                id: "T3",
+                setting: "plane, sigma = sigma*(lambda): max over t of D(t) - D(0)".into(),
+                tracker: "greedy".into(),
+                target: target.into(),
+                lambda: Some(l),
+                sigma: s,
+                measured: o.max_gain,
+                bound: 0.0,
+                tolerance: scale.rate_horizon * greedy_slack_rate(l, s, dt, o.d_min),
+                kind: Kind::Upper,
+            });
+        }
+    }
+    // T4: sigma = sigma_low(lambda), alpha 0.68, every tracker.
+    for &l in &[2.0, 4.0, 8.0] {
+        let s = bounds::sigma_low(l, 0.68);
+        for &tr in tracker::TRACKERS {
+            let cfg = GameConfig {
+                sensor: Sensor::Relative { lambda: l },
+                sigma: s,
+                horizon: scale.phase_horizon,
+                ..base
+            };
+            let label = format!("T4-phase-{tr}-lambda{l}");
+            let (rates, _, run) = phase_run(2, &cfg, tr, Some(0.68), &label)?;
+            progress(&label);
+            let shortest = phase_durations(&run.phase_ends)
+                .into_iter()
+                .fold(f64::INFINITY, f64::min);
+            runs.push(run);
+            rows.push(Row {
+                id: "T4",
+                setting: "plane, phase target alpha 0.68, sigma = sigma_low(lambda): min over completed phases of the per-phase rate".into(),
+                tracker: tr.into(),
+                target: "phase".into(),
+                lambda: Some(l),
+                sigma: s,
+                measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
+                bound: 0.0,
+                tolerance: 1e-9 * base.d0 / shortest,
+                kind: Kind::Lower,
+            });
+        }
+    }
+    // R: Rote's absolute error.
+    {
+        let cfg = GameConfig {
+            sensor: Sensor::Absolute { eps: 1.0 },
+            horizon: scale.rote_horizon,
+            record_every: 100,
+            ..base
+        };
+        let label = "R-phase-greedy-eps1".to_string();
+        let o = run_game::<2>(&cfg, &mut tracker::Greedy, &mut Phase::<2>::new(None))?;
+        progress(&label);
+        let (ts, ds): (Vec<f64>, Vec<f64>) = o
+            .phase_ends
+            .iter()
+            .filter(|(t, _)| *t >= scale.rote_horizon / 100.0)
+            .copied()
+            .unzip();
+        runs.push(record(label, &o));
+        rows.push(Row {
+            id: "R",
+            setting: format!("plane, absolute error eps = d0 = 1, T = {}: slope of log D on log t over phase ends with t >= T/100", scale.rote_horizon),
+            tracker: "greedy".into(),
+            target: "phase".into(),
+            lambda: None,
+            sigma: 1.0,
+            measured: bounds::log_log_slope(&ts, &ds),
+            bound: 1.0 / 3.0,
+            tolerance: 0.03,
+            kind: Kind::Approx,
+        });
+    }
+    // Keep table order: T1, T1-slope, T2, T2-slope, T1-3d, T2-3d, T3, T4, R.
+    let order = [
+        "T1", "T1-slope", "T2", "T2-slope", "T1-3d", "T2-3d", "T3", "T4", "R",
+    ];
+    rows.sort_by_key(|r| order.iter().position(|o| *o == r.id).unwrap_or(order.len()));
+    Ok(Report { rows, runs })
+}
+
+fn phase_durations(ends: &[(f64, f64)]) -> Vec<f64> {
+    let mut prev = 0.0;
+    ends.iter()
+        .map(|&(t, _)| {
+            let d = t - prev;
+            prev = t;
+            d
+        })
+        .collect()
+}
+
+fn phase_run(
+    dim: usize,
+    cfg: &GameConfig,
+    tr: &str,
+    alpha: Option<f64>,
+    label: &str,
+) -> Result<(Vec<f64>, f64, Run), RuleViolation> {
+    if dim == 2 {
+        let mut target = Phase::<2>::new(alpha);
+        let o = run_game::<2>(cfg, &mut *tracker::<2>(tr), &mut target)?;
+        Ok((
+            o.phase_rates(cfg.d0),
+            Target::<2>::alpha(&target).unwrap_or(0.0),
+            record(label.into(), &o),
+        ))
+    } else {
+        let mut target = Phase::<3>::new(alpha);
+        let o = run_game::<3>(cfg, &mut *tracker::<3>(tr), &mut target)?;
+        Ok((
+            o.phase_rates(cfg.d0),
+            Target::<3>::alpha(&target).unwrap_or(0.0),
+            record(label.into(), &o),
+        ))
+    }
+}

@@ -1,0 +1,91 @@
+//! Sensors: the error bound of a report as a function of the true state.
+
+use crate::Vector;
+use rand::Rng;
+
+/// Relative rounding tolerance of the bound check: a report is accepted if
+/// its error is at most the bound times `1 + REPORT_TOLERANCE`.
+pub const REPORT_TOLERANCE: f64 = 1e-12;
+
+/// Adversaries aim this far inside the bound (report at `1 - margin` of the
+/// allowed error), so that no honest run trips the check.
+pub const ADVERSARY_MARGIN: f64 = 1e-9;
+
+/// The localization model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Sensor {
+    /// The report is the true position.
+    Exact,
+    /// Relative error: `d(Q, Q~) <= D / lambda` with D the distance between
+    /// the players (Euclidean in the plane; geodesic among obstacles, where
+    /// the game supplies the distance).
+    Relative {
+        /// Localization precision, at least 1.
+        lambda: f64,
+    },
+    /// Absolute error (Rote's model): `d(Q, Q~) <= eps`.
+    Absolute {
+        /// The error bound, positive.
+        eps: f64,
+    },
+}
+
+impl Sensor {
+    /// The largest allowed report error when the players are `distance` apart.
+    pub fn radius(&self, distance: f64) -> f64 {
+        match *self {
+            Sensor::Exact => 0.0,
+            Sensor::Relative { lambda } => distance / lambda,
+            Sensor::Absolute { eps } => eps,
+        }
+    }
+
+    /// The radius an adversary aims at (inside by [`ADVERSARY_MARGIN`]).
+    pub fn aim(&self, distance: f64) -> f64 {
+        self.radius(distance) * (1.0 - ADVERSARY_MARGIN)
+    }
+
+    /// Whether a report error is allowed (with the rounding tolerance).
+    pub fn allows(&self, error: f64, distance: f64) -> bool {
+        error <= self.radius(distance) * (1.0 + REPORT_TOLERANCE)
+    }
+
+    /// The name used on the command line.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Sensor::Exact => "exact",
+            Sensor::Relative { .. } => "relative",
+            Sensor::Absolute { .. } => "absolute",
+        }
+    }
+
+    /// lambda, if relative.
+    pub fn lambda(&self) -> Option<f64> {
+        match *self {
+            Sensor::Relative { lambda } => Some(lambda),
+            _ => None,
+        }
+    }
+}
+
+/// How a non-adversarial target reports its position.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ReportPolicy {
+    /// The true position.
+    Truth,
+    /// Uniformly at random in the error ball (seeded).
+    Uniform,
+}
+
+/// A point uniformly distributed in the ball of radius `r` around `c`.
+pub fn uniform_in_ball<const D: usize>(rng: &mut impl Rng, c: &Vector<D>, r: f64) -> Vector<D> {
+    loop {
+        let mut v = Vector::<D>::zeros();
+        for i in 0..D {
+            v[i] = rng.random::<f64>() * 2.0 - 1.0;
+        }
+        if v.norm_squared() <= 1.0 {
+            return c + v * r;
+        }
+    }
+}

@@ -1,0 +1,340 @@
+//! The simulator: steps the game, checks every rule at every step, records
+//! the trajectory.
+//!
+//! Step k at time `t_k = k dt`: the target reports `O_k` (checked against
+//! the sensor's bound for the true distance `D_k = |P_k - Q_k|`), the
+//! tracker moves from `P_k` seeing `O_k` (at most `sigma dt`), and the target
+//! moves from `Q_k` (at most `dt`). Nothing is clipped: a violation stops the
+//! run with an error naming the step and the rule.
+
+use crate::sensor::Sensor;
+use crate::target::{Context, Target};
+use crate::tracker::Tracker;
+use crate::Vector;
+
+/// Relative tolerance of the speed checks (rounding of a step's length).
+pub const SPEED_TOLERANCE: f64 = 1e-12;
+
+/// Positions are `f64`: a difference of two positions is known only to a
+/// few units in the last place of the coordinates, so every check also
+/// allows this many machine epsilons times the largest coordinate involved.
+pub const COORDINATE_ULPS: f64 = 8.0;
+
+fn rounding<const D: usize>(a: &Vector<D>, b: &Vector<D>) -> f64 {
+    COORDINATE_ULPS * f64::EPSILON * a.amax().max(b.amax())
+}
+
+/// A game's parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GameConfig {
+    /// The localization model.
+    pub sensor: Sensor,
+    /// Tracker speed (the target's is 1).
+    pub sigma: f64,
+    /// Initial distance.
+    pub d0: f64,
+    /// Horizon T.
+    pub horizon: f64,
+    /// Time step.
+    pub dt: f64,
+    /// The game ends as captured when D falls to this (default 1e-9 d0).
+    pub capture_radius: f64,
+    /// Keep every n-th step in the recorded trajectory (phase ends and the
+    /// last step always kept); 1 keeps all.
+    pub record_every: usize,
+}
+
+impl Default for GameConfig {
+    fn default() -> Self {
+        Self {
+            sensor: Sensor::Relative { lambda: 2.0 },
+            sigma: 1.0,
+            d0: 1.0,
+            horizon: 100.0,
+            dt: 0.01,
+            capture_radius: 1e-9,
+            record_every: 1,
+        }
+    }
+}
+
+/// An invalid game parameter.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    /// lambda below 1 or not finite.
+    #[error("lambda must be a finite number >= 1, got {0}")]
+    Lambda(f64),
+    /// eps not positive.
+    #[error("eps must be a finite positive number, got {0}")]
+    Eps(f64),
+    /// sigma not positive.
+    #[error("sigma (tracker speed) must be a finite positive number, got {0}")]
+    Sigma(f64),
+    /// d0 not positive.
+    #[error("d0 must be a finite positive number, got {0}")]
+    D0(f64),
+    /// Horizon not positive.
+    #[error("the horizon (time) must be a finite positive number, got {0}")]
+    Horizon(f64),
+    /// dt not positive or larger than the horizon.
+    #[error("dt must be a finite positive number no larger than the horizon {horizon}, got {dt}")]
+    Dt {
+        /// The step.
+        dt: f64,
+        /// The horizon.
+        horizon: f64,
+    },
+}
+
+impl GameConfig {
+    /// Checks every parameter.
+    ///
+    /// # Errors
+    /// The first invalid parameter.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let pos = |x: f64| x.is_finite() && x > 0.0;
+        match self.sensor {
+            Sensor::Relative { lambda } if !(lambda.is_finite() && lambda >= 1.0) => {
+                return Err(ConfigError::Lambda(lambda))
+            }
+            Sensor::Absolute { eps } if !pos(eps) => return Err(ConfigError::Eps(eps)),
+            _ => {}
+        }
+        if !pos(self.sigma) {
+            return Err(ConfigError::Sigma(self.sigma));
+        }
+        if !pos(self.d0) {
+            return Err(ConfigError::D0(self.d0));
+        }
+        if !pos(self.horizon) {
+            return Err(ConfigError::Horizon(self.horizon));
+        }
+        if !pos(self.dt) || self.dt > self.horizon {
+            return Err(ConfigError::Dt {
+                dt: self.dt,
+                horizon: self.horizon,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// A broken rule.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum RuleViolation {
+    /// The target moved more than dt.
+    #[error("step {step} (t = {t}): the target moved {moved}, more than its limit {limit}")]
+    TargetSpeed {
+        /// Step index.
+        step: u64,
+        /// Time.
+        t: f64,
+        /// Distance moved.
+        moved: f64,
+        /// Allowed.
+        limit: f64,
+    },
+    /// The tracker moved more than sigma dt.
+    #[error("step {step} (t = {t}): the tracker moved {moved}, more than its limit {limit}")]
+    TrackerSpeed {
+        /// Step index.
+        step: u64,
+        /// Time.
+        t: f64,
+        /// Distance moved.
+        moved: f64,
+        /// Allowed.
+        limit: f64,
+    },
+    /// A report outside the sensor's error bound.
+    #[error("step {step} (t = {t}): the report is {error} from the target, beyond the sensor's bound {bound}")]
+    SensorBound {
+        /// Step index.
+        step: u64,
+        /// Time.
+        t: f64,
+        /// The report's error.
+        error: f64,
+        /// The bound.
+        bound: f64,
+    },
+    /// A position became NaN or infinite.
+    #[error("step {step} (t = {t}): a position is not finite")]
+    NotFinite {
+        /// Step index.
+        step: u64,
+        /// Time.
+        t: f64,
+    },
+}
+
+/// A recorded sample of the game.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample<const D: usize> {
+    /// Time.
+    pub t: f64,
+    /// Tracker.
+    pub p: Vector<D>,
+    /// Target.
+    pub q: Vector<D>,
+    /// Report at this time.
+    pub o: Vector<D>,
+    /// Distance |P - Q|.
+    pub d: f64,
+}
+
+/// The result of a game.
+#[derive(Clone, Debug)]
+pub struct Outcome<const D: usize> {
+    /// Recorded samples: every `record_every` steps, the step after each
+    /// phase end, and the final state (whose report is the truth).
+    pub samples: Vec<Sample<D>>,
+    /// (t, D) at each phase end.
+    pub phase_ends: Vec<(f64, f64)>,
+    /// Steps simulated, each with all rules checked.
+    pub steps_checked: u64,
+    /// Whether the tracker caught the target.
+    pub captured: bool,
+    /// The smallest distance seen.
+    pub d_min: f64,
+    /// The largest value of (D(t) - D(0)) / t over t >= 10 dt.
+    pub max_rate: f64,
+    /// The largest value of D(t) - D(0).
+    pub max_gain: f64,
+}
+
+impl<const D: usize> Outcome<D> {
+    /// D at the end.
+    pub fn d_end(&self) -> f64 {
+        self.samples.last().map_or(f64::NAN, |s| s.d)
+    }
+
+    /// Per-phase rates `(D(t_{i+1}) - D(t_i)) / (t_{i+1} - t_i)`, starting
+    /// from `(0, d0)`.
+    pub fn phase_rates(&self, d0: f64) -> Vec<f64> {
+        let mut prev = (0.0, d0);
+        self.phase_ends
+            .iter()
+            .map(|&(t, d)| {
+                let r = (d - prev.1) / (t - prev.0);
+                prev = (t, d);
+                r
+            })
+            .collect()
+    }
+}
+
+/// Plays a game from tracker position `p0` and target position `q0`.
+///
+/// # Errors
+/// The first rule broken, naming the step.
+pub fn play<const D: usize>(
+    cfg: &GameConfig,
+    tracker: &mut dyn Tracker<D>,
+    target: &mut dyn Target<D>,
+    p0: Vector<D>,
+    q0: Vector<D>,
+) -> Result<Outcome<D>, RuleViolation> {
+    let steps = (cfg.horizon / cfg.dt).round() as u64;
+    let (mut p, mut q) = (p0, q0);
+    let d0 = (q - p).norm();
+    let mut out = Outcome {
+        samples: Vec::new(),
+        phase_ends: Vec::new(),
+        steps_checked: 0,
+        captured: false,
+        d_min: d0,
+        max_rate: f64::NEG_INFINITY,
+        max_gain: 0.0,
+    };
+    let every = cfg.record_every.max(1) as u64;
+    let mut force = true;
+    let mut t_end = 0.0;
+    for k in 0..steps {
+        let t = k as f64 * cfg.dt;
+        let d = (q - p).norm();
+        let ctx = Context {
+            t,
+            dt: cfg.dt,
+            p,
+            q,
+            sensor: cfg.sensor,
+            sigma: cfg.sigma,
+        };
+        let action = target.act(&ctx, &*tracker);
+        let error = (action.report - q).norm();
+        if !cfg.sensor.allows(error - rounding(&action.report, &q), d) {
+            return Err(RuleViolation::SensorBound {
+                step: k,
+                t,
+                error,
+                bound: cfg.sensor.radius(d),
+            });
+        }
+        if force || k % every == 0 {
+            out.samples.push(Sample {
+                t,
+                p,
+                q,
+                o: action.report,
+                d,
+            });
+            force = false;
+        }
+        let p_next = tracker.step(&p, &action.report, cfg.dt, cfg.sigma);
+        let moved_p = (p_next - p).norm();
+        if moved_p > cfg.sigma * cfg.dt * (1.0 + SPEED_TOLERANCE) + rounding(&p_next, &p) {
+            return Err(RuleViolation::TrackerSpeed {
+                step: k,
+                t,
+                moved: moved_p,
+                limit: cfg.sigma * cfg.dt,
+            });
+        }
+        let moved_q = (action.next - q).norm();
+        if moved_q > cfg.dt * (1.0 + SPEED_TOLERANCE) + rounding(&action.next, &q) {
+            return Err(RuleViolation::TargetSpeed {
+                step: k,
+                t,
+                moved: moved_q,
+                limit: cfg.dt,
+            });
+        }
+        if !p_next
+            .iter()
+            .chain(action.next.iter())
+            .all(|c| c.is_finite())
+        {
+            return Err(RuleViolation::NotFinite { step: k, t });
+        }
+        p = p_next;
+        q = action.next;
+        out.steps_checked += 1;
+        let t1 = (k + 1) as f64 * cfg.dt;
+        let d1 = (q - p).norm();
+        out.d_min = out.d_min.min(d1);
+        out.max_gain = out.max_gain.max(d1 - d0);
+        if k + 1 >= 10 {
+            out.max_rate = out.max_rate.max((d1 - d0) / t1);
+        }
+        t_end = t1;
+        let captured = d1 <= cfg.capture_radius * cfg.d0;
+        if action.phase_end {
+            out.phase_ends.push((t1, d1));
+            force = true;
+        }
+        if captured {
+            out.captured = true;
+            break;
+        }
+    }
+    // The final state (no report is made at the horizon: o is the truth).
+    out.samples.push(Sample {
+        t: t_end,
+        p,
+        q,
+        o: q,
+        d: (q - p).norm(),
+    });
+    Ok(out)
+}
