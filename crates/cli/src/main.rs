@@ -29,6 +29,8 @@ enum Command {
     /// A shortest path in an embedded domain, computed by both engines,
     /// which must agree.
     Demo(commands::demo::DemoArgs),
+    /// One game of tracker against target: trajectory.csv and summary.json.
+    Play(Box<commands::play::PlayArgs>),
     /// The main job: the paper's results, measured (rows of PAPER-NOTES.md).
     Reproduce(commands::reproduce::ReproduceArgs),
 }
@@ -48,6 +50,7 @@ fn main() -> ExitCode {
         Command::Distances(a) => commands::distances::run(a),
         Command::Demo(a) => commands::demo::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
+        Command::Play(a) => commands::play::run(*a),
     };
     match result {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

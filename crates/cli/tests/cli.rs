@@ -294,3 +294,195 @@ fn demo_runs_and_engines_agree() {
     assert_eq!(v["schema"], 1);
     assert_eq!(v["status"], "ok");
 }
+
+#[test]
+fn reproduce_quick_json_has_the_contract_keys_and_every_row_holds() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "reproduce",
+        "--quick",
+        "--json",
+        "--out",
+        dir.path().to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("only JSON on stdout");
+    let rows = v.as_array().unwrap();
+    let keys = [
+        "id",
+        "setting",
+        "tracker",
+        "target",
+        "lambda",
+        "sigma",
+        "measured",
+        "bound",
+        "tolerance",
+        "kind",
+        "holds",
+    ];
+    for r in rows {
+        for k in keys {
+            assert!(r.get(k).is_some(), "row lacks {k}: {r}");
+        }
+        assert_eq!(r["holds"], true, "{r}");
+        assert_eq!(r["schema"], 1);
+    }
+    for id in [
+        "T1", "T1-slope", "T2", "T2-slope", "T1-3d", "T2-3d", "T3", "T4", "R",
+    ] {
+        assert!(rows.iter().any(|r| r["id"] == id), "{id}");
+    }
+    assert!(dir.path().join("rows.json").is_file());
+    assert!(dir
+        .path()
+        .join("runs/T1-tangent-greedy-lambda2.csv")
+        .is_file());
+}
+
+#[test]
+fn play_writes_trajectory_and_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("g");
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "phase",
+        "--sensor",
+        "relative",
+        "--lambda",
+        "4",
+        "--time",
+        "6",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for k in [
+        "schema",
+        "version",
+        "d0",
+        "d_end",
+        "rate",
+        "phase_ends",
+        "phase_rates",
+        "steps_checked",
+        "seed",
+        "lambda",
+        "sigma",
+        "dt",
+        "bounds",
+    ] {
+        assert!(v.get(k).is_some(), "summary lacks {k}");
+    }
+    assert_eq!(v["steps_checked"], 600);
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    assert!(csv.starts_with("t,px,py,qx,qy,ox,oy,d\n0.0,0.0,0.0,1.0,0.0,1.0,0.0,1.0\n"));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(s, v);
+    // 3D adds pz,qz,oz.
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "relative",
+        "--dim",
+        "3",
+        "--time",
+        "1",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0));
+    assert!(std::fs::read_to_string(out.join("trajectory.csv"))
+        .unwrap()
+        .starts_with("t,px,py,qx,qy,ox,oy,d,pz,qz,oz\n"));
+}
+
+#[test]
+fn play_rejects_bad_parameters_with_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().to_str().unwrap();
+    let base = [
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "relative",
+        "--out",
+        out,
+    ];
+    let cases: &[(&[&str], &str)] = &[
+        (&["--lambda", "0.5"], "lambda must be a finite number >= 1"),
+        (
+            &["--sigma", "0"],
+            "sigma (tracker speed) must be a finite positive number",
+        ),
+        (
+            &["--sigma", "-1"],
+            "sigma (tracker speed) must be a finite positive number",
+        ),
+        (&["--dt", "0"], "dt must be a finite positive number"),
+        (&["--dt", "500"], "no larger than the horizon"),
+        (&["--lambda", "NaN"], "lambda must be a finite number >= 1"),
+        (&["--dim", "4"], "--dim must be 2 or 3"),
+    ];
+    for (extra, msg) in cases {
+        let mut a: Vec<&str> = base.to_vec();
+        a.extend_from_slice(extra);
+        let o = run(&a);
+        assert_eq!(o.status.code(), Some(2), "{a:?}");
+        assert!(stderr(&o).contains(msg), "{a:?}: {}", stderr(&o));
+    }
+    let o = run(&[
+        "play",
+        "--tracker",
+        "nope",
+        "--target",
+        "tangent",
+        "--sensor",
+        "relative",
+        "--out",
+        out,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown tracker \"nope\""));
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "sonar",
+        "--out",
+        out,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown sensor \"sonar\""));
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "absolute",
+        "--eps",
+        "0",
+        "--out",
+        out,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("eps must be a finite positive number"));
+}

@@ -1,0 +1,266 @@
+//! `trackability play`: one game, its trajectory and summary.
+
+use crate::format::num;
+use crate::Outcome;
+use anyhow::{anyhow, bail, Context, Result};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use trackability_game::reproduce::run_game;
+use trackability_game::sensor::ReportPolicy;
+use trackability_game::target::{Flee, Phase, RandomWalk, Scripted, Tangent, Target};
+use trackability_game::{bounds, tracker, GameConfig, Sensor, Vector};
+
+/// Arguments of `trackability play`.
+#[derive(clap::Args, Debug)]
+pub(crate) struct PlayArgs {
+    /// Domain file for the obstacle game (not available yet: issue 4).
+    #[arg(long, conflicts_with = "fixture")]
+    domain: Option<PathBuf>,
+    /// A named fixture for the obstacle game (not available yet: issue 4).
+    #[arg(long)]
+    fixture: Option<String>,
+    /// Tracker: greedy, modified-greedy, predictive, averaging.
+    #[arg(long)]
+    tracker: String,
+    /// Target: phase, tangent, flee, random-walk, scripted (with --script).
+    #[arg(long)]
+    target: String,
+    /// Sensor: exact, relative, absolute (geodesic: obstacle game only).
+    #[arg(long)]
+    sensor: String,
+    /// Localization precision lambda >= 1 (relative sensor).
+    #[arg(long, default_value_t = 2.0, allow_hyphen_values = true)]
+    lambda: f64,
+    /// Absolute error bound eps > 0 (absolute sensor).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    eps: f64,
+    /// Tracker speed sigma > 0 (the target's is 1).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    sigma: f64,
+    /// Phase target's alpha (default alpha_max(lambda, sigma)).
+    #[arg(long, allow_hyphen_values = true)]
+    alpha: Option<f64>,
+    /// Initial distance d0 > 0.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+    d0: f64,
+    /// Horizon T.
+    #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
+    time: f64,
+    /// Time step dt (0 < dt <= T).
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
+    dt: f64,
+    /// Seed of the random reports and walks.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Dimension of the unobstructed game: 2 or 3.
+    #[arg(long, default_value_t = 2)]
+    dim: usize,
+    /// Waypoints of the scripted target: CSV with header x,y (or x,y,z).
+    #[arg(long)]
+    script: Option<PathBuf>,
+    /// Output folder for trajectory.csv and summary.json.
+    #[arg(long, default_value = "out/play")]
+    out: PathBuf,
+    /// Print only the summary JSON on stdout.
+    #[arg(long)]
+    json: bool,
+    /// Also write a self-contained HTML replay (not available yet: issue 6).
+    #[arg(long)]
+    html: bool,
+}
+
+pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
+    if a.domain.is_some() || a.fixture.is_some() {
+        bail!("the obstacle game (--domain, --fixture) is not implemented yet (issue 4); omit them for the plane game");
+    }
+    if a.html {
+        bail!("--html is not implemented yet (issue 6)");
+    }
+    let sensor = match a.sensor.as_str() {
+        "exact" => Sensor::Exact,
+        "relative" => Sensor::Relative { lambda: a.lambda },
+        "absolute" => Sensor::Absolute { eps: a.eps },
+        "geodesic" => {
+            bail!("--sensor geodesic needs obstacles (--domain), which come with issue 4")
+        }
+        other => bail!(
+            "--sensor: unknown sensor {other:?} (expected exact, relative, geodesic or absolute)"
+        ),
+    };
+    if !tracker::TRACKERS.contains(&a.tracker.as_str()) {
+        bail!(
+            "--tracker: unknown tracker {:?} (expected one of {})",
+            a.tracker,
+            tracker::TRACKERS.join(", ")
+        );
+    }
+    let cfg = GameConfig {
+        sensor,
+        sigma: a.sigma,
+        d0: a.d0,
+        horizon: a.time,
+        dt: a.dt,
+        ..GameConfig::default()
+    };
+    cfg.validate().map_err(|e| anyhow!("{e}"))?;
+    if let Some(al) = a.alpha {
+        if !(al.is_finite() && al > 0.0 && al <= 1.0) {
+            bail!("--alpha must be in (0, 1], got {al}");
+        }
+    }
+    match a.dim {
+        2 => play_dim::<2>(&a, &cfg),
+        3 => play_dim::<3>(&a, &cfg),
+        d => bail!("--dim must be 2 or 3, got {d}"),
+    }
+}
+
+fn read_script<const D: usize>(path: &PathBuf) -> Result<Vec<Vector<D>>> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("{}: cannot read", path.display()))?;
+    let mut out = Vec::new();
+    for (i, line) in text.lines().enumerate() {
+        let line = line.trim();
+        if line.is_empty() || (i == 0 && line.starts_with('x')) {
+            continue;
+        }
+        let f: Vec<&str> = line.split(',').collect();
+        if f.len() != D {
+            bail!(
+                "{}: line {}: expected {D} comma-separated coordinates, found {}",
+                path.display(),
+                i + 1,
+                f.len()
+            );
+        }
+        let mut v = Vector::<D>::zeros();
+        for (k, s) in f.iter().enumerate() {
+            v[k] = s
+                .trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    anyhow!(
+                        "{}: line {}: {:?} is not a finite number",
+                        path.display(),
+                        i + 1,
+                        s
+                    )
+                })?;
+        }
+        out.push(v);
+    }
+    if out.is_empty() {
+        bail!("{}: no waypoints", path.display());
+    }
+    Ok(out)
+}
+
+fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
+    let mut target: Box<dyn Target<D>> = match a.target.as_str() {
+        "phase" => Box::new(Phase::<D>::new(a.alpha)),
+        "tangent" => Box::new(Tangent),
+        "flee" => Box::new(Flee::new(ReportPolicy::Uniform, a.seed)),
+        "random-walk" => Box::new(RandomWalk::<D>::new(ReportPolicy::Uniform, a.seed)),
+        "scripted" => {
+            let path = a.script.as_ref().ok_or_else(|| anyhow!("--target scripted needs --script FILE"))?;
+            Box::new(Scripted::<D>::new(read_script::<D>(path)?, ReportPolicy::Uniform, a.seed))
+        }
+        "u-trap" | "gadget" => bail!("--target {}: an obstacle-game target (issue 4)", a.target),
+        other => bail!("--target: unknown target {other:?} (expected phase, tangent, flee, random-walk, scripted, u-trap or gadget)"),
+    };
+    let mut tr = tracker::by_name::<D>(&a.tracker)
+        .ok_or_else(|| anyhow!("--tracker: unknown tracker {:?}", a.tracker))?;
+    let o =
+        run_game::<D>(cfg, &mut *tr, &mut *target).map_err(|e| anyhow!("rule violation: {e}"))?;
+    // Trajectory.
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("{}: cannot create", a.out.display()))?;
+    let mut csv = String::from(if D == 3 {
+        "t,px,py,qx,qy,ox,oy,d,pz,qz,oz\n"
+    } else {
+        "t,px,py,qx,qy,ox,oy,d\n"
+    });
+    for s in &o.samples {
+        let _ = write!(
+            csv,
+            "{},{},{},{},{},{},{},{}",
+            num(s.t),
+            num(s.p[0]),
+            num(s.p[1]),
+            num(s.q[0]),
+            num(s.q[1]),
+            num(s.o[0]),
+            num(s.o[1]),
+            num(s.d)
+        );
+        if D == 3 {
+            let _ = write!(csv, ",{},{},{}", num(s.p[2]), num(s.q[2]), num(s.o[2]));
+        }
+        csv.push('\n');
+    }
+    let traj = a.out.join("trajectory.csv");
+    std::fs::write(&traj, csv).with_context(|| format!("{}: cannot write", traj.display()))?;
+    // Summary.
+    let d_end = o.d_end();
+    let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
+    let mut applicable = serde_json::Map::new();
+    if let Sensor::Relative { lambda } = cfg.sensor {
+        applicable.insert("greedy_rate".into(), bounds::greedy_rate(lambda).into());
+        applicable.insert("sigma_star".into(), bounds::sigma_star(lambda).into());
+        if a.target == "phase" {
+            let alpha = target.alpha().unwrap_or(0.0);
+            applicable.insert("alpha".into(), alpha.into());
+            applicable.insert(
+                "phase_rate".into(),
+                bounds::phase_rate(lambda, alpha, cfg.sigma).into(),
+            );
+        }
+    }
+    let summary = serde_json::json!({
+        "schema": 1,
+        "version": env!("CARGO_PKG_VERSION"),
+        "status": if o.captured { "captured" } else { "ok" },
+        "tracker": a.tracker,
+        "target": a.target,
+        "sensor": cfg.sensor.name(),
+        "lambda": cfg.sensor.lambda(),
+        "eps": match cfg.sensor { Sensor::Absolute { eps } => Some(eps), _ => None },
+        "sigma": cfg.sigma,
+        "alpha": target.alpha(),
+        "d0": cfg.d0,
+        "time": cfg.horizon,
+        "dt": cfg.dt,
+        "seed": a.seed,
+        "dim": D,
+        "d_end": d_end,
+        "t_end": t_end,
+        "rate": (d_end - cfg.d0) / t_end,
+        "phase_ends": o.phase_ends.iter().map(|&(t, d)| serde_json::json!({"t": t, "d": d})).collect::<Vec<_>>(),
+        "phase_rates": o.phase_rates(cfg.d0),
+        "steps_checked": o.steps_checked,
+        "bounds": applicable,
+    });
+    let path = a.out.join("summary.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&summary)?)
+        .with_context(|| format!("{}: cannot write", path.display()))?;
+    if a.json {
+        println!("{summary}");
+    } else {
+        println!(
+            "{} vs {} ({} sensor): D {} -> {} over t = {}, rate {}; {} phases; {} steps checked; wrote {}",
+            a.tracker,
+            a.target,
+            cfg.sensor.name(),
+            num(cfg.d0),
+            num(d_end),
+            num(t_end),
+            num((d_end - cfg.d0) / t_end),
+            o.phase_ends.len(),
+            o.steps_checked,
+            a.out.display()
+        );
+    }
+    Ok(Outcome::Ok)
+}

@@ -1,0 +1,227 @@
+//! The simulator's rule checks, the adversary's branch choice against a
+//! tracker defined only here, determinism, and the paper's results in their
+//! quick form (every row of `reproduce --quick` holds).
+
+use trackability_game::reproduce::{reproduce, run_game, Scale};
+use trackability_game::sensor::ReportPolicy;
+use trackability_game::target::{Context, Flee, Phase, Tangent, Target, TargetAction};
+use trackability_game::tracker::{Greedy, Tracker};
+use trackability_game::{bounds, GameConfig, RuleViolation, Sensor, Vector};
+
+fn cfg(lambda: f64) -> GameConfig {
+    GameConfig {
+        sensor: Sensor::Relative { lambda },
+        horizon: 5.0,
+        ..GameConfig::default()
+    }
+}
+
+/// Reports a point just outside the allowed error from step 37 on.
+struct Tampering;
+
+impl Target<2> for Tampering {
+    fn name(&self) -> &'static str {
+        "tampering"
+    }
+    fn act(&mut self, ctx: &Context<2>, _t: &dyn Tracker<2>) -> TargetAction<2> {
+        let d = (ctx.q - ctx.p).norm();
+        let off = if ctx.t >= 0.365 {
+            ctx.sensor.radius(d) * 1.000001
+        } else {
+            0.0
+        };
+        TargetAction {
+            report: ctx.q + Vector::<2>::new(0.0, off),
+            next: ctx.q,
+            phase_end: false,
+        }
+    }
+}
+
+#[test]
+fn a_tampered_report_is_caught_with_its_step() {
+    let e = run_game::<2>(&cfg(2.0), &mut Greedy, &mut Tampering).unwrap_err();
+    assert!(
+        matches!(e, RuleViolation::SensorBound { step: 37, .. }),
+        "{e}"
+    );
+    assert!(
+        e.to_string()
+            .starts_with("step 37 (t = 0.37): the report is"),
+        "{e}"
+    );
+}
+
+/// Moves 1.5 times its speed limit.
+#[derive(Clone)]
+struct Cheater;
+
+impl Tracker<2> for Cheater {
+    fn name(&self) -> &'static str {
+        "cheater"
+    }
+    fn step(&mut self, p: &Vector<2>, o: &Vector<2>, dt: f64, sigma: f64) -> Vector<2> {
+        p + (o - p).normalize() * (1.5 * sigma * dt)
+    }
+    fn box_clone(&self) -> Box<dyn Tracker<2>> {
+        Box::new(self.clone())
+    }
+}
+
+struct Sprinter;
+
+impl Target<2> for Sprinter {
+    fn name(&self) -> &'static str {
+        "sprinter"
+    }
+    fn act(&mut self, ctx: &Context<2>, _t: &dyn Tracker<2>) -> TargetAction<2> {
+        TargetAction {
+            report: ctx.q,
+            next: ctx.q + Vector::<2>::new(2.0 * ctx.dt, 0.0),
+            phase_end: false,
+        }
+    }
+}
+
+#[test]
+fn speed_limits_are_enforced() {
+    let e = run_game::<2>(&cfg(2.0), &mut Cheater, &mut Tangent).unwrap_err();
+    assert!(
+        matches!(e, RuleViolation::TrackerSpeed { step: 0, .. }),
+        "{e}"
+    );
+    let e = run_game::<2>(&cfg(2.0), &mut Greedy, &mut Sprinter).unwrap_err();
+    assert!(
+        matches!(e, RuleViolation::TargetSpeed { step: 0, .. }),
+        "{e}"
+    );
+}
+
+/// A tracker known only to this test: it drifts sideways (+y) while
+/// following. The phase target, forward-simulating it, must go to -y.
+#[derive(Clone)]
+struct Drifter;
+
+impl Tracker<2> for Drifter {
+    fn name(&self) -> &'static str {
+        "drifter"
+    }
+    fn step(&mut self, p: &Vector<2>, o: &Vector<2>, dt: f64, sigma: f64) -> Vector<2> {
+        let dir = ((o - p).normalize() + Vector::<2>::new(0.0, 0.5)).normalize();
+        p + dir * (sigma * dt)
+    }
+    fn box_clone(&self) -> Box<dyn Tracker<2>> {
+        Box::new(self.clone())
+    }
+}
+
+#[test]
+fn phase_target_fools_a_tracker_it_has_never_seen() {
+    let c = GameConfig {
+        horizon: 2.0,
+        ..cfg(4.0)
+    };
+    let o = run_game::<2>(&c, &mut Drifter, &mut Phase::<2>::new(None)).unwrap();
+    let end = o.samples.last().unwrap();
+    assert!(end.p.y > 0.0, "the drifter drifts up");
+    assert!(
+        end.q.y < 0.0,
+        "the target went to the other side: {:?}",
+        end.q
+    );
+    let rate = o.phase_rates(1.0)[0];
+    assert!(
+        rate >= bounds::phase_rate(4.0, bounds::alpha_max(4.0, 1.0), 1.0),
+        "{rate}"
+    );
+}
+
+#[test]
+fn same_configuration_and_seed_give_identical_games() {
+    let c = GameConfig {
+        horizon: 3.0,
+        ..cfg(3.0)
+    };
+    let a = run_game::<2>(&c, &mut Greedy, &mut Flee::new(ReportPolicy::Uniform, 7)).unwrap();
+    let b = run_game::<2>(&c, &mut Greedy, &mut Flee::new(ReportPolicy::Uniform, 7)).unwrap();
+    assert_eq!(a.samples, b.samples);
+    let c2 = run_game::<2>(&c, &mut Greedy, &mut Flee::new(ReportPolicy::Uniform, 8)).unwrap();
+    assert_ne!(a.samples, c2.samples);
+}
+
+#[test]
+fn tangent_adversary_is_within_two_percent_of_greedys_bound() {
+    for l in [1.5, 2.0, 4.0, 8.0, 16.0] {
+        let c = GameConfig {
+            horizon: 20.0,
+            ..cfg(l)
+        };
+        let o = run_game::<2>(&c, &mut Greedy, &mut Tangent).unwrap();
+        let b = bounds::greedy_rate(l);
+        assert!(
+            (o.max_rate - b).abs() <= 0.02 * b,
+            "lambda {l}: {} vs {b}",
+            o.max_rate
+        );
+    }
+}
+
+#[test]
+fn bad_parameters_are_rejected() {
+    let bad = [
+        GameConfig {
+            sensor: Sensor::Relative { lambda: 0.5 },
+            ..GameConfig::default()
+        },
+        GameConfig {
+            sensor: Sensor::Relative { lambda: f64::NAN },
+            ..GameConfig::default()
+        },
+        GameConfig {
+            sensor: Sensor::Absolute { eps: 0.0 },
+            ..GameConfig::default()
+        },
+        GameConfig {
+            sigma: 0.0,
+            ..GameConfig::default()
+        },
+        GameConfig {
+            sigma: -1.0,
+            ..GameConfig::default()
+        },
+        GameConfig {
+            dt: 0.0,
+            ..GameConfig::default()
+        },
+        GameConfig {
+            dt: 1000.0,
+            ..GameConfig::default()
+        },
+        GameConfig {
+            d0: -1.0,
+            ..GameConfig::default()
+        },
+    ];
+    for c in bad {
+        assert!(c.validate().is_err(), "{c:?}");
+    }
+    assert!(GameConfig::default().validate().is_ok());
+}
+
+#[test]
+fn every_row_of_the_quick_reproduce_holds() {
+    let report = reproduce(Scale::quick(), |_| {}).unwrap();
+    let ids: Vec<&str> = report.rows.iter().map(|r| r.id).collect();
+    for id in [
+        "T1", "T1-slope", "T2", "T2-slope", "T1-3d", "T2-3d", "T3", "T4", "R",
+    ] {
+        assert!(ids.contains(&id), "row {id} missing");
+    }
+    let failing: Vec<String> = report
+        .rows
+        .iter()
+        .filter(|r| !r.holds())
+        .map(|r| format!("{:?}", r))
+        .collect();
+    assert!(failing.is_empty(), "{}", failing.join("\n"));
+}
