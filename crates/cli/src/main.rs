@@ -31,6 +31,9 @@ enum Command {
     Demo(commands::demo::DemoArgs),
     /// One game of tracker against target: trajectory.csv and summary.json.
     Play(Box<commands::play::PlayArgs>),
+    /// Many games: the options of `play` as comma-separated lists, run in
+    /// parallel; one CSV row per run.
+    Sweep(commands::sweep::SweepArgs),
     /// The main job: the paper's results, measured (rows of PAPER-NOTES.md).
     Reproduce(commands::reproduce::ReproduceArgs),
 }
@@ -51,6 +54,7 @@ fn main() -> ExitCode {
         Command::Demo(a) => commands::demo::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Play(a) => commands::play::run(*a),
+        Command::Sweep(a) => commands::sweep::run(a),
     };
     match result {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

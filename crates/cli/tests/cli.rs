@@ -486,3 +486,38 @@ fn play_rejects_bad_parameters_with_exit_2() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("eps must be a finite positive number"));
 }
+
+#[test]
+fn sweep_runs_every_combination_with_run_ids() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let o = run(&[
+        "sweep",
+        "--tracker",
+        "greedy,averaging",
+        "--target",
+        "phase,flee",
+        "--lambda",
+        "2,4",
+        "--seed",
+        "0,1",
+        "--time",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["runs"], 16);
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 17);
+    assert!(lines[0].starts_with("run,tracker,target,sensor,lambda,"));
+    for (i, l) in lines[1..].iter().enumerate() {
+        assert!(l.starts_with(&format!("{i},")), "{l}");
+    }
+    let o = run(&["sweep", "--lambda", "2,0.3", "--out", out.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("lambda must be a finite number >= 1, got 0.3"));
+}

@@ -75,6 +75,9 @@ pub enum ReportPolicy {
     Truth,
     /// Uniformly at random in the error ball (seeded).
     Uniform,
+    /// Offset perpendicular to the line tracker→target, at the largest
+    /// allowed error (less the adversary margin).
+    Perpendicular,
 }
 
 /// A point uniformly distributed in the ball of radius `r` around `c`.

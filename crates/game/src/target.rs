@@ -62,6 +62,10 @@ fn policy_report<const D: usize>(
         ReportPolicy::Uniform => {
             uniform_in_ball(rng, &ctx.q, ctx.sensor.aim((ctx.q - ctx.p).norm()))
         }
+        ReportPolicy::Perpendicular => match unit(&ctx.p, &ctx.q) {
+            Some(u) => ctx.q + perpendicular(&u) * ctx.sensor.aim((ctx.q - ctx.p).norm()),
+            None => ctx.q,
+        },
     }
 }
 

@@ -225,3 +225,61 @@ fn every_row_of_the_quick_reproduce_holds() {
         .collect();
     assert!(failing.is_empty(), "{}", failing.join("\n"));
 }
+
+#[test]
+fn t4_phase_target_holds_its_distance_against_faster_trackers() {
+    // lambda in {2, 4, 8}, sigma in {1, (1 + sigma_low)/2, sigma_low}, alpha 0.68, every tracker.
+    for l in [2.0, 4.0, 8.0] {
+        let low = bounds::sigma_low(l, 0.68);
+        for s in [1.0, (1.0 + low) / 2.0, low] {
+            for name in trackability_game::tracker::TRACKERS {
+                let c = GameConfig {
+                    sigma: s,
+                    horizon: 12.0,
+                    ..cfg(l)
+                };
+                let mut tr = trackability_game::tracker::by_name::<2>(name).unwrap();
+                let o = run_game::<2>(&c, &mut *tr, &mut Phase::<2>::new(Some(0.68))).unwrap();
+                assert!(!o.phase_ends.is_empty());
+                for &(t, d) in &o.phase_ends {
+                    assert!(d >= 1.0 - 1e-9, "lambda {l} sigma {s} {name}: D({t}) = {d}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn perpendicular_reports_stay_inside_the_bound() {
+    let c = GameConfig {
+        horizon: 5.0,
+        ..cfg(3.0)
+    };
+    let o = run_game::<2>(
+        &c,
+        &mut Greedy,
+        &mut Flee::new(ReportPolicy::Perpendicular, 0),
+    )
+    .unwrap();
+    assert_eq!(o.steps_checked, 500);
+    assert!(
+        o.max_rate
+            <= bounds::greedy_rate(3.0)
+                + trackability_game::reproduce::greedy_slack_rate(3.0, 1.0, 0.01, o.d_min)
+    );
+}
+
+/// The full-length reproduce (as `trackability reproduce`): run with
+/// `cargo test --release -- --ignored`.
+#[test]
+#[ignore]
+fn every_row_of_the_full_reproduce_holds() {
+    let report = reproduce(Scale::full(), |_| {}).unwrap();
+    let failing: Vec<String> = report
+        .rows
+        .iter()
+        .filter(|r| !r.holds())
+        .map(|r| format!("{:?}", r))
+        .collect();
+    assert!(failing.is_empty(), "{}", failing.join("\n"));
+}

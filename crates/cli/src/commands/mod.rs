@@ -5,6 +5,7 @@ pub(crate) mod distances;
 pub(crate) mod path;
 pub(crate) mod play;
 pub(crate) mod reproduce;
+pub(crate) mod sweep;
 
 use anyhow::Result;
 use std::path::Path;

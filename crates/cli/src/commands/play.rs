@@ -76,17 +76,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     if a.html {
         bail!("--html is not implemented yet (issue 6)");
     }
-    let sensor = match a.sensor.as_str() {
-        "exact" => Sensor::Exact,
-        "relative" => Sensor::Relative { lambda: a.lambda },
-        "absolute" => Sensor::Absolute { eps: a.eps },
-        "geodesic" => {
-            bail!("--sensor geodesic needs obstacles (--domain), which come with issue 4")
-        }
-        other => bail!(
-            "--sensor: unknown sensor {other:?} (expected exact, relative, geodesic or absolute)"
-        ),
-    };
+    let sensor = make_sensor(&a.sensor, a.lambda, a.eps)?;
     if !tracker::TRACKERS.contains(&a.tracker.as_str()) {
         bail!(
             "--tracker: unknown tracker {:?} (expected one of {})",
@@ -157,23 +147,72 @@ fn read_script<const D: usize>(path: &PathBuf) -> Result<Vec<Vector<D>>> {
     Ok(out)
 }
 
-fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
-    let mut target: Box<dyn Target<D>> = match a.target.as_str() {
-        "phase" => Box::new(Phase::<D>::new(a.alpha)),
+/// The target named on the command line, in R^D.
+pub(crate) fn make_target<const D: usize>(
+    name: &str,
+    alpha: Option<f64>,
+    seed: u64,
+    script: Option<&PathBuf>,
+) -> Result<Box<dyn Target<D>>> {
+    Ok(match name {
+        "phase" => Box::new(Phase::<D>::new(alpha)),
         "tangent" => Box::new(Tangent),
-        "flee" => Box::new(Flee::new(ReportPolicy::Uniform, a.seed)),
-        "random-walk" => Box::new(RandomWalk::<D>::new(ReportPolicy::Uniform, a.seed)),
+        "flee" => Box::new(Flee::new(ReportPolicy::Uniform, seed)),
+        "random-walk" => Box::new(RandomWalk::<D>::new(ReportPolicy::Uniform, seed)),
         "scripted" => {
-            let path = a.script.as_ref().ok_or_else(|| anyhow!("--target scripted needs --script FILE"))?;
-            Box::new(Scripted::<D>::new(read_script::<D>(path)?, ReportPolicy::Uniform, a.seed))
+            let path = script.ok_or_else(|| anyhow!("--target scripted needs --script FILE"))?;
+            Box::new(Scripted::<D>::new(read_script::<D>(path)?, ReportPolicy::Uniform, seed))
         }
-        "u-trap" | "gadget" => bail!("--target {}: an obstacle-game target (issue 4)", a.target),
+        "u-trap" | "gadget" => bail!("--target {name}: an obstacle-game target (issue 4)"),
         other => bail!("--target: unknown target {other:?} (expected phase, tangent, flee, random-walk, scripted, u-trap or gadget)"),
-    };
-    let mut tr = tracker::by_name::<D>(&a.tracker)
-        .ok_or_else(|| anyhow!("--tracker: unknown tracker {:?}", a.tracker))?;
+    })
+}
+
+/// The sensor named on the command line.
+pub(crate) fn make_sensor(name: &str, lambda: f64, eps: f64) -> Result<Sensor> {
+    Ok(match name {
+        "exact" => Sensor::Exact,
+        "relative" => Sensor::Relative { lambda },
+        "absolute" => Sensor::Absolute { eps },
+        "geodesic" => {
+            bail!("--sensor geodesic needs obstacles (--domain), which come with issue 4")
+        }
+        other => bail!(
+            "--sensor: unknown sensor {other:?} (expected exact, relative, geodesic or absolute)"
+        ),
+    })
+}
+
+/// Plays one game in R^D: the outcome and the alpha played.
+pub(crate) fn play_one<const D: usize>(
+    tracker_name: &str,
+    target_name: &str,
+    alpha: Option<f64>,
+    seed: u64,
+    script: Option<&PathBuf>,
+    cfg: &GameConfig,
+) -> Result<(trackability_game::Outcome<D>, Option<f64>)> {
+    let mut target = make_target::<D>(target_name, alpha, seed, script)?;
+    let mut tr = tracker::by_name::<D>(tracker_name).ok_or_else(|| {
+        anyhow!(
+            "--tracker: unknown tracker {tracker_name:?} (expected one of {})",
+            tracker::TRACKERS.join(", ")
+        )
+    })?;
     let o =
         run_game::<D>(cfg, &mut *tr, &mut *target).map_err(|e| anyhow!("rule violation: {e}"))?;
+    Ok((o, target.alpha()))
+}
+
+fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
+    let (o, alpha_played) = play_one::<D>(
+        &a.tracker,
+        &a.target,
+        a.alpha,
+        a.seed,
+        a.script.as_ref(),
+        cfg,
+    )?;
     // Trajectory.
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("{}: cannot create", a.out.display()))?;
@@ -210,7 +249,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         applicable.insert("greedy_rate".into(), bounds::greedy_rate(lambda).into());
         applicable.insert("sigma_star".into(), bounds::sigma_star(lambda).into());
         if a.target == "phase" {
-            let alpha = target.alpha().unwrap_or(0.0);
+            let alpha = alpha_played.unwrap_or(0.0);
             applicable.insert("alpha".into(), alpha.into());
             applicable.insert(
                 "phase_rate".into(),
@@ -228,7 +267,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         "lambda": cfg.sensor.lambda(),
         "eps": match cfg.sensor { Sensor::Absolute { eps } => Some(eps), _ => None },
         "sigma": cfg.sigma,
-        "alpha": target.alpha(),
+        "alpha": alpha_played,
         "d0": cfg.d0,
         "time": cfg.horizon,
         "dt": cfg.dt,

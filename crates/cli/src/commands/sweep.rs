@@ -1,0 +1,276 @@
+//! `trackability sweep`: the options of `play` as lists, every combination
+//! run in parallel; one CSV row per run, joined to its parameters by a run id.
+
+use super::play::{make_sensor, play_one};
+use crate::format::num;
+use crate::Outcome;
+use anyhow::{anyhow, bail, Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use trackability_game::{tracker, GameConfig};
+
+/// Arguments of `trackability sweep` (comma-separated lists).
+#[derive(clap::Args, Debug)]
+pub(crate) struct SweepArgs {
+    /// Trackers, e.g. greedy,predictive.
+    #[arg(long, default_value = "greedy")]
+    tracker: String,
+    /// Targets, e.g. phase,tangent.
+    #[arg(long, default_value = "phase")]
+    target: String,
+    /// Sensors.
+    #[arg(long, default_value = "relative")]
+    sensor: String,
+    /// lambda values.
+    #[arg(long, default_value = "2", allow_hyphen_values = true)]
+    lambda: String,
+    /// eps values (absolute sensor).
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    eps: String,
+    /// Tracker speeds.
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    sigma: String,
+    /// Initial distances.
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    d0: String,
+    /// Horizon.
+    #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
+    time: f64,
+    /// Time step.
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
+    dt: f64,
+    /// Seeds.
+    #[arg(long, default_value = "0")]
+    seed: String,
+    /// Dimensions (2, 3).
+    #[arg(long, default_value = "2")]
+    dim: String,
+    /// Output folder for sweep.csv and summary.json.
+    #[arg(long, default_value = "out/sweep")]
+    out: PathBuf,
+    /// Print only the summary JSON on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+fn list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>> {
+    let v: Vec<T> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<T>()
+                .map_err(|_| anyhow!("--{what}: {x:?} is not valid"))
+        })
+        .collect::<Result<_>>()?;
+    if v.is_empty() {
+        bail!("--{what}: empty list");
+    }
+    Ok(v)
+}
+
+#[derive(Clone, Debug)]
+struct Spec {
+    tracker: String,
+    target: String,
+    sensor: String,
+    lambda: f64,
+    eps: f64,
+    sigma: f64,
+    d0: f64,
+    seed: u64,
+    dim: usize,
+}
+
+pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
+    let trackers: Vec<String> = list(&a.tracker, "tracker")?;
+    let targets: Vec<String> = list(&a.target, "target")?;
+    let sensors: Vec<String> = list(&a.sensor, "sensor")?;
+    let lambdas: Vec<f64> = list(&a.lambda, "lambda")?;
+    let epss: Vec<f64> = list(&a.eps, "eps")?;
+    let sigmas: Vec<f64> = list(&a.sigma, "sigma")?;
+    let d0s: Vec<f64> = list(&a.d0, "d0")?;
+    let seeds: Vec<u64> = list(&a.seed, "seed")?;
+    let dims: Vec<usize> = list(&a.dim, "dim")?;
+    for t in &trackers {
+        if !tracker::TRACKERS.contains(&t.as_str()) {
+            bail!(
+                "--tracker: unknown tracker {t:?} (expected one of {})",
+                tracker::TRACKERS.join(", ")
+            );
+        }
+    }
+    let mut specs = Vec::new();
+    for tr in &trackers {
+        for tg in &targets {
+            for se in &sensors {
+                // lambda only matters for the relative sensor, eps for the absolute one.
+                let ls: Vec<f64> = if se == "relative" {
+                    lambdas.clone()
+                } else {
+                    vec![f64::NAN]
+                };
+                let es: Vec<f64> = if se == "absolute" {
+                    epss.clone()
+                } else {
+                    vec![f64::NAN]
+                };
+                for &l in &ls {
+                    for &e in &es {
+                        for &s in &sigmas {
+                            for &d in &d0s {
+                                for &seed in &seeds {
+                                    for &dim in &dims {
+                                        specs.push(Spec {
+                                            tracker: tr.clone(),
+                                            target: tg.clone(),
+                                            sensor: se.clone(),
+                                            lambda: l,
+                                            eps: e,
+                                            sigma: s,
+                                            d0: d,
+                                            seed,
+                                            dim,
+                                        });
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    // Validate everything before running anything.
+    let mut cfgs = Vec::with_capacity(specs.len());
+    for s in &specs {
+        let sensor = make_sensor(&s.sensor, s.lambda, s.eps)?;
+        let cfg = GameConfig {
+            sensor,
+            sigma: s.sigma,
+            d0: s.d0,
+            horizon: a.time,
+            dt: a.dt,
+            ..GameConfig::default()
+        };
+        cfg.validate().map_err(|e| anyhow!("{e}"))?;
+        if s.dim != 2 && s.dim != 3 {
+            bail!("--dim must be 2 or 3, got {}", s.dim);
+        }
+        cfgs.push(cfg);
+    }
+    let bar = ProgressBar::new(specs.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs (eta {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let results: Vec<Result<String>> = specs
+        .par_iter()
+        .zip(cfgs.par_iter())
+        .enumerate()
+        .map(|(id, (s, cfg))| {
+            let row = match s.dim {
+                3 => summarize(play_one::<3>(
+                    &s.tracker, &s.target, None, s.seed, None, cfg,
+                )?),
+                _ => summarize(play_one::<2>(
+                    &s.tracker, &s.target, None, s.seed, None, cfg,
+                )?),
+            };
+            bar.inc(1);
+            let lam = if s.lambda.is_nan() {
+                String::new()
+            } else {
+                num(s.lambda)
+            };
+            let eps = if s.eps.is_nan() {
+                String::new()
+            } else {
+                num(s.eps)
+            };
+            Ok(format!(
+                "{id},{},{},{},{lam},{eps},{},{},{},{},{},{},{row}",
+                s.tracker,
+                s.target,
+                s.sensor,
+                num(s.sigma),
+                num(s.d0),
+                num(a.time),
+                num(a.dt),
+                s.seed,
+                s.dim
+            ))
+        })
+        .collect();
+    bar.finish_and_clear();
+    let mut csv = String::from(
+        "run,tracker,target,sensor,lambda,eps,sigma,d0,time,dt,seed,dim,status,d_end,rate,phases,min_phase_rate,max_rate,steps_checked\n",
+    );
+    let mut rates = Vec::new();
+    for r in results {
+        let line = r?;
+        rates.push(
+            line.split(',')
+                .nth(14)
+                .and_then(|x| x.parse::<f64>().ok())
+                .unwrap_or(f64::NAN),
+        );
+        let _ = writeln!(csv, "{line}");
+    }
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("{}: cannot create", a.out.display()))?;
+    let path = a.out.join("sweep.csv");
+    std::fs::write(&path, csv).with_context(|| format!("{}: cannot write", path.display()))?;
+    let finite: Vec<f64> = rates.iter().copied().filter(|r| r.is_finite()).collect();
+    let summary = serde_json::json!({
+        "schema": 1,
+        "version": env!("CARGO_PKG_VERSION"),
+        "runs": specs.len(),
+        "csv": path.display().to_string(),
+        "parameters": {
+            "tracker": trackers, "target": targets, "sensor": sensors, "lambda": lambdas, "eps": epss,
+            "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": a.time, "dt": a.dt,
+        },
+        "rate": {
+            "min": finite.iter().copied().fold(f64::INFINITY, f64::min),
+            "max": finite.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            "mean": finite.iter().sum::<f64>() / finite.len().max(1) as f64,
+        },
+    });
+    std::fs::write(
+        a.out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?,
+    )?;
+    if a.json {
+        println!("{summary}");
+    } else {
+        println!(
+            "{} runs; wrote {} and summary.json",
+            specs.len(),
+            path.display()
+        );
+    }
+    Ok(Outcome::Ok)
+}
+
+fn summarize<const D: usize>((o, _alpha): (trackability_game::Outcome<D>, Option<f64>)) -> String {
+    let d_end = o.d_end();
+    let t_end = o.samples.last().map_or(0.0, |s| s.t);
+    let rates = o.phase_rates(o.samples.first().map_or(1.0, |s| s.d));
+    let min_phase = rates.iter().copied().fold(f64::INFINITY, f64::min);
+    format!(
+        "{},{},{},{},{},{},{}",
+        if o.captured { "captured" } else { "ok" },
+        num(d_end),
+        num((d_end - o.samples.first().map_or(d_end, |s| s.d)) / t_end),
+        rates.len(),
+        if rates.is_empty() {
+            String::new()
+        } else {
+            num(min_phase)
+        },
+        num(o.max_rate),
+        o.steps_checked
+    )
+}
