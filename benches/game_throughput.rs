@@ -2,6 +2,8 @@
 //! Goal: at least 10^7 steps/s for GreedyTrack against the tangent
 //! adversary on one core (a benchmark figure, not a timed test).
 
+#![allow(missing_docs)] // criterion_group! generates undocumented items
+
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::hint::black_box;
 use trackability::game::reproduce::run_game;
