@@ -11,6 +11,28 @@ pub const REPORT_TOLERANCE: f64 = 1e-12;
 /// allowed error), so that no honest run trips the check.
 pub const ADVERSARY_MARGIN: f64 = 1e-9;
 
+/// A localization error model: how large a report's error may be in a
+/// given true state, and how the error is measured. The plane game's
+/// [`Sensor`] measures Euclidean distances; the obstacle game plugs in the
+/// geometry crate's geodesic distances (path-proportionate error:
+/// `d_g(Q, Q~) <= d_g(P, Q) / lambda`) through the same trait.
+pub trait ErrorModel<const D: usize> {
+    /// The largest allowed error of a report when the tracker is at `p`
+    /// and the target at `q`.
+    fn bound(&self, p: &Vector<D>, q: &Vector<D>) -> f64;
+    /// The error of `report` for a target at `q`.
+    fn error(&self, q: &Vector<D>, report: &Vector<D>) -> f64;
+}
+
+impl<const D: usize> ErrorModel<D> for Sensor {
+    fn bound(&self, p: &Vector<D>, q: &Vector<D>) -> f64 {
+        self.radius((q - p).norm())
+    }
+    fn error(&self, q: &Vector<D>, report: &Vector<D>) -> f64 {
+        (report - q).norm()
+    }
+}
+
 /// The localization model.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Sensor {

@@ -7,7 +7,7 @@
 //! moves from `Q_k` (at most `dt`). Nothing is clipped: a violation stops the
 //! run with an error naming the step and the rule.
 
-use crate::sensor::Sensor;
+use crate::sensor::{ErrorModel, Sensor};
 use crate::target::{Context, Target};
 use crate::tracker::Tracker;
 use crate::Vector;
@@ -230,6 +230,22 @@ impl<const D: usize> Outcome<D> {
 /// The first rule broken, naming the step.
 pub fn play<const D: usize>(
     cfg: &GameConfig,
+    tracker: &mut dyn Tracker<D>,
+    target: &mut dyn Target<D>,
+    p0: Vector<D>,
+    q0: Vector<D>,
+) -> Result<Outcome<D>, RuleViolation> {
+    play_with(cfg, &cfg.sensor, tracker, target, p0, q0)
+}
+
+/// As [`play`], checking reports against any [`ErrorModel`] (the config's
+/// sensor still tells adversaries the bound they aim at).
+///
+/// # Errors
+/// The first rule broken, naming the step.
+pub fn play_with<const D: usize>(
+    cfg: &GameConfig,
+    model: &dyn ErrorModel<D>,
     tracker: &mut dyn Tracker<D>,
     target: &mut dyn Target<D>,
     p0: Vector<D>,
