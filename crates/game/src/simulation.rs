@@ -278,13 +278,14 @@ pub fn play_with<const D: usize>(
             sigma: cfg.sigma,
         };
         let action = target.act(&ctx, &*tracker);
-        let error = (action.report - q).norm();
-        if !cfg.sensor.allows(error - rounding(&action.report, &q), d) {
+        let error = model.error(&q, &action.report);
+        let bound = model.bound(&p, &q);
+        if error - rounding(&action.report, &q) > bound * (1.0 + crate::sensor::REPORT_TOLERANCE) {
             return Err(RuleViolation::SensorBound {
                 step: k,
                 t,
                 error,
-                bound: cfg.sensor.radius(d),
+                bound,
             });
         }
         if force || k % every == 0 {
