@@ -1,0 +1,217 @@
+//! Criterion benches of the geometry crate: domain build and mesh-engine
+//! queries on the public maps (TRACKABILITY_DATA; skipped visibly when
+//! absent), a seeded random-domain series from 1k to 100k vertices, the
+//! visibility engine where it is feasible (up to about 5k vertices), and
+//! one source to many targets against independent queries.
+//!
+//! The comparison with the polyanya crate runs both sides in the same run:
+//! `bash benches/peer-table.sh`.
+#![allow(missing_docs)] // criterion_group! generates undocumented items
+
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::sync::Arc;
+use trackability::geometry::{io, Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
+
+fn data_dir() -> Option<PathBuf> {
+    let dir = std::env::var_os("TRACKABILITY_DATA")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"));
+    if dir.join("poly").is_dir() {
+        Some(dir)
+    } else {
+        eprintln!(
+            "SKIPPED public-map benches: no data at {} (set TRACKABILITY_DATA)",
+            dir.display()
+        );
+        None
+    }
+}
+
+fn points(d: &Domain, n: usize, mut s: u64) -> Vec<Point> {
+    let (lo, hi) = d.bounding_box();
+    let mut out = Vec::new();
+    while out.len() < n {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        let x = (s >> 11) as f64 / (1u64 << 53) as f64;
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        let y = (s >> 11) as f64 / (1u64 << 53) as f64;
+        let p = Point::new(lo.x + x * (hi.x - lo.x), lo.y + y * (hi.y - lo.y));
+        if d.contains(p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+/// A seeded random domain: a square with about `n / 8` disjoint octagons
+/// on a jittered grid.
+fn random_domain(n: usize, seed: u64) -> Domain {
+    let holes = (n / 8).max(1);
+    let side = (holes as f64).sqrt().ceil() as usize;
+    let mut s = seed | 1;
+    let mut rnd = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let size = side as f64 * 10.0;
+    let outer = vec![
+        Point::new(0.0, 0.0),
+        Point::new(size, 0.0),
+        Point::new(size, size),
+        Point::new(0.0, size),
+    ];
+    let mut hs = Vec::new();
+    for k in 0..holes {
+        let (i, j) = (k % side, k / side);
+        let c = Point::new(
+            i as f64 * 10.0 + 5.0 + rnd() - 0.5,
+            j as f64 * 10.0 + 5.0 + rnd() - 0.5,
+        );
+        let r = 1.5 + rnd() * 2.0;
+        hs.push(
+            (0..8)
+                .map(|m| {
+                    let a = m as f64 / 8.0 * std::f64::consts::TAU + rnd() * 0.3;
+                    Point::new(c.x + r * a.cos(), c.y + r * a.sin())
+                })
+                .collect(),
+        );
+    }
+    Domain::new(outer, hs).expect("disjoint octagons")
+}
+
+fn public_maps(c: &mut Criterion) {
+    let Some(dir) = data_dir() else { return };
+    let maps = [
+        "arena",
+        "brc202d",
+        "AR0602SR",
+        "CatwalkAlley",
+        "aurora",
+        "Berlin_0_1024",
+        "300",
+        "900",
+        "3000",
+        "6000",
+    ];
+    let mut build = c.benchmark_group("build_poly");
+    build.sampling_mode(SamplingMode::Flat).sample_size(10);
+    for m in maps {
+        let text =
+            std::fs::read_to_string(dir.join(format!("poly/{m}.poly"))).expect("map readable");
+        build.bench_with_input(BenchmarkId::from_parameter(m), &text, |b, t| {
+            b.iter(|| black_box(io::parse_domain(t, io::Format::Poly).expect("valid")))
+        });
+    }
+    build.finish();
+    let mut query = c.benchmark_group("mesh_query_poly");
+    query.sample_size(10);
+    for m in maps {
+        let d = Arc::new(io::load_domain(dir.join(format!("poly/{m}.poly"))).expect("valid"));
+        let e = MeshEngine::new(d.clone());
+        let pts = points(&d, 100, 11);
+        // Checked once, outside the timed loop.
+        assert!(e.distance(pts[0], pts[1]).expect("free points").is_some());
+        query.bench_with_input(BenchmarkId::from_parameter(m), &pts, |b, pts| {
+            b.iter(|| {
+                for q in pts.chunks(2) {
+                    black_box(e.distance(q[0], q[1]).ok());
+                }
+            })
+        });
+    }
+    query.finish();
+    let scen = dir.join("mesh/v3-scene_mp_2p_01.mesh");
+    if let (Ok(d), Ok(text)) = (
+        io::load_domain(&scen),
+        std::fs::read_to_string(dir.join("mesh/v3-scene_mp_2p_01.mesh.scen")),
+    ) {
+        let e = MeshEngine::new(Arc::new(d));
+        let qs = io::scenario::parse_scen(&text).expect("scen");
+        c.bench_function("mesh_query_scene_mp_2p_01_first_200", |b| {
+            b.iter(|| {
+                for q in &qs[..200] {
+                    black_box(e.distance(q.from, q.to).ok());
+                }
+            })
+        });
+    }
+}
+
+fn visibility(c: &mut Criterion) {
+    let Some(dir) = data_dir() else { return };
+    let mut g = c.benchmark_group("visibility_engine");
+    g.sampling_mode(SamplingMode::Flat).sample_size(10);
+    for m in ["arena", "Denver_2_256", "brc202d", "AR0602SR", "300"] {
+        let d = Arc::new(io::load_domain(dir.join(format!("poly/{m}.poly"))).expect("valid"));
+        g.bench_with_input(BenchmarkId::new("build", m), &d, |b, d| {
+            b.iter(|| black_box(VisibilityEngine::new(d.clone())))
+        });
+        let e = VisibilityEngine::new(d.clone());
+        let pts = points(&d, 100, 13);
+        g.bench_with_input(BenchmarkId::new("query", m), &pts, |b, pts| {
+            b.iter(|| {
+                for q in pts.chunks(2) {
+                    black_box(e.distance(q[0], q[1]).ok());
+                }
+            })
+        });
+    }
+    g.finish();
+}
+
+fn random_series(c: &mut Criterion) {
+    let mut g = c.benchmark_group("random_domain_build");
+    g.sampling_mode(SamplingMode::Flat).sample_size(10);
+    for n in [1_000, 3_000, 10_000, 30_000, 100_000] {
+        let d = random_domain(n, 5);
+        let polys = d.polygons().to_vec();
+        g.bench_with_input(BenchmarkId::from_parameter(n), &polys, |b, p| {
+            b.iter(|| black_box(Domain::from_polygons(p.clone()).expect("valid")))
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("visibility_graph_build_random");
+    g.sampling_mode(SamplingMode::Flat).sample_size(10);
+    for n in [500, 1_000, 2_000, 5_000] {
+        let d = Arc::new(random_domain(n, 6));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &d, |b, d| {
+            b.iter(|| black_box(VisibilityEngine::new(d.clone())))
+        });
+    }
+    g.finish();
+}
+
+fn one_to_many(c: &mut Criterion) {
+    let d = Arc::new(random_domain(10_000, 7));
+    let e = MeshEngine::new(d.clone());
+    let pts = points(&d, 201, 17);
+    let (src, targets) = (pts[0], &pts[1..]);
+    let many = e.distances_from(src, targets).expect("free");
+    let single = e.distance(src, targets[0]).expect("free");
+    assert!((many[0].unwrap_or(0.0) - single.unwrap_or(0.0)).abs() < 1e-9);
+    let mut g = c.benchmark_group("one_source_200_targets");
+    g.sample_size(10);
+    g.bench_function("distances_from", |b| {
+        b.iter(|| black_box(e.distances_from(src, targets).ok()))
+    });
+    g.bench_function("independent_queries", |b| {
+        b.iter(|| {
+            for t in targets {
+                black_box(e.distance(src, *t).ok());
+            }
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, public_maps, visibility, random_series, one_to_many);
+criterion_main!(benches);

@@ -1,0 +1,60 @@
+//! Our side of the benchmark table: the mesh engine (or `--engine
+//! visibility`) on a domain file, answering the queries of a CSV
+//! `sx,sy,tx,ty`. Prints one JSON object like the peer's: build time (file
+//! parsing excluded), mean query time, peak memory and the lengths.
+//!
+//! `cargo run --release --example bench_side -- MAP QUERIES.csv [ROUNDS] [--engine visibility]`
+
+use std::sync::Arc;
+use std::time::Instant;
+use trackability::geometry::io::{self, scenario};
+use trackability::geometry::{MeshEngine, ShortestPathEngine, VisibilityEngine};
+
+fn peak_kib() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1).and_then(|v| v.parse().ok()))
+        })
+        .unwrap_or(0)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let (map, queries) = (args.get(1).ok_or("MAP")?, args.get(2).ok_or("QUERIES")?);
+    let rounds: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(3);
+    let visibility = args.iter().any(|a| a == "visibility");
+    let qs = scenario::parse_queries_csv(&std::fs::read_to_string(queries)?)?;
+    let path = std::path::Path::new(map);
+    let format = io::Format::from_path(path).ok_or("unknown format")?;
+    let text = std::fs::read_to_string(path)?;
+    // Build = validation, triangulation, classification (and the visibility graph).
+    let t0 = Instant::now();
+    let domain = Arc::new(io::parse_domain(&text, format)?);
+    let engine: Box<dyn ShortestPathEngine> = if visibility {
+        Box::new(VisibilityEngine::new(domain))
+    } else {
+        Box::new(MeshEngine::new(domain))
+    };
+    let build = t0.elapsed().as_secs_f64();
+    let mut lengths: Vec<Option<f64>> = Vec::new();
+    let t1 = Instant::now();
+    for _ in 0..rounds {
+        lengths = qs
+            .iter()
+            .map(|q| engine.distance(q.from, q.to).ok().flatten())
+            .collect();
+    }
+    let per_query = t1.elapsed().as_secs_f64() / (rounds * qs.len().max(1)) as f64;
+    let doc = serde_json::json!({
+        "side": if visibility { "trackability visibility" } else { "trackability mesh" },
+        "build_s": build,
+        "query_s": per_query,
+        "peak_kib": peak_kib(),
+        "lengths": lengths,
+    });
+    println!("{doc}");
+    Ok(())
+}

@@ -1,0 +1,158 @@
+//! The benchmark table against the `polyanya` crate: for every public map
+//! (TRACKABILITY_DATA), the same seeded queries are answered by our mesh
+//! engine and by polyanya 0.18, each in its own process, alternately, and
+//! the best of the alternations is kept. Prints a markdown table.
+//!
+//! Run through `bash benches/peer-table.sh` (it builds both sides first).
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use trackability::geometry::{io, Domain, Point};
+
+const MAPS: &[&str] = &[
+    "poly/arena.poly",
+    "poly/brc202d.poly",
+    "poly/AR0602SR.poly",
+    "poly/CatwalkAlley.poly",
+    "poly/aurora.poly",
+    "poly/Berlin_0_1024.poly",
+    "poly/Denver_2_256.poly",
+    "poly/300.poly",
+    "poly/900.poly",
+    "poly/3000.poly",
+    "poly/6000.poly",
+    "mesh/v3-scene_mp_2p_01.mesh",
+];
+
+fn free_points(d: &Domain, n: usize, mut s: u64) -> Vec<Point> {
+    let (lo, hi) = d.bounding_box();
+    let mut out = Vec::new();
+    while out.len() < n {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        let x = (s >> 11) as f64 / (1u64 << 53) as f64;
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        let y = (s >> 11) as f64 / (1u64 << 53) as f64;
+        // Integer-and-a-half grid points, exactly representable in f32 too.
+        let p = Point::new(
+            ((lo.x + x * (hi.x - lo.x)) * 4.0).floor() / 4.0 + 0.125,
+            ((lo.y + y * (hi.y - lo.y)) * 4.0).floor() / 4.0 + 0.125,
+        );
+        if d.contains(p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+fn run(bin: &Path, args: &[&str]) -> Option<serde_json::Value> {
+    let out = Command::new(bin).args(args).output().ok()?;
+    if !out.status.success() {
+        eprintln!(
+            "{} failed: {}",
+            bin.display(),
+            String::from_utf8_lossy(&out.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        );
+        return None;
+    }
+    serde_json::from_slice(&out.stdout).ok()
+}
+
+fn main() {
+    let data = std::env::var_os("TRACKABILITY_DATA")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from("../shared/data"));
+    let ours = PathBuf::from("target/release/examples/bench_side");
+    let peer = PathBuf::from("benches/peers/polyanya/target/release/polyanya-peer");
+    let queries: usize = std::env::var("PEER_QUERIES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(200);
+    let alternations = 3;
+    println!("| map | vertices | build ours/theirs | query ours/theirs | ours per query | theirs per query | peak MiB ours / theirs | max rel. length diff | disagreements |");
+    println!("|---|---|---|---|---|---|---|---|---|");
+    for map in MAPS {
+        let path = data.join(map);
+        let Ok(domain) = io::load_domain(&path) else {
+            eprintln!(
+                "SKIPPED {map}: not found or not loadable under {}",
+                data.display()
+            );
+            continue;
+        };
+        let pts = free_points(&domain, 2 * queries, 0x5eed_0001);
+        let mut csv = String::from("sx,sy,tx,ty\n");
+        for q in pts.chunks(2) {
+            csv.push_str(&format!("{},{},{},{}\n", q[0].x, q[0].y, q[1].x, q[1].y));
+        }
+        let qfile = std::env::temp_dir().join("trackability-peer-queries.csv");
+        std::fs::write(&qfile, csv).expect("temp file writable");
+        let (p, q) = (path.to_str().unwrap_or(""), qfile.to_str().unwrap_or(""));
+        let (mut best_o, mut best_t): (Option<serde_json::Value>, Option<serde_json::Value>) =
+            (None, None);
+        let better = |a: &Option<serde_json::Value>, b: &serde_json::Value| {
+            a.as_ref()
+                .is_none_or(|a| a["query_s"].as_f64() > b["query_s"].as_f64())
+        };
+        for _ in 0..alternations {
+            if let Some(o) = run(&ours, &[p, q, "3"]) {
+                if better(&best_o, &o) {
+                    best_o = Some(o);
+                }
+            }
+            if let Some(t) = run(&peer, &[p, q, "3"]) {
+                if better(&best_t, &t) {
+                    best_t = Some(t);
+                }
+            }
+        }
+        let (Some(o), Some(t)) = (best_o, best_t) else {
+            println!(
+                "| {map} | {} | - | - | - | - | - | - | a side failed |",
+                domain.num_vertices()
+            );
+            continue;
+        };
+        let (lo, lt) = (
+            o["lengths"].as_array().cloned().unwrap_or_default(),
+            t["lengths"].as_array().cloned().unwrap_or_default(),
+        );
+        let mut max_rel = 0.0f64;
+        let mut disagree = 0;
+        for (a, b) in lo.iter().zip(&lt) {
+            match (a.as_f64(), b.as_f64()) {
+                (Some(a), Some(b)) => {
+                    let r = (a - b).abs() / a.max(1e-9);
+                    if r > 1e-4 {
+                        disagree += 1;
+                    } else {
+                        max_rel = max_rel.max(r);
+                    }
+                }
+                (None, None) => {}
+                _ => disagree += 1,
+            }
+        }
+        let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+        let build_ratio = if map.ends_with(".mesh") {
+            "(loaded)".to_string()
+        } else {
+            format!("{:.2}", f(&o, "build_s") / f(&t, "build_s"))
+        };
+        println!(
+            "| {map} | {} | {build_ratio} | {:.2} | {:.1} us | {:.1} us | {:.1} / {:.1} | {max_rel:.1e} | {disagree} |",
+            domain.num_vertices(),
+            f(&o, "query_s") / f(&t, "query_s"),
+            f(&o, "query_s") * 1e6,
+            f(&t, "query_s") * 1e6,
+            f(&o, "peak_kib") / 1024.0,
+            f(&t, "peak_kib") / 1024.0,
+        );
+    }
+}
