@@ -7,6 +7,7 @@
 
 mod commands;
 mod format;
+mod pictures;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -31,6 +32,8 @@ enum Command {
     Demo(commands::demo::DemoArgs),
     /// One game of tracker against target: trajectory.csv and summary.json.
     Play(Box<commands::play::PlayArgs>),
+    /// Draw a domain (triangulation, visibility graph, query paths) as SVG.
+    Render(commands::render::RenderArgs),
     /// Many games: the options of `play` as comma-separated lists, run in
     /// parallel; one CSV row per run.
     Sweep(commands::sweep::SweepArgs),
@@ -55,6 +58,7 @@ fn main() -> ExitCode {
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Play(a) => commands::play::run(*a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Render(a) => commands::render::run(a),
     };
     match result {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

@@ -4,6 +4,7 @@ pub(crate) mod demo;
 pub(crate) mod distances;
 pub(crate) mod path;
 pub(crate) mod play;
+pub(crate) mod render;
 pub(crate) mod reproduce;
 pub(crate) mod sweep;
 

@@ -64,7 +64,7 @@ pub(crate) struct PlayArgs {
     /// Print only the summary JSON on stdout.
     #[arg(long)]
     json: bool,
-    /// Also write a self-contained HTML replay (not available yet: issue 6).
+    /// Also write replay.html: a self-contained replay of the game.
     #[arg(long)]
     html: bool,
 }
@@ -72,9 +72,6 @@ pub(crate) struct PlayArgs {
 pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     if a.domain.is_some() || a.fixture.is_some() {
         bail!("the obstacle game (--domain, --fixture) is not implemented yet (issue 4); omit them for the plane game");
-    }
-    if a.html {
-        bail!("--html is not implemented yet (issue 6)");
     }
     let sensor = make_sensor(&a.sensor, a.lambda, a.eps)?;
     if !tracker::TRACKERS.contains(&a.tracker.as_str()) {
@@ -284,6 +281,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
     let path = a.out.join("summary.json");
     std::fs::write(&path, serde_json::to_string_pretty(&summary)?)
         .with_context(|| format!("{}: cannot write", path.display()))?;
+    write_pictures(a, cfg, &o, alpha_played)?;
     if a.json {
         println!("{summary}");
     } else {
@@ -302,4 +300,86 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         );
     }
     Ok(Outcome::Ok)
+}
+
+/// game.svg (trajectories, reports, error disks), distance.svg (D(t) with
+/// the bounds that apply) and, with --html, replay.html.
+fn write_pictures<const D: usize>(
+    a: &PlayArgs,
+    cfg: &GameConfig,
+    o: &trackability_game::Outcome<D>,
+    alpha: Option<f64>,
+) -> Result<()> {
+    use crate::pictures::{html, plots, svg};
+    use trackability_geometry::Point;
+    let pt = |v: &Vector<D>| Point::new(v[0], v[1]);
+    let ps: Vec<Point> = o.samples.iter().map(|s| pt(&s.p)).collect();
+    let qs: Vec<Point> = o.samples.iter().map(|s| pt(&s.q)).collect();
+    let os: Vec<Point> = o.samples.iter().map(|s| pt(&s.o)).collect();
+    let radii: Vec<f64> = o.samples.iter().map(|s| cfg.sensor.radius(s.d)).collect();
+    let title = format!(
+        "{} vs {}, {} sensor{}",
+        a.tracker,
+        a.target,
+        cfg.sensor.name(),
+        cfg.sensor
+            .lambda()
+            .map_or(String::new(), |l| format!(", lambda {l}"))
+    );
+    let game = svg::game_svg(&ps, &qs, &os, &radii, &title);
+    std::fs::write(a.out.join("game.svg"), game).context("cannot write game.svg")?;
+    let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
+    let mut series = vec![plots::Series {
+        label: "D(t) measured".into(),
+        points: o.samples.iter().map(|s| (s.t, s.d)).collect(),
+        color: plotters::style::RGBColor(31, 95, 191),
+        markers: false,
+    }];
+    if let Sensor::Relative { lambda } = cfg.sensor {
+        let up = bounds::greedy_rate(lambda);
+        series.push(plots::Series {
+            label: format!("D0 + t (1 - sqrt(1 - 1/lambda^2)): GreedyTrack's upper bound"),
+            points: vec![(0.0, cfg.d0), (t_end, cfg.d0 + up * t_end)],
+            color: plotters::style::RGBColor(208, 2, 27),
+            markers: false,
+        });
+        if let Some(al) = alpha.filter(|_| a.target == "phase") {
+            let low = bounds::phase_rate(lambda, al, cfg.sigma);
+            series.push(plots::Series {
+                label: format!("D0 + t * per-phase lower bound (alpha {al:.3})"),
+                points: vec![(0.0, cfg.d0), (t_end, cfg.d0 + low * t_end)],
+                color: plotters::style::RGBColor(42, 122, 42),
+                markers: false,
+            });
+        }
+    }
+    if !o.phase_ends.is_empty() {
+        series.push(plots::Series {
+            label: "phase ends".into(),
+            points: o.phase_ends.clone(),
+            color: plotters::style::RGBColor(245, 166, 35),
+            markers: true,
+        });
+    }
+    let plot = plots::linear(&format!("D(t): {title}"), "t", "D(t)", &series)
+        .map_err(|e| anyhow!("plot: {e}"))?;
+    std::fs::write(a.out.join("distance.svg"), plot).context("cannot write distance.svg")?;
+    if a.html {
+        let frames: Vec<html::Frame> = o
+            .samples
+            .iter()
+            .zip(&radii)
+            .map(|(s, &r)| html::Frame {
+                t: s.t,
+                p: [s.p[0], s.p[1]],
+                q: [s.q[0], s.q[1]],
+                o: [s.o[0], s.o[1]],
+                d: s.d,
+                radius: r,
+            })
+            .collect();
+        let page = html::replay(&title, &frames, &[], 5000);
+        std::fs::write(a.out.join("replay.html"), page).context("cannot write replay.html")?;
+    }
+    Ok(())
 }

@@ -107,10 +107,135 @@ fn write_out(dir: &PathBuf, report: &Report) -> Result<()> {
         let path = runs.join(format!("{}.csv", run.label));
         std::fs::write(&path, s).with_context(|| format!("{}: cannot write", path.display()))?;
     }
+    write_pictures(dir, report)?;
     let rows: Vec<serde_json::Value> = report.rows.iter().map(|r| r.to_json()).collect();
     let doc = serde_json::json!({"schema": 1, "rows": rows});
     let path = dir.join("rows.json");
     std::fs::write(&path, serde_json::to_string_pretty(&doc)?)
         .with_context(|| format!("{}: cannot write", path.display()))?;
+    Ok(())
+}
+
+/// rates_vs_lambda.svg (T1 and T2 measured against both bounds, log-log),
+/// sigma_vs_lambda.svg (sigma* and sigma_low), and the T2 greedy run at
+/// lambda 2 as game.svg and replay.html.
+fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
+    use crate::pictures::{html, plots, svg};
+    use plotters::style::RGBColor;
+    use trackability_game::bounds;
+    let pick = |id: &str, tracker: &str, target: &str| -> Vec<(f64, f64)> {
+        report
+            .rows
+            .iter()
+            .filter(|r| r.id == id && r.tracker == tracker && r.target == target)
+            .filter_map(|r| r.lambda.map(|l| (l, r.measured)))
+            .collect()
+    };
+    let ls: Vec<f64> = (0..60)
+        .map(|i| 1.5 * (16.0f64 / 1.5).powf(i as f64 / 59.0))
+        .collect();
+    let series = vec![
+        plots::Series {
+            label: "T1 measured (greedy vs tangent)".into(),
+            points: pick("T1", "greedy", "tangent"),
+            color: RGBColor(208, 2, 27),
+            markers: true,
+        },
+        plots::Series {
+            label: "upper bound 1 - sqrt(1 - 1/lambda^2)".into(),
+            points: ls.iter().map(|&l| (l, bounds::greedy_rate(l))).collect(),
+            color: RGBColor(208, 2, 27),
+            markers: false,
+        },
+        plots::Series {
+            label: "T2 measured (phase vs greedy)".into(),
+            points: pick("T2", "greedy", "phase"),
+            color: RGBColor(31, 95, 191),
+            markers: true,
+        },
+        plots::Series {
+            label: "lower bound, alpha_max(lambda)".into(),
+            points: ls
+                .iter()
+                .filter(|&&l| l >= 2.0)
+                .map(|&l| (l, bounds::phase_rate(l, bounds::alpha_max(l, 1.0), 1.0)))
+                .collect(),
+            color: RGBColor(31, 95, 191),
+            markers: false,
+        },
+    ];
+    let plot = plots::log_log(
+        "Rate of distance growth against lambda (plane)",
+        "lambda",
+        "rate dD/dt",
+        &series,
+    )
+    .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+    std::fs::write(dir.join("rates_vs_lambda.svg"), plot)
+        .context("cannot write rates_vs_lambda.svg")?;
+    let ls: Vec<f64> = (0..80)
+        .map(|i| 1.2 + (20.0 - 1.2) * i as f64 / 79.0)
+        .collect();
+    let series = vec![
+        plots::Series {
+            label: "sigma* = (1 - 1/lambda^2)^(-1/2): greedy keeps D <= D0".into(),
+            points: ls.iter().map(|&l| (l, bounds::sigma_star(l))).collect(),
+            color: RGBColor(208, 2, 27),
+            markers: false,
+        },
+        plots::Series {
+            label: "sigma_low (alpha 0.68): the target keeps D >= D0".into(),
+            points: ls
+                .iter()
+                .filter(|&&l| l >= 2.0)
+                .map(|&l| (l, bounds::sigma_low(l, 0.68)))
+                .collect(),
+            color: RGBColor(31, 95, 191),
+            markers: false,
+        },
+    ];
+    let plot = plots::linear("Tracker speed against lambda", "lambda", "sigma", &series)
+        .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+    std::fs::write(dir.join("sigma_vs_lambda.svg"), plot)
+        .context("cannot write sigma_vs_lambda.svg")?;
+    if let Some(run) = report
+        .runs
+        .iter()
+        .find(|r| r.label == "T2-phase-greedy-lambda2")
+    {
+        use trackability_geometry::Point;
+        let (ps, qs, os): (Vec<Point>, Vec<Point>, Vec<Point>) = (
+            run.rows.iter().map(|r| Point::new(r[1], r[2])).collect(),
+            run.rows.iter().map(|r| Point::new(r[3], r[4])).collect(),
+            run.rows.iter().map(|r| Point::new(r[5], r[6])).collect(),
+        );
+        let radii: Vec<f64> = run.rows.iter().map(|r| r[7] / 2.0).collect();
+        std::fs::write(
+            dir.join("game.svg"),
+            svg::game_svg(
+                &ps,
+                &qs,
+                &os,
+                &radii,
+                "T2: phase target vs greedy, lambda 2",
+            ),
+        )?;
+        let frames: Vec<html::Frame> = run
+            .rows
+            .iter()
+            .map(|r| html::Frame {
+                t: r[0],
+                p: [r[1], r[2]],
+                q: [r[3], r[4]],
+                o: [r[5], r[6]],
+                d: r[7],
+                radius: r[7] / 2.0,
+            })
+            .collect();
+        std::fs::write(
+            dir.join("replay.html"),
+            html::replay("T2: phase target vs greedy, lambda 2", &frames, &[], 5000),
+        )?;
+    }
     Ok(())
 }
