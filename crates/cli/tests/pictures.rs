@@ -126,29 +126,172 @@ fn play_and_reproduce_write_svg_pictures() {
     assert!(r.join("replay.html").is_file());
 }
 
-fn chromium() -> Option<String> {
-    for c in ["chromium", "chromium-browser", "google-chrome"] {
-        if let Ok(o) = Command::new("which").arg(c).output() {
-            if o.status.success() {
-                return Some(String::from_utf8_lossy(&o.stdout).trim().to_string());
-            }
+fn which(cmd: &str) -> Option<String> {
+    let o = Command::new("which").arg(cmd).output().ok()?;
+    o.status
+        .success()
+        .then(|| String::from_utf8_lossy(&o.stdout).trim().to_string())
+}
+
+/// A minimal HTTP/1.1 exchange with the local WebDriver (no dependency).
+fn http(
+    port: u16,
+    method: &str,
+    path: &str,
+    body: Option<&serde_json::Value>,
+) -> serde_json::Value {
+    use std::io::{Read, Write};
+    let mut s = std::net::TcpStream::connect(("127.0.0.1", port)).expect("chromedriver listens");
+    let body = body.map(|b| b.to_string()).unwrap_or_default();
+    write!(
+        s,
+        "{method} {path} HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}",
+        body.len()
+    )
+    .unwrap();
+    s.set_read_timeout(Some(std::time::Duration::from_secs(60)))
+        .unwrap();
+    // Read the head, then exactly Content-Length bytes (the driver may keep the connection open).
+    let mut resp = Vec::new();
+    let mut buf = [0u8; 4096];
+    let (head_end, length) = loop {
+        let n = s.read(&mut buf).expect("WebDriver replies");
+        assert!(n > 0, "WebDriver closed the connection");
+        resp.extend_from_slice(&buf[..n]);
+        if let Some(i) = resp.windows(4).position(|w| w == b"\r\n\r\n") {
+            let head = String::from_utf8_lossy(&resp[..i]).to_ascii_lowercase();
+            let len = head
+                .lines()
+                .find_map(|l| {
+                    l.strip_prefix("content-length:")
+                        .map(|v| v.trim().parse::<usize>().unwrap_or(0))
+                })
+                .unwrap_or(0);
+            break (i + 4, len);
         }
+    };
+    while resp.len() < head_end + length {
+        let n = s.read(&mut buf).expect("WebDriver body");
+        if n == 0 {
+            break;
+        }
+        resp.extend_from_slice(&buf[..n]);
     }
-    None
+    let text = String::from_utf8_lossy(&resp[head_end..]).into_owned();
+    let json = if text.trim().is_empty() {
+        "{}"
+    } else {
+        text.as_str()
+    };
+    serde_json::from_str(json)
+        .unwrap_or_else(|e| panic!("bad WebDriver reply to {path}: {e}: {text}"))
+}
+
+/// Drives replay.html in headless Chromium through WebDriver: presses the
+/// right-arrow key on the slider `presses` times, reads the shown D and
+/// takes a screenshot.
+fn drive_replay(
+    driver: &str,
+    browser: &str,
+    page: &Path,
+    presses: usize,
+    shot: &Path,
+) -> (String, String) {
+    let port = std::net::TcpListener::bind("127.0.0.1:0")
+        .unwrap()
+        .local_addr()
+        .unwrap()
+        .port();
+    let mut child = Command::new(driver)
+        .arg(format!("--port={port}"))
+        .spawn()
+        .expect("chromedriver starts");
+    let mut ready = false;
+    for _ in 0..100 {
+        if std::net::TcpStream::connect(("127.0.0.1", port)).is_ok() {
+            ready = true;
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+    assert!(ready, "chromedriver did not start");
+    let caps = serde_json::json!({"capabilities": {"alwaysMatch": {"browserName": "chrome", "goog:chromeOptions": {
+        "binary": browser,
+        "args": ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync", "--window-size=800,700"]}}}});
+    let session = http(port, "POST", "/session", Some(&caps));
+    let id = session["value"]["sessionId"]
+        .as_str()
+        .unwrap_or_else(|| panic!("no session: {session}"))
+        .to_string();
+    let url = format!("file://{}", page.display());
+    http(
+        port,
+        "POST",
+        &format!("/session/{id}/url"),
+        Some(&serde_json::json!({"url": url})),
+    );
+    let find = |css: &str| {
+        let r = http(
+            port,
+            "POST",
+            &format!("/session/{id}/element"),
+            Some(&serde_json::json!({"using": "css selector", "value": css})),
+        );
+        r["value"]
+            .as_object()
+            .and_then(|o| o.values().next())
+            .and_then(|v| v.as_str())
+            .unwrap_or_else(|| panic!("no {css}: {r}"))
+            .to_string()
+    };
+    let slider = find("#slider");
+    let keys: String = std::iter::repeat_n('\u{E014}', presses).collect();
+    http(
+        port,
+        "POST",
+        &format!("/session/{id}/element/{slider}/value"),
+        Some(&serde_json::json!({"text": keys})),
+    );
+    let dval = find("#dval");
+    let shown = http(
+        port,
+        "GET",
+        &format!("/session/{id}/element/{dval}/text"),
+        None,
+    )["value"]
+        .as_str()
+        .unwrap_or("")
+        .to_string();
+    let value = http(
+        port,
+        "GET",
+        &format!("/session/{id}/element/{slider}/property/value"),
+        None,
+    )["value"]
+        .as_str()
+        .unwrap_or("")
+        .to_string();
+    let png = http(port, "GET", &format!("/session/{id}/screenshot"), None)["value"]
+        .as_str()
+        .unwrap_or("")
+        .to_string();
+    std::fs::write(shot, png.as_bytes()).unwrap();
+    http(port, "DELETE", &format!("/session/{id}"), None);
+    let _ = child.kill();
+    let _ = child.wait();
+    (shown, value)
 }
 
 #[test]
 fn html_replay_shows_the_trajectory_distance_in_a_real_browser() {
-    let Some(browser) = chromium() else {
+    let (Some(browser), Some(driver)) = (which("chromium"), which("chromedriver")) else {
         if std::env::var("CI").as_deref() == Ok("true") {
-            panic!("no Chromium under CI=true: .ci/run must install it");
+            panic!("no Chromium/ChromeDriver under CI=true: .ci/run must install chromium and chromium-driver");
         }
-        println!(
-            "SKIPPED html_replay browser test: no chromium installed (apt-get install chromium)"
-        );
-        eprintln!(
-            "SKIPPED html_replay browser test: no chromium installed (apt-get install chromium)"
-        );
+        let msg = "SKIPPED html_replay browser test: chromium and chromedriver not installed (apt-get install chromium chromium-driver)";
+        println!("{msg}");
+        eprintln!("{msg}");
         return;
     };
     let dir = tempfile::tempdir().unwrap();
@@ -173,71 +316,27 @@ fn html_replay_shows_the_trajectory_distance_in_a_real_browser() {
         .output()
         .unwrap();
     assert!(o.status.success());
-    // The trajectory row at t = 3.
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
-    let row = csv
+    let rows: Vec<Vec<f64>> = csv
         .lines()
-        .find(|l| {
-            l.starts_with("3.0,") || l.starts_with("3.0000000000000004,") || l.starts_with("2.99")
-        })
-        .map(|l| l.to_string());
-    let expected: f64 = {
-        let rows: Vec<Vec<f64>> = csv
-            .lines()
-            .skip(1)
-            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
-            .collect();
-        let r = rows.iter().filter(|r| r[0] <= 3.0).next_back().unwrap();
-        r[7]
-    };
-    let _ = row;
-    let page = out.join("replay.html");
-    let url = format!("file://{}#t=3", page.display());
-    let profile = dir.path().join("profile");
-    let shot = dir.path().join("shot.png");
-    let flags = [
-        "--headless",
-        "--no-sandbox",
-        "--disable-gpu",
-        "--disable-quic",
-        "--no-first-run",
-        "--disable-background-networking",
-        "--disable-component-update",
-        "--disable-sync",
-        "--virtual-time-budget=3000",
-    ];
-    let user = format!("--user-data-dir={}", profile.display());
-    let o = Command::new(&browser)
-        .args(flags)
-        .arg(&user)
-        .arg("--dump-dom")
-        .arg(&url)
-        .output()
-        .unwrap();
-    let dom = String::from_utf8_lossy(&o.stdout);
-    let shown = dom
-        .split(r#"<span id="dval">"#)
-        .nth(1)
-        .and_then(|s| s.split("</span>").next())
-        .unwrap_or_else(|| panic!("no D shown; stderr: {}", String::from_utf8_lossy(&o.stderr)));
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    // 300 presses of the right-arrow key move the slider to frame 300 (t = 3).
+    let shot = dir.path().join("shot.b64");
+    let (shown, value) = drive_replay(&driver, &browser, &out.join("replay.html"), 300, &shot);
+    assert_eq!(value, "300", "the slider moved");
     let shown: f64 = shown
         .trim()
         .parse()
         .unwrap_or_else(|_| panic!("D shown is not a number: {shown:?}"));
-    assert_eq!(shown, expected, "the page shows D(3) from the trajectory");
-    let slider_value = dom.split(r#"id="slider""#).nth(1).unwrap_or("");
-    assert!(slider_value.contains("max="), "the slider is there");
-    let o = Command::new(&browser)
-        .args(flags)
-        .arg(&user)
-        .arg(format!("--screenshot={}", shot.display()))
-        .arg("--window-size=800,700")
-        .arg(&url)
-        .output()
-        .unwrap();
+    assert_eq!(
+        shown, rows[300][7],
+        "the page shows D at t = {} from the trajectory",
+        rows[300][0]
+    );
     assert!(
-        shot.is_file() && std::fs::metadata(&shot).unwrap().len() > 1000,
-        "screenshot: {}",
-        String::from_utf8_lossy(&o.stderr)
+        std::fs::metadata(&shot).unwrap().len() > 1000,
+        "screenshot taken"
     );
 }
