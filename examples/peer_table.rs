@@ -70,6 +70,7 @@ fn main() {
         .unwrap_or_else(|| PathBuf::from("../shared/data"));
     let ours = PathBuf::from("target/release/examples/bench_side");
     let peer = PathBuf::from("benches/peers/polyanya/target/release/polyanya-peer");
+    let only = std::env::var("PEER_ONLY").ok();
     let queries: usize = std::env::var("PEER_QUERIES")
         .ok()
         .and_then(|s| s.parse().ok())
@@ -77,7 +78,10 @@ fn main() {
     let alternations = 3;
     println!("| map | vertices | build ours/theirs | query ours/theirs | ours per query | theirs per query | peak MiB ours / theirs | max rel. length diff | disagreements |");
     println!("|---|---|---|---|---|---|---|---|---|");
-    for map in MAPS {
+    for map in MAPS
+        .iter()
+        .filter(|m| only.as_deref().is_none_or(|o| m.contains(o)))
+    {
         let path = data.join(map);
         let Ok(domain) = io::load_domain(&path) else {
             eprintln!(
@@ -125,7 +129,7 @@ fn main() {
         );
         let mut max_rel = 0.0f64;
         let mut disagree = 0;
-        for (a, b) in lo.iter().zip(&lt) {
+        for (i, (a, b)) in lo.iter().zip(&lt).enumerate() {
             match (a.as_f64(), b.as_f64()) {
                 (Some(a), Some(b)) => {
                     let r = (a - b).abs() / a.max(1e-9);
@@ -137,6 +141,18 @@ fn main() {
                 }
                 (None, None) => {}
                 _ => disagree += 1,
+            }
+            if std::env::var_os("PEER_VERBOSE").is_some()
+                && (a
+                    .as_f64()
+                    .zip(b.as_f64())
+                    .is_none_or(|(a, b)| (a - b).abs() / a.max(1e-9) > 1e-4))
+            {
+                let q = &pts[2 * i..2 * i + 2];
+                eprintln!(
+                    "disagreement on {map}: query {i} ({}, {}) -> ({}, {}): ours {a} theirs {b}",
+                    q[0].x, q[0].y, q[1].x, q[1].y
+                );
             }
         }
         let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);

@@ -170,3 +170,53 @@ fn large_poly_maps_load_and_answer_seeded_queries() {
         }
     }
 }
+
+/// The three benchmark queries on brc202d where our mesh engine and the
+/// polyanya crate disagree (`bash benches/peer-table.sh`, 100 queries) all
+/// pass through a pinch point, which our polygonal domains let paths
+/// cross and polyanya does not. With pinch points closed our lengths are
+/// polyanya's (recorded from its run) to its f32 precision.
+#[test]
+fn brc202d_disagreements_with_polyanya_are_pinch_points() {
+    use trackability::geometry::{PinchPoints, PolygonWithHoles};
+    let Some(dir) = common::data_dir("brc202d_pinch_points") else {
+        return;
+    };
+    let open = Arc::new(io::load_domain(dir.join("poly/brc202d.poly")).expect("loads"));
+    let polys: Vec<PolygonWithHoles> = open.polygons().to_vec();
+    let closed = Arc::new(Domain::from_polygons_with(polys, PinchPoints::Closed).expect("valid"));
+    let (mo, mc) = (
+        MeshEngine::new(open.clone()),
+        MeshEngine::new(closed.clone()),
+    );
+    let vc = VisibilityEngine::new(closed.clone());
+    let t = open.triangulation();
+    let pinches: Vec<Point> = (0..t.num_vertices())
+        .filter(|&v| t.is_pinch(v))
+        .map(|v| t.vertex(v))
+        .collect();
+    let cases = [
+        ((366.875, 243.125), (460.625, 350.875), 225.58920288085935),
+        ((256.125, 338.125), (478.375, 431.125), 551.106201171875),
+        ((426.875, 12.875), (474.625, 436.375), 484.5509338378906),
+    ];
+    for ((sx, sy), (tx, ty), polyanya) in cases {
+        let (a, b) = (Point::new(sx, sy), Point::new(tx, ty));
+        let p = mo.shortest_path(a, b).unwrap().unwrap();
+        use trackability::geometry::predicates::{collinear_between, orient, Orientation};
+        let crosses = p.points.windows(2).any(|w| {
+            pinches.iter().any(|&q| {
+                orient(w[0], w[1], q) == Orientation::Collinear && collinear_between(w[0], w[1], q)
+            })
+        });
+        assert!(crosses, "the open path crosses a pinch point");
+        let c = mc.shortest_path(a, b).unwrap().unwrap().length;
+        assert!(c > p.length);
+        assert_relative_eq!(c, f64::from(polyanya as f32), max_relative = 2e-6);
+        assert_relative_eq!(
+            vc.shortest_path(a, b).unwrap().unwrap().length,
+            c,
+            max_relative = 1e-9
+        );
+    }
+}
