@@ -29,24 +29,8 @@ fn data_dir() -> Option<PathBuf> {
     }
 }
 
-fn points(d: &Domain, n: usize, mut s: u64) -> Vec<Point> {
-    let (lo, hi) = d.bounding_box();
-    let mut out = Vec::new();
-    while out.len() < n {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        let x = (s >> 11) as f64 / (1u64 << 53) as f64;
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        let y = (s >> 11) as f64 / (1u64 << 53) as f64;
-        let p = Point::new(lo.x + x * (hi.x - lo.x), lo.y + y * (hi.y - lo.y));
-        if d.contains(p) {
-            out.push(p);
-        }
-    }
-    out
+fn points(d: &Domain, n: usize, seed: u64) -> Vec<Point> {
+    d.random_free_points(n, seed)
 }
 
 /// A seeded random domain: a square with about `n / 8` disjoint octagons

@@ -11,19 +11,7 @@ use trackability::geometry::io::{self, scenario};
 use trackability::geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
 fn random_free_points(d: &Domain, n: usize, seed: u64) -> Vec<Point> {
-    let mut rng = common::Rng(seed);
-    let (lo, hi) = d.bounding_box();
-    let mut out = Vec::with_capacity(n);
-    while out.len() < n {
-        let p = Point::new(
-            lo.x + rng.next_f64() * (hi.x - lo.x),
-            lo.y + rng.next_f64() * (hi.y - lo.y),
-        );
-        if d.contains(p) {
-            out.push(p);
-        }
-    }
-    out
+    d.random_free_points(n, seed)
 }
 
 #[test]

@@ -23,16 +23,3 @@ pub fn data_dir(test: &str) -> Option<PathBuf> {
         None
     }
 }
-
-/// A small seeded generator (xorshift64*), for tests that must not depend
-/// on a crate's generator changing between versions.
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn next_f64(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}

@@ -3,7 +3,7 @@
 //! `cargo run --release -p trackability-geometry --example compare_engines -- FILE [QUERIES]`
 use std::sync::Arc;
 use std::time::Instant;
-use trackability_geometry::{io, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
+use trackability_geometry::{io, MeshEngine, ShortestPathEngine, VisibilityEngine};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
@@ -27,21 +27,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         vis.graph().num_edges(),
         t1.elapsed()
     );
-    let (lo, hi) = domain.bounding_box();
-    let mut state = 0x2545_f491_4f6c_dd1du64;
-    let mut rnd = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut pts = Vec::new();
-    while pts.len() < 2 * n {
-        let p = Point::new(lo.x + rnd() * (hi.x - lo.x), lo.y + rnd() * (hi.y - lo.y));
-        if domain.contains(p) {
-            pts.push(p);
-        }
-    }
+    let pts = domain.random_free_points(2 * n, 0x2545_f491);
     let (mut worst, mut tm, mut tv) = (0.0f64, 0.0, 0.0);
     for q in pts.chunks(2) {
         let a = Instant::now();

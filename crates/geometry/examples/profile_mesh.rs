@@ -2,7 +2,7 @@
 //!
 //! `cargo run --release -p trackability-geometry --example profile_mesh -- FILE [QUERIES]`
 use std::sync::Arc;
-use trackability_geometry::{io, MeshEngine, Point};
+use trackability_geometry::{io, MeshEngine};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
@@ -10,21 +10,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let n: usize = args.get(2).map_or(Ok(200), |s| s.parse())?;
     let domain = Arc::new(io::load_domain(path)?);
     let mesh = MeshEngine::new(domain.clone());
-    let (lo, hi) = domain.bounding_box();
-    let mut state = 0x9e37_79b9_7f4a_7c15u64;
-    let mut rnd = || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let mut pts = Vec::new();
-    while pts.len() < 2 * n {
-        let p = Point::new(lo.x + rnd() * (hi.x - lo.x), lo.y + rnd() * (hi.y - lo.y));
-        if domain.contains(p) {
-            pts.push(p);
-        }
-    }
+    let pts = domain.random_free_points(2 * n, 0x2545_f491);
     let t = std::time::Instant::now();
     let (mut total, mut expanded) = (0.0, 0usize);
     for q in pts.chunks(2) {

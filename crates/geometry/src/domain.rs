@@ -416,6 +416,42 @@ impl Domain {
             .sum()
     }
 
+    /// `n` points of closed free space, uniform in the bounding box by
+    /// rejection, from a seeded xorshift generator (the same points on every
+    /// platform and version: for reproducible queries in tests and
+    /// benchmarks). Returns fewer points only if a million draws find none.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), trackability_geometry::DomainError> {
+    /// use trackability_geometry::{Domain, Point};
+    /// let d = Domain::new(vec![Point::new(0.0, 0.0), Point::new(1.0, 0.0), Point::new(0.0, 1.0)], vec![])?;
+    /// let pts = d.random_free_points(5, 42);
+    /// assert_eq!(pts.len(), 5);
+    /// assert!(pts.iter().all(|&p| d.contains(p)));
+    /// assert_eq!(pts, d.random_free_points(5, 42));
+    /// # Ok(()) }
+    /// ```
+    pub fn random_free_points(&self, n: usize, seed: u64) -> Vec<Point> {
+        let (lo, hi) = self.bounding_box();
+        let mut s = seed ^ 0x9e37_79b9_7f4a_7c15;
+        let mut next = move || {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            (s >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut out = Vec::with_capacity(n);
+        let mut draws = 0usize;
+        while out.len() < n && draws < 1_000_000 + 100 * n {
+            draws += 1;
+            let p = Point::new(lo.x + next() * (hi.x - lo.x), lo.y + next() * (hi.y - lo.y));
+            if self.contains(p) {
+                out.push(p);
+            }
+        }
+        out
+    }
+
     /// Axis-aligned bounding box `(min, max)` of the domain.
     pub fn bounding_box(&self) -> (Point, Point) {
         let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
