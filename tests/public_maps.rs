@@ -131,12 +131,13 @@ fn large_poly_maps_load_and_answer_seeded_queries() {
             Arc::new(io::load_domain(dir.join(format!("poly/{name}.poly"))).expect("map loads"));
         let mesh = MeshEngine::new(domain.clone());
         let pts = random_free_points(&domain, 10, 99);
-        let mut targets = Vec::new();
+        let mut found = 0;
         for q in pts.chunks(2) {
-            let p = mesh
-                .shortest_path(q[0], q[1])
-                .unwrap()
-                .expect("these maps are connected where sampled");
+            // Islands (CatwalkAlley) make some pairs unreachable.
+            let Some(p) = mesh.shortest_path(q[0], q[1]).unwrap() else {
+                continue;
+            };
+            found += 1;
             assert!(p.length >= (q[1] - q[0]).norm() * (1.0 - 1e-12));
             for w in p.points.windows(2) {
                 assert!(
@@ -144,8 +145,8 @@ fn large_poly_maps_load_and_answer_seeded_queries() {
                     "{name}: path leaves free space"
                 );
             }
-            targets.push((q[1], p.length));
         }
+        assert!(found > 0, "{name}: no sampled pair is connected");
         // One source to many targets agrees with single queries.
         let src = pts[0];
         let many = mesh.distances_from(src, &pts).unwrap();
