@@ -15,6 +15,7 @@
 #![deny(rustdoc::broken_intra_doc_links)]
 
 pub mod bounds;
+pub mod obstacle;
 pub mod reproduce;
 pub mod sensor;
 pub mod simulation;

@@ -1,0 +1,619 @@
+//! The game among polygonal obstacles: players move along shortest paths
+//! in free space, D(t) is the geodesic distance, and the error bound is
+//! relative to it, with the error measured in the plane (Euclidean, the
+//! report in free space) or along shortest paths (path-proportionate:
+//! `d_g(Q, Q~) <= d_g(P, Q) / lambda`).
+//!
+//! Step k: the target reports `O_k` (checked: in free space, within the
+//! bound), the tracker chooses a goal and the simulator walks it along the
+//! shortest path toward the goal by `sigma dt` (so it never leaves free
+//! space), and the target moves to `Q_{k+1}` (checked: the segment lies in
+//! free space and is at most `dt` long). Every rule is checked every step.
+
+use crate::simulation::SPEED_TOLERANCE;
+use std::sync::Arc;
+use trackability_geometry::{Domain, MeshEngine, Path, Point, QueryError, ShortestPathEngine};
+
+/// How report errors are measured among obstacles.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ObstacleSensor {
+    /// `|Q - Q~| <= d_g(P, Q) / lambda`, Q~ in free space.
+    Euclidean {
+        /// Localization precision, at least 1.
+        lambda: f64,
+    },
+    /// `d_g(Q, Q~) <= d_g(P, Q) / lambda` (path-proportionate error).
+    Geodesic {
+        /// Localization precision, at least 1.
+        lambda: f64,
+    },
+}
+
+impl ObstacleSensor {
+    /// lambda.
+    pub fn lambda(&self) -> f64 {
+        match *self {
+            ObstacleSensor::Euclidean { lambda } | ObstacleSensor::Geodesic { lambda } => lambda,
+        }
+    }
+
+    /// The command-line name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ObstacleSensor::Euclidean { .. } => "relative",
+            ObstacleSensor::Geodesic { .. } => "geodesic",
+        }
+    }
+}
+
+/// The state seen by strategies among obstacles.
+pub struct World {
+    /// The domain.
+    pub domain: Arc<Domain>,
+    /// The engine measuring geodesic distances and paths.
+    pub engine: MeshEngine,
+}
+
+impl World {
+    /// A world over a domain.
+    pub fn new(domain: Arc<Domain>) -> Self {
+        let engine = MeshEngine::new(domain.clone());
+        Self { domain, engine }
+    }
+
+    /// The geodesic distance (None if unreachable or not in free space).
+    pub fn distance(&self, a: Point, b: Point) -> Option<f64> {
+        self.engine.distance(a, b).ok().flatten()
+    }
+
+    /// The shortest path.
+    ///
+    /// # Errors
+    /// An endpoint not in free space.
+    pub fn path(&self, a: Point, b: Point) -> Result<Option<Path>, QueryError> {
+        self.engine.shortest_path(a, b)
+    }
+}
+
+/// A tracker among obstacles: each step it names a goal; the simulator
+/// walks it toward the goal along the shortest path at speed `sigma`.
+pub trait ObstacleTracker: Send {
+    /// The command-line name.
+    fn name(&self) -> &'static str;
+    /// The goal for this step, given the position and the observation.
+    fn goal(&mut self, world: &World, p: Point, observed: Point) -> Point;
+    /// Whether the tracker started a new phase at the last call (for
+    /// ModifiedGreedy's per-phase rates).
+    fn phase_started(&self) -> bool {
+        false
+    }
+    /// A copy in the same state.
+    fn box_clone(&self) -> Box<dyn ObstacleTracker>;
+}
+
+/// GreedyTrack among obstacles: walk the shortest path to the observation.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct GeodesicGreedy;
+
+impl ObstacleTracker for GeodesicGreedy {
+    fn name(&self) -> &'static str {
+        "greedy"
+    }
+    fn goal(&mut self, _w: &World, _p: Point, observed: Point) -> Point {
+        observed
+    }
+    fn box_clone(&self) -> Box<dyn ObstacleTracker> {
+        Box::new(*self)
+    }
+}
+
+/// ModifiedGreedy: at the start of a phase commit to the observation
+/// Q~(t_i) and walk the shortest path to it; on arrival the next phase
+/// starts with the current observation.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct ModifiedGreedy {
+    goal: Option<Point>,
+    started: bool,
+}
+
+impl ObstacleTracker for ModifiedGreedy {
+    fn name(&self) -> &'static str {
+        "modified-greedy"
+    }
+    fn goal(&mut self, _w: &World, p: Point, observed: Point) -> Point {
+        self.started = false;
+        match self.goal {
+            Some(g) if g != p => g,
+            _ => {
+                self.started = true;
+                self.goal = Some(observed);
+                observed
+            }
+        }
+    }
+    fn phase_started(&self) -> bool {
+        self.started
+    }
+    fn box_clone(&self) -> Box<dyn ObstacleTracker> {
+        Box::new(*self)
+    }
+}
+
+/// What a target does in one step among obstacles.
+#[derive(Clone, Copy, Debug)]
+pub struct ObstacleAction {
+    /// The report at the start of the step.
+    pub report: Point,
+    /// The position at the end of the step (a straight move of at most dt
+    /// inside free space).
+    pub next: Point,
+    /// Whether a phase of the target's strategy ends with this step.
+    pub phase_end: bool,
+}
+
+/// An evasion strategy among obstacles.
+pub trait ObstacleTarget {
+    /// The command-line name.
+    fn name(&self) -> &'static str;
+    /// One step. `d` is the current geodesic distance.
+    fn act(
+        &mut self,
+        world: &World,
+        p: Point,
+        q: Point,
+        d: f64,
+        dt: f64,
+        tracker: &dyn ObstacleTracker,
+    ) -> ObstacleAction;
+}
+
+/// Walks the shortest path to a fixed goal, one straight piece at a time,
+/// and reports the truth: a scripted target among obstacles.
+#[derive(Clone, Copy, Debug)]
+pub struct WalkTo {
+    /// Where to go.
+    pub goal: Point,
+}
+
+impl ObstacleTarget for WalkTo {
+    fn name(&self) -> &'static str {
+        "scripted"
+    }
+    fn act(
+        &mut self,
+        world: &World,
+        _p: Point,
+        q: Point,
+        _d: f64,
+        dt: f64,
+        _t: &dyn ObstacleTracker,
+    ) -> ObstacleAction {
+        let next = match world.path(q, self.goal) {
+            Ok(Some(path)) => first_step(&path, dt),
+            _ => q,
+        };
+        ObstacleAction {
+            report: q,
+            next,
+            phase_end: false,
+        }
+    }
+}
+
+/// The point reached after walking `len` along a path, but never past its
+/// first bend (so that the move is a straight segment in free space).
+pub fn first_step(path: &Path, len: f64) -> Point {
+    if path.points.len() < 2 {
+        return path.points[0];
+    }
+    let (a, b) = (path.points[0], path.points[1]);
+    let seg = (b - a).norm();
+    if seg <= len {
+        b
+    } else {
+        a + (b - a) * (len / seg)
+    }
+}
+
+/// Walks `len` along the shortest path from `p` to `goal`, bend by bend.
+fn walk(world: &World, p: Point, goal: Point, len: f64) -> Point {
+    match world.path(p, goal) {
+        Ok(Some(path)) => path.point_at(len),
+        _ => p,
+    }
+}
+
+/// A broken rule among obstacles.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum ObstacleViolation {
+    /// A position or report outside free space.
+    #[error("step {step} (t = {t}): the {what} ({x}, {y}) is not in free space")]
+    OutsideFreeSpace {
+        /// Step index.
+        step: u64,
+        /// Time.
+        t: f64,
+        /// Which point.
+        what: &'static str,
+        /// Its coordinates.
+        x: f64,
+        /// Its coordinates.
+        y: f64,
+    },
+    /// The target's move leaves free space or is longer than dt.
+    #[error("step {step} (t = {t}): the target's move of length {moved} (limit {limit}) {how}")]
+    TargetMove {
+        /// Step index.
+        step: u64,
+        /// Time.
+        t: f64,
+        /// Length moved.
+        moved: f64,
+        /// Allowed.
+        limit: f64,
+        /// "is too long" or "leaves free space".
+        how: &'static str,
+    },
+    /// A report outside the error bound.
+    #[error("step {step} (t = {t}): the report's error {error} exceeds the bound {bound}")]
+    SensorBound {
+        /// Step index.
+        step: u64,
+        /// Time.
+        t: f64,
+        /// The error (Euclidean or geodesic, as the sensor measures it).
+        error: f64,
+        /// The bound.
+        bound: f64,
+    },
+    /// The players are in different components.
+    #[error("step {step}: the players are not connected in free space")]
+    Disconnected {
+        /// Step index.
+        step: u64,
+    },
+}
+
+/// Parameters of an obstacle game.
+#[derive(Clone, Copy, Debug)]
+pub struct ObstacleConfig {
+    /// The sensor.
+    pub sensor: ObstacleSensor,
+    /// Tracker speed.
+    pub sigma: f64,
+    /// Horizon.
+    pub horizon: f64,
+    /// Time step.
+    pub dt: f64,
+    /// Capture radius (absolute).
+    pub capture_radius: f64,
+}
+
+/// A recorded step: time, positions, report, geodesic distance.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObstacleSample {
+    /// Time.
+    pub t: f64,
+    /// Tracker.
+    pub p: Point,
+    /// Target.
+    pub q: Point,
+    /// Report.
+    pub o: Point,
+    /// Geodesic distance.
+    pub d: f64,
+}
+
+/// The result of an obstacle game.
+#[derive(Clone, Debug, Default)]
+pub struct ObstacleOutcome {
+    /// Every step.
+    pub samples: Vec<ObstacleSample>,
+    /// (t, D) at the target's phase ends.
+    pub target_phase_ends: Vec<(f64, f64)>,
+    /// (t, D) at the tracker's phase starts (ModifiedGreedy).
+    pub tracker_phase_starts: Vec<(f64, f64)>,
+    /// Steps checked.
+    pub steps_checked: u64,
+    /// Whether the tracker caught the target.
+    pub captured: bool,
+}
+
+/// Plays a game among obstacles.
+///
+/// # Errors
+/// The first broken rule, naming the step.
+pub fn play_obstacles(
+    world: &World,
+    cfg: &ObstacleConfig,
+    tracker: &mut dyn ObstacleTracker,
+    target: &mut dyn ObstacleTarget,
+    p0: Point,
+    q0: Point,
+) -> Result<ObstacleOutcome, ObstacleViolation> {
+    let steps = (cfg.horizon / cfg.dt).round() as u64;
+    let (mut p, mut q) = (p0, q0);
+    let mut out = ObstacleOutcome::default();
+    let lambda = cfg.sensor.lambda();
+    for k in 0..steps {
+        let t = k as f64 * cfg.dt;
+        for (what, x) in [("tracker", p), ("target", q)] {
+            if !world.domain.contains(x) {
+                return Err(ObstacleViolation::OutsideFreeSpace {
+                    step: k,
+                    t,
+                    what,
+                    x: x.x,
+                    y: x.y,
+                });
+            }
+        }
+        let d = world
+            .distance(p, q)
+            .ok_or(ObstacleViolation::Disconnected { step: k })?;
+        if d <= cfg.capture_radius {
+            out.captured = true;
+            out.samples.push(ObstacleSample { t, p, q, o: q, d });
+            break;
+        }
+        let a = target.act(world, p, q, d, cfg.dt, &*tracker);
+        if !world.domain.contains(a.report) {
+            return Err(ObstacleViolation::OutsideFreeSpace {
+                step: k,
+                t,
+                what: "report",
+                x: a.report.x,
+                y: a.report.y,
+            });
+        }
+        let error = match cfg.sensor {
+            ObstacleSensor::Euclidean { .. } => (a.report - q).norm(),
+            ObstacleSensor::Geodesic { .. } => world.distance(q, a.report).unwrap_or(f64::INFINITY),
+        };
+        let bound = d / lambda;
+        if error
+            > bound * (1.0 + crate::sensor::REPORT_TOLERANCE)
+                + 8.0 * f64::EPSILON * q.x.abs().max(q.y.abs())
+        {
+            return Err(ObstacleViolation::SensorBound {
+                step: k,
+                t,
+                error,
+                bound,
+            });
+        }
+        out.samples.push(ObstacleSample {
+            t,
+            p,
+            q,
+            o: a.report,
+            d,
+        });
+        let goal = tracker.goal(world, p, a.report);
+        if tracker.phase_started() {
+            out.tracker_phase_starts.push((t, d));
+        }
+        let p_next = walk(world, p, goal, cfg.sigma * cfg.dt);
+        let moved = (a.next - q).norm();
+        if moved > cfg.dt * (1.0 + SPEED_TOLERANCE) + 8.0 * f64::EPSILON * q.x.abs().max(q.y.abs())
+        {
+            return Err(ObstacleViolation::TargetMove {
+                step: k,
+                t,
+                moved,
+                limit: cfg.dt,
+                how: "is too long",
+            });
+        }
+        if !world.domain.sight(q, a.next).is_visible() {
+            return Err(ObstacleViolation::TargetMove {
+                step: k,
+                t,
+                moved,
+                limit: cfg.dt,
+                how: "leaves free space",
+            });
+        }
+        p = p_next;
+        q = a.next;
+        out.steps_checked += 1;
+        if a.phase_end {
+            let d1 = world
+                .distance(p, q)
+                .ok_or(ObstacleViolation::Disconnected { step: k })?;
+            out.target_phase_ends.push(((k + 1) as f64 * cfg.dt, d1));
+        }
+    }
+    if !out.captured {
+        let d = world.distance(p, q).unwrap_or(f64::NAN);
+        out.samples.push(ObstacleSample {
+            t: steps as f64 * cfg.dt,
+            p,
+            q,
+            o: q,
+            d,
+        });
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn world() -> World {
+        let sq = |x: f64, y: f64, s: f64| {
+            vec![
+                Point::new(x, y),
+                Point::new(x + s, y),
+                Point::new(x + s, y + s),
+                Point::new(x, y + s),
+            ]
+        };
+        World::new(Arc::new(
+            Domain::new(sq(0.0, 0.0, 10.0), vec![sq(4.0, 2.0, 2.0)]).expect("valid"),
+        ))
+    }
+
+    fn cfg(sensor: ObstacleSensor) -> ObstacleConfig {
+        ObstacleConfig {
+            sensor,
+            sigma: 1.0,
+            horizon: 4.0,
+            dt: 0.05,
+            capture_radius: 1e-9,
+        }
+    }
+
+    #[test]
+    fn tracker_walks_around_the_obstacle_and_distance_is_geodesic() {
+        let w = world();
+        let c = ObstacleConfig {
+            sigma: 2.0,
+            horizon: 10.0,
+            ..cfg(ObstacleSensor::Geodesic { lambda: 2.0 })
+        };
+        let (p0, q0) = (Point::new(5.0, 1.0), Point::new(5.0, 5.0));
+        let o = play_obstacles(
+            &w,
+            &c,
+            &mut GeodesicGreedy,
+            &mut WalkTo {
+                goal: Point::new(5.0, 5.0),
+            },
+            p0,
+            q0,
+        )
+        .unwrap();
+        // Geodesic, not Euclidean: the hole is in between.
+        assert!(o.samples[0].d > 4.0 + 1e-6);
+        assert!(o.captured, "a faster tracker catches a standing target");
+        for s in &o.samples {
+            assert!(w.domain.contains(s.p));
+        }
+    }
+
+    struct BadReporter(Point);
+
+    impl ObstacleTarget for BadReporter {
+        fn name(&self) -> &'static str {
+            "bad"
+        }
+        fn act(
+            &mut self,
+            _w: &World,
+            _p: Point,
+            q: Point,
+            _d: f64,
+            _dt: f64,
+            _t: &dyn ObstacleTracker,
+        ) -> ObstacleAction {
+            ObstacleAction {
+                report: self.0,
+                next: q,
+                phase_end: false,
+            }
+        }
+    }
+
+    #[test]
+    fn reports_inside_obstacles_or_beyond_the_bound_are_caught() {
+        let w = world();
+        let (p0, q0) = (Point::new(1.0, 1.0), Point::new(9.0, 9.0));
+        let e = play_obstacles(
+            &w,
+            &cfg(ObstacleSensor::Euclidean { lambda: 2.0 }),
+            &mut GeodesicGreedy,
+            &mut BadReporter(Point::new(5.0, 3.0)),
+            p0,
+            q0,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ObstacleViolation::OutsideFreeSpace {
+                    what: "report",
+                    step: 0,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+        let e = play_obstacles(
+            &w,
+            &cfg(ObstacleSensor::Geodesic { lambda: 8.0 }),
+            &mut GeodesicGreedy,
+            &mut BadReporter(Point::new(9.0, 5.0)),
+            p0,
+            q0,
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, ObstacleViolation::SensorBound { step: 0, .. }),
+            "{e}"
+        );
+    }
+
+    struct Jumper;
+
+    impl ObstacleTarget for Jumper {
+        fn name(&self) -> &'static str {
+            "jumper"
+        }
+        fn act(
+            &mut self,
+            _w: &World,
+            _p: Point,
+            q: Point,
+            _d: f64,
+            dt: f64,
+            _t: &dyn ObstacleTracker,
+        ) -> ObstacleAction {
+            // A short step straight into the hole.
+            ObstacleAction {
+                report: q,
+                next: q + (Point::new(5.0, 3.0) - q).normalize() * dt,
+                phase_end: false,
+            }
+        }
+    }
+
+    #[test]
+    fn a_move_into_an_obstacle_is_caught() {
+        let w = world();
+        let e = play_obstacles(
+            &w,
+            &cfg(ObstacleSensor::Geodesic { lambda: 2.0 }),
+            &mut GeodesicGreedy,
+            &mut Jumper,
+            Point::new(1.0, 9.0),
+            Point::new(5.0, 4.02),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ObstacleViolation::TargetMove {
+                    how: "leaves free space",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn modified_greedy_commits_to_its_phase_goal() {
+        let w = world();
+        let mut mg = ModifiedGreedy::default();
+        let g1 = mg.goal(&w, Point::new(1.0, 1.0), Point::new(8.0, 8.0));
+        assert!(mg.phase_started());
+        let g2 = mg.goal(&w, Point::new(1.5, 1.5), Point::new(2.0, 8.0));
+        assert_eq!(g1, g2);
+        assert!(!mg.phase_started());
+        let g3 = mg.goal(&w, Point::new(8.0, 8.0), Point::new(2.0, 8.0));
+        assert_eq!(g3, Point::new(2.0, 8.0));
+        assert!(mg.phase_started());
+    }
+}
