@@ -125,6 +125,12 @@ pub enum DomainError {
         /// A point of the overlap (approximate).
         y: f64,
     },
+    /// A clockwise boundary loop (a hole) inside no counterclockwise loop.
+    #[error("boundary loop {index} is clockwise (bounds a hole) but lies inside no counterclockwise loop")]
+    LoopOutside {
+        /// The loop's index in the input.
+        index: usize,
+    },
     /// The triangulation library refused the input (should not happen after
     /// the checks above).
     #[error("triangulation failed: {0}")]
@@ -270,7 +276,7 @@ impl Domain {
     /// input order.
     pub fn from_boundary_loops(loops: Vec<Vec<Point>>) -> Result<Self, DomainError> {
         let mut outers: Vec<(Vec<Point>, f64)> = Vec::new();
-        let mut holes: Vec<Vec<Point>> = Vec::new();
+        let mut holes: Vec<(usize, Vec<Point>)> = Vec::new();
         for (i, l) in loops.into_iter().enumerate() {
             let id = RingId {
                 polygon: i,
@@ -281,14 +287,14 @@ impl Domain {
             if ring_is_ccw(&cleaned.points) {
                 outers.push((cleaned.points, area));
             } else {
-                holes.push(cleaned.points);
+                holes.push((i, cleaned.points));
             }
         }
         let mut polys: Vec<PolygonWithHoles> = outers
             .iter()
             .map(|(o, _)| PolygonWithHoles::new(o.clone(), Vec::new()))
             .collect();
-        for hole in holes {
+        for (index, hole) in holes {
             let mut best: Option<(usize, f64)> = None;
             for (oi, (outer, area)) in outers.iter().enumerate() {
                 if ring_contains_ring(outer, &hole) && best.is_none_or(|(_, a)| *area < a) {
@@ -297,14 +303,7 @@ impl Domain {
             }
             match best {
                 Some((oi, _)) => polys[oi].holes.push(hole),
-                None => {
-                    return Err(DomainError::HoleOutside {
-                        ring: RingId {
-                            polygon: 0,
-                            role: RingRole::Hole(0),
-                        },
-                    })
-                }
+                None => return Err(DomainError::LoopOutside { index }),
             }
         }
         Self::from_polygons_with(polys, PinchPoints::Closed)

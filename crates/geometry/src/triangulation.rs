@@ -711,8 +711,10 @@ fn nesting_error(rings: &[CleanRing], at: Point, total: i32) -> DomainError {
             .copied()
             .filter(|r| r.role != RingRole::Outer)
             .collect();
-        let outers = inside.len() - holes.len();
-        if holes.len() > outers && outers == 0 || holes.len() == 1 {
+        // Negative winding: more holes than outer rings contain the point.
+        // One hole there (and no outer ring) is a hole outside; several are
+        // holes overlapping.
+        if holes.len() <= 1 {
             DomainError::HoleOutside {
                 ring: holes.first().copied().unwrap_or(RingId {
                     polygon: 0,
