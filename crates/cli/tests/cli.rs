@@ -521,3 +521,62 @@ fn sweep_runs_every_combination_with_run_ids() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("lambda must be a finite number >= 1, got 0.3"));
 }
+
+#[test]
+fn play_among_obstacles_with_a_domain_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let s = write(dir.path(), "s.csv", "x,y\n5,7\n9,9\n");
+    let out = dir.path().join("o");
+    let o = run(&[
+        "play",
+        "--domain",
+        d.to_str().unwrap(),
+        "--tracker",
+        "greedy",
+        "--target",
+        "scripted",
+        "--script",
+        s.to_str().unwrap(),
+        "--tracker-start",
+        "5,3",
+        "--sensor",
+        "geodesic",
+        "--lambda",
+        "4",
+        "--time",
+        "3",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    // Geodesic around the hole: more than the straight 4 between (5,3) and (5,7).
+    assert!(v["d0"].as_f64().unwrap() > 4.0 + 1e-6, "{v}");
+    assert_eq!(v["sensor"], "geodesic");
+    assert!(out.join("trajectory.csv").is_file() && out.join("game.svg").is_file());
+    let o = run(&[
+        "play",
+        "--domain",
+        d.to_str().unwrap(),
+        "--tracker",
+        "greedy",
+        "--target",
+        "scripted",
+        "--script",
+        s.to_str().unwrap(),
+        "--tracker-start",
+        "5,5",
+        "--sensor",
+        "geodesic",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--tracker-start (5, 5) is not in free space"),
+        "{}",
+        stderr(&o)
+    );
+}

@@ -200,6 +200,52 @@ impl ObstacleTarget for WalkTo {
     }
 }
 
+/// Visits waypoints in order along shortest paths at unit speed, one
+/// straight piece per step, reporting the truth; then stays.
+#[derive(Clone, Debug)]
+pub struct Waypoints {
+    points: Vec<Point>,
+    next: usize,
+}
+
+impl Waypoints {
+    /// A target visiting `points` in order.
+    pub fn new(points: Vec<Point>) -> Self {
+        Self { points, next: 0 }
+    }
+}
+
+impl ObstacleTarget for Waypoints {
+    fn name(&self) -> &'static str {
+        "scripted"
+    }
+    fn act(
+        &mut self,
+        world: &World,
+        _p: Point,
+        q: Point,
+        _d: f64,
+        dt: f64,
+        _t: &dyn ObstacleTracker,
+    ) -> ObstacleAction {
+        while self.next < self.points.len() && self.points[self.next] == q {
+            self.next += 1;
+        }
+        let next = match self.points.get(self.next) {
+            Some(&goal) => match world.path(q, goal) {
+                Ok(Some(path)) => first_step(&path, dt),
+                _ => q,
+            },
+            None => q,
+        };
+        ObstacleAction {
+            report: q,
+            next,
+            phase_end: false,
+        }
+    }
+}
+
 /// The point reached after walking `len` along a path, but never past its
 /// first bend (so that the move is a straight segment in free space).
 pub fn first_step(path: &Path, len: f64) -> Point {

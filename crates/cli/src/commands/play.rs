@@ -13,12 +13,17 @@ use trackability_game::{bounds, tracker, GameConfig, Sensor, Vector};
 /// Arguments of `trackability play`.
 #[derive(clap::Args, Debug)]
 pub(crate) struct PlayArgs {
-    /// Domain file for the obstacle game (not available yet: issue 4).
+    /// Domain file: plays the game among its obstacles (trackers greedy and
+    /// modified-greedy, target scripted with --script, sensors relative and
+    /// geodesic; the tracker starts at --tracker-start).
     #[arg(long, conflicts_with = "fixture")]
     domain: Option<PathBuf>,
     /// A named fixture for the obstacle game (not available yet: issue 4).
     #[arg(long)]
     fixture: Option<String>,
+    /// The tracker's start `X,Y` in an obstacle game (--domain).
+    #[arg(long, allow_hyphen_values = true)]
+    tracker_start: Option<String>,
     /// Tracker: greedy, modified-greedy, predictive, averaging.
     #[arg(long)]
     tracker: String,
@@ -70,8 +75,11 @@ pub(crate) struct PlayArgs {
 }
 
 pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
-    if a.domain.is_some() || a.fixture.is_some() {
-        bail!("the obstacle game (--domain, --fixture) is not implemented yet (issue 4); omit them for the plane game");
+    if a.fixture.is_some() {
+        bail!("--fixture: the gadget fixtures are not built yet (issue 4); use --domain FILE");
+    }
+    if let Some(domain) = &a.domain {
+        return play_obstacles(&a, domain);
     }
     let sensor = make_sensor(&a.sensor, a.lambda, a.eps)?;
     if !tracker::TRACKERS.contains(&a.tracker.as_str()) {
@@ -382,4 +390,172 @@ fn write_pictures<const D: usize>(
         std::fs::write(a.out.join("replay.html"), page).context("cannot write replay.html")?;
     }
     Ok(())
+}
+
+/// The game among the obstacles of a domain file.
+fn play_obstacles(a: &PlayArgs, path: &std::path::Path) -> Result<Outcome> {
+    use crate::pictures::{html, svg};
+    use trackability_game::obstacle::{self, ObstacleConfig, ObstacleSensor, World};
+    use trackability_geometry::Point;
+    let domain = super::load(path)?;
+    let sensor = match a.sensor.as_str() {
+        "relative" => ObstacleSensor::Euclidean { lambda: a.lambda },
+        "geodesic" => ObstacleSensor::Geodesic { lambda: a.lambda },
+        other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
+    };
+    // The same parameter checks as the plane game.
+    GameConfig {
+        sensor: Sensor::Relative { lambda: a.lambda },
+        sigma: a.sigma,
+        d0: a.d0,
+        horizon: a.time,
+        dt: a.dt,
+        ..GameConfig::default()
+    }
+    .validate()
+    .map_err(|e| anyhow!("{e}"))?;
+    let mut tracker: Box<dyn obstacle::ObstacleTracker> = match a.tracker.as_str() {
+        "greedy" => Box::new(obstacle::GeodesicGreedy),
+        "modified-greedy" => Box::new(obstacle::ModifiedGreedy::default()),
+        other => bail!("--tracker {other:?}: among obstacles the trackers are greedy and modified-greedy (so far)"),
+    };
+    if a.target != "scripted" {
+        bail!("--target {:?}: among obstacles only the scripted target exists so far (u-trap and gadget: issue 4)", a.target);
+    }
+    let script = a
+        .script
+        .as_ref()
+        .ok_or_else(|| anyhow!("--target scripted needs --script FILE"))?;
+    let waypoints: Vec<Point> = read_script::<2>(script)?
+        .iter()
+        .map(|v| Point::new(v[0], v[1]))
+        .collect();
+    let p0 = crate::format::parse_point(
+        a.tracker_start
+            .as_deref()
+            .ok_or_else(|| anyhow!("--domain games need --tracker-start X,Y"))?,
+        "--tracker-start",
+    )?;
+    let q0 = waypoints[0];
+    for (what, p) in [("--tracker-start", p0), ("the script's first waypoint", q0)] {
+        if !domain.contains(p) {
+            bail!(
+                "{what} ({}, {}) is not in free space of {}",
+                p.x,
+                p.y,
+                path.display()
+            );
+        }
+    }
+    let world = World::new(domain.clone());
+    let cfg = ObstacleConfig {
+        sensor,
+        sigma: a.sigma,
+        horizon: a.time,
+        dt: a.dt,
+        capture_radius: 1e-9,
+    };
+    let mut target = obstacle::Waypoints::new(waypoints);
+    let o = obstacle::play_obstacles(&world, &cfg, &mut *tracker, &mut target, p0, q0)
+        .map_err(|e| anyhow!("rule violation: {e}"))?;
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("{}: cannot create", a.out.display()))?;
+    let mut csv = String::from("t,px,py,qx,qy,ox,oy,d\n");
+    for s in &o.samples {
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{},{},{}",
+            num(s.t),
+            num(s.p.x),
+            num(s.p.y),
+            num(s.q.x),
+            num(s.q.y),
+            num(s.o.x),
+            num(s.o.y),
+            num(s.d)
+        );
+    }
+    std::fs::write(a.out.join("trajectory.csv"), csv).context("cannot write trajectory.csv")?;
+    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
+    let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
+    let phase_ends = if a.tracker == "modified-greedy" {
+        &o.tracker_phase_starts
+    } else {
+        &o.target_phase_ends
+    };
+    let mut prev = (0.0, d0);
+    let phase_rates: Vec<f64> = phase_ends
+        .iter()
+        .filter(|(t, _)| *t > 0.0)
+        .map(|&(t, d)| {
+            let r = (d - prev.1) / (t - prev.0);
+            prev = (t, d);
+            r
+        })
+        .collect();
+    let summary = serde_json::json!({
+        "schema": 1,
+        "version": env!("CARGO_PKG_VERSION"),
+        "status": if o.captured { "captured" } else { "ok" },
+        "domain": path.display().to_string(),
+        "tracker": a.tracker, "target": a.target, "sensor": sensor.name(), "lambda": a.lambda, "sigma": a.sigma,
+        "time": a.time, "dt": a.dt, "seed": a.seed, "dim": 2,
+        "d0": d0, "d_end": d_end, "t_end": t_end, "rate": (d_end - d0) / t_end.max(f64::MIN_POSITIVE),
+        "phase_ends": phase_ends.iter().map(|&(t, d)| serde_json::json!({"t": t, "d": d})).collect::<Vec<_>>(),
+        "phase_rates": phase_rates,
+        "steps_checked": o.steps_checked,
+        "bounds": { "modified_greedy_rate": bounds::modified_greedy_rate(a.lambda), "gadget_rate": bounds::gadget_rate(a.lambda) },
+    });
+    std::fs::write(
+        a.out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?,
+    )
+    .context("cannot write summary.json")?;
+    let ps: Vec<Point> = o.samples.iter().map(|s| s.p).collect();
+    let qs: Vec<Point> = o.samples.iter().map(|s| s.q).collect();
+    let os: Vec<Point> = o.samples.iter().map(|s| s.o).collect();
+    let radii: Vec<f64> = o.samples.iter().map(|s| s.d / a.lambda).collect();
+    let title = format!(
+        "{} vs scripted among obstacles, {} sensor, lambda {}",
+        a.tracker,
+        sensor.name(),
+        a.lambda
+    );
+    std::fs::write(
+        a.out.join("game.svg"),
+        svg::game_svg_in(Some(&domain), &ps, &qs, &os, &radii, &title),
+    )
+    .context("cannot write game.svg")?;
+    if a.html {
+        let frames: Vec<html::Frame> = o
+            .samples
+            .iter()
+            .zip(&radii)
+            .map(|(s, &r)| html::Frame {
+                t: s.t,
+                p: [s.p.x, s.p.y],
+                q: [s.q.x, s.q.y],
+                o: [s.o.x, s.o.y],
+                d: s.d,
+                radius: r,
+            })
+            .collect();
+        let rings: Vec<Vec<[f64; 2]>> = domain
+            .polygons()
+            .iter()
+            .flat_map(|p| p.holes.iter())
+            .map(|h| h.iter().map(|q| [q.x, q.y]).collect())
+            .collect();
+        std::fs::write(
+            a.out.join("replay.html"),
+            html::replay(&title, &frames, &rings, 5000),
+        )
+        .context("cannot write replay.html")?;
+    }
+    if a.json {
+        println!("{summary}");
+    } else {
+        println!("{} vs scripted among obstacles: geodesic D {} -> {} over t = {}; {} steps checked; wrote {}", a.tracker, num(d0), num(d_end), num(t_end), o.steps_checked, a.out.display());
+    }
+    Ok(Outcome::Ok)
 }

@@ -211,7 +211,25 @@ pub(crate) fn game_svg(
     radii: &[f64],
     title: &str,
 ) -> String {
-    let all = ps.iter().chain(qs).chain(os);
+    game_svg_in(None, ps, qs, os, radii, title)
+}
+
+/// As [`game_svg`], drawn over a domain.
+pub(crate) fn game_svg_in(
+    domain: Option<&Domain>,
+    ps: &[Point],
+    qs: &[Point],
+    os: &[Point],
+    radii: &[f64],
+    title: &str,
+) -> String {
+    let extra: Vec<Point> = domain
+        .map(|d| {
+            let (a, b) = d.bounding_box();
+            vec![a, b]
+        })
+        .unwrap_or_default();
+    let all = ps.iter().chain(qs).chain(os).chain(&extra);
     let (mut lo, mut hi) = (
         Point::new(f64::INFINITY, f64::INFINITY),
         Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
@@ -226,6 +244,16 @@ pub(crate) fn game_svg(
         Point::new(hi.x + pad, hi.y + pad),
         800.0,
     );
+    if let Some(d) = domain {
+        for poly in d.polygons() {
+            let mut rings: Vec<&[Point]> = vec![&poly.outer];
+            rings.extend(poly.holes.iter().map(|h| h.as_slice()));
+            c.polygon(&rings, "free");
+            for h in &poly.holes {
+                c.polygon(&[h], "hole");
+            }
+        }
+    }
     let every = (ps.len() / 12).max(1);
     for k in (0..qs.len()).step_by(every) {
         c.circle(qs[k], radii[k], false, "disk");
