@@ -32,6 +32,8 @@ enum Command {
     Demo(commands::demo::DemoArgs),
     /// One game of tracker against target: trajectory.csv and summary.json.
     Play(Box<commands::play::PlayArgs>),
+    /// Write (or --check) the generated environments in fixtures/.
+    Fixtures(commands::fixtures::FixturesArgs),
     /// Draw a domain (triangulation, visibility graph, query paths) as SVG.
     Render(commands::render::RenderArgs),
     /// Many games: the options of `play` as comma-separated lists, run in
@@ -59,6 +61,7 @@ fn main() -> ExitCode {
         Command::Play(a) => commands::play::run(*a),
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Render(a) => commands::render::run(a),
+        Command::Fixtures(a) => commands::fixtures::run(a),
     };
     match result {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

@@ -580,3 +580,68 @@ fn play_among_obstacles_with_a_domain_file() {
         stderr(&o)
     );
 }
+
+#[test]
+fn fixtures_regenerate_byte_identically_and_check_reports_differences() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let o = bin()
+        .current_dir(&root)
+        .args(["fixtures", "--check"])
+        .output()
+        .unwrap();
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "fixtures/ is stale: {}",
+        stdout(&o)
+    );
+    // A copy with one file changed, one missing and one extra.
+    let dir = tempfile::tempdir().unwrap();
+    let copy = dir.path().join("fx");
+    let o = bin()
+        .args(["fixtures", "--out", copy.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let names: Vec<String> = std::fs::read_dir(&copy)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert!(names.len() >= 4);
+    std::fs::write(copy.join(&names[0]), "tampered").unwrap();
+    std::fs::remove_file(copy.join(&names[1])).unwrap();
+    std::fs::write(copy.join("stray.txt"), "x").unwrap();
+    let o = bin()
+        .args(["fixtures", "--check", "--out", copy.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let out = stdout(&o);
+    assert!(
+        out.contains("changed: ") && out.contains(&names[0]),
+        "{out}"
+    );
+    assert!(
+        out.contains("missing: ") && out.contains(&names[1]),
+        "{out}"
+    );
+    assert!(
+        out.contains("extra: ") && out.contains("stray.txt"),
+        "{out}"
+    );
+    // Every fixture is itself a valid domain file.
+    for n in names.iter().filter(|n| n.ends_with(".geojson")) {
+        let f = root.join("fixtures").join(n);
+        let o = run(&[
+            "path",
+            "--domain",
+            f.to_str().unwrap(),
+            "--from",
+            "0,0",
+            "--to",
+            "10,0",
+            "--json",
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{n}: {}", stderr(&o));
+    }
+}
