@@ -211,8 +211,13 @@ fn check_graph_against_oracle(domain: Domain) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// 128 cases by default; `PROPTEST_CASES=N` for a longer hunt.
+fn cases() -> u32 {
+    std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(128)
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: cases(), ..ProptestConfig::default() })]
 
     #[test]
     fn invariants_hold_among_star_shaped_holes(d in star_domain(), seed in any::<u64>()) {
