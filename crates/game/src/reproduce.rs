@@ -275,24 +275,13 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
             }
         }
         if dim == 2 {
-            let (ls, ms): (Vec<f64>, Vec<f64>) = rows
-                .iter()
-                .filter(|r| r.id == "T1" && r.target == "tangent")
-                .map(|r| (r.lambda.unwrap_or(1.0), r.measured))
-                .unzip();
-            let bs: Vec<f64> = ls.iter().map(|&l| bounds::greedy_rate(l)).collect();
-            rows.push(Row {
-                id: "T1-slope",
-                setting: "slope of log(rate) on log(lambda), T1 tangent rows".into(),
-                tracker: "greedy".into(),
-                target: "tangent".into(),
-                lambda: None,
-                sigma: 1.0,
-                measured: bounds::log_log_slope(&ls, &ms),
-                bound: bounds::log_log_slope(&ls, &bs),
-                tolerance: 0.1,
-                kind: Kind::Approx,
-            });
+            let slope = slope_row(
+                "T1-slope",
+                "slope of log(rate) on log(lambda), T1 tangent rows",
+                &rows,
+                |r| r.id == "T1" && r.target == "tangent",
+            );
+            rows.push(slope);
         }
     }
     // T2 and T2-3d.
@@ -327,28 +316,13 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
             }
         }
         if dim == 2 {
-            let (ls, ms): (Vec<f64>, Vec<f64>) = rows
-                .iter()
-                .filter(|r| r.id == "T2" && r.tracker == "greedy")
-                .map(|r| (r.lambda.unwrap_or(1.0), r.measured))
-                .unzip();
-            let bs: Vec<f64> = rows
-                .iter()
-                .filter(|r| r.id == "T2" && r.tracker == "greedy")
-                .map(|r| r.bound)
-                .collect();
-            rows.push(Row {
-                id: "T2-slope",
-                setting: "slope of log(rate) on log(lambda), T2 greedy rows".into(),
-                tracker: "greedy".into(),
-                target: "phase".into(),
-                lambda: None,
-                sigma: 1.0,
-                measured: bounds::log_log_slope(&ls, &ms),
-                bound: bounds::log_log_slope(&ls, &bs),
-                tolerance: 0.1,
-                kind: Kind::Approx,
-            });
+            let slope = slope_row(
+                "T2-slope",
+                "slope of log(rate) on log(lambda), T2 greedy rows",
+                &rows,
+                |r| r.id == "T2" && r.tracker == "greedy",
+            );
+            rows.push(slope);
         }
     }
     // T3: sigma = sigma*(lambda) against every target.
@@ -448,6 +422,27 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
     ];
     rows.sort_by_key(|r| order.iter().position(|o| *o == r.id).unwrap_or(order.len()));
     Ok(Report { rows, runs })
+}
+
+/// The slope row over the rows `pick` selects: the least-squares slope of
+/// log(measured) on log(lambda) against the same slope of their bounds.
+fn slope_row(id: &'static str, setting: &str, rows: &[Row], pick: impl Fn(&Row) -> bool) -> Row {
+    let chosen: Vec<&Row> = rows.iter().filter(|r| pick(r)).collect();
+    let ls: Vec<f64> = chosen.iter().map(|r| r.lambda.unwrap_or(1.0)).collect();
+    let ms: Vec<f64> = chosen.iter().map(|r| r.measured).collect();
+    let bs: Vec<f64> = chosen.iter().map(|r| r.bound).collect();
+    Row {
+        id,
+        setting: setting.into(),
+        tracker: chosen.first().map_or(String::new(), |r| r.tracker.clone()),
+        target: chosen.first().map_or(String::new(), |r| r.target.clone()),
+        lambda: None,
+        sigma: 1.0,
+        measured: bounds::log_log_slope(&ls, &ms),
+        bound: bounds::log_log_slope(&ls, &bs),
+        tolerance: 0.1,
+        kind: Kind::Approx,
+    }
 }
 
 fn phase_durations(ends: &[(f64, f64)]) -> Vec<f64> {

@@ -213,7 +213,10 @@ fn check_graph_against_oracle(domain: Domain) -> Result<(), TestCaseError> {
 
 /// 128 cases by default; `PROPTEST_CASES=N` for a longer hunt.
 fn cases() -> u32 {
-    std::env::var("PROPTEST_CASES").ok().and_then(|s| s.parse().ok()).unwrap_or(128)
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(128)
 }
 
 proptest! {

@@ -92,6 +92,18 @@ impl Canvas {
         );
     }
 
+    /// A domain: free space filled, holes darker.
+    pub(crate) fn domain(&mut self, domain: &Domain) {
+        for poly in domain.polygons() {
+            let mut rings: Vec<&[Point]> = vec![&poly.outer];
+            rings.extend(poly.holes.iter().map(|h| h.as_slice()));
+            self.polygon(&rings, "free");
+            for h in &poly.holes {
+                self.polygon(&[h], "hole");
+            }
+        }
+    }
+
     /// A label at a point.
     pub(crate) fn text(&mut self, at: Point, s: &str, class: &str) {
         let _ = writeln!(
@@ -146,14 +158,7 @@ pub(crate) fn domain_svg(
 ) -> String {
     let (lo, hi) = domain.bounding_box();
     let mut c = Canvas::new(lo, hi, 800.0);
-    for poly in domain.polygons() {
-        let mut rings: Vec<&[Point]> = vec![&poly.outer];
-        rings.extend(poly.holes.iter().map(|h| h.as_slice()));
-        c.polygon(&rings, "free");
-        for h in &poly.holes {
-            c.polygon(&[h], "hole");
-        }
-    }
+    c.domain(domain);
     if triangulation {
         for (t, class) in domain.triangulation().triangles() {
             if class == FaceClass::Free {
@@ -245,14 +250,7 @@ pub(crate) fn game_svg_in(
         800.0,
     );
     if let Some(d) = domain {
-        for poly in d.polygons() {
-            let mut rings: Vec<&[Point]> = vec![&poly.outer];
-            rings.extend(poly.holes.iter().map(|h| h.as_slice()));
-            c.polygon(&rings, "free");
-            for h in &poly.holes {
-                c.polygon(&[h], "hole");
-            }
-        }
+        c.domain(d);
     }
     let every = (ps.len() / 12).max(1);
     for k in (0..qs.len()).step_by(every) {
