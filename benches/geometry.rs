@@ -177,17 +177,22 @@ fn random_series(c: &mut Criterion) {
 fn one_to_many(c: &mut Criterion) {
     let d = Arc::new(random_domain(10_000, 7));
     let e = MeshEngine::new(d.clone());
-    let pts = points(&d, 201, 17);
-    let (src, targets) = (pts[0], &pts[1..]);
-    let many = e.distances_from(src, targets).expect("free");
-    let single = e.distance(src, targets[0]).expect("free");
-    assert!((many[0].unwrap_or(0.0) - single.unwrap_or(0.0)).abs() < 1e-9);
-    let mut g = c.benchmark_group("one_source_200_targets");
+    let pts = points(&d, 2001, 17);
+    let src = pts[0];
+    let mut g = c.benchmark_group("one_source_many_targets");
     g.sample_size(10);
-    g.bench_function("distances_from", |b| {
-        b.iter(|| black_box(e.distances_from(src, targets).ok()))
-    });
-    g.bench_function("independent_queries", |b| {
+    for n in [200usize, 1000, 2000] {
+        let targets = &pts[1..=n];
+        let many = e.distances_from(src, targets).expect("free");
+        let single = e.distance(src, targets[0]).expect("free");
+        assert!((many[0].unwrap_or(0.0) - single.unwrap_or(0.0)).abs() < 1e-9);
+        g.bench_with_input(BenchmarkId::new("distances_from", n), &targets, |b, t| {
+            b.iter(|| black_box(e.distances_from(src, t).ok()))
+        });
+    }
+    // Independent queries (the cost is linear in the number of targets).
+    let targets = &pts[1..=200];
+    g.bench_function("independent_queries/200", |b| {
         b.iter(|| {
             for t in targets {
                 black_box(e.distance(src, *t).ok());
