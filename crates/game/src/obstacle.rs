@@ -200,6 +200,85 @@ impl ObstacleTarget for WalkTo {
     }
 }
 
+/// Flees from the tracker at full speed, continuing the direction of the
+/// shortest path from the tracker (turning as little as possible where a
+/// wall is in the way), and reports the point ahead of it at the largest
+/// allowed error (a straight free segment of length `(1 - margin) d / lambda`,
+/// so the geodesic error is at most that): the case in which ModifiedGreedy's
+/// phases are longest, the worst case of its bound.
+#[derive(Clone, Copy, Debug)]
+pub struct FleeAhead {
+    /// lambda of the sensor (the target knows the bound).
+    pub lambda: f64,
+}
+
+impl FleeAhead {
+    fn direction(world: &World, p: Point, q: Point) -> Option<nalgebra::Vector2<f64>> {
+        let path = world.path(p, q).ok().flatten()?;
+        let n = path.points.len();
+        let last = if n >= 2 { path.points[n - 2] } else { p };
+        let d = q - last;
+        let len = d.norm();
+        (len > 0.0).then(|| d / len)
+    }
+}
+
+impl ObstacleTarget for FleeAhead {
+    fn name(&self) -> &'static str {
+        "flee"
+    }
+    fn act(
+        &mut self,
+        world: &World,
+        p: Point,
+        q: Point,
+        d: f64,
+        dt: f64,
+        _t: &dyn ObstacleTracker,
+    ) -> ObstacleAction {
+        let Some(u) = Self::direction(world, p, q) else {
+            return ObstacleAction {
+                report: q,
+                next: q,
+                phase_end: false,
+            };
+        };
+        // Candidate headings: u, then turning by growing angles either way.
+        let rot = |v: nalgebra::Vector2<f64>, deg: f64| {
+            let (s, c) = deg.to_radians().sin_cos();
+            nalgebra::Vector2::new(c * v.x - s * v.y, s * v.x + c * v.y)
+        };
+        let mut next = q;
+        let mut heading = u;
+        'search: for k in 0..=18 {
+            for sign in [1.0, -1.0] {
+                let h = rot(u, sign * 10.0 * f64::from(k));
+                let cand = q + h * dt;
+                if world.domain.sight(q, cand).is_visible() {
+                    next = cand;
+                    heading = h;
+                    break 'search;
+                }
+            }
+        }
+        let mut r = (1.0 - crate::sensor::ADVERSARY_MARGIN) * d / self.lambda;
+        let mut report = q;
+        for _ in 0..30 {
+            let cand = q + heading * r;
+            if world.domain.sight(q, cand).is_visible() {
+                report = cand;
+                break;
+            }
+            r *= 0.5;
+        }
+        ObstacleAction {
+            report,
+            next,
+            phase_end: false,
+        }
+    }
+}
+
 /// Visits waypoints in order along shortest paths at unit speed, one
 /// straight piece per step, reporting the truth; then stays.
 #[derive(Clone, Debug)]

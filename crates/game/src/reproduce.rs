@@ -1,6 +1,7 @@
 //! The paper's results, measured: the rows of `trackability reproduce`
-//! (PAPER-NOTES.md, "Rows of reproduce"), for the plane game (T1, T1-slope,
-//! T2, T2-slope, T1-3d, T2-3d, T3, T4, R). Each row is measured from the
+//! (PAPER-NOTES.md, "Rows of reproduce"): the plane game (T1, T1-slope,
+//! T2, T2-slope, T1-3d, T2-3d, T3, T4, R) and, among obstacles, T6 in a
+//! pillar room (T5, T7 and the obstacle slopes need the gadgets). Each row is measured from the
 //! trajectory of its run, which [`Run`] keeps for writing.
 
 use crate::bounds;
@@ -109,6 +110,8 @@ pub struct Scale {
     pub rote_horizon: f64,
     /// Time step.
     pub dt: f64,
+    /// Horizon of the obstacle runs (T6).
+    pub obstacle_horizon: f64,
 }
 
 impl Scale {
@@ -119,6 +122,7 @@ impl Scale {
             phase_horizon: 30.0,
             rote_horizon: 1e4,
             dt: 0.01,
+            obstacle_horizon: 15.0,
         }
     }
     /// The full run.
@@ -128,6 +132,7 @@ impl Scale {
             phase_horizon: 300.0,
             rote_horizon: 1e5,
             dt: 0.005,
+            obstacle_horizon: 40.0,
         }
     }
 }
@@ -206,12 +211,135 @@ fn tracker<const D: usize>(name: &str) -> Box<dyn Tracker<D>> {
     tracker::by_name::<D>(name).unwrap_or_else(|| Box::new(tracker::Greedy))
 }
 
+/// A run of `reproduce` broke a rule (a bug: every strategy keeps them).
+#[derive(Debug, thiserror::Error)]
+pub enum ReproduceError {
+    /// In the plane game.
+    #[error(transparent)]
+    Plane(#[from] RuleViolation),
+    /// Among obstacles.
+    #[error(transparent)]
+    Obstacles(#[from] crate::obstacle::ObstacleViolation),
+}
+
+/// The obstacle field of the T6 rows: a 60 x 60 room with a 4 x 4 grid of
+/// square pillars of side 6.
+pub fn pillar_room() -> trackability_geometry::Domain {
+    use trackability_geometry::{Domain, Point};
+    let sq = |x: f64, y: f64, s: f64| {
+        vec![
+            Point::new(x, y),
+            Point::new(x + s, y),
+            Point::new(x + s, y + s),
+            Point::new(x, y + s),
+        ]
+    };
+    let mut holes = Vec::new();
+    for i in 0..4 {
+        for j in 0..4 {
+            holes.push(sq(
+                9.0 + 12.0 * f64::from(i),
+                9.0 + 12.0 * f64::from(j),
+                6.0,
+            ));
+        }
+    }
+    Domain::new(sq(0.0, 0.0, 60.0), holes)
+        .unwrap_or_else(|e| panic!("the pillar room is valid: {e}"))
+}
+
+/// T6: ModifiedGreedy among obstacles with geodesic error; the per-phase
+/// rate is at most 2/(lambda + 1). Tolerance: a phase's end is seen at
+/// step resolution, which adds at most one step of the target's motion:
+/// dt over the shortest phase.
+fn t6_rows(
+    scale: &Scale,
+    rows: &mut Vec<Row>,
+    runs: &mut Vec<Run>,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    use crate::obstacle::{self, FleeAhead, ObstacleConfig, ObstacleSensor, Waypoints, World};
+    use trackability_geometry::Point;
+    let world = World::new(std::sync::Arc::new(pillar_room()));
+    let (p0, q0) = (Point::new(3.0, 30.0), Point::new(4.0, 30.0));
+    for target in ["flee", "scripted"] {
+        for &l in &[2.0, 4.0, 8.0] {
+            let cfg = ObstacleConfig {
+                sensor: ObstacleSensor::Geodesic { lambda: l },
+                sigma: 1.0,
+                horizon: scale.obstacle_horizon,
+                dt: scale.dt.max(0.01),
+                capture_radius: 1e-9,
+            };
+            let mut tg: Box<dyn obstacle::ObstacleTarget> = if target == "flee" {
+                Box::new(FleeAhead { lambda: l })
+            } else {
+                let w = [
+                    (30.0, 4.0),
+                    (56.0, 4.0),
+                    (56.0, 56.0),
+                    (4.0, 56.0),
+                    (4.0, 4.0),
+                ];
+                Box::new(Waypoints::new(
+                    w.iter().map(|&(x, y)| Point::new(x, y)).collect(),
+                ))
+            };
+            let o = obstacle::play_obstacles(
+                &world,
+                &cfg,
+                &mut obstacle::ModifiedGreedy::default(),
+                &mut *tg,
+                p0,
+                q0,
+            )?;
+            let label = format!("T6-{target}-modified-greedy-lambda{l}");
+            progress(&label);
+            let starts = &o.tracker_phase_starts;
+            let mut rates = Vec::new();
+            let mut shortest = f64::INFINITY;
+            for w in starts.windows(2) {
+                let (dt_phase, dd) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
+                shortest = shortest.min(dt_phase);
+                rates.push(dd / dt_phase);
+            }
+            let rows_run = o
+                .samples
+                .iter()
+                .map(|s| vec![s.t, s.p.x, s.p.y, s.q.x, s.q.y, s.o.x, s.o.y, s.d])
+                .collect();
+            runs.push(Run {
+                label,
+                dim: 2,
+                rows: rows_run,
+                phase_ends: starts.clone(),
+            });
+            rows.push(Row {
+                id: "T6",
+                setting: "pillar room, geodesic error: max over ModifiedGreedy's phases of the per-phase rate".into(),
+                tracker: "modified-greedy".into(),
+                target: target.into(),
+                lambda: Some(l),
+                sigma: 1.0,
+                measured: rates.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                bound: bounds::modified_greedy_rate(l),
+                tolerance: cfg.dt / shortest,
+                kind: Kind::Upper,
+            });
+        }
+    }
+    // No T6-slope row yet: these targets stay far below the bound (fleeing
+    // with reports ahead gains almost nothing per phase), so their rates do
+    // not scale like 2/(lambda+1); the slope needs the gadget target (issue 4).
+    Ok(())
+}
+
 /// Measures every row. `progress` is called after each run with its label.
 ///
 /// # Errors
 /// A broken rule in any run (which would be a bug: every strategy here
 /// keeps the rules).
-pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report, RuleViolation> {
+pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report, ReproduceError> {
     let mut rows = Vec::new();
     let mut runs = Vec::new();
     let dt = scale.dt;
@@ -416,9 +544,10 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
             kind: Kind::Approx,
         });
     }
-    // Keep table order: T1, T1-slope, T2, T2-slope, T1-3d, T2-3d, T3, T4, R.
+    t6_rows(&scale, &mut rows, &mut runs, &mut progress)?;
+    // Keep table order: T1, T1-slope, T2, T2-slope, T1-3d, T2-3d, T3, T4, R, T6.
     let order = [
-        "T1", "T1-slope", "T2", "T2-slope", "T1-3d", "T2-3d", "T3", "T4", "R",
+        "T1", "T1-slope", "T2", "T2-slope", "T1-3d", "T2-3d", "T3", "T4", "R", "T6",
     ];
     rows.sort_by_key(|r| order.iter().position(|o| *o == r.id).unwrap_or(order.len()));
     Ok(Report { rows, runs })
