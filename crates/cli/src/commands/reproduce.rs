@@ -164,8 +164,28 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
             markers: false,
         },
     ];
+    let mut series = series;
+    let t6 = pick("T6", "modified-greedy", "flee");
+    if !t6.is_empty() {
+        series.push(plots::Series {
+            label: "T6 measured (ModifiedGreedy vs flee, obstacles)".into(),
+            points: t6,
+            color: RGBColor(42, 122, 42),
+            markers: true,
+        });
+        series.push(plots::Series {
+            label: "T6 upper bound 2/(lambda+1)".into(),
+            points: ls
+                .iter()
+                .filter(|&&l| (2.0..=8.0).contains(&l))
+                .map(|&l| (l, bounds::modified_greedy_rate(l)))
+                .collect(),
+            color: RGBColor(42, 122, 42),
+            markers: false,
+        });
+    }
     let plot = plots::log_log(
-        "Rate of distance growth against lambda (plane)",
+        "Rate of distance growth against lambda",
         "lambda",
         "rate dD/dt",
         &series,
