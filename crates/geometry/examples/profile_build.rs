@@ -14,6 +14,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let d = io::parse_domain(&text, format)?;
         std::hint::black_box(d.num_vertices());
     }
-    println!("{:.2} ms per build", t.elapsed().as_secs_f64() / rounds as f64 * 1e3);
+    println!(
+        "{:.2} ms per build",
+        t.elapsed().as_secs_f64() / rounds as f64 * 1e3
+    );
     Ok(())
 }

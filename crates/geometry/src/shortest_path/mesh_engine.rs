@@ -111,6 +111,27 @@ impl MeshEngine {
     }
 }
 
+/// The search's containers, kept per thread between queries so that a
+/// query allocates nothing once warm (they are cleared, capacity kept).
+#[derive(Default)]
+struct Scratch {
+    roots: Vec<Root>,
+    nodes: Vec<Node>,
+    heap: BinaryHeap<MinKey>,
+    best_g: FxMap<u32, f64>,
+    opened: FxMap<(u32, u32), f64>,
+    corners_seen:
+        std::collections::HashSet<(u32, u32, bool), std::hash::BuildHasherDefault<super::FxHasher>>,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+}
+
+fn take_scratch() -> Scratch {
+    SCRATCH.with(|s| std::mem::take(&mut *s.borrow_mut()))
+}
+
 struct Search<'a> {
     t: &'a Triangulation,
     roots: Vec<Root>,
@@ -125,25 +146,62 @@ struct Search<'a> {
 
 impl<'a> Search<'a> {
     fn new(t: &'a Triangulation, start: Point, start_vertex: u32) -> Self {
-        let mut best_g = FxMap::default();
+        let Scratch {
+            mut roots,
+            nodes,
+            heap,
+            mut best_g,
+            opened,
+            corners_seen,
+        } = take_scratch();
+        roots.push(Root {
+            p: start,
+            vertex: start_vertex,
+            parent: NONE,
+            g: 0.0,
+        });
         if start_vertex != NONE {
             best_g.insert(start_vertex, 0.0);
         }
         Self {
             t,
-            roots: vec![Root {
-                p: start,
-                vertex: start_vertex,
-                parent: NONE,
-                g: 0.0,
-            }],
-            nodes: Vec::new(),
-            heap: BinaryHeap::new(),
+            roots,
+            nodes,
+            heap,
             best_g,
-            opened: FxMap::default(),
-            corners_seen: Default::default(),
+            opened,
+            corners_seen,
             expanded: 0,
         }
+    }
+
+    /// Hands the containers back to the thread's scratch, cleared.
+    fn recycle(self) {
+        let Self {
+            mut roots,
+            mut nodes,
+            mut heap,
+            mut best_g,
+            mut opened,
+            mut corners_seen,
+            ..
+        } = self;
+        roots.clear();
+        nodes.clear();
+        heap.clear();
+        best_g.clear();
+        opened.clear();
+        corners_seen.clear();
+        SCRATCH.with(|s| {
+            *s.borrow_mut() = Scratch {
+                roots,
+                nodes,
+                heap,
+                best_g,
+                opened,
+                corners_seen,
+            }
+        });
     }
 
     /// The ends x (left) and y (right) of a node's edge.
@@ -704,8 +762,10 @@ impl MeshEngine {
         };
         search.seed(a, &mut sink);
         search.run(&mut sink);
+        let expanded = search.expanded;
         if sink.best_root == NONE {
-            return Ok((None, search.expanded));
+            search.recycle();
+            return Ok((None, expanded));
         }
         let mut points = vec![to];
         let mut r = sink.best_root;
@@ -713,10 +773,11 @@ impl MeshEngine {
             points.push(search.roots[r as usize].p);
             r = search.roots[r as usize].parent;
         }
+        search.recycle();
         points.reverse();
         Ok((
             Some(Path::from_points(points).without_collinear_waypoints()),
-            search.expanded,
+            expanded,
         ))
     }
 
@@ -783,6 +844,7 @@ impl ShortestPathEngine for MeshEngine {
             search.seed(a, &mut sink);
             search.run(&mut sink);
         }
+        search.recycle();
         Ok(sink
             .best
             .into_iter()
