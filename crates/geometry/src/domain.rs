@@ -319,67 +319,59 @@ impl Domain {
     /// A [`DomainError`]; ring `k` of the input is reported as the ring it
     /// became.
     pub fn from_rings_even_odd(rings: Vec<Vec<Point>>) -> Result<Self, DomainError> {
-        let n = rings.len();
-        if n == 0 {
+        if rings.is_empty() {
             return Err(DomainError::Empty);
         }
-        let bbox = |r: &[Point]| {
-            r.iter().fold(
-                (
-                    f64::INFINITY,
-                    f64::INFINITY,
-                    f64::NEG_INFINITY,
-                    f64::NEG_INFINITY,
-                ),
-                |b, p| (b.0.min(p.x), b.1.min(p.y), b.2.max(p.x), b.3.max(p.y)),
-            )
-        };
-        let boxes: Vec<_> = rings.iter().map(|r| bbox(r)).collect();
-        let areas: Vec<f64> = rings.iter().map(|r| signed_area(r).abs()).collect();
-        // Candidate containers by bounding box, smallest area first.
-        let mut order: Vec<usize> = (0..n).collect();
-        order.sort_by(|&a, &b| areas[a].total_cmp(&areas[b]));
-        let mut parent = vec![usize::MAX; n];
-        for i in 0..n {
-            let bi = boxes[i];
-            for &j in &order {
-                if j == i || areas[j] < areas[i] {
-                    continue;
-                }
-                let bj = boxes[j];
-                if bj.0 > bi.0 || bj.1 > bi.1 || bj.2 < bi.2 || bj.3 < bi.3 {
-                    continue;
-                }
-                if rings[i].iter().find_map(|&p| point_in_ring(&rings[j], p)) == Some(true) {
-                    parent[i] = j;
-                    break;
-                }
-            }
-        }
-        // Nesting depth, parents before children (containers are larger).
-        let mut depth = vec![0usize; n];
-        let mut by_area: Vec<usize> = (0..n).collect();
-        by_area.sort_by(|&a, &b| areas[b].total_cmp(&areas[a]));
-        for &i in &by_area {
-            if parent[i] != usize::MAX {
-                depth[i] = depth[parent[i]] + 1;
-            }
-        }
-        // Even depth: an outer ring (polygon); odd: a hole of its parent's polygon.
-        let mut poly_of = vec![usize::MAX; n];
+        // All rings counterclockwise: the winding number then counts the
+        // rings containing a face, and the triangulation gives the nesting.
+        let cleaned = rings
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                clean_ring(
+                    RingId {
+                        polygon: i,
+                        role: RingRole::Outer,
+                    },
+                    r,
+                    true,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let (triangulation, nesting) =
+            Triangulation::build_with(&cleaned, PinchPoints::Passable, true)?;
+        // Even depth: an outer ring (a polygon); odd: a hole of its parent's polygon.
+        let mut poly_of = vec![usize::MAX; cleaned.len()];
         let mut polys: Vec<PolygonWithHoles> = Vec::new();
-        for i in 0..n {
-            if depth[i] % 2 == 0 {
+        for (i, ring) in cleaned.iter().enumerate() {
+            if nesting[i].0 % 2 == 0 {
                 poly_of[i] = polys.len();
-                polys.push(PolygonWithHoles::new(rings[i].clone(), Vec::new()));
+                polys.push(PolygonWithHoles::new(ring.points.clone(), Vec::new()));
             }
         }
-        for i in 0..n {
-            if depth[i] % 2 == 1 {
-                polys[poly_of[parent[i]]].holes.push(rings[i].clone());
+        for (i, ring) in cleaned.iter().enumerate() {
+            let (depth, parent) = nesting[i];
+            if depth % 2 == 1 {
+                let mut hole = ring.points.clone();
+                hole.reverse();
+                match poly_of
+                    .get(parent as usize)
+                    .copied()
+                    .filter(|&p| p != usize::MAX)
+                {
+                    Some(p) => polys[p].holes.push(hole),
+                    None => {
+                        return Err(DomainError::Triangulation(format!(
+                            "ring {i}: no parent found"
+                        )))
+                    }
+                }
             }
         }
-        Self::from_polygons(polys)
+        Ok(Self {
+            polygons: polys,
+            triangulation,
+        })
     }
 
     /// The polygons, normalized: outer rings counterclockwise, holes

@@ -144,6 +144,18 @@ impl Triangulation {
         rings: &[CleanRing],
         pinch_points: PinchPoints,
     ) -> Result<Self, DomainError> {
+        Self::build_with(rings, pinch_points, false).map(|(t, _)| t)
+    }
+
+    /// Builds with the even-odd rule when `even_odd` (every ring given
+    /// counterclockwise, so the winding number counts the rings containing
+    /// a face: free where odd), and then also returns each ring's nesting
+    /// depth and parent ring (the innermost ring containing it).
+    pub(crate) fn build_with(
+        rings: &[CleanRing],
+        pinch_points: PinchPoints,
+        even_odd: bool,
+    ) -> Result<(Self, Vec<(u32, u32)>), DomainError> {
         // Unique vertices (exact coordinates) and ring edges over them.
         let mut ids: HashMap<(u64, u64), u32> = HashMap::new();
         let mut points: Vec<Point> = Vec::new();
@@ -229,6 +241,7 @@ impl Triangulation {
         let mut tri = vec![[NONE; 3]; n_faces];
         let mut adj = vec![[NONE; 3]; n_faces];
         let mut face_edges = vec![[0usize; 3]; n_faces];
+        let mut wall = vec![[false; 3]; n_faces];
         for face in cdt.inner_faces() {
             let fi = face.fix().index();
             let es = face.adjacent_edges();
@@ -236,6 +249,7 @@ impl Triangulation {
                 tri[fi][i] = e.from().fix().index() as u32;
                 adj[fi][i] = e.rev().face().fix().index() as u32;
                 face_edges[fi][i] = e.fix().index();
+                wall[fi][i] = e.is_constraint_edge();
             }
         }
         // Flood fill of winding numbers from the outer face (face 0).
@@ -268,13 +282,27 @@ impl Triangulation {
         let mut class = vec![FaceClass::Outside; n_faces];
         for f in 1..n_faces {
             let (outer, total) = (wind_outer[f], wind[f]);
-            class[f] = match total {
-                1 => FaceClass::Free,
-                0 if outer == 0 => FaceClass::Outside,
-                0 => FaceClass::Blocked,
-                _ => return Err(nesting_error(rings, centroid(&points, tri[f]), total)),
+            class[f] = if even_odd {
+                match total {
+                    0 => FaceClass::Outside,
+                    c if c % 2 == 1 => FaceClass::Free,
+                    c if c > 0 => FaceClass::Blocked,
+                    _ => return Err(nesting_error(rings, centroid(&points, tri[f]), total)),
+                }
+            } else {
+                match total {
+                    1 => FaceClass::Free,
+                    0 if outer == 0 => FaceClass::Outside,
+                    0 => FaceClass::Blocked,
+                    _ => return Err(nesting_error(rings, centroid(&points, tri[f]), total)),
+                }
             };
         }
+        let nesting = if even_odd {
+            ring_nesting(&cdt, &points, &ring_vids, &adj, &wall, &wind)
+        } else {
+            Vec::new()
+        };
         let mut t = Self {
             constraint_edges: cdt.num_constraints(),
             cdt,
@@ -293,7 +321,7 @@ impl Triangulation {
         };
         t.build_fans();
         t.build_components();
-        Ok(t)
+        Ok((t, nesting))
     }
 
     fn build_fans(&mut self) {
@@ -637,6 +665,86 @@ impl Triangulation {
             .first()
             .map_or(NONE, |&f| self.component[f as usize])
     }
+}
+
+/// Nesting of counterclockwise rings from the winding numbers (the number
+/// of rings containing each face): a ring's depth is the smallest winding
+/// just inside it minus one; its parent owns the edge-connected region just
+/// outside it. Returns (depth, parent or NONE) per ring.
+fn ring_nesting(
+    cdt: &Cdt,
+    points: &[Point],
+    ring_vids: &[Vec<u32>],
+    adj: &[[u32; 3]],
+    wall: &[[bool; 3]],
+    wind: &[i32],
+) -> Vec<(u32, u32)> {
+    let n_faces = adj.len();
+    // Regions: faces connected across non-constraint edges.
+    let mut region = vec![NONE; n_faces];
+    let mut count = 0u32;
+    let mut stack = Vec::new();
+    for f0 in 1..n_faces {
+        if region[f0] != NONE {
+            continue;
+        }
+        region[f0] = count;
+        stack.push(f0);
+        while let Some(f) = stack.pop() {
+            for i in 0..3 {
+                let g = adj[f][i] as usize;
+                if g == 0 || region[g] != NONE || wall[f][i] {
+                    continue;
+                }
+                region[g] = count;
+                stack.push(g);
+            }
+        }
+        count += 1;
+    }
+    // For each ring edge, the faces on its left (inside) and right.
+    // (The first piece of the edge where collinear vertices split it.)
+    let sides = |a: u32, b: u32| -> Option<(usize, usize)> {
+        let first = walk_constraint(cdt, points, a, b)?.into_iter().next()?;
+        let e = cdt.directed_edge(first);
+        Some((e.face().fix().index(), e.rev().face().fix().index()))
+    };
+    let mut depth = vec![u32::MAX; ring_vids.len()];
+    let mut owner = vec![NONE; count as usize];
+    let mut outside: Vec<Option<usize>> = vec![None; ring_vids.len()];
+    for (r, vids) in ring_vids.iter().enumerate() {
+        let n = vids.len();
+        let mut best: Option<(i32, usize, usize)> = None;
+        for k in 0..n {
+            if let Some((left, right)) = sides(vids[k], vids[(k + 1) % n]) {
+                if left != 0 && best.is_none_or(|(w, _, _)| wind[left] < w) {
+                    best = Some((wind[left], left, right));
+                }
+            }
+        }
+        if let Some((w, left, _)) = best {
+            depth[r] = (w - 1).max(0) as u32;
+            owner[region[left] as usize] = r as u32;
+        }
+        // A face just outside at depth(r) (the parent's region).
+        for k in 0..n {
+            if let Some((_, right)) = sides(vids[k], vids[(k + 1) % n]) {
+                if right != 0 && wind[right] == depth[r] as i32 {
+                    outside[r] = Some(right);
+                    break;
+                }
+            }
+        }
+    }
+    (0..ring_vids.len())
+        .map(|r| {
+            let parent = match outside[r] {
+                Some(f) if depth[r] > 0 => owner[region[f] as usize],
+                _ => NONE,
+            };
+            (depth[r], parent)
+        })
+        .collect()
 }
 
 /// The sub-edges of the CDT that make up the constraint from `a` to `b`

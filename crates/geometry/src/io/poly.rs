@@ -1,13 +1,14 @@
 //! The `.poly` format (Nav-Mesh-OkNN experiments): the word `poly`, the
 //! version `1`, the number of rings R, then R rings, each a vertex count n
 //! and n `x y` pairs. Ring 0 is the outer boundary, the others obstacles.
-//! Whitespace separated. Rings nested inside obstacles (as in grid-derived
-//! maps such as CatwalkAlley) are read with the even-odd rule: islands of
-//! free space; see [`Domain::from_rings_even_odd`].
+//! Whitespace separated. The file is read with the even-odd rule (a point
+//! is free inside an odd number of rings), which is what grid-derived maps
+//! such as CatwalkAlley mean by rings nested inside obstacles (islands) or
+//! listed outside ring 0; see [`Domain::from_rings_even_odd`].
 
 use super::tokens::Tokens;
 use super::FormatError;
-use crate::{Domain, DomainError, Point};
+use crate::{Domain, Point};
 
 /// Most rings or vertices per ring accepted (guards against absurd counts).
 const MAX_COUNT: usize = 50_000_000;
@@ -59,15 +60,10 @@ pub fn parse(text: &str) -> Result<Domain, FormatError> {
             message: format!("unexpected content after the {r} rings"),
         });
     }
-    let mut holes = rings.clone();
-    let outer = holes.remove(0);
-    match Domain::new(outer, holes) {
-        // Nested rings: read them with the even-odd rule (islands inside obstacles).
-        Err(DomainError::HolesOverlap { .. } | DomainError::HoleOutside { .. }) => {
-            Ok(Domain::from_rings_even_odd(rings)?)
-        }
-        other => Ok(other?),
-    }
+    // The even-odd rule: ring 0 is usually the boundary and the others
+    // obstacles, but grid-derived maps also nest islands inside obstacles
+    // and list separate areas outside ring 0.
+    Ok(Domain::from_rings_even_odd(rings)?)
 }
 
 /// Writes a single-polygon domain as `.poly` text (the first polygon only
