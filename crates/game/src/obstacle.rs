@@ -167,39 +167,6 @@ pub trait ObstacleTarget {
     ) -> ObstacleAction;
 }
 
-/// Walks the shortest path to a fixed goal, one straight piece at a time,
-/// and reports the truth: a scripted target among obstacles.
-#[derive(Clone, Copy, Debug)]
-pub struct WalkTo {
-    /// Where to go.
-    pub goal: Point,
-}
-
-impl ObstacleTarget for WalkTo {
-    fn name(&self) -> &'static str {
-        "scripted"
-    }
-    fn act(
-        &mut self,
-        world: &World,
-        _p: Point,
-        q: Point,
-        _d: f64,
-        dt: f64,
-        _t: &dyn ObstacleTracker,
-    ) -> ObstacleAction {
-        let next = match world.path(q, self.goal) {
-            Ok(Some(path)) => first_step(&path, dt),
-            _ => q,
-        };
-        ObstacleAction {
-            report: q,
-            next,
-            phase_end: false,
-        }
-    }
-}
-
 /// Flees from the tracker at full speed, continuing the direction of the
 /// shortest path from the tracker (turning as little as possible where a
 /// wall is in the way), and reports the point ahead of it at the largest
@@ -603,9 +570,7 @@ mod tests {
             &w,
             &c,
             &mut GeodesicGreedy,
-            &mut WalkTo {
-                goal: Point::new(5.0, 5.0),
-            },
+            &mut Waypoints::new(vec![Point::new(5.0, 5.0)]),
             p0,
             q0,
         )
