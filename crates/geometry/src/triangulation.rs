@@ -326,17 +326,9 @@ impl Triangulation {
 
     fn build_fans(&mut self) {
         let nv = self.points.len();
-        self.fan_start = Vec::with_capacity(nv + 1);
-        self.fan_start.push(0);
-        for v in self.cdt.vertices() {
-            for e in v.out_edges() {
-                self.fan.push(FanEntry {
-                    target: e.to().fix().index() as u32,
-                    face: e.face().fix().index() as u32,
-                });
-            }
-            self.fan_start.push(self.fan.len() as u32);
-        }
+        let (fan_start, fan) = fans_from_faces(nv, &self.tri);
+        self.fan_start = fan_start;
+        self.fan = fan;
         self.fan_sector = vec![NONE; self.fan.len()];
         self.turning = vec![false; nv];
         self.pinch = vec![false; nv];
@@ -660,11 +652,80 @@ impl Triangulation {
     }
 
     /// The free-space component of an anchored point.
-    pub(crate) fn anchor_component(&self, a: Anchor) -> u32 {
+    /// Whether two anchored points lie in one component of free space. (A
+    /// point at a closed pinch point belongs to the components of all its
+    /// sectors.)
+    pub(crate) fn connected(&self, a: Anchor, b: Anchor) -> bool {
+        let cb: Vec<u32> = self
+            .anchor_faces(b)
+            .iter()
+            .map(|&f| self.component[f as usize])
+            .collect();
         self.anchor_faces(a)
-            .first()
-            .map_or(NONE, |&f| self.component[f as usize])
+            .iter()
+            .any(|&f| cb.contains(&self.component[f as usize]))
     }
+}
+
+/// Vertex fans from the flat face arrays (sequential memory, no DCEL walk):
+/// per vertex its out-edges counterclockwise with the face on the left of
+/// each (0 for the outer face, at convex-hull vertices).
+fn fans_from_faces(nv: usize, tri: &[[u32; 3]]) -> (Vec<u32>, Vec<FanEntry>) {
+    // Each inner face f with corner v gives the entry (v -> tri[i+1], f),
+    // followed counterclockwise by the out-edge v -> tri[i+2].
+    let mut degree = vec![0u32; nv];
+    for t in tri.iter().skip(1) {
+        for &v in t {
+            degree[v as usize] += 1;
+        }
+    }
+    let mut start = vec![0u32; nv + 1];
+    for v in 0..nv {
+        // One more slot for a hull vertex's outer-face entry.
+        start[v + 1] = start[v] + degree[v] + 1;
+    }
+    let mut raw: Vec<(u32, u32, u32)> = vec![(NONE, NONE, NONE); start[nv] as usize];
+    let mut fill = start.clone();
+    for (f, t) in tri.iter().enumerate().skip(1) {
+        for i in 0..3 {
+            let v = t[i] as usize;
+            raw[fill[v] as usize] = (t[(i + 1) % 3], f as u32, t[(i + 2) % 3]);
+            fill[v] += 1;
+        }
+    }
+    let mut fan_start = Vec::with_capacity(nv + 1);
+    let mut fan = Vec::with_capacity(start[nv] as usize);
+    fan_start.push(0u32);
+    for v in 0..nv {
+        let entries = &raw[start[v] as usize..fill[v] as usize];
+        let n = entries.len();
+        // At a hull vertex one out-edge (target t) starts no inner entry:
+        // the outer face lies on its left, and it follows the entry whose
+        // next target is t... start from the entry no other entry points to.
+        let is_next = |t: u32| entries.iter().any(|e| e.2 == t);
+        let first = entries.iter().position(|e| !is_next(e.0)).unwrap_or(0);
+        let mut k = first;
+        for _ in 0..n {
+            let (target, face, next) = entries[k];
+            fan.push(FanEntry { target, face });
+            match entries.iter().position(|e| e.0 == next) {
+                Some(j) => k = j,
+                None => {
+                    // `next` is the out-edge with the outer face on its left.
+                    fan.push(FanEntry {
+                        target: next,
+                        face: 0,
+                    });
+                    break;
+                }
+            }
+            if k == first {
+                break;
+            }
+        }
+        fan_start.push(fan.len() as u32);
+    }
+    (fan_start, fan)
 }
 
 /// Nesting of counterclockwise rings from the winding numbers (the number

@@ -740,7 +740,7 @@ impl MeshEngine {
         let t = self.domain.triangulation();
         let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
         let b = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
-        if t.anchor_component(a) != t.anchor_component(b) {
+        if !t.connected(a, b) {
             return Ok((None, 0));
         }
         if from == to {
@@ -811,14 +811,14 @@ impl ShortestPathEngine for MeshEngine {
     ) -> Result<Vec<Option<f64>>, QueryError> {
         let t = self.domain.triangulation();
         let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let comp = t.anchor_component(a);
+
         let mut by_face: FxMap<u32, Vec<u32>> = FxMap::default();
         let mut best = vec![f64::INFINITY; targets.len()];
         let mut pending = 0;
         let mut reachable = vec![false; targets.len()];
         for (i, &p) in targets.iter().enumerate() {
             let b = anchor_endpoint(&self.domain, p, Endpoint::Target(i))?;
-            if t.anchor_component(b) != comp {
+            if !t.connected(a, b) {
                 continue;
             }
             reachable[i] = true;

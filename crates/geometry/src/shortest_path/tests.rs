@@ -114,6 +114,10 @@ fn pinch_point_is_passable_in_polygons_and_closed_in_meshes() {
         None,
         "a closed pinch point separates the two sides"
     );
+    // Regression: a point at a closed pinch point belongs to both sides'
+    // components (it once took the first face of its fan only).
+    assert!(both(&m, &v, p(5.0, 5.0), p(1.0, 9.5)).is_some());
+    assert!(both(&m, &v, p(5.0, 5.0), p(9.0, 0.5)).is_some());
     // Touching the pinch point from one side is still allowed.
     assert_relative_eq!(
         both(&m, &v, p(9.0, 0.5), p(5.0, 5.0)).unwrap(),

@@ -115,7 +115,7 @@ impl ShortestPathEngine for VisibilityEngine {
         let t = self.domain.triangulation();
         let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
         let b = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
-        if t.anchor_component(a) != t.anchor_component(b) {
+        if !t.connected(a, b) {
             return Ok(None);
         }
         if segment_sight(t, from, to).is_visible() {
@@ -178,12 +178,12 @@ impl ShortestPathEngine for VisibilityEngine {
                 }
             }
         }
-        let comp = t.anchor_component(a);
+
         Ok(targets
             .iter()
             .zip(anchors)
             .map(|(&p, b)| {
-                if t.anchor_component(b) != comp {
+                if !t.connected(a, b) {
                     return None;
                 }
                 if segment_sight(t, from, p).is_visible() {
