@@ -36,6 +36,12 @@ use std::sync::Arc;
 /// tolerance only: no geometric decision depends on it.
 pub const ROOT_PRUNE_TOLERANCE: f64 = 1e-12;
 
+/// Below this many targets, [`ShortestPathEngine::distances_from`] runs one
+/// goal-directed search per target; from it on, one exploration serves all
+/// (measured on a 10k-vertex random domain, one exploration costs about as
+/// much as 300 single queries; the crossover depends on the domain).
+pub const ONE_TO_MANY_MIN_TARGETS: usize = 300;
+
 /// A ray of a window: the line through `a` and `b`, directed a→b outward
 /// from the root (the root lies on it).
 #[derive(Clone, Copy, Debug)]
@@ -830,6 +836,23 @@ impl ShortestPathEngine for MeshEngine {
             for f in t.anchor_faces(b) {
                 by_face.entry(f).or_default().push(i as u32);
             }
+        }
+        if pending < ONE_TO_MANY_MIN_TARGETS {
+            // Few targets: independent goal-directed searches are cheaper than
+            // one exploration of everything up to the farthest target.
+            for (i, &p) in targets.iter().enumerate() {
+                if reachable[i] && best[i].is_infinite() {
+                    best[i] = self
+                        .path_with_stats(from, p)?
+                        .0
+                        .map_or(f64::INFINITY, |path| path.length);
+                }
+            }
+            return Ok(best
+                .into_iter()
+                .zip(reachable)
+                .map(|(b, r)| (r && b.is_finite()).then_some(b))
+                .collect());
         }
         let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
         let mut search = Search::new(t, from, start_vertex);

@@ -7,10 +7,10 @@
 //! components of free space) is `Ok(None)`, an endpoint outside closed free
 //! space is an `Err`.
 
-mod mesh_engine;
+pub(crate) mod mesh_engine;
 mod visibility_engine;
 
-pub use mesh_engine::MeshEngine;
+pub use mesh_engine::{MeshEngine, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE};
 pub use visibility_engine::VisibilityEngine;
 
 use crate::triangulation::PointLocation;

@@ -197,3 +197,30 @@ fn one_source_many_targets_matches_single_queries() {
         }
     }
 }
+
+#[test]
+fn one_source_many_targets_by_exploration_matches_single_queries() {
+    // Enough targets for the one-exploration path (ONE_TO_MANY_MIN_TARGETS).
+    let holes = (0..4)
+        .flat_map(|i| {
+            (0..3).map(move |j| {
+                rect(
+                    2.0 + 5.0 * i as f64,
+                    2.0 + 5.0 * j as f64,
+                    4.0 + 5.0 * i as f64,
+                    5.0 + 5.0 * j as f64,
+                )
+            })
+        })
+        .collect();
+    let (d, m, v) = engines(Domain::new(rect(0.0, 0.0, 22.0, 17.0), holes).unwrap());
+    let targets = d.random_free_points(super::mesh_engine::ONE_TO_MANY_MIN_TARGETS + 50, 3);
+    let src = p(0.5, 0.5);
+    let many = m.distances_from(src, &targets).unwrap();
+    let by_graph = v.distances_from(src, &targets).unwrap();
+    for ((t, a), b) in targets.iter().zip(&many).zip(&by_graph) {
+        let single = m.distance(src, *t).unwrap().unwrap();
+        assert_relative_eq!(a.unwrap(), single, max_relative = 1e-12);
+        assert_relative_eq!(b.unwrap(), single, max_relative = 1e-9);
+    }
+}
