@@ -140,74 +140,36 @@ fn take_scratch() -> Scratch {
 
 struct Search<'a> {
     t: &'a Triangulation,
-    roots: Vec<Root>,
-    nodes: Vec<Node>,
-    heap: BinaryHeap<MinKey>,
-    best_g: FxMap<u32, f64>,
-    opened: FxMap<(u32, u32), f64>,
-    corners_seen:
-        std::collections::HashSet<(u32, u32, bool), std::hash::BuildHasherDefault<super::FxHasher>>,
+    /// The containers, borrowed from the thread's scratch for the query.
+    s: Scratch,
     expanded: usize,
 }
 
 impl<'a> Search<'a> {
     fn new(t: &'a Triangulation, start: Point, start_vertex: u32) -> Self {
-        let Scratch {
-            mut roots,
-            nodes,
-            heap,
-            mut best_g,
-            opened,
-            corners_seen,
-        } = take_scratch();
-        roots.push(Root {
+        let mut s = take_scratch();
+        s.roots.push(Root {
             p: start,
             vertex: start_vertex,
             parent: NONE,
             g: 0.0,
         });
         if start_vertex != NONE {
-            best_g.insert(start_vertex, 0.0);
+            s.best_g.insert(start_vertex, 0.0);
         }
-        Self {
-            t,
-            roots,
-            nodes,
-            heap,
-            best_g,
-            opened,
-            corners_seen,
-            expanded: 0,
-        }
+        Self { t, s, expanded: 0 }
     }
 
     /// Hands the containers back to the thread's scratch, cleared.
     fn recycle(self) {
-        let Self {
-            mut roots,
-            mut nodes,
-            mut heap,
-            mut best_g,
-            mut opened,
-            mut corners_seen,
-            ..
-        } = self;
-        roots.clear();
-        nodes.clear();
-        heap.clear();
-        best_g.clear();
-        opened.clear();
-        corners_seen.clear();
-        SCRATCH.with(|s| {
-            *s.borrow_mut() = Scratch {
-                roots,
-                nodes,
-                heap,
-                best_g,
-                opened,
-                corners_seen,
-            }
-        });
+        let mut s = self.s;
+        s.roots.clear();
+        s.nodes.clear();
+        s.heap.clear();
+        s.best_g.clear();
+        s.opened.clear();
+        s.corners_seen.clear();
+        SCRATCH.with(|cell| *cell.borrow_mut() = s);
     }
 
     /// The ends x (left) and y (right) of a node's edge.
@@ -287,18 +249,18 @@ impl<'a> Search<'a> {
 
     fn push_node(&mut self, n: Node, sink: &impl Sink) {
         let (l, r) = self.interval(&n);
-        let rt = self.roots[n.root as usize];
+        let rt = self.s.roots[n.root as usize];
         let f = rt.g + sink.heuristic(rt.p, l, r);
-        self.nodes.push(n);
-        self.heap.push(MinKey(f, (self.nodes.len() - 1) as u32));
+        self.s.nodes.push(n);
+        self.s.heap.push(MinKey(f, (self.s.nodes.len() - 1) as u32));
     }
 
     /// Makes the whole face `f` (counterclockwise `(v, a, b)` around root
     /// vertex or start `v`'s position `pv`) visible from `root`: reports it
     /// and pushes the node across its edge a→b.
     fn whole_face(&mut self, root: u32, f: u32, a: u32, b: u32, sink: &mut impl Sink) {
-        let pv = self.roots[root as usize].p;
-        sink.reach(self.t, f, root, &self.roots, None);
+        let pv = self.s.roots[root as usize].p;
+        sink.reach(self.t, f, root, &self.s.roots, None);
         let li = self.t.local(f, a);
         let (pa, pb) = (self.t.p(a), self.t.p(b));
         self.push(
@@ -315,9 +277,9 @@ impl<'a> Search<'a> {
 
     /// Seeds the search from the start's anchor.
     fn seed(&mut self, anchor: Anchor, sink: &mut impl Sink) {
-        let s = self.roots[0].p;
+        let s = self.s.roots[0].p;
         for f in self.t.anchor_faces(anchor) {
-            sink.reach(self.t, f, 0, &self.roots, None);
+            sink.reach(self.t, f, 0, &self.s.roots, None);
             let tri = self.t.tri[f as usize];
             for i in 0..3 {
                 let (y, x) = (tri[i], tri[(i + 1) % 3]);
@@ -339,14 +301,14 @@ impl<'a> Search<'a> {
     }
 
     fn run(&mut self, sink: &mut impl Sink) {
-        while let Some(MinKey(f, idx)) = self.heap.pop() {
+        while let Some(MinKey(f, idx)) = self.s.heap.pop() {
             if sink.done(f) {
                 return;
             }
-            let n = self.nodes[idx as usize];
-            let root = self.roots[n.root as usize];
+            let n = self.s.nodes[idx as usize];
+            let root = self.s.roots[n.root as usize];
             if root.vertex != NONE {
-                if let Some(&b) = self.best_g.get(&root.vertex) {
+                if let Some(&b) = self.s.best_g.get(&root.vertex) {
                     if root.g > b * (1.0 + ROOT_PRUNE_TOLERANCE) {
                         continue;
                     }
@@ -378,7 +340,7 @@ impl<'a> Search<'a> {
             let li = t.local(h, x);
             let c = t.tri[h as usize][(li + 2) % 3];
             let pc = t.p(c);
-            sink.reach(t, h, n.root, &self.roots, Some((n.right, n.left)));
+            sink.reach(t, h, n.root, &self.s.roots, Some((n.right, n.left)));
             let o_r = n.right.side(pc);
             let o_l = n.left.side(pc);
             // Observable successors: the left sub-edge c→x is h's local edge
@@ -387,7 +349,7 @@ impl<'a> Search<'a> {
             let (el, er) = ((li + 2) % 3, (li + 1) % 3);
             let next = if o_r == Orientation::Left && o_l == Orientation::Right {
                 let ray_c = Ray {
-                    a: self.roots[n.root as usize].p,
+                    a: self.s.roots[n.root as usize].p,
                     b: pc,
                 };
                 let a = self.make_node(n.root, h, el, n.left_at_x, true, ray_c, n.left, seen & 2);
@@ -412,23 +374,23 @@ impl<'a> Search<'a> {
 
     /// A new root at vertex `v` reached from `parent`; None if pruned.
     fn new_root(&mut self, parent: u32, v: u32) -> Option<u32> {
-        let pr = self.roots[parent as usize];
+        let pr = self.s.roots[parent as usize];
         let pv = self.t.p(v);
         let g = pr.g + (pv - pr.p).norm();
-        let best = self.best_g.entry(v).or_insert(f64::INFINITY);
+        let best = self.s.best_g.entry(v).or_insert(f64::INFINITY);
         if g > *best * (1.0 + ROOT_PRUNE_TOLERANCE) {
             return None;
         }
         if g < *best {
             *best = g;
         }
-        self.roots.push(Root {
+        self.s.roots.push(Root {
             p: pv,
             vertex: v,
             parent,
             g,
         });
-        Some((self.roots.len() - 1) as u32)
+        Some((self.s.roots.len() - 1) as u32)
     }
 
     /// The root sees turning vertex `v` at the right (`right`) or left end of
@@ -439,7 +401,7 @@ impl<'a> Search<'a> {
     /// every other free sector.
     fn corner(&mut self, root: u32, v: u32, from: u32, right: bool, sink: &mut impl Sink) {
         let t = self.t;
-        if !t.turning[v as usize] || self.roots[root as usize].vertex == v {
+        if !t.turning[v as usize] || self.s.roots[root as usize].vertex == v {
             return;
         }
         // Quick test for a reflex corner with one sector starting at b0 and
@@ -447,7 +409,7 @@ impl<'a> Search<'a> {
         // of the line root→v, turning left iff b1 lies strictly left.
         let [b0, b1] = t.sector_bounds[v as usize];
         if b0 != NONE {
-            let (rp, pv) = (self.roots[root as usize].p, t.p(v));
+            let (rp, pv) = (self.s.roots[root as usize].p, t.p(v));
             let taut = if right {
                 orient(rp, pv, t.p(b0)) == Orientation::Right
             } else {
@@ -457,7 +419,7 @@ impl<'a> Search<'a> {
                 return;
             }
         }
-        if !self.corners_seen.insert((root, v, right)) {
+        if !self.s.corners_seen.insert((root, v, right)) {
             return;
         }
         let fan = t.fan(v);
@@ -467,7 +429,7 @@ impl<'a> Search<'a> {
             return;
         };
         let arrival = sectors[k_from];
-        let rp = self.roots[root as usize].p;
+        let rp = self.s.roots[root as usize].p;
         let pv = t.p(v);
         let side = |w: u32| orient(rp, pv, t.p(w));
         // Where the extension of root→v leaves v: inside fan face k, or along out-edge k.
@@ -550,11 +512,11 @@ impl<'a> Search<'a> {
                         let (pa, pb) = (t.p(a), t.p(b));
                         if right {
                             let win = (Ray { a: pv, b: pa }, ext);
-                            sink.reach(t, f, r, &self.roots, Some(win));
+                            sink.reach(t, f, r, &self.s.roots, Some(win));
                             self.push(r, f, li, false, true, win.0, win.1, sink);
                         } else {
                             let win = (ext, Ray { a: pv, b: pb });
-                            sink.reach(t, f, r, &self.roots, Some(win));
+                            sink.reach(t, f, r, &self.s.roots, Some(win));
                             self.push(r, f, li, true, false, win.0, win.1, sink);
                         }
                     } else {
@@ -564,14 +526,14 @@ impl<'a> Search<'a> {
             }
         }
         if t.pinch[v as usize] && t.pinch_points == crate::PinchPoints::Passable {
-            let pr = self.roots[root as usize];
+            let pr = self.s.roots[root as usize];
             let g = pr.g + (pv - pr.p).norm();
-            if let Some(&old) = self.opened.get(&(v, arrival)) {
+            if let Some(&old) = self.s.opened.get(&(v, arrival)) {
                 if g >= old * (1.0 - ROOT_PRUNE_TOLERANCE) {
                     return;
                 }
             }
-            self.opened.insert((v, arrival), g);
+            self.s.opened.insert((v, arrival), g);
             let r = match new_root {
                 Some(r) => r,
                 None => match self.new_root(root, v) {
@@ -776,8 +738,8 @@ impl MeshEngine {
         let mut points = vec![to];
         let mut r = sink.best_root;
         while r != NONE {
-            points.push(search.roots[r as usize].p);
-            r = search.roots[r as usize].parent;
+            points.push(search.s.roots[r as usize].p);
+            r = search.s.roots[r as usize].parent;
         }
         search.recycle();
         points.reverse();
