@@ -19,6 +19,10 @@ pub enum GadgetError {
     /// parameters).
     #[error("the gadget's domain is invalid: {0}")]
     Domain(#[from] DomainError),
+    /// The pieces do not fit together in the plane (a tree too deep for its
+    /// layout).
+    #[error("layout: {0}")]
+    Layout(String),
     /// A measured property failed.
     #[error("certificate failed: {0}")]
     Certificate(String),

@@ -3,15 +3,30 @@
 //! what it measured, never the idealized values, and fails with a typed
 //! error when a property does not hold.
 //!
-//! So far: [`channel`] (a corridor between two ports whose shortest path
-//! has a prescribed length). The U-trap, intersections, phase gadgets and
-//! the gadget tree are to come (issue 4).
+//! - [`channel`]: a corridor between two ports whose shortest path has a
+//!   prescribed length (skinny zigzag bends);
+//! - [`ribbon`]: three corridors a, c, b leaving one junction, with or
+//!   without rungs between them;
+//! - [`branching`]: trees of ribbons laid out in one domain, tuned;
+//! - [`phase`]: the phase gadget of the Lemma and the gadget tree, certified
+//!   (P1 to P4);
+//! - [`utrap`]: the U-trap chain of the Euclidean-error lower bound;
+//! - [`intersection`]: three ports at pairwise distance 2 delta.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
+pub mod branching;
 pub mod channel;
 mod error;
+pub mod intersection;
+pub mod phase;
+pub mod ribbon;
+pub mod utrap;
 
+pub use branching::{Branch, BranchTree, End};
 pub use channel::{Channel, ChannelCertificate, ChannelGadget};
 pub use error::GadgetError;
+pub use intersection::{Intersection, IntersectionGadget};
+pub use phase::{GadgetNetwork, GadgetTree, PhaseCertificate, PhaseGadget};
+pub use utrap::{UTrap, UTrapCertificate, UTrapChain};

@@ -1,0 +1,519 @@
+//! The phase gadget of the paper's Lemma and the tree of gadgets.
+//!
+//! A phase gadget for (lambda, d, delta) is a ribbon with rungs (see
+//! [`crate::ribbon`]): corridors a, c, b of length L = (1 + 1/lambda) d
+//! leave the junction Q(t_i), c straight and a, b at distance sep =
+//! d/(8 lambda) on either side, joined to c by rungs slanting backwards
+//! whose effective length is r = 3d/(4 lambda). Then, on the centerlines,
+//!
+//! - the point at arc length l on a is within r of the point at l on c
+//!   (through the rung that spans l), and r <= d/lambda: property (2) of
+//!   the Lemma with margin d/(4 lambda);
+//! - from the point at l on c, q_a is L - l + r away (every rung costs r),
+//!   so a tracker that walked d/lambda into the gadget is still
+//!   L - d/lambda + r >= d (1 + 1/(2 lambda)) from the farther of q_a and
+//!   q_b: the growth property, again with margin d/(4 lambda);
+//! - walking c then a rung forward costs sep more than walking a, and a
+//!   rung backward costs r: the paths along a, b, c stay shortest.
+//!
+//! Every corridor is 2 delta wide; delta also bounds the junction (its
+//! three mouths are within 2 delta of each other). The builder measures
+//! all of this on the domain it built ([`PhaseCertificate`]) and fails if a
+//! property does not hold.
+
+use crate::branching::{build_tree, BranchTree, End, TreePlan, LENGTH_TOLERANCE};
+use crate::ribbon::{reach_for, RibbonShape, Rungs};
+use crate::GadgetError;
+use trackability_geometry::{MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
+
+/// What the builder measured on one phase gadget.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhaseCertificate {
+    /// Depth of the gadget in its tree.
+    pub depth: usize,
+    /// lambda.
+    pub lambda: f64,
+    /// The design distance d_i.
+    pub d: f64,
+    /// Half the narrowest corridor's width.
+    pub delta: f64,
+    /// The prescribed length (1 + 1/lambda) d of the paths to q_a, q_b, q_c.
+    pub length: f64,
+    /// Their lengths measured by the mesh engine.
+    pub lengths_mesh: [f64; 3],
+    /// Their lengths measured by the visibility engine.
+    pub lengths_visibility: [f64; 3],
+    /// (P1) The largest |d(Q(t_i), x(s)) - s| over the sampled prefixes.
+    pub prefix_error: f64,
+    /// (P2) The largest d(x_c(l), x_a(l)) or d(x_c(l), x_b(l)), over d/lambda.
+    pub report_ratio: f64,
+    /// (P3) The smallest max(d(p, q_a), d(p, q_b)) - d (1 + 1/(2 lambda)) over
+    /// the sampled points p within d/lambda of Q(t_i).
+    pub growth_margin: f64,
+    /// (P4) The smallest d(start, x) - d(start, Q(t_i)) - d(Q(t_i), x) over
+    /// the sampled points x of the gadget: 0 when every path enters through
+    /// the point Q(t_i), at least -[`JUNCTION_SLACK`] delta when it enters
+    /// through the junction around it.
+    pub entry_error: f64,
+    /// Points sampled for P1 to P4.
+    pub samples: usize,
+}
+
+/// The tolerance of P1 and P4 (relative to the path length): the
+/// engines' rounding.
+pub const MEASURE_TOLERANCE: f64 = 1e-9;
+
+/// How much shorter than through the point Q(t_i) itself, in units of
+/// delta, a path may enter a gadget (P4): the junction is a cross of
+/// corridors 2 delta wide whose corners a path may cut, and Q(t_i), tuned
+/// along the parent's corridor, lies within a few delta of its center; a
+/// path through the junction is shorter than through Q(t_i) by at most
+/// twice the distance from Q(t_i) to the junction's far corners.
+pub const JUNCTION_SLACK: f64 = 8.0;
+
+/// A tree of certified phase gadgets.
+#[derive(Clone, Debug)]
+pub struct GadgetNetwork {
+    /// The domain, named points and measured paths.
+    pub tree: BranchTree,
+    /// lambda.
+    pub lambda: f64,
+    /// Corridor half-width.
+    pub delta: f64,
+    /// One certificate per gadget, in the order of `tree.branches`.
+    pub certificates: Vec<PhaseCertificate>,
+}
+
+impl GadgetNetwork {
+    /// The smallest P3 margin over the gadgets.
+    pub fn growth_margin(&self) -> f64 {
+        self.certificates
+            .iter()
+            .map(|c| c.growth_margin)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The largest P2 ratio over the gadgets.
+    pub fn report_ratio(&self) -> f64 {
+        self.certificates
+            .iter()
+            .map(|c| c.report_ratio)
+            .fold(0.0, f64::max)
+    }
+
+    /// The largest relative length error over the gadgets' paths.
+    pub fn length_error(&self) -> f64 {
+        self.certificates
+            .iter()
+            .flat_map(|c| {
+                c.lengths_mesh
+                    .iter()
+                    .chain(&c.lengths_visibility)
+                    .map(move |l| (l - c.length).abs())
+            })
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Builder of one phase gadget (a tree of one phase, entered from the
+/// tracker's position at distance d).
+///
+/// ```
+/// # fn main() -> Result<(), trackability_gadgets::GadgetError> {
+/// use trackability_gadgets::PhaseGadget;
+/// let g = PhaseGadget::new(4.0, 1.0).build()?;
+/// let c = &g.certificates[0];
+/// assert!(c.report_ratio <= 1.0 && c.growth_margin >= 0.0);
+/// # Ok(()) }
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct PhaseGadget {
+    lambda: f64,
+    d: f64,
+    delta: Option<f64>,
+}
+
+impl PhaseGadget {
+    /// A gadget for precision `lambda` and distance `d`.
+    pub fn new(lambda: f64, d: f64) -> Self {
+        Self {
+            lambda,
+            d,
+            delta: None,
+        }
+    }
+
+    /// The corridor half-width (default d / (512 lambda)).
+    pub fn with_delta(mut self, delta: f64) -> Self {
+        self.delta = Some(delta);
+        self
+    }
+
+    /// Builds, measures and certifies.
+    ///
+    /// # Errors
+    /// A parameter out of range, or a property that does not hold.
+    pub fn build(self) -> Result<GadgetNetwork, GadgetError> {
+        GadgetTree {
+            lambda: self.lambda,
+            d0: self.d,
+            phases: 1,
+            delta: self.delta,
+        }
+        .build()
+    }
+}
+
+/// Builder of the tree of gadgets for (lambda, d0, k): the tracker's start,
+/// then k phases, 2^k - 1 gadgets, d_(i+1) = d_i (1 + 1/(2 lambda)).
+///
+/// The layout is an H-tree (see [`crate::branching`]); it holds k <= 3. From
+/// k = 4 on the great-grandchildren, whose arms have grown by
+/// (1 + 1/(2 lambda))^3 while the tree turned twice, reach back across the
+/// first gadget, and the build fails with [`GadgetError::Layout`].
+#[derive(Clone, Copy, Debug)]
+pub struct GadgetTree {
+    lambda: f64,
+    d0: f64,
+    phases: usize,
+    delta: Option<f64>,
+}
+
+fn check_positive(name: &'static str, v: f64) -> Result<(), GadgetError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(GadgetError::Parameter {
+            name,
+            value: v,
+            why: "must be positive and finite",
+        })
+    }
+}
+
+pub(crate) fn check_lambda(lambda: f64) -> Result<(), GadgetError> {
+    if lambda.is_finite() && lambda >= 1.0 {
+        Ok(())
+    } else {
+        Err(GadgetError::Parameter {
+            name: "lambda",
+            value: lambda,
+            why: "the localization precision must be finite and at least 1",
+        })
+    }
+}
+
+/// The ribbon of a phase gadget.
+fn gadget_shape(lambda: f64, d: f64, delta: f64) -> RibbonShape {
+    let length = (1.0 + 1.0 / lambda) * d;
+    let sep = d / (8.0 * lambda);
+    let r = 0.75 * d / lambda;
+    let reach = reach_for(r, sep);
+    let first = reach + 0.5 * sep;
+    let n = ((length - first) / (0.5 * reach)).ceil().max(1.0) as usize;
+    RibbonShape {
+        length,
+        sep,
+        turn: 0.5 * sep,
+        turn_extra: 0.0,
+        half_width: delta,
+        end_room: 16.0 * delta,
+        rungs: Some(Rungs {
+            reach,
+            first,
+            count: n + 1,
+        }),
+    }
+}
+
+/// The largest corridor half-width a gadget for (lambda, d) admits: walls
+/// at least as thick as the corridors between neighbouring rungs and
+/// between a ribbon and its children.
+pub fn max_delta(lambda: f64, d: f64) -> f64 {
+    let s = gadget_shape(lambda, d, 0.0);
+    (s.rung_pitch() / 4.0).min(s.turn / 4.0)
+}
+
+impl GadgetTree {
+    /// The tree for precision `lambda`, start distance `d0`, `k` phases.
+    pub fn new(lambda: f64, d0: f64, k: usize) -> Self {
+        Self {
+            lambda,
+            d0,
+            phases: k,
+            delta: None,
+        }
+    }
+
+    /// The corridor half-width (default d0 / (512 lambda)).
+    pub fn with_delta(mut self, delta: f64) -> Self {
+        self.delta = Some(delta);
+        self
+    }
+
+    /// Builds, measures and certifies every gadget.
+    ///
+    /// # Errors
+    /// A parameter out of range (lambda < 1, d0 <= 0, k = 0 or too deep,
+    /// delta <= 0 or too large for the gadget), a layout that does not fit,
+    /// or a property that does not hold.
+    pub fn build(self) -> Result<GadgetNetwork, GadgetError> {
+        check_lambda(self.lambda)?;
+        check_positive("d0", self.d0)?;
+        let lambda = self.lambda;
+        let delta = self.delta.unwrap_or(self.d0 / (512.0 * lambda));
+        check_positive("delta", delta)?;
+        let limit = max_delta(lambda, self.d0);
+        if delta > limit {
+            return Err(GadgetError::Parameter {
+                name: "delta",
+                value: delta,
+                why: "too large for the gadget: corridors of width 2 delta would leave no wall \
+                      between neighbouring rungs (at most max_delta(lambda, d0))",
+            });
+        }
+        let plan = TreePlan {
+            d0: self.d0,
+            phases: self.phases,
+            next_d: Box::new(move |d| d * (1.0 + 0.5 / lambda)),
+            shape: Box::new(move |d| gadget_shape(lambda, d, delta)),
+            start_half_width: delta,
+        };
+        let tree = build_tree(&plan)?;
+        let certificates = certify(&tree, lambda, delta)?;
+        Ok(GadgetNetwork {
+            tree,
+            lambda,
+            delta,
+            certificates,
+        })
+    }
+}
+
+fn query(e: impl std::fmt::Display) -> GadgetError {
+    GadgetError::Certificate(format!("a measurement failed: {e}"))
+}
+
+/// Measures P1 to P4 on every gadget of the tree.
+fn certify(
+    tree: &BranchTree,
+    lambda: f64,
+    delta: f64,
+) -> Result<Vec<PhaseCertificate>, GadgetError> {
+    let mesh = MeshEngine::new(tree.domain.clone());
+    let vis = VisibilityEngine::new(tree.domain.clone());
+    let dist = |a: Point, b: Point| -> Result<f64, GadgetError> {
+        mesh.distance(a, b)
+            .map_err(query)?
+            .ok_or_else(|| GadgetError::Certificate("two gadget points are not connected".into()))
+    };
+    let many = |a: Point, bs: &[Point]| -> Result<Vec<f64>, GadgetError> {
+        mesh.distances_from(a, bs)
+            .map_err(query)?
+            .into_iter()
+            .map(|d| d.ok_or_else(|| GadgetError::Certificate("unreachable sample".into())))
+            .collect()
+    };
+    let vertices: Vec<Point> = tree
+        .domain
+        .polygons()
+        .iter()
+        .flat_map(|p| p.outer.iter().chain(p.holes.iter().flatten()).copied())
+        .collect();
+    let d_start_root0 = tree.d0;
+    let mut out = Vec::new();
+    for b in &tree.branches {
+        let (d, length) = (b.d, b.length);
+        let reach = d / lambda;
+        let mut lengths_visibility = [0.0; 3];
+        for (k, end) in b.ends.iter().enumerate() {
+            lengths_visibility[k] = vis
+                .distance(b.root, *end)
+                .map_err(query)?
+                .ok_or_else(|| GadgetError::Certificate("an end is unreachable".into()))?;
+        }
+        let lengths_mesh = [b.paths[0].length, b.paths[1].length, b.paths[2].length];
+        for (k, (m, v)) in lengths_mesh.iter().zip(&lengths_visibility).enumerate() {
+            let name = ["q_a", "q_b", "q_c"][k];
+            if (m - length).abs() > LENGTH_TOLERANCE * length
+                || (v - length).abs() > LENGTH_TOLERANCE * length
+            {
+                return Err(GadgetError::Certificate(format!(
+                    "gadget at depth {}: the path to {name} is {m} (mesh), {v} (visibility), not {length}",
+                    b.depth
+                )));
+            }
+        }
+        // P1: prefixes are shortest paths.
+        let m = 64;
+        let mut prefix_pts = Vec::new();
+        let mut prefix_s = Vec::new();
+        for path in &b.paths {
+            for j in 1..=m {
+                let s = path.length * j as f64 / m as f64;
+                prefix_pts.push(path.point_at(s));
+                prefix_s.push(s);
+            }
+        }
+        let from_root = many(b.root, &prefix_pts)?;
+        let prefix_error = from_root
+            .iter()
+            .zip(&prefix_s)
+            .map(|(d, s)| (d - s).abs())
+            .fold(0.0, f64::max);
+        // P2: the report on c stays within d/lambda of a and b.
+        let n = 256;
+        let mut worst: f64 = 0.0;
+        for j in 0..=n {
+            let l = length * j as f64 / n as f64;
+            let xc = b.path(End::C).point_at(l);
+            for end in [End::A, End::B] {
+                worst = worst.max(dist(xc, b.path(end).point_at(l))?);
+            }
+        }
+        let report_ratio = worst / reach;
+        // P3: wherever the tracker can be at the phase's end.
+        let mut near: Vec<Point> = Vec::new();
+        for path in &b.paths {
+            for j in 0..=48 {
+                near.push(path.point_at(reach * j as f64 / 48.0));
+            }
+        }
+        if let Some(r) = b.shape.rungs {
+            for x in b.shape.rung_positions() {
+                if x - r.reach > reach {
+                    break;
+                }
+                for side in [1.0, -1.0] {
+                    for j in 0..=8 {
+                        let t = j as f64 / 8.0;
+                        near.push(b.frame.at(x - t * r.reach, side * t * b.shape.sep));
+                    }
+                }
+            }
+        }
+        near.extend(
+            vertices
+                .iter()
+                .filter(|v| (*v - b.root).norm() <= reach)
+                .copied(),
+        );
+        near.retain(|p| tree.domain.contains(*p));
+        let dr = many(b.root, &near)?;
+        let da = many(b.ends[0], &near)?;
+        let db = many(b.ends[1], &near)?;
+        let goal = d * (1.0 + 0.5 / lambda);
+        let mut growth_margin = f64::INFINITY;
+        let mut samples = prefix_pts.len() + 2 * (n + 1);
+        for k in 0..near.len() {
+            if dr[k] <= reach {
+                samples += 1;
+                growth_margin = growth_margin.min(da[k].max(db[k]) - goal);
+            }
+        }
+        // P4: entered only through the root.
+        let d_root = if b.depth == 0 {
+            d_start_root0
+        } else {
+            dist(tree.start, b.root)?
+        };
+        let probe: Vec<Point> = prefix_pts.iter().step_by(4).copied().collect();
+        let probe_root: Vec<f64> = from_root.iter().step_by(4).copied().collect();
+        let from_start = many(tree.start, &probe)?;
+        let entry_error = from_start
+            .iter()
+            .zip(&probe_root)
+            .map(|(s, r)| s - d_root - r)
+            .fold(f64::INFINITY, f64::min);
+        let cert = PhaseCertificate {
+            depth: b.depth,
+            lambda,
+            d,
+            delta,
+            length,
+            lengths_mesh,
+            lengths_visibility,
+            prefix_error,
+            report_ratio,
+            growth_margin,
+            entry_error,
+            samples,
+        };
+        let tol = MEASURE_TOLERANCE * (length + d_root);
+        let fail = |what: String| {
+            Err(GadgetError::Certificate(format!(
+                "gadget at depth {} (d = {d}): {what}",
+                b.depth
+            )))
+        };
+        if prefix_error > tol {
+            return fail(format!(
+                "P1 fails: a prefix is {prefix_error} longer than its arc length"
+            ));
+        }
+        if report_ratio > 1.0 {
+            return fail(format!(
+                "P2 fails: a report is {report_ratio} d/lambda away from the target"
+            ));
+        }
+        if growth_margin < 0.0 {
+            return fail(format!(
+                "P3 fails: a point within d/lambda of Q(t_i) is within {} of both q_a and q_b",
+                goal + growth_margin
+            ));
+        }
+        if entry_error < -tol - JUNCTION_SLACK * delta {
+            return fail(format!(
+                "P4 fails: the gadget can be entered {} shorter than through Q(t_i)",
+                -entry_error
+            ));
+        }
+        out.push(cert);
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_phase_gadget_meets_the_lemma_with_margins() {
+        let g = PhaseGadget::new(2.0, 1.0).build().unwrap();
+        let c = &g.certificates[0];
+        assert!(c.report_ratio <= 0.8, "{c:?}");
+        // Designed d/(4 lambda); the corridors' width lets paths cut the
+        // hairpins where rungs meet the corridors (about 14 delta each).
+        assert!(c.growth_margin >= 0.15 * 1.0 / 2.0, "{c:?}");
+        assert!(c.prefix_error <= 1e-9, "{c:?}");
+        assert!(c.entry_error >= -JUNCTION_SLACK * c.delta, "{c:?}");
+    }
+
+    #[test]
+    fn bad_parameters_are_typed_errors() {
+        let name = |r: Result<GadgetNetwork, GadgetError>| match r {
+            Err(GadgetError::Parameter { name, .. }) => name,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(name(GadgetTree::new(0.5, 1.0, 2).build()), "lambda");
+        assert_eq!(name(GadgetTree::new(2.0, 0.0, 2).build()), "d0");
+        assert_eq!(name(GadgetTree::new(2.0, 1.0, 0).build()), "k");
+        assert_eq!(name(GadgetTree::new(2.0, 1.0, 40).build()), "k");
+        assert_eq!(
+            name(GadgetTree::new(2.0, 1.0, 2).with_delta(0.05).build()),
+            "delta"
+        );
+        assert_eq!(
+            name(GadgetTree::new(2.0, 1.0, 2).with_delta(-1.0).build()),
+            "delta"
+        );
+    }
+
+    #[test]
+    fn a_tree_too_deep_for_the_layout_is_refused() {
+        match GadgetTree::new(2.0, 1.0, 4).build() {
+            Err(GadgetError::Layout(why)) => assert!(why.contains("overlap"), "{why}"),
+            other => panic!("{other:?}"),
+        }
+    }
+}

@@ -1,0 +1,270 @@
+//! The U-trap chain: the environment in which Euclidean error defeats every
+//! tracker (the paper's U-shaped obstacle, made into a chain so that the
+//! target's gain goes on over the whole horizon).
+//!
+//! Each trap is a ribbon without rungs (see [`crate::ribbon`]): from the
+//! junction, corridors a and b run beside the straight corridor c at
+//! distance `width` < d0/(2 lambda), each behind a thin wall, the arm of
+//! a U. A target walking a while the sensor reports the point beside it on c
+//! cannot be told from one walking b (or c): the reports are the same
+//! within `width`, far below the error allowed. But the branches meet only
+//! at the junction, so a tracker that is not in the target's branch at the
+//! phase's end is at least the branch's length away.
+//!
+//! Trap i is l_i = 2^(i+1) d0 long and starts where trap i - 1 ended (both of
+//! its ends lead to a next trap: a binary tree, whose branches never
+//! rejoin). Whatever the tracker does, at the end of trap i it is at least
+//! l_i from the end of one of the two branches, which the target (knowing
+//! the tracker's choice by forward simulation) takes: D >= l_i = 2^(i+1) d0
+//! after T = l_0 + ... + l_i = (2^(i+2) - 2) d0. Hence the guaranteed rate
+//! after k traps,
+//!
+//!   c = (l_(k-1) - d0) / (l_0 + ... + l_(k-1)) = (2^k - 1) / (2^(k+1) - 2) = 1/2,
+//!
+//! for every lambda (the width alone depends on lambda).
+
+use crate::branching::{build_tree, BranchTree, End, TreePlan};
+use crate::phase::check_lambda;
+use crate::ribbon::RibbonShape;
+use crate::GadgetError;
+use trackability_geometry::{MeshEngine, Point, ShortestPathEngine};
+
+/// The rate the chain guarantees against every tracker (see the module
+/// documentation), for the prescribed lengths.
+pub const GUARANTEED_RATE: f64 = 0.5;
+
+/// Builder of a [`UTrapChain`].
+///
+/// ```
+/// # fn main() -> Result<(), trackability_gadgets::GadgetError> {
+/// use trackability_gadgets::UTrap;
+/// let u = UTrap::new(1.0, 8.0).with_traps(2).build()?;
+/// assert!(u.certificate.report_offset < 1.0 / 16.0);
+/// # Ok(()) }
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct UTrap {
+    d0: f64,
+    lambda: f64,
+    traps: usize,
+    width: Option<f64>,
+}
+
+/// What the builder measured on the chain.
+#[derive(Clone, Debug, PartialEq)]
+pub struct UTrapCertificate {
+    /// lambda.
+    pub lambda: f64,
+    /// d0.
+    pub d0: f64,
+    /// The distance between the centerlines of c and of a or b.
+    pub width: f64,
+    /// The largest Euclidean distance between the point at arc length l on
+    /// a or b and the report, the point at l on c (must be < d0/(2 lambda)).
+    pub report_offset: f64,
+    /// The largest |d(junction, x(s)) - s| over sampled prefixes.
+    pub prefix_error: f64,
+    /// The smallest max(d(p, q_a), d(p, q_b)) - l_i over sampled points p
+    /// of trap i (0 for ideal corridors; the corridors' width lets the
+    /// tracker cut corners).
+    pub trap_margin: f64,
+    /// The guaranteed rate for the measured lengths and margin.
+    pub guaranteed_rate: f64,
+    /// Corridor half-width.
+    pub half_width: f64,
+}
+
+/// A built and measured chain of traps.
+#[derive(Clone, Debug)]
+pub struct UTrapChain {
+    /// The domain, named points and paths.
+    pub tree: BranchTree,
+    /// lambda.
+    pub lambda: f64,
+    /// The measurements.
+    pub certificate: UTrapCertificate,
+}
+
+impl UTrap {
+    /// Traps for start distance `d0` and precision `lambda`.
+    pub fn new(d0: f64, lambda: f64) -> Self {
+        Self {
+            d0,
+            lambda,
+            traps: 3,
+            width: None,
+        }
+    }
+
+    /// The number of traps in a row (the tree's depth; default 3).
+    pub fn with_traps(mut self, k: usize) -> Self {
+        self.traps = k;
+        self
+    }
+
+    /// The distance between corridor centerlines (default d0/(8 lambda)).
+    pub fn with_width(mut self, width: f64) -> Self {
+        self.width = Some(width);
+        self
+    }
+
+    /// Builds and measures.
+    ///
+    /// # Errors
+    /// lambda < 1, d0 <= 0, a width not below d0/(2 lambda), k = 0 or too
+    /// deep, or a measured property that fails.
+    pub fn build(self) -> Result<UTrapChain, GadgetError> {
+        check_lambda(self.lambda)?;
+        if !(self.d0.is_finite() && self.d0 > 0.0) {
+            return Err(GadgetError::Parameter {
+                name: "d0",
+                value: self.d0,
+                why: "must be positive and finite",
+            });
+        }
+        let limit = self.d0 / (2.0 * self.lambda);
+        let width = self.width.unwrap_or(self.d0 / (8.0 * self.lambda));
+        if !(width.is_finite() && width > 0.0 && width < limit) {
+            return Err(GadgetError::Parameter {
+                name: "width",
+                value: width,
+                why: "the trap's width must be positive and below d0/(2 lambda)",
+            });
+        }
+        let half_width = width / 16.0;
+        let plan = TreePlan {
+            d0: self.d0,
+            phases: self.traps,
+            next_d: Box::new(|d| 2.0 * d),
+            shape: Box::new(move |d| RibbonShape {
+                length: 2.0 * d,
+                sep: width,
+                turn: 0.5 * width,
+                turn_extra: 0.0,
+                half_width,
+                end_room: 16.0 * half_width,
+                rungs: None,
+            }),
+            start_half_width: half_width,
+        };
+        let tree = build_tree(&plan)?;
+        let certificate = certify(&tree, self.lambda, width, half_width)?;
+        if certificate.report_offset >= limit {
+            return Err(GadgetError::Certificate(format!(
+                "a report is {} from the target, not below d0/(2 lambda) = {limit}",
+                certificate.report_offset
+            )));
+        }
+        Ok(UTrapChain {
+            tree,
+            lambda: self.lambda,
+            certificate,
+        })
+    }
+}
+
+fn certify(
+    tree: &BranchTree,
+    lambda: f64,
+    width: f64,
+    half_width: f64,
+) -> Result<UTrapCertificate, GadgetError> {
+    let mesh = MeshEngine::new(tree.domain.clone());
+    let many = |a: Point, bs: &[Point]| -> Result<Vec<f64>, GadgetError> {
+        mesh.distances_from(a, bs)
+            .map_err(|e| GadgetError::Certificate(format!("a measurement failed: {e}")))?
+            .into_iter()
+            .map(|d| d.ok_or_else(|| GadgetError::Certificate("unreachable sample".into())))
+            .collect()
+    };
+    let (mut report_offset, mut prefix_error, mut trap_margin) = (0.0f64, 0.0f64, f64::INFINITY);
+    for b in &tree.branches {
+        let n = 256;
+        let mut pts = Vec::new();
+        let mut arcs = Vec::new();
+        for j in 0..=n {
+            let l = b.length * j as f64 / n as f64;
+            let xc = b.path(End::C).point_at(l);
+            for end in [End::A, End::B, End::C] {
+                let x = b.path(end).point_at(l);
+                report_offset = report_offset.max((x - xc).norm());
+                pts.push(x);
+                arcs.push(l);
+            }
+        }
+        let dr = many(b.root, &pts)?;
+        for (d, s) in dr.iter().zip(&arcs) {
+            prefix_error = prefix_error.max((d - s).abs());
+        }
+        let da = many(b.ends[0], &pts)?;
+        let db = many(b.ends[1], &pts)?;
+        for k in 0..pts.len() {
+            trap_margin = trap_margin.min(da[k].max(db[k]) - b.length);
+        }
+    }
+    let k = tree.phases();
+    let lengths: Vec<f64> = (0..k)
+        .map(|depth| {
+            tree.branches
+                .iter()
+                .find(|b| b.depth == depth)
+                .map_or(0.0, |b| b.length)
+        })
+        .collect();
+    let total: f64 = lengths.iter().sum();
+    let last = lengths.last().copied().unwrap_or(0.0);
+    let guaranteed_rate = (last + trap_margin.min(0.0) - tree.d0) / total;
+    if prefix_error > 1e-9 * total {
+        return Err(GadgetError::Certificate(format!(
+            "a prefix of a trap's path is {prefix_error} longer than its arc length"
+        )));
+    }
+    if trap_margin < -8.0 * half_width {
+        return Err(GadgetError::Certificate(format!(
+            "a point of a trap is {} closer to both ends than the trap's length",
+            -trap_margin
+        )));
+    }
+    Ok(UTrapCertificate {
+        lambda,
+        d0: tree.d0,
+        width,
+        report_offset,
+        prefix_error,
+        trap_margin,
+        guaranteed_rate,
+        half_width,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_chain_of_traps_is_narrow_and_guarantees_half() {
+        let u = UTrap::new(1.0, 2.0).build().unwrap();
+        let c = &u.certificate;
+        assert_eq!(u.tree.branches.len(), 7);
+        assert!(c.report_offset < 0.25 * 0.75, "{c:?}");
+        assert!(
+            c.guaranteed_rate > 0.49 && c.guaranteed_rate <= 0.5,
+            "{c:?}"
+        );
+    }
+
+    #[test]
+    fn bad_parameters_are_typed_errors() {
+        for (u, name) in [
+            (UTrap::new(1.0, 0.9), "lambda"),
+            (UTrap::new(-1.0, 2.0), "d0"),
+            (UTrap::new(1.0, 2.0).with_width(0.25), "width"),
+            (UTrap::new(1.0, 2.0).with_traps(0), "k"),
+        ] {
+            match u.build() {
+                Err(GadgetError::Parameter { name: n, .. }) => assert_eq!(n, name),
+                other => panic!("{other:?}"),
+            }
+        }
+    }
+}
