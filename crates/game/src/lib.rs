@@ -15,6 +15,8 @@
 #![deny(rustdoc::broken_intra_doc_links)]
 
 pub mod bounds;
+pub mod branch_target;
+pub mod gadget_rows;
 pub mod obstacle;
 pub mod reproduce;
 pub mod sensor;

@@ -1,14 +1,15 @@
 //! The game among polygonal obstacles: players move along shortest paths
 //! in free space, D(t) is the geodesic distance, and the error bound is
-//! relative to it, with the error measured in the plane (Euclidean, the
-//! report in free space) or along shortest paths (path-proportionate:
-//! `d_g(Q, Q~) <= d_g(P, Q) / lambda`).
+//! relative, measured in the plane (Euclidean: `|Q - Q~| <= |P - Q| /
+//! lambda`, the report in free space) or along shortest paths
+//! (path-proportionate: `d_g(Q, Q~) <= d_g(P, Q) / lambda`).
 //!
 //! Step k: the target reports `O_k` (checked: in free space, within the
 //! bound), the tracker chooses a goal and the simulator walks it along the
 //! shortest path toward the goal by `sigma dt` (so it never leaves free
-//! space), and the target moves to `Q_{k+1}` (checked: the segment lies in
-//! free space and is at most `dt` long). Every rule is checked every step.
+//! space), and the target moves to `Q_{k+1}` (checked: in free space and at
+//! most `dt` from `Q_k` along a shortest path, so that it may round a
+//! corner within a step). Every rule is checked every step.
 
 use crate::simulation::SPEED_TOLERANCE;
 use std::sync::Arc;
@@ -17,7 +18,7 @@ use trackability_geometry::{Domain, MeshEngine, Path, Point, QueryError, Shortes
 /// How report errors are measured among obstacles.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ObstacleSensor {
-    /// `|Q - Q~| <= d_g(P, Q) / lambda`, Q~ in free space.
+    /// `|Q - Q~| <= |P - Q| / lambda` (both Euclidean), Q~ in free space.
     Euclidean {
         /// Localization precision, at least 1.
         lambda: f64,
@@ -139,6 +140,120 @@ impl ObstacleTracker for ModifiedGreedy {
     }
 }
 
+/// The names of the trackers among obstacles.
+pub const OBSTACLE_TRACKERS: &[&str] = &["greedy", "modified-greedy", "predictive", "averaging"];
+
+/// A tracker among obstacles by name.
+pub fn tracker_by_name(name: &str) -> Option<Box<dyn ObstacleTracker>> {
+    Some(match name {
+        "greedy" => Box::new(GeodesicGreedy),
+        "modified-greedy" => Box::new(ModifiedGreedy::default()),
+        "predictive" => Box::new(Predictive::default()),
+        "averaging" => Box::new(Averaging::default()),
+        _ => return None,
+    })
+}
+
+/// A predictive pursuer among obstacles: estimates the observation's
+/// heading (exponential smoothing) and aims as far ahead of the observation
+/// along it as the observation is from the tracker, if that point is in
+/// free space and in sight of the observation; otherwise at the
+/// observation.
+#[derive(Clone, Copy, Debug)]
+pub struct Predictive {
+    last: Option<Point>,
+    velocity: nalgebra::Vector2<f64>,
+    /// Smoothing weight of the newest displacement sample.
+    pub beta: f64,
+}
+
+impl Default for Predictive {
+    fn default() -> Self {
+        Self {
+            last: None,
+            velocity: nalgebra::Vector2::zeros(),
+            beta: 0.1,
+        }
+    }
+}
+
+impl ObstacleTracker for Predictive {
+    fn name(&self) -> &'static str {
+        "predictive"
+    }
+    fn goal(&mut self, world: &World, p: Point, observed: Point) -> Point {
+        if let Some(last) = self.last {
+            self.velocity = self.velocity * (1.0 - self.beta) + (observed - last) * self.beta;
+        }
+        self.last = Some(observed);
+        // Players have equal speeds: a target that keeps its heading is
+        // met about as far ahead of the observation as the tracker is
+        // behind it.
+        let speed = self.velocity.norm();
+        if speed == 0.0 {
+            return observed;
+        }
+        let aim = observed + self.velocity * ((observed - p).norm() / speed);
+        if world.domain.contains(aim) && world.domain.sight(observed, aim).is_visible() {
+            aim
+        } else {
+            observed
+        }
+    }
+    fn box_clone(&self) -> Box<dyn ObstacleTracker> {
+        Box::new(*self)
+    }
+}
+
+/// Heads for the recent observation nearest to the mean of the last `k`
+/// (the plane game's averaging tracker, kept in free space by aiming at an
+/// observation rather than at the mean itself).
+#[derive(Clone, Debug)]
+pub struct Averaging {
+    window: std::collections::VecDeque<Point>,
+    /// Number of observations averaged.
+    pub k: usize,
+}
+
+impl Default for Averaging {
+    fn default() -> Self {
+        Self {
+            window: std::collections::VecDeque::new(),
+            k: 10,
+        }
+    }
+}
+
+impl ObstacleTracker for Averaging {
+    fn name(&self) -> &'static str {
+        "averaging"
+    }
+    fn goal(&mut self, _w: &World, _p: Point, observed: Point) -> Point {
+        self.window.push_back(observed);
+        while self.window.len() > self.k.max(1) {
+            self.window.pop_front();
+        }
+        let n = self.window.len() as f64;
+        let mean = self
+            .window
+            .iter()
+            .fold(nalgebra::Vector2::zeros(), |s, q| s + q.coords)
+            / n;
+        self.window
+            .iter()
+            .copied()
+            .min_by(|a, b| {
+                (a.coords - mean)
+                    .norm()
+                    .total_cmp(&(b.coords - mean).norm())
+            })
+            .unwrap_or(observed)
+    }
+    fn box_clone(&self) -> Box<dyn ObstacleTracker> {
+        Box::new(self.clone())
+    }
+}
+
 /// What a target does in one step among obstacles.
 #[derive(Clone, Copy, Debug)]
 pub struct ObstacleAction {
@@ -228,7 +343,9 @@ impl ObstacleTarget for FleeAhead {
                 }
             }
         }
-        let mut r = (1.0 - crate::sensor::ADVERSARY_MARGIN) * d / self.lambda;
+        // A straight visible report: its geodesic error is its length, and
+        // |p - q| <= d keeps it inside the Euclidean bound too.
+        let mut r = (1.0 - crate::sensor::ADVERSARY_MARGIN) * d.min((p - q).norm()) / self.lambda;
         let mut report = q;
         for _ in 0..30 {
             let cand = q + heading * r;
@@ -308,7 +425,7 @@ pub fn first_step(path: &Path, len: f64) -> Point {
 }
 
 /// Walks `len` along the shortest path from `p` to `goal`, bend by bend.
-fn walk(world: &World, p: Point, goal: Point, len: f64) -> Point {
+pub(crate) fn walk(world: &World, p: Point, goal: Point, len: f64) -> Point {
     match world.path(p, goal) {
         Ok(Some(path)) => path.point_at(len),
         _ => p,
@@ -332,7 +449,7 @@ pub enum ObstacleViolation {
         /// Its coordinates.
         y: f64,
     },
-    /// The target's move leaves free space or is longer than dt.
+    /// The target's move is longer than dt along shortest paths.
     #[error("step {step} (t = {t}): the target's move of length {moved} (limit {limit}) {how}")]
     TargetMove {
         /// Step index.
@@ -343,7 +460,7 @@ pub enum ObstacleViolation {
         moved: f64,
         /// Allowed.
         limit: f64,
-        /// "is too long" or "leaves free space".
+        /// "is too long" or "leaves its component of free space".
         how: &'static str,
     },
     /// A report outside the error bound.
@@ -458,11 +575,13 @@ pub fn play_obstacles(
                 y: a.report.y,
             });
         }
-        let error = match cfg.sensor {
-            ObstacleSensor::Euclidean { .. } => (a.report - q).norm(),
-            ObstacleSensor::Geodesic { .. } => world.distance(q, a.report).unwrap_or(f64::INFINITY),
+        let (error, bound) = match cfg.sensor {
+            ObstacleSensor::Euclidean { .. } => ((a.report - q).norm(), (p - q).norm() / lambda),
+            ObstacleSensor::Geodesic { .. } => (
+                world.distance(q, a.report).unwrap_or(f64::INFINITY),
+                d / lambda,
+            ),
         };
-        let bound = d / lambda;
         if error
             > bound * (1.0 + crate::sensor::REPORT_TOLERANCE)
                 + 8.0 * f64::EPSILON * q.x.abs().max(q.y.abs())
@@ -486,7 +605,20 @@ pub fn play_obstacles(
             out.tracker_phase_starts.push((t, d));
         }
         let p_next = walk(world, p, goal, cfg.sigma * cfg.dt);
-        let moved = (a.next - q).norm();
+        if !world.domain.contains(a.next) {
+            return Err(ObstacleViolation::OutsideFreeSpace {
+                step: k,
+                t,
+                what: "target's next position",
+                x: a.next.x,
+                y: a.next.y,
+            });
+        }
+        let moved = if world.domain.sight(q, a.next).is_visible() {
+            (a.next - q).norm()
+        } else {
+            world.distance(q, a.next).unwrap_or(f64::INFINITY)
+        };
         if moved > cfg.dt * (1.0 + SPEED_TOLERANCE) + 8.0 * f64::EPSILON * q.x.abs().max(q.y.abs())
         {
             return Err(ObstacleViolation::TargetMove {
@@ -494,16 +626,11 @@ pub fn play_obstacles(
                 t,
                 moved,
                 limit: cfg.dt,
-                how: "is too long",
-            });
-        }
-        if !world.domain.sight(q, a.next).is_visible() {
-            return Err(ObstacleViolation::TargetMove {
-                step: k,
-                t,
-                moved,
-                limit: cfg.dt,
-                how: "leaves free space",
+                how: if moved.is_finite() {
+                    "is too long"
+                } else {
+                    "leaves its component of free space"
+                },
             });
         }
         p = p_next;
@@ -684,12 +811,90 @@ mod tests {
         assert!(
             matches!(
                 e,
-                ObstacleViolation::TargetMove {
-                    how: "leaves free space",
+                ObstacleViolation::OutsideFreeSpace {
+                    what: "target's next position",
                     ..
                 }
             ),
             "{e}"
+        );
+    }
+
+    struct WallHopper;
+
+    impl ObstacleTarget for WallHopper {
+        fn name(&self) -> &'static str {
+            "hopper"
+        }
+        fn act(
+            &mut self,
+            _w: &World,
+            _p: Point,
+            q: Point,
+            _d: f64,
+            _dt: f64,
+            _t: &dyn ObstacleTracker,
+        ) -> ObstacleAction {
+            ObstacleAction {
+                report: q,
+                next: Point::new(q.x, 2.03),
+                phase_end: false,
+            }
+        }
+    }
+
+    #[test]
+    fn a_short_hop_through_a_thin_wall_is_too_long_along_shortest_paths() {
+        // A wall 0.01 thick: the hop is 0.04 < dt in the plane, but about
+        // 2 along shortest paths.
+        let rect = |x0: f64, y0: f64, x1: f64, y1: f64| {
+            vec![
+                Point::new(x0, y0),
+                Point::new(x1, y0),
+                Point::new(x1, y1),
+                Point::new(x0, y1),
+            ]
+        };
+        let w = World::new(Arc::new(
+            Domain::new(rect(0.0, 0.0, 10.0, 10.0), vec![rect(4.0, 2.0, 6.0, 2.01)]).unwrap(),
+        ));
+        let e = play_obstacles(
+            &w,
+            &cfg(ObstacleSensor::Geodesic { lambda: 2.0 }),
+            &mut GeodesicGreedy,
+            &mut WallHopper,
+            Point::new(1.0, 9.0),
+            Point::new(5.0, 1.99),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ObstacleViolation::TargetMove {
+                    how: "is too long",
+                    ..
+                }
+            ),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn the_euclidean_sensor_bounds_the_error_by_the_euclidean_distance() {
+        // Players on either side of the hole: geodesic distance > 4,
+        // Euclidean 4; a report 2.2 away is within d_g/2 but not |P - Q|/2.
+        let w = world();
+        let e = play_obstacles(
+            &w,
+            &cfg(ObstacleSensor::Euclidean { lambda: 2.0 }),
+            &mut GeodesicGreedy,
+            &mut BadReporter(Point::new(7.2, 5.0)),
+            Point::new(5.0, 1.0),
+            Point::new(5.0, 5.0),
+        );
+        assert!(
+            matches!(e, Err(ObstacleViolation::SensorBound { step: 0, .. })),
+            "{e:?}"
         );
     }
 

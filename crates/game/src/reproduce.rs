@@ -112,6 +112,8 @@ pub struct Scale {
     pub dt: f64,
     /// Horizon of the obstacle runs (T6).
     pub obstacle_horizon: f64,
+    /// Time step of the runs on the gadgets (T5, T7).
+    pub gadget_dt: f64,
 }
 
 impl Scale {
@@ -123,6 +125,7 @@ impl Scale {
             rote_horizon: 1e4,
             dt: 0.01,
             obstacle_horizon: 15.0,
+            gadget_dt: 4e-3,
         }
     }
     /// The full run.
@@ -133,6 +136,7 @@ impl Scale {
             rote_horizon: 1e5,
             dt: 0.005,
             obstacle_horizon: 40.0,
+            gadget_dt: 1e-3,
         }
     }
 }
@@ -220,6 +224,9 @@ pub enum ReproduceError {
     /// Among obstacles.
     #[error(transparent)]
     Obstacles(#[from] crate::obstacle::ObstacleViolation),
+    /// A gadget that cannot be built or certified.
+    #[error(transparent)]
+    Gadget(#[from] trackability_gadgets::GadgetError),
 }
 
 /// The obstacle field of the T6 rows: a 60 x 60 room with a 4 x 4 grid of
@@ -544,10 +551,38 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
             kind: Kind::Approx,
         });
     }
+    crate::gadget_rows::t5_rows(&scale, &mut rows, &mut runs, &mut progress)?;
     t6_rows(&scale, &mut rows, &mut runs, &mut progress)?;
-    // Keep table order: T1, T1-slope, T2, T2-slope, T1-3d, T2-3d, T3, T4, R, T6.
+    crate::gadget_rows::t7_rows(&scale, &mut rows, &mut runs, &mut progress)?;
+    rows.push(slope_row(
+        "T6-slope",
+        "the T6 rows against the gadget target: slope of log(rate) on log(lambda)",
+        &rows,
+        |r| r.id == "T6" && r.target == "gadget",
+    ));
+    rows.push(slope_row(
+        "T7-slope",
+        "the T7 modified-greedy rows: slope of log(rate) on log(lambda)",
+        &rows,
+        |r| r.id == "T7" && r.tracker == "modified-greedy",
+    ));
+    // Keep table order.
     let order = [
-        "T1", "T1-slope", "T2", "T2-slope", "T1-3d", "T2-3d", "T3", "T4", "R", "T6",
+        "T1",
+        "T1-slope",
+        "T2",
+        "T2-slope",
+        "T1-3d",
+        "T2-3d",
+        "T3",
+        "T4",
+        "R",
+        "T5",
+        "T5-spread",
+        "T6",
+        "T7",
+        "T6-slope",
+        "T7-slope",
     ];
     rows.sort_by_key(|r| order.iter().position(|o| *o == r.id).unwrap_or(order.len()));
     Ok(Report { rows, runs })

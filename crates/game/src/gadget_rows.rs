@@ -1,0 +1,227 @@
+//! The rows of `reproduce` played on the gadgets: T5 (U-trap chain,
+//! Euclidean error), T6 against the gadget target, T7 (gadget tree,
+//! geodesic error) and the T6 and T7 slopes.
+
+use crate::bounds;
+use crate::branch_target::BranchTarget;
+use crate::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
+use crate::reproduce::{Kind, ReproduceError, Row, Run, Scale};
+use std::sync::Arc;
+use trackability_gadgets::{phase::JUNCTION_SLACK, BranchTree, GadgetTree, UTrap};
+
+/// The precisions of the T5 rows.
+pub const T5_LAMBDAS: [f64; 3] = [2.0, 8.0, 32.0];
+/// The precisions of the T6 and T7 rows.
+pub const T7_LAMBDAS: [f64; 3] = [2.0, 4.0, 8.0];
+/// The phases of the trees played (the deepest the layout holds).
+pub const PHASES: usize = 3;
+
+/// Plays `tracker` against the branch target on a tree.
+///
+/// # Errors
+/// A broken rule (a bug of the target or the gadget).
+pub fn play_branch(
+    tree: &Arc<BranchTree>,
+    sensor: ObstacleSensor,
+    tracker: &str,
+    u_trap: bool,
+    dt: f64,
+) -> Result<(ObstacleOutcome, BranchTarget), ReproduceError> {
+    let world = World::new(tree.domain.clone());
+    let mut target = if u_trap {
+        BranchTarget::u_trap(tree.clone(), 1.0)
+    } else {
+        BranchTarget::gadget(tree.clone(), 1.0)
+    };
+    let mut tr = obstacle::tracker_by_name(tracker)
+        .unwrap_or_else(|| Box::new(obstacle::ModifiedGreedy::default()));
+    let cfg = ObstacleConfig {
+        sensor,
+        sigma: 1.0,
+        horizon: tree.horizon(dt),
+        dt,
+        capture_radius: 0.0,
+    };
+    let q0 = target.start();
+    let o = obstacle::play_obstacles(&world, &cfg, &mut *tr, &mut target, tree.start, q0)?;
+    Ok((o, target))
+}
+
+/// Per-phase rates over consecutive (t, D) marks, starting from (0, d0);
+/// and the shortest phase.
+fn rates(d0: f64, ends: &[(f64, f64)]) -> (Vec<f64>, f64) {
+    let mut prev = (0.0, d0);
+    let mut out = Vec::new();
+    let mut shortest = f64::INFINITY;
+    for &(t, d) in ends {
+        out.push((d - prev.1) / (t - prev.0));
+        shortest = shortest.min(t - prev.0);
+        prev = (t, d);
+    }
+    (out, shortest)
+}
+
+fn record(label: String, o: &ObstacleOutcome, marks: Vec<(f64, f64)>) -> Run {
+    Run {
+        label,
+        dim: 2,
+        rows: o
+            .samples
+            .iter()
+            .map(|s| vec![s.t, s.p.x, s.p.y, s.q.x, s.q.y, s.o.x, s.o.y, s.d])
+            .collect(),
+        phase_ends: marks,
+    }
+}
+
+/// T5 and its spread row.
+pub(crate) fn t5_rows(
+    scale: &Scale,
+    rows: &mut Vec<Row>,
+    runs: &mut Vec<Run>,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    let dt = scale.gadget_dt;
+    for tracker in obstacle::OBSTACLE_TRACKERS {
+        let mut measured = Vec::new();
+        for &l in &T5_LAMBDAS {
+            let chain = UTrap::new(1.0, l).with_traps(PHASES).build()?;
+            let tree = Arc::new(chain.tree);
+            let (o, _) = play_branch(
+                &tree,
+                ObstacleSensor::Euclidean { lambda: l },
+                tracker,
+                true,
+                dt,
+            )?;
+            let label = format!("T5-u-trap-{tracker}-lambda{l}");
+            progress(&label);
+            let (t_end, d_end) = *o.target_phase_ends.last().unwrap_or(&(0.0, tree.d0));
+            let rate = (d_end - tree.d0) / t_end;
+            // The realized guarantee: D(T) >= l_(k-1) + the trap margin
+            // after T, the phases' steps included.
+            let c = &chain.certificate;
+            let longest = tree.branches.last().map_or(0.0, |b| b.length);
+            let realized = (longest + c.trap_margin.min(0.0) - tree.d0) / t_end;
+            runs.push(record(label, &o, o.target_phase_ends.clone()));
+            measured.push(rate);
+            rows.push(Row {
+                id: "T5",
+                setting: format!(
+                    "U-trap chain ({PHASES} traps of lengths 2, 4, 8 d0; width d0/(8 lambda), report offset {:.3e}), \
+                     Euclidean error, D geodesic: (D(T) - D(0))/T against c = 1/2 \
+                     (D >= l_i after each trap, T = sum of l_i); tolerance = c minus the realized guarantee \
+                     (steps of dt, corner margin {:.1e})",
+                    c.report_offset, c.trap_margin
+                ),
+                tracker: (*tracker).into(),
+                target: "u-trap".into(),
+                lambda: Some(l),
+                sigma: 1.0,
+                measured: rate,
+                bound: trackability_gadgets::utrap::GUARANTEED_RATE,
+                tolerance: (trackability_gadgets::utrap::GUARANTEED_RATE - realized).max(0.0),
+                kind: Kind::Lower,
+            });
+        }
+        let (lo, hi) = measured
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(lo, hi), &m| {
+                (lo.min(m), hi.max(m))
+            });
+        rows.push(Row {
+            id: "T5-spread",
+            setting: "the T5 rows of this tracker: largest over smallest measured rate over lambda 2, 8, 32".into(),
+            tracker: (*tracker).into(),
+            target: "u-trap".into(),
+            lambda: None,
+            sigma: 1.0,
+            measured: hi / lo,
+            bound: 1.5,
+            tolerance: 0.0,
+            kind: Kind::Upper,
+        });
+    }
+    Ok(())
+}
+
+/// T6 against the gadget target, T7, and both slopes.
+pub(crate) fn t7_rows(
+    scale: &Scale,
+    rows: &mut Vec<Row>,
+    runs: &mut Vec<Run>,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    let dt = scale.gadget_dt;
+    for &l in &T7_LAMBDAS {
+        let net = GadgetTree::new(l, 1.0, PHASES).build()?;
+        let tree = Arc::new(net.tree.clone());
+        for tracker in obstacle::OBSTACLE_TRACKERS {
+            let (o, _) = play_branch(
+                &tree,
+                ObstacleSensor::Geodesic { lambda: l },
+                tracker,
+                false,
+                dt,
+            )?;
+            let label = format!("T7-gadget-{tracker}-lambda{l}");
+            progress(&label);
+            let (target_rates, shortest) = rates(tree.d0, &o.target_phase_ends);
+            let bound = bounds::gadget_rate(l);
+            // Finite corridors: a path may enter a gadget JUNCTION_SLACK
+            // delta shorter than through Q(t_i) (P4) and the growth margin
+            // (P3) may fall short; a phase rests up to dt at its end.
+            let slack = JUNCTION_SLACK * net.delta + (-net.growth_margin()).max(0.0);
+            let tolerance = slack / shortest + bound * dt / shortest;
+            if *tracker == "modified-greedy" {
+                let (mg_rates, mg_shortest) = rates_between(&o.tracker_phase_starts);
+                rows.push(Row {
+                    id: "T6",
+                    setting: format!(
+                        "gadget tree ({PHASES} phases), geodesic error: max over ModifiedGreedy's phases of the per-phase rate"
+                    ),
+                    tracker: "modified-greedy".into(),
+                    target: "gadget".into(),
+                    lambda: Some(l),
+                    sigma: 1.0,
+                    measured: mg_rates.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                    bound: bounds::modified_greedy_rate(l),
+                    tolerance: dt / mg_shortest,
+                    kind: Kind::Upper,
+                });
+            }
+            runs.push(record(label, &o, o.target_phase_ends.clone()));
+            rows.push(Row {
+                id: "T7",
+                setting: format!(
+                    "gadget tree ({PHASES} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e}), \
+                     geodesic error: min over gadget phases of the per-phase rate; tolerance = \
+                     ({JUNCTION_SLACK} delta + P3 shortfall + bound dt) / shortest phase",
+                    2.0 * net.delta,
+                    net.report_ratio(),
+                    net.growth_margin()
+                ),
+                tracker: (*tracker).into(),
+                target: "gadget".into(),
+                lambda: Some(l),
+                sigma: 1.0,
+                measured: target_rates.iter().copied().fold(f64::INFINITY, f64::min),
+                bound,
+                tolerance,
+                kind: Kind::Lower,
+            });
+        }
+    }
+    Ok(())
+}
+
+fn rates_between(marks: &[(f64, f64)]) -> (Vec<f64>, f64) {
+    let mut out = Vec::new();
+    let mut shortest = f64::INFINITY;
+    for w in marks.windows(2) {
+        let span = w[1].0 - w[0].0;
+        shortest = shortest.min(span);
+        out.push((w[1].1 - w[0].1) / span);
+    }
+    (out, shortest)
+}
