@@ -11,13 +11,16 @@
 //! - [`phase`]: the phase gadget of the Lemma and the gadget tree, certified
 //!   (P1 to P4);
 //! - [`utrap`]: the U-trap chain of the Euclidean-error lower bound;
-//! - [`intersection`]: three ports at pairwise distance 2 delta.
+//! - [`intersection`]: three ports at pairwise distance 2 delta;
+//! - [`comb`]: the decoy comb, on which ModifiedGreedy's upper bound is
+//!   attained.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
 pub mod branching;
 pub mod channel;
+pub mod comb;
 mod error;
 pub mod intersection;
 pub mod phase;

@@ -4,9 +4,11 @@
 
 use crate::bounds;
 use crate::branch_target::BranchTarget;
+use crate::decoy_target::DecoyTarget;
 use crate::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
 use crate::reproduce::{Kind, ReproduceError, Row, Run, Scale};
 use std::sync::Arc;
+use trackability_gadgets::comb::DecoyComb;
 use trackability_gadgets::{phase::JUNCTION_SLACK, BranchTree, GadgetTree, UTrap};
 
 /// The precisions of the T5 rows.
@@ -139,6 +141,56 @@ pub(crate) fn t5_rows(
             measured: hi / lo,
             bound: 1.5,
             tolerance: 0.0,
+            kind: Kind::Upper,
+        });
+    }
+    Ok(())
+}
+
+/// T6 against the decoy target on the comb: the case in which
+/// ModifiedGreedy's bound is attained (the T6-slope row is taken over
+/// these rows).
+pub(crate) fn t6_decoy_rows(
+    scale: &Scale,
+    rows: &mut Vec<Row>,
+    runs: &mut Vec<Run>,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    let dt = scale.gadget_dt;
+    for &l in &T7_LAMBDAS {
+        let comb = Arc::new(DecoyComb::new(l, 1.0).with_phases(5).build()?);
+        let world = World::new(comb.domain.clone());
+        let mut target = DecoyTarget::new(comb.clone(), l);
+        let cfg = ObstacleConfig {
+            sensor: ObstacleSensor::Geodesic { lambda: l },
+            sigma: 1.0,
+            horizon: comb.duration,
+            dt,
+            capture_radius: 0.0,
+        };
+        let mut mg = obstacle::ModifiedGreedy::default();
+        let o = obstacle::play_obstacles(
+            &world,
+            &cfg,
+            &mut mg,
+            &mut target,
+            comb.start,
+            comb.target_start,
+        )?;
+        let label = format!("T6-decoy-modified-greedy-lambda{l}");
+        progress(&label);
+        let (mg_rates, shortest) = rates_between(&o.tracker_phase_starts);
+        runs.push(record(label, &o, o.tracker_phase_starts.clone()));
+        rows.push(Row {
+            id: "T6",
+            setting: "decoy comb (teeth where ModifiedGreedy's phases start), geodesic error: max over ModifiedGreedy's phases of the per-phase rate (attains the bound)".into(),
+            tracker: "modified-greedy".into(),
+            target: "decoy".into(),
+            lambda: Some(l),
+            sigma: 1.0,
+            measured: mg_rates.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            bound: bounds::modified_greedy_rate(l),
+            tolerance: dt / shortest,
             kind: Kind::Upper,
         });
     }

@@ -16,6 +16,7 @@
 
 pub mod bounds;
 pub mod branch_target;
+pub mod decoy_target;
 pub mod gadget_rows;
 pub mod obstacle;
 pub mod reproduce;

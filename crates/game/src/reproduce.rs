@@ -553,12 +553,13 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
     }
     crate::gadget_rows::t5_rows(&scale, &mut rows, &mut runs, &mut progress)?;
     t6_rows(&scale, &mut rows, &mut runs, &mut progress)?;
+    crate::gadget_rows::t6_decoy_rows(&scale, &mut rows, &mut runs, &mut progress)?;
     crate::gadget_rows::t7_rows(&scale, &mut rows, &mut runs, &mut progress)?;
     rows.push(slope_row(
         "T6-slope",
-        "the T6 rows against the gadget target: slope of log(rate) on log(lambda)",
+        "the T6 rows against the decoy target (the bound's worst case): slope of log(rate) on log(lambda)",
         &rows,
-        |r| r.id == "T6" && r.target == "gadget",
+        |r| r.id == "T6" && r.target == "decoy",
     ));
     rows.push(slope_row(
         "T7-slope",
