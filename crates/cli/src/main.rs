@@ -5,6 +5,7 @@
 //! problem. `--json` puts only JSON on stdout; every JSON document carries
 //! `"schema": 1`.
 
+mod catalog;
 mod commands;
 mod format;
 mod pictures;

@@ -629,19 +629,151 @@ fn fixtures_regenerate_byte_identically_and_check_reports_differences() {
         out.contains("extra: ") && out.contains("stray.txt"),
         "{out}"
     );
-    // Every fixture is itself a valid domain file.
+    // Every fixture is itself a valid domain file, on which its recorded
+    // paths have their recorded lengths.
     for n in names.iter().filter(|n| n.ends_with(".geojson")) {
         let f = root.join("fixtures").join(n);
+        let doc: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&f).unwrap()).unwrap();
+        let mut points = std::collections::BTreeMap::new();
+        let mut paths = Vec::new();
+        for feat in doc["features"].as_array().unwrap() {
+            let props = &feat["properties"];
+            let name = props["name"].as_str().unwrap_or("").to_string();
+            match props["role"].as_str() {
+                Some("point") => {
+                    let c = &feat["geometry"]["coordinates"];
+                    points.insert(name, (c[0].as_f64().unwrap(), c[1].as_f64().unwrap()));
+                }
+                Some("path") => {
+                    if let Some(l) = props["length"].as_f64() {
+                        paths.push((name, l));
+                    }
+                }
+                _ => {}
+            }
+        }
+        let (a, b) = {
+            let mut it = points.values();
+            (*it.next().unwrap(), *it.next().unwrap())
+        };
+        let pt = |p: (f64, f64)| format!("{:?},{:?}", p.0, p.1);
         let o = run(&[
             "path",
             "--domain",
             f.to_str().unwrap(),
             "--from",
-            "0,0",
+            &pt(a),
             "--to",
-            "10,0",
+            &pt(b),
             "--json",
         ]);
         assert_eq!(o.status.code(), Some(0), "{n}: {}", stderr(&o));
+        // Tree fixtures: g<i>.a runs from g<i>.root to g<i>.q_a, and so on.
+        for (name, length) in paths.iter().take(6) {
+            let (g, end) = name.split_once('.').unwrap();
+            let from = points[&format!("{g}.root")];
+            let to = points[&format!("{g}.q_{end}")];
+            let o = run(&[
+                "path",
+                "--domain",
+                f.to_str().unwrap(),
+                "--from",
+                &pt(from),
+                "--to",
+                &pt(to),
+                "--json",
+            ]);
+            let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+            let got = v["length"].as_f64().unwrap();
+            assert!(
+                (got - length).abs() <= 1e-9 * length,
+                "{n}: {name} is {got} as a domain file, {length} in the fixture"
+            );
+        }
+    }
+}
+
+#[test]
+fn play_on_fixtures_runs_the_branch_adversaries_and_refuses_bad_combinations() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("g");
+    let o = run(&[
+        "play",
+        "--fixture",
+        "gadget-tree-k3-lambda4",
+        "--tracker",
+        "modified-greedy",
+        "--target",
+        "gadget",
+        "--sensor",
+        "geodesic",
+        "--dt",
+        "0.005",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["schema"], 1);
+    assert_eq!(v["lambda"], 4.0);
+    let rates = v["phase_rates"].as_array().unwrap();
+    assert_eq!(rates.len(), 3);
+    for r in rates {
+        assert!(r.as_f64().unwrap() >= 0.1 - 0.01, "{v}");
+    }
+    assert!(out.join("trajectory.csv").exists() && out.join("game.svg").exists());
+    let o = run(&[
+        "play",
+        "--fixture",
+        "u-trap-lambda8",
+        "--tracker",
+        "greedy",
+        "--target",
+        "u-trap",
+        "--sensor",
+        "relative",
+        "--dt",
+        "0.005",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(v["rate"].as_f64().unwrap() >= 0.5 - 1e-3, "{v}");
+    // The gadget target on a U-trap breaks the geodesic bound: exit 2 naming it.
+    let o = run(&[
+        "play",
+        "--fixture",
+        "u-trap-lambda2",
+        "--tracker",
+        "greedy",
+        "--target",
+        "gadget",
+        "--sensor",
+        "geodesic",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("exceeds the bound"), "{}", stderr(&o));
+    for (args, needle) in [
+        (
+            vec!["--fixture", "no-such-thing", "--target", "gadget"],
+            "unknown fixture",
+        ),
+        (
+            vec!["--fixture", "decoy-comb-lambda4", "--target", "gadget"],
+            "needs a tree fixture",
+        ),
+        (vec!["--target", "gadget"], "--fixture NAME"),
+    ] {
+        let mut all = vec!["play", "--tracker", "greedy", "--sensor", "geodesic"];
+        all.extend(args);
+        let o = run(&all);
+        assert_eq!(o.status.code(), Some(2), "{all:?}");
+        assert!(stderr(&o).contains(needle), "{all:?}: {}", stderr(&o));
     }
 }

@@ -1,17 +1,19 @@
 //! `trackability fixtures [--out DIR] [--check]`: the generated
-//! environments, written deterministically (coordinates built with
-//! + - x / and sqrt only, so every platform writes the same bytes).
+//! environments ([`crate::catalog`]), written deterministically: every
+//! coordinate is built with + - x / and sqrt only (corridor pieces), then
+//! snapped to the integer grid of the polygon union (i_overlay's integer
+//! arithmetic) and tuned by secant steps on measured lengths, so every
+//! platform writes the same bytes.
 //! `--check` regenerates into a temporary folder and compares byte for byte
 //! with `fixtures/`, listing changed, missing and extra files.
 
-use crate::pictures::svg::domain_svg;
+use crate::catalog;
+use crate::pictures::svg::fixture_svg;
 use crate::Outcome;
 use anyhow::{Context, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use trackability_gadgets::Channel;
 use trackability_geometry::io::geojson_format;
-use trackability_geometry::{MeshEngine, Point, ShortestPathEngine};
 
 /// Arguments of `trackability fixtures`.
 #[derive(clap::Args, Debug)]
@@ -24,65 +26,24 @@ pub(crate) struct FixturesArgs {
     check: bool,
 }
 
-fn point_feature(name: &str, p: Point) -> serde_json::Value {
-    serde_json::json!({
-        "type": "Feature",
-        "properties": {"role": "point", "name": name},
-        "geometry": {"type": "Point", "coordinates": [p.x, p.y]},
-    })
-}
-
-fn path_feature(name: &str, pts: &[Point]) -> serde_json::Value {
-    serde_json::json!({
-        "type": "Feature",
-        "properties": {"role": "path", "name": name},
-        "geometry": {"type": "LineString", "coordinates": pts.iter().map(|p| [p.x, p.y]).collect::<Vec<_>>()},
-    })
-}
-
 /// Every fixture: file name -> content.
 fn generate() -> Result<BTreeMap<String, String>> {
     let mut files = BTreeMap::new();
-    // Channels of prescribed length (the building block of the gadgets).
-    for (span, length, width, teeth) in [(10.0, 14.0, 0.2, 6), (10.0, 30.0, 0.1, 12)] {
-        let g = Channel::new(span, length)
-            .with_width(width)
-            .with_teeth(teeth)
-            .build()?;
-        let path = MeshEngine::new(g.domain.clone())
-            .shortest_path(g.a, g.b)?
-            .context("a channel's ports are connected")?;
-        let c = g.certificate;
-        let cert = serde_json::json!({
-            "type": "Feature",
-            "properties": {
-                "role": "certificate",
-                "gadget": "channel",
-                "parameters": {"span": span, "length": length, "width": width, "teeth": teeth},
-                "measured": {
-                    "length_mesh": c.length_mesh,
-                    "length_visibility": c.length_visibility,
-                    "width": c.width,
-                    "amplitude": c.amplitude,
-                    "iterations": c.iterations,
-                },
-            },
-            "geometry": null,
-        });
-        let name = format!("channel-span{span}-length{length}");
-        let extra = vec![
-            point_feature("a", g.a),
-            point_feature("b", g.b),
-            path_feature("a-b", &path.points),
-            cert,
-        ];
+    for name in catalog::NAMES {
+        let f = catalog::build(name).with_context(|| format!("building fixture {name}"))?;
+        let domain = f.domain();
         files.insert(
             format!("{name}.geojson"),
-            geojson_format::write(&g.domain, extra),
+            geojson_format::write(&domain, f.features()?),
+        );
+        let (paths, points) = f.drawing();
+        let legend = format!(
+            "{} vertices; blue: paths to q_a, green: to q_b, orange: to q_c (reports)",
+            domain.num_vertices()
         );
         files.insert(
             format!("{name}.svg"),
-            domain_svg(&g.domain, false, None, &[path.points], &name),
+            fixture_svg(&domain, &paths, &points, name, &legend),
         );
     }
     Ok(files)

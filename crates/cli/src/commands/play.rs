@@ -13,12 +13,16 @@ use trackability_game::{bounds, tracker, GameConfig, Sensor, Vector};
 /// Arguments of `trackability play`.
 #[derive(clap::Args, Debug)]
 pub(crate) struct PlayArgs {
-    /// Domain file: plays the game among its obstacles (trackers greedy and
-    /// modified-greedy, target scripted with --script, sensors relative and
-    /// geodesic; the tracker starts at --tracker-start).
+    /// Domain file: plays the game among its obstacles (targets scripted
+    /// with --script and flee; sensors relative and geodesic; the tracker
+    /// starts at --tracker-start).
     #[arg(long, conflicts_with = "fixture")]
     domain: Option<PathBuf>,
-    /// A named fixture for the obstacle game (not available yet: issue 4).
+    /// A generated environment by name (those `trackability fixtures`
+    /// writes, built in memory): the tracker starts at its start, the
+    /// target at its first junction; targets u-trap and gadget (trees),
+    /// decoy (comb), flee, scripted. lambda defaults to the fixture's, the
+    /// horizon to the target's schedule.
     #[arg(long)]
     fixture: Option<String>,
     /// The tracker's start `X,Y` in an obstacle game (--domain).
@@ -27,15 +31,17 @@ pub(crate) struct PlayArgs {
     /// Tracker: greedy, modified-greedy, predictive, averaging.
     #[arg(long)]
     tracker: String,
-    /// Target: phase, tangent, flee, random-walk, scripted (with --script).
+    /// Target: phase, tangent, flee, random-walk, scripted (with --script);
+    /// among obstacles also u-trap, gadget and decoy.
     #[arg(long)]
     target: String,
-    /// Sensor: exact, relative, absolute (geodesic: obstacle game only).
+    /// Sensor: exact, relative, absolute; geodesic among obstacles.
     #[arg(long)]
     sensor: String,
-    /// Localization precision lambda >= 1 (relative sensor).
-    #[arg(long, default_value_t = 2.0, allow_hyphen_values = true)]
-    lambda: f64,
+    /// Localization precision lambda >= 1 (relative and geodesic sensors;
+    /// default 2, or the fixture's).
+    #[arg(long, allow_hyphen_values = true)]
+    lambda: Option<f64>,
     /// Absolute error bound eps > 0 (absolute sensor).
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     eps: f64,
@@ -48,9 +54,10 @@ pub(crate) struct PlayArgs {
     /// Initial distance d0 > 0.
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     d0: f64,
-    /// Horizon T.
-    #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
-    time: f64,
+    /// Horizon T (default 100, or the branch target's schedule on a
+    /// fixture).
+    #[arg(long, allow_hyphen_values = true)]
+    time: Option<f64>,
     /// Time step dt (0 < dt <= T).
     #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     dt: f64,
@@ -74,14 +81,21 @@ pub(crate) struct PlayArgs {
     html: bool,
 }
 
+impl PlayArgs {
+    fn lambda(&self) -> f64 {
+        self.lambda.unwrap_or(2.0)
+    }
+
+    fn time(&self) -> f64 {
+        self.time.unwrap_or(100.0)
+    }
+}
+
 pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
-    if a.fixture.is_some() {
-        bail!("--fixture: the gadget fixtures are not built yet (issue 4); use --domain FILE");
+    if a.fixture.is_some() || a.domain.is_some() {
+        return play_obstacles(&a);
     }
-    if let Some(domain) = &a.domain {
-        return play_obstacles(&a, domain);
-    }
-    let sensor = make_sensor(&a.sensor, a.lambda, a.eps)?;
+    let sensor = make_sensor(&a.sensor, a.lambda(), a.eps)?;
     if !tracker::TRACKERS.contains(&a.tracker.as_str()) {
         bail!(
             "--tracker: unknown tracker {:?} (expected one of {})",
@@ -93,7 +107,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         sensor,
         sigma: a.sigma,
         d0: a.d0,
-        horizon: a.time,
+        horizon: a.time(),
         dt: a.dt,
         ..GameConfig::default()
     };
@@ -168,7 +182,9 @@ pub(crate) fn make_target<const D: usize>(
             let path = script.ok_or_else(|| anyhow!("--target scripted needs --script FILE"))?;
             Box::new(Scripted::<D>::new(read_script::<D>(path)?, ReportPolicy::Uniform, seed))
         }
-        "u-trap" | "gadget" => bail!("--target {name}: an obstacle-game target (issue 4)"),
+        "u-trap" | "gadget" | "decoy" => {
+            bail!("--target {name}: a target of the obstacle game (use --fixture NAME)")
+        }
         other => bail!("--target: unknown target {other:?} (expected phase, tangent, flee, random-walk, scripted, u-trap or gadget)"),
     })
 }
@@ -180,7 +196,7 @@ pub(crate) fn make_sensor(name: &str, lambda: f64, eps: f64) -> Result<Sensor> {
         "relative" => Sensor::Relative { lambda },
         "absolute" => Sensor::Absolute { eps },
         "geodesic" => {
-            bail!("--sensor geodesic needs obstacles (--domain), which come with issue 4")
+            bail!("--sensor geodesic needs obstacles (--domain FILE or --fixture NAME)")
         }
         other => bail!(
             "--sensor: unknown sensor {other:?} (expected exact, relative, geodesic or absolute)"
@@ -392,71 +408,177 @@ fn write_pictures<const D: usize>(
     Ok(())
 }
 
-/// The game among the obstacles of a domain file.
-fn play_obstacles(a: &PlayArgs, path: &std::path::Path) -> Result<Outcome> {
+/// What an obstacle game is played on, and by whom.
+struct ObstacleSetup {
+    domain: std::sync::Arc<trackability_geometry::Domain>,
+    source: String,
+    p0: trackability_geometry::Point,
+    q0: trackability_geometry::Point,
+    target: Box<dyn trackability_game::obstacle::ObstacleTarget>,
+    horizon: f64,
+    lambda: f64,
+}
+
+/// The environment, the starts and the target of `--domain` or
+/// `--fixture`.
+fn obstacle_setup(a: &PlayArgs) -> Result<ObstacleSetup> {
+    use trackability_game::branch_target::BranchTarget;
+    use trackability_game::decoy_target::DecoyTarget;
+    use trackability_game::obstacle::{self, FleeAhead};
+    use trackability_geometry::Point;
+    let (domain, source, fixture) = match (&a.domain, &a.fixture) {
+        (Some(path), _) => (super::load(path)?, path.display().to_string(), None),
+        (None, Some(name)) => {
+            let f = crate::catalog::build(name).map_err(|e| anyhow!("--fixture: {e}"))?;
+            (f.domain(), format!("fixture {name}"), Some(f))
+        }
+        (None, None) => bail!("an obstacle game needs --domain FILE or --fixture NAME"),
+    };
+    let lambda = a
+        .lambda
+        .or_else(|| fixture.as_ref().and_then(|f| f.lambda()))
+        .unwrap_or(2.0);
+    let tree = fixture
+        .as_ref()
+        .and_then(|f| f.tree())
+        .map(|t| std::sync::Arc::new(t.clone()));
+    let comb = match fixture.as_ref().map(|f| &f.env) {
+        Some(crate::catalog::Environment::Comb(c, _)) => Some(std::sync::Arc::new(c.clone())),
+        _ => None,
+    };
+    let tracker_start = match &a.tracker_start {
+        Some(s) => Some(crate::format::parse_point(s, "--tracker-start")?),
+        None => tree
+            .as_ref()
+            .map(|t| t.start)
+            .or(comb.as_ref().map(|c| c.start)),
+    };
+    let p0 = tracker_start.ok_or_else(|| {
+        anyhow!("--domain games need --tracker-start X,Y (fixtures with a start provide it)")
+    })?;
+    let script = || -> Result<Vec<Point>> {
+        let path = a
+            .script
+            .as_ref()
+            .ok_or_else(|| anyhow!("--target {} needs --script FILE", a.target))?;
+        let pts: Vec<Point> = read_script::<2>(path)?
+            .iter()
+            .map(|v| Point::new(v[0], v[1]))
+            .collect();
+        if pts.is_empty() {
+            bail!("{}: no waypoints", path.display());
+        }
+        Ok(pts)
+    };
+    let (target, q0, horizon): (Box<dyn obstacle::ObstacleTarget>, Point, Option<f64>) =
+        match (a.target.as_str(), &tree, &comb) {
+            ("u-trap", Some(t), _) => (
+                Box::new(BranchTarget::u_trap(t.clone(), a.sigma)),
+                t.branches[0].root,
+                Some(t.horizon(a.dt)),
+            ),
+            ("gadget", Some(t), _) => (
+                Box::new(BranchTarget::gadget(t.clone(), a.sigma)),
+                t.branches[0].root,
+                Some(t.horizon(a.dt)),
+            ),
+            ("decoy", _, Some(c)) => (
+                Box::new(DecoyTarget::new(c.clone(), lambda)),
+                c.target_start,
+                Some(c.duration),
+            ),
+            ("u-trap" | "gadget", None, _) => bail!(
+                "--target {}: needs a tree fixture (--fixture u-trap-lambda.. , phase-gadget-lambda.. or gadget-tree-k3-lambda..)",
+                a.target
+            ),
+            ("decoy", _, None) => bail!("--target decoy: needs --fixture decoy-comb-lambda.."),
+            ("scripted", ..) => {
+                let w = script()?;
+                let q0 = w[0];
+                (Box::new(obstacle::Waypoints::new(w)), q0, None)
+            }
+            ("flee", ..) => {
+                let w = script()?;
+                (Box::new(FleeAhead { lambda }), w[0], None)
+            }
+            (other, ..) => bail!(
+                "--target {other:?}: among obstacles the targets are scripted, flee (both start at the --script's first point), u-trap, gadget and decoy"
+            ),
+        };
+    let p0_what = if a.tracker_start.is_some() {
+        "--tracker-start"
+    } else {
+        "the tracker's start"
+    };
+    let q0_what = if matches!(a.target.as_str(), "scripted" | "flee") {
+        "the script's first waypoint"
+    } else {
+        "the target's start"
+    };
+    for (what, p) in [(p0_what, p0), (q0_what, q0)] {
+        if !domain.contains(p) {
+            bail!("{what} ({}, {}) is not in free space of {source}", p.x, p.y);
+        }
+    }
+    Ok(ObstacleSetup {
+        domain,
+        source,
+        p0,
+        q0,
+        target,
+        horizon: a.time.or(horizon).unwrap_or(100.0),
+        lambda,
+    })
+}
+
+/// The game among obstacles: a domain file or a fixture.
+fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
     use crate::pictures::{html, svg};
     use trackability_game::obstacle::{self, ObstacleConfig, ObstacleSensor, World};
     use trackability_geometry::Point;
-    let domain = super::load(path)?;
+    let setup = obstacle_setup(a)?;
+    let lambda = setup.lambda;
     let sensor = match a.sensor.as_str() {
-        "relative" => ObstacleSensor::Euclidean { lambda: a.lambda },
-        "geodesic" => ObstacleSensor::Geodesic { lambda: a.lambda },
+        "relative" => ObstacleSensor::Euclidean { lambda },
+        "geodesic" => ObstacleSensor::Geodesic { lambda },
         other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
     };
     // The same parameter checks as the plane game.
     GameConfig {
-        sensor: Sensor::Relative { lambda: a.lambda },
+        sensor: Sensor::Relative { lambda },
         sigma: a.sigma,
         d0: a.d0,
-        horizon: a.time,
+        horizon: setup.horizon,
         dt: a.dt,
         ..GameConfig::default()
     }
     .validate()
     .map_err(|e| anyhow!("{e}"))?;
-    let mut tracker: Box<dyn obstacle::ObstacleTracker> = match a.tracker.as_str() {
-        "greedy" => Box::new(obstacle::GeodesicGreedy),
-        "modified-greedy" => Box::new(obstacle::ModifiedGreedy::default()),
-        other => bail!("--tracker {other:?}: among obstacles the trackers are greedy and modified-greedy (so far)"),
-    };
-    if a.target != "scripted" {
-        bail!("--target {:?}: among obstacles only the scripted target exists so far (u-trap and gadget: issue 4)", a.target);
-    }
-    let script = a
-        .script
-        .as_ref()
-        .ok_or_else(|| anyhow!("--target scripted needs --script FILE"))?;
-    let waypoints: Vec<Point> = read_script::<2>(script)?
-        .iter()
-        .map(|v| Point::new(v[0], v[1]))
-        .collect();
-    let p0 = crate::format::parse_point(
-        a.tracker_start
-            .as_deref()
-            .ok_or_else(|| anyhow!("--domain games need --tracker-start X,Y"))?,
-        "--tracker-start",
-    )?;
-    let q0 = waypoints[0];
-    for (what, p) in [("--tracker-start", p0), ("the script's first waypoint", q0)] {
-        if !domain.contains(p) {
-            bail!(
-                "{what} ({}, {}) is not in free space of {}",
-                p.x,
-                p.y,
-                path.display()
-            );
-        }
-    }
+    let mut tracker = obstacle::tracker_by_name(&a.tracker).ok_or_else(|| {
+        anyhow!(
+            "--tracker {:?}: among obstacles the trackers are {}",
+            a.tracker,
+            obstacle::OBSTACLE_TRACKERS.join(", ")
+        )
+    })?;
+    let ObstacleSetup {
+        domain,
+        source,
+        p0,
+        q0,
+        mut target,
+        horizon,
+        ..
+    } = setup;
     let world = World::new(domain.clone());
     let cfg = ObstacleConfig {
         sensor,
         sigma: a.sigma,
-        horizon: a.time,
+        horizon,
         dt: a.dt,
         capture_radius: 1e-9,
     };
-    let mut target = obstacle::Waypoints::new(waypoints);
-    let o = obstacle::play_obstacles(&world, &cfg, &mut *tracker, &mut target, p0, q0)
+    let o = obstacle::play_obstacles(&world, &cfg, &mut *tracker, &mut *target, p0, q0)
         .map_err(|e| anyhow!("rule violation: {e}"))?;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("{}: cannot create", a.out.display()))?;
@@ -478,10 +600,12 @@ fn play_obstacles(a: &PlayArgs, path: &std::path::Path) -> Result<Outcome> {
     std::fs::write(a.out.join("trajectory.csv"), csv).context("cannot write trajectory.csv")?;
     let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
     let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
-    let phase_ends = if a.tracker == "modified-greedy" {
-        &o.tracker_phase_starts
+    // Phases: the target's where it has them (u-trap, gadget), else
+    // ModifiedGreedy's.
+    let (phase_ends, phases_of) = if !o.target_phase_ends.is_empty() {
+        (&o.target_phase_ends, "target")
     } else {
-        &o.target_phase_ends
+        (&o.tracker_phase_starts, "tracker")
     };
     let mut prev = (0.0, d0);
     let phase_rates: Vec<f64> = phase_ends
@@ -497,14 +621,21 @@ fn play_obstacles(a: &PlayArgs, path: &std::path::Path) -> Result<Outcome> {
         "schema": 1,
         "version": env!("CARGO_PKG_VERSION"),
         "status": if o.captured { "captured" } else { "ok" },
-        "domain": path.display().to_string(),
-        "tracker": a.tracker, "target": a.target, "sensor": sensor.name(), "lambda": a.lambda, "sigma": a.sigma,
-        "time": a.time, "dt": a.dt, "seed": a.seed, "dim": 2,
+        "domain": source,
+        "fixture": a.fixture,
+        "tracker": a.tracker, "target": a.target, "sensor": sensor.name(), "lambda": lambda, "sigma": a.sigma,
+        "time": horizon, "dt": a.dt, "seed": a.seed, "dim": 2,
+        "tracker_start": [p0.x, p0.y], "target_start": [q0.x, q0.y],
         "d0": d0, "d_end": d_end, "t_end": t_end, "rate": (d_end - d0) / t_end.max(f64::MIN_POSITIVE),
+        "phases_of": phases_of,
         "phase_ends": phase_ends.iter().map(|&(t, d)| serde_json::json!({"t": t, "d": d})).collect::<Vec<_>>(),
         "phase_rates": phase_rates,
         "steps_checked": o.steps_checked,
-        "bounds": { "modified_greedy_rate": bounds::modified_greedy_rate(a.lambda), "gadget_rate": bounds::gadget_rate(a.lambda) },
+        "bounds": {
+            "modified_greedy_rate": bounds::modified_greedy_rate(lambda),
+            "gadget_rate": bounds::gadget_rate(lambda),
+            "u_trap_rate": trackability_gadgets::utrap::GUARANTEED_RATE,
+        },
     });
     std::fs::write(
         a.out.join("summary.json"),
@@ -514,12 +645,13 @@ fn play_obstacles(a: &PlayArgs, path: &std::path::Path) -> Result<Outcome> {
     let ps: Vec<Point> = o.samples.iter().map(|s| s.p).collect();
     let qs: Vec<Point> = o.samples.iter().map(|s| s.q).collect();
     let os: Vec<Point> = o.samples.iter().map(|s| s.o).collect();
-    let radii: Vec<f64> = o.samples.iter().map(|s| s.d / a.lambda).collect();
+    let radii: Vec<f64> = o.samples.iter().map(|s| s.d / lambda).collect();
     let title = format!(
-        "{} vs scripted among obstacles, {} sensor, lambda {}",
+        "{} vs {} on {source}, {} sensor, lambda {}",
         a.tracker,
+        a.target,
         sensor.name(),
-        a.lambda
+        lambda
     );
     std::fs::write(
         a.out.join("game.svg"),
@@ -543,7 +675,7 @@ fn play_obstacles(a: &PlayArgs, path: &std::path::Path) -> Result<Outcome> {
         let rings: Vec<Vec<[f64; 2]>> = domain
             .polygons()
             .iter()
-            .flat_map(|p| p.holes.iter())
+            .flat_map(|p| std::iter::once(&p.outer).chain(p.holes.iter()))
             .map(|h| h.iter().map(|q| [q.x, q.y]).collect())
             .collect();
         std::fs::write(
@@ -555,7 +687,16 @@ fn play_obstacles(a: &PlayArgs, path: &std::path::Path) -> Result<Outcome> {
     if a.json {
         println!("{summary}");
     } else {
-        println!("{} vs scripted among obstacles: geodesic D {} -> {} over t = {}; {} steps checked; wrote {}", a.tracker, num(d0), num(d_end), num(t_end), o.steps_checked, a.out.display());
+        println!(
+            "{} vs {} on {source}: geodesic D {} -> {} over t = {}; {} steps checked; wrote {}",
+            a.tracker,
+            a.target,
+            num(d0),
+            num(d_end),
+            num(t_end),
+            o.steps_checked,
+            a.out.display()
+        );
     }
     Ok(Outcome::Ok)
 }

@@ -14,11 +14,12 @@ pub(crate) struct Frame {
 }
 
 /// The page for these frames (at most `max_frames` kept, evenly spread,
-/// the last one always) and obstacle rings to draw.
+/// the last one always) and the domain's rings (outer and holes; free
+/// space is drawn where an odd number of them wind, obstacles around).
 pub(crate) fn replay(
     title: &str,
     frames: &[Frame],
-    obstacles: &[Vec<[f64; 2]>],
+    rings: &[Vec<[f64; 2]>],
     max_frames: usize,
 ) -> String {
     let step = frames.len().div_ceil(max_frames.max(1)).max(1);
@@ -34,7 +35,7 @@ pub(crate) fn replay(
             serde_json::json!([f.t, f.p[0], f.p[1], f.q[0], f.q[1], f.o[0], f.o[1], f.d, f.radius])
         })
         .collect();
-    let doc = serde_json::json!({"title": title, "frames": data, "obstacles": obstacles});
+    let doc = serde_json::json!({"title": title, "frames": data, "rings": rings});
     let json = doc.to_string().replace("</", "<\\/");
     format!(
         r#"<!DOCTYPE html>
@@ -44,7 +45,7 @@ body{{font:14px sans-serif;margin:12px;color:#222}} #view{{border:1px solid #ccc
 #controls{{margin:8px 0;display:flex;gap:12px;align-items:center}} #slider{{width:520px}}
 .p{{fill:#1f5fbf}} .q{{fill:#d0021b}} .o{{fill:#f5a623}} .disk{{fill:none;stroke:#f5a623;stroke-width:1.5}}
 .trail-p{{fill:none;stroke:#1f5fbf;stroke-width:1;opacity:.5}} .trail-q{{fill:none;stroke:#d0021b;stroke-width:1;opacity:.5}}
-.obstacle{{fill:#9aa5b1;stroke:#333}}
+.obstacle{{fill:#9aa5b1}} .free{{fill:#ffffff;stroke:#333;stroke-width:.5}}
 </style></head><body>
 <h3 id="title"></h3>
 <svg id="view" width="640" height="480" viewBox="0 0 640 480"></svg>
@@ -64,13 +65,16 @@ const svg = document.getElementById("view"), slider = document.getElementById("s
 slider.max = F.length - 1;
 let xs = [], ys = [];
 for (const f of F) {{ xs.push(f[1], f[3], f[5]); ys.push(f[2], f[4], f[6]); }}
-for (const r of doc.obstacles) for (const p of r) {{ xs.push(p[0]); ys.push(p[1]); }}
+for (const r of doc.rings) for (const p of r) {{ xs.push(p[0]); ys.push(p[1]); }}
 const x0 = Math.min(...xs), x1 = Math.max(...xs), y0 = Math.min(...ys), y1 = Math.max(...ys);
 const s = 0.9 * Math.min(640 / Math.max(x1 - x0, 1e-9), 480 / Math.max(y1 - y0, 1e-9));
 const X = x => 32 + (x - x0) * s, Y = y => 448 - (y - y0) * s;
 const NS = "http://www.w3.org/2000/svg";
 function el(name, attrs) {{ const e = document.createElementNS(NS, name); for (const k in attrs) e.setAttribute(k, attrs[k]); svg.appendChild(e); return e; }}
-for (const r of doc.obstacles) el("polygon", {{class: "obstacle", points: r.map(p => X(p[0]) + "," + Y(p[1])).join(" ")}});
+if (doc.rings.length) {{
+  el("rect", {{class: "obstacle", x: 0, y: 0, width: 640, height: 480}});
+  el("path", {{class: "free", "fill-rule": "evenodd", d: doc.rings.map(r => "M" + r.map(p => X(p[0]) + "," + Y(p[1])).join("L") + "Z").join(" ")}});
+}}
 const trailP = el("polyline", {{class: "trail-p"}}), trailQ = el("polyline", {{class: "trail-q"}});
 const disk = el("circle", {{class: "disk"}}), o = el("circle", {{class: "o", r: 3}});
 const p = el("circle", {{class: "p", r: 5}}), q = el("circle", {{class: "q", r: 5}});

@@ -139,7 +139,8 @@ impl Canvas {
 const STYLE: &str = ".bg{fill:#ffffff}.free{fill:#eef3f8;stroke:#333;stroke-width:1}.hole{fill:#9aa5b1;stroke:#333;stroke-width:1}\
 .tri{stroke:#b0b8c0;stroke-width:0.4}.vis{stroke:#4a90d9;stroke-width:0.5;opacity:0.6}.path{stroke:#d0021b;stroke-width:2}\
 .p{stroke:#1f5fbf;stroke-width:1.5}.q{stroke:#d0021b;stroke-width:1.5}.o{fill:#f5a623}.disk{fill:none;stroke:#f5a623;stroke-width:0.8;opacity:0.7}\
-.start{fill:#2a7a2a}.goal{fill:#d0021b}.legend,.label{font:12px sans-serif;fill:#222}";
+.start{fill:#2a7a2a}.goal{fill:#d0021b}.legend,.label{font:12px sans-serif;fill:#222}\
+.path-a{stroke:#1f5fbf;stroke-width:1.2}.path-b{stroke:#2a7a2a;stroke-width:1.2}.path-c{stroke:#f5a623;stroke-width:1.2;stroke-dasharray:4 2}.mark{fill:#222}";
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -205,6 +206,28 @@ pub(crate) fn domain_svg(
         }
     );
     c.finish(title, &legend)
+}
+
+/// A generated environment: the domain, its named paths (each with its
+/// class: `path-a`, `path-b`, `path-c` or `path`) and labelled points.
+pub(crate) fn fixture_svg(
+    domain: &Domain,
+    paths: &[(Vec<Point>, &str)],
+    points: &[(Point, String)],
+    title: &str,
+    legend: &str,
+) -> String {
+    let (lo, hi) = domain.bounding_box();
+    let mut c = Canvas::new(lo, hi, 1000.0);
+    c.domain(domain);
+    for (p, class) in paths {
+        c.polyline(p, class);
+    }
+    for (p, label) in points {
+        c.circle(*p, 3.0, true, "mark");
+        c.text(*p, label, "label");
+    }
+    c.finish(title, legend)
 }
 
 /// A game in the plane (first two coordinates): the tracker's and target's
