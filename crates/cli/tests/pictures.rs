@@ -117,13 +117,32 @@ fn play_and_reproduce_write_svg_pictures() {
         .output()
         .unwrap();
     assert!(o.status.success());
-    for f in ["rates_vs_lambda.svg", "sigma_vs_lambda.svg", "game.svg"] {
+    for f in [
+        "rates_vs_lambda.svg",
+        "sigma_vs_lambda.svg",
+        "game.svg",
+        "gadget_game.svg",
+        "gadget_distance.svg",
+    ] {
         let els = svg_elements(&r.join(f));
         assert!(els.len() > 10, "{f}");
     }
     let t = std::fs::read_to_string(r.join("rates_vs_lambda.svg")).unwrap();
-    assert!(t.contains("T1 measured") && t.contains("lower bound"));
-    assert!(r.join("replay.html").is_file());
+    for series in [
+        "T1 measured",
+        "T2 measured",
+        "T6 measured",
+        "T7 measured",
+        "T7 lower bound",
+    ] {
+        assert!(t.contains(series), "rates_vs_lambda.svg lacks {series}");
+    }
+    let g = svg_elements(&r.join("gadget_game.svg"));
+    assert!(
+        g.iter().filter(|e| *e == "path").count() >= 2,
+        "the gadget tree's free space and walls"
+    );
+    assert!(r.join("replay.html").is_file() && r.join("gadget_replay.html").is_file());
 }
 
 fn which(cmd: &str) -> Option<String> {
@@ -339,4 +358,70 @@ fn html_replay_shows_the_trajectory_distance_in_a_real_browser() {
         std::fs::metadata(&shot).unwrap().len() > 1000,
         "screenshot taken"
     );
+}
+
+#[test]
+fn fixture_pictures_draw_the_domain_paths_and_named_points() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = bin()
+        .args(["fixtures", "--out", dir.path().to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success());
+    let els = svg_elements(&dir.path().join("gadget-tree-k3-lambda2.svg"));
+    // 7 gadgets: 21 paths, 8 marks (start and the junctions) with labels.
+    assert!(els.iter().filter(|e| *e == "polyline").count() >= 21);
+    assert!(els.iter().filter(|e| *e == "circle").count() >= 8);
+    assert!(els.iter().filter(|e| *e == "text").count() >= 9);
+    let els = svg_elements(&dir.path().join("u-trap-lambda8.svg"));
+    assert!(els.iter().any(|e| e == "path"), "the domain");
+}
+
+#[test]
+fn an_obstacle_replay_shows_the_trajectory_distance_in_a_real_browser() {
+    let (Some(browser), Some(driver)) = (which("chromium"), which("chromedriver")) else {
+        if std::env::var("CI").as_deref() == Ok("true") {
+            panic!("no Chromium/ChromeDriver under CI=true: .ci/run must install chromium and chromium-driver");
+        }
+        let msg = "SKIPPED obstacle replay browser test: chromium and chromedriver not installed";
+        println!("{msg}");
+        eprintln!("{msg}");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("g");
+    let o = bin()
+        .args([
+            "play",
+            "--fixture",
+            "phase-gadget-lambda4",
+            "--tracker",
+            "modified-greedy",
+            "--target",
+            "gadget",
+            "--sensor",
+            "geodesic",
+            "--out",
+            out.to_str().unwrap(),
+            "--html",
+        ])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let page = std::fs::read_to_string(out.join("replay.html")).unwrap();
+    assert!(
+        page.contains("\"rings\":[["),
+        "the domain's rings are embedded"
+    );
+    let shot = dir.path().join("shot.b64");
+    let (shown, value) = drive_replay(&driver, &browser, &out.join("replay.html"), 100, &shot);
+    assert_eq!(value, "100", "the slider moved");
+    let shown: f64 = shown.trim().parse().unwrap();
+    assert_eq!(shown, rows[100][7], "D at t = {}", rows[100][0]);
 }

@@ -658,6 +658,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         svg::game_svg_in(Some(&domain), &ps, &qs, &os, &radii, &title),
     )
     .context("cannot write game.svg")?;
+    distance_plot(a, &o, lambda, phase_ends, &title)?;
     if a.html {
         let frames: Vec<html::Frame> = o
             .samples
@@ -699,4 +700,65 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         );
     }
     Ok(Outcome::Ok)
+}
+
+/// D(t) of an obstacle game with the bounds that apply: ModifiedGreedy's
+/// upper bound, and the lower bound of the gadget or U-trap target.
+fn distance_plot(
+    a: &PlayArgs,
+    o: &trackability_game::obstacle::ObstacleOutcome,
+    lambda: f64,
+    phase_ends: &[(f64, f64)],
+    title: &str,
+) -> Result<()> {
+    use crate::pictures::plots;
+    use plotters::style::RGBColor;
+    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
+    let t_end = o.samples.last().map_or(0.0, |s| s.t);
+    let mut series = vec![plots::Series {
+        label: "D(t), geodesic".into(),
+        points: o.samples.iter().map(|s| (s.t, s.d)).collect(),
+        color: RGBColor(31, 95, 191),
+        markers: false,
+    }];
+    let mut line = |label: &str, rate: f64, color: RGBColor| {
+        series.push(plots::Series {
+            label: label.into(),
+            points: vec![(0.0, d0), (t_end, d0 + rate * t_end)],
+            color,
+            markers: false,
+        });
+    };
+    if a.tracker == "modified-greedy" {
+        line(
+            "D0 + 2t/(lambda + 1): ModifiedGreedy's upper bound",
+            bounds::modified_greedy_rate(lambda),
+            RGBColor(208, 2, 27),
+        );
+    }
+    match a.target.as_str() {
+        "gadget" => line(
+            "D0 + t/(2 + 2 lambda): the gadget target's lower bound",
+            bounds::gadget_rate(lambda),
+            RGBColor(42, 122, 42),
+        ),
+        "u-trap" => line(
+            "D0 + t/2: the U-trap chain's guarantee",
+            trackability_gadgets::utrap::GUARANTEED_RATE,
+            RGBColor(42, 122, 42),
+        ),
+        _ => {}
+    }
+    if !phase_ends.is_empty() {
+        series.push(plots::Series {
+            label: "phase ends".into(),
+            points: phase_ends.to_vec(),
+            color: RGBColor(245, 166, 35),
+            markers: true,
+        });
+    }
+    let plot = plots::linear(&format!("D(t): {title}"), "t", "D(t)", &series)
+        .map_err(|e| anyhow!("plot: {e}"))?;
+    std::fs::write(a.out.join("distance.svg"), plot).context("cannot write distance.svg")?;
+    Ok(())
 }

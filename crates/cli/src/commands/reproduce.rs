@@ -165,22 +165,49 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         },
     ];
     let mut series = series;
-    let t6 = pick("T6", "modified-greedy", "flee");
-    if !t6.is_empty() {
+    let obstacle_lines: [(&str, &str, &str, &str, fn(f64) -> f64, RGBColor); 2] = [
+        (
+            "T6",
+            "modified-greedy",
+            "decoy",
+            "T6 measured (ModifiedGreedy vs decoy, obstacles) / upper bound 2/(lambda+1)",
+            bounds::modified_greedy_rate,
+            RGBColor(42, 122, 42),
+        ),
+        (
+            "T7",
+            "modified-greedy",
+            "gadget",
+            "T7 measured (gadget target vs ModifiedGreedy) / lower bound 1/(2+2 lambda)",
+            bounds::gadget_rate,
+            RGBColor(245, 166, 35),
+        ),
+    ];
+    for (id, tracker, target, label, bound, color) in obstacle_lines {
+        let measured = pick(id, tracker, target);
+        if measured.is_empty() {
+            continue;
+        }
+        let (lo, hi) = measured
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(lo, hi), p| {
+                (lo.min(p.0), hi.max(p.0))
+            });
+        let (m, b) = label.split_once(" / ").unwrap_or((label, "bound"));
         series.push(plots::Series {
-            label: "T6 measured (ModifiedGreedy vs flee, obstacles)".into(),
-            points: t6,
-            color: RGBColor(42, 122, 42),
+            label: m.into(),
+            points: measured,
+            color,
             markers: true,
         });
         series.push(plots::Series {
-            label: "T6 upper bound 2/(lambda+1)".into(),
+            label: format!("{id} {b}"),
             points: ls
                 .iter()
-                .filter(|&&l| (2.0..=8.0).contains(&l))
-                .map(|&l| (l, bounds::modified_greedy_rate(l)))
+                .filter(|&&l| (lo..=hi).contains(&l))
+                .map(|&l| (l, bound(l)))
                 .collect(),
-            color: RGBColor(42, 122, 42),
+            color,
             markers: false,
         });
     }
@@ -218,6 +245,7 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
     std::fs::write(dir.join("sigma_vs_lambda.svg"), plot)
         .context("cannot write sigma_vs_lambda.svg")?;
+    gadget_pictures(dir, report)?;
     if let Some(run) = report
         .runs
         .iter()
@@ -257,5 +285,92 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
             html::replay("T2: phase target vs greedy, lambda 2", &frames, &[], 5000),
         )?;
     }
+    Ok(())
+}
+
+/// The T7 game at lambda 2 (ModifiedGreedy against the gadget target):
+/// drawn over the gadget tree, its D(t) against the lower bound, and a
+/// replay.
+fn gadget_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
+    use crate::pictures::{html, plots, svg};
+    use plotters::style::RGBColor;
+    use trackability_geometry::Point;
+    let Some(run) = report
+        .runs
+        .iter()
+        .find(|r| r.label == "T7-gadget-modified-greedy-lambda2")
+    else {
+        return Ok(());
+    };
+    let lambda = 2.0;
+    let net = trackability_gadgets::GadgetTree::new(lambda, 1.0, 3).build()?;
+    let domain = net.tree.domain.clone();
+    let (ps, qs, os): (Vec<Point>, Vec<Point>, Vec<Point>) = (
+        run.rows.iter().map(|r| Point::new(r[1], r[2])).collect(),
+        run.rows.iter().map(|r| Point::new(r[3], r[4])).collect(),
+        run.rows.iter().map(|r| Point::new(r[5], r[6])).collect(),
+    );
+    let radii: Vec<f64> = run.rows.iter().map(|r| r[7] / lambda).collect();
+    let title = "T7: gadget target vs ModifiedGreedy on the gadget tree, lambda 2";
+    std::fs::write(
+        dir.join("gadget_game.svg"),
+        svg::game_svg_in(Some(&domain), &ps, &qs, &os, &radii, title),
+    )
+    .context("cannot write gadget_game.svg")?;
+    let t_end = run.rows.last().map_or(0.0, |r| r[0]);
+    let d0 = run.rows.first().map_or(1.0, |r| r[7]);
+    let series = vec![
+        plots::Series {
+            label: "D(t), geodesic".into(),
+            points: run.rows.iter().map(|r| (r[0], r[7])).collect(),
+            color: RGBColor(31, 95, 191),
+            markers: false,
+        },
+        plots::Series {
+            label: "D0 + t/(2 + 2 lambda): the lower bound at phase ends".into(),
+            points: vec![
+                (0.0, d0),
+                (
+                    t_end,
+                    d0 + t_end * trackability_game::bounds::gadget_rate(lambda),
+                ),
+            ],
+            color: RGBColor(208, 2, 27),
+            markers: false,
+        },
+        plots::Series {
+            label: "phase ends".into(),
+            points: run.phase_ends.clone(),
+            color: RGBColor(245, 166, 35),
+            markers: true,
+        },
+    ];
+    let plot = plots::linear(&format!("D(t): {title}"), "t", "D(t)", &series)
+        .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+    std::fs::write(dir.join("gadget_distance.svg"), plot)
+        .context("cannot write gadget_distance.svg")?;
+    let frames: Vec<html::Frame> = run
+        .rows
+        .iter()
+        .map(|r| html::Frame {
+            t: r[0],
+            p: [r[1], r[2]],
+            q: [r[3], r[4]],
+            o: [r[5], r[6]],
+            d: r[7],
+            radius: r[7] / lambda,
+        })
+        .collect();
+    let rings: Vec<Vec<[f64; 2]>> = domain
+        .polygons()
+        .iter()
+        .flat_map(|p| std::iter::once(&p.outer).chain(p.holes.iter()))
+        .map(|h| h.iter().map(|q| [q.x, q.y]).collect())
+        .collect();
+    std::fs::write(
+        dir.join("gadget_replay.html"),
+        html::replay(title, &frames, &rings, 5000),
+    )
+    .context("cannot write gadget_replay.html")?;
     Ok(())
 }

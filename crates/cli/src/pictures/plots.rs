@@ -57,10 +57,45 @@ pub(crate) fn linear(
             .y_desc(y_label)
             .draw()
             .map_err(|e| e.to_string())?;
-        draw(&mut chart, series)?;
+        let corner = emptiest_corner(series, |p| ((p.0 - x0) / (x1 - x0), (p.1 - y0) / (y1 - y0)));
+        draw(&mut chart, series, corner)?;
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
+}
+
+/// The corner of the plot (in axis-normalized coordinates `norm`) with the
+/// fewest data points, where the legend hides the least.
+fn emptiest_corner(
+    series: &[Series],
+    norm: impl Fn(&(f64, f64)) -> (f64, f64),
+) -> SeriesLabelPosition {
+    let mut count = [0usize; 4];
+    for p in series.iter().flat_map(|s| s.points.iter()) {
+        let (u, v) = norm(p);
+        if !(u.is_finite() && v.is_finite()) {
+            continue;
+        }
+        // The legend covers about the outer half of the width and a third
+        // of the height.
+        let right = u > 0.45;
+        let left = u < 0.55;
+        let (top, bottom) = (v > 0.6, v < 0.4);
+        for (k, hit) in [top && left, top && right, bottom && left, bottom && right]
+            .into_iter()
+            .enumerate()
+        {
+            count[k] += usize::from(hit);
+        }
+    }
+    let best = (0..4).min_by_key(|&k| (count[k], k)).unwrap_or(1);
+    [
+        SeriesLabelPosition::UpperLeft,
+        SeriesLabelPosition::UpperRight,
+        SeriesLabelPosition::LowerLeft,
+        SeriesLabelPosition::LowerRight,
+    ][best]
+        .clone()
 }
 
 /// A plot on log-log axes (all values must be positive).
@@ -94,7 +129,19 @@ pub(crate) fn log_log(
             .y_desc(y_label)
             .draw()
             .map_err(|e| e.to_string())?;
-        draw(&mut chart, series)?;
+        let (lx0, lx1, ly0, ly1) = (
+            (x0 * 0.9).ln(),
+            (x1 * 1.1).ln(),
+            (y0 * 0.7).ln(),
+            (y1 * 1.4).ln(),
+        );
+        let corner = emptiest_corner(series, |p| {
+            (
+                (p.0.ln() - lx0) / (lx1 - lx0),
+                (p.1.ln() - ly0) / (ly1 - ly0),
+            )
+        });
+        draw(&mut chart, series, corner)?;
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
@@ -103,6 +150,7 @@ pub(crate) fn log_log(
 fn draw<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
     chart: &mut ChartContext<'a, DB, CT>,
     series: &[Series],
+    corner: SeriesLabelPosition,
 ) -> Result<(), String> {
     for s in series {
         let color = s.color;
@@ -132,7 +180,7 @@ fn draw<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = 
         .configure_series_labels()
         .background_style(WHITE.mix(0.8))
         .border_style(BLACK)
-        .position(SeriesLabelPosition::UpperRight)
+        .position(corner)
         .draw()
         .map_err(|e| e.to_string())?;
     Ok(())
