@@ -1,6 +1,10 @@
-//! Simulation steps per second with every rule check on (plane game).
-//! Goal: at least 10^7 steps/s for GreedyTrack against the tangent
-//! adversary on one core (a benchmark figure, not a timed test).
+//! Simulation steps per second with every rule check on: the plane game
+//! (goal: at least 10^7 steps/s for GreedyTrack against the tangent
+//! adversary on one core) and the game among obstacles on the gadget tree
+//! and the U-trap chain, where every step costs shortest-path queries
+//! (D(t), the geodesic error of the report, the tracker's walk, the
+//! target's move) and the branch adversary forward-simulates the tracker
+//! once per phase. Benchmark figures, not timed tests.
 
 #![allow(missing_docs)] // criterion_group! generates undocumented items
 
@@ -38,5 +42,47 @@ fn throughput(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, throughput);
+fn obstacle_throughput(c: &mut Criterion) {
+    use std::sync::Arc;
+    use trackability::gadgets::{GadgetTree, UTrap};
+    use trackability::game::gadget_rows::play_branch;
+    use trackability::game::obstacle::ObstacleSensor;
+    let dt = 4e-3;
+    let gadgets = Arc::new(
+        GadgetTree::new(4.0, 1.0, 3)
+            .build()
+            .expect("certified")
+            .tree,
+    );
+    let traps = Arc::new(UTrap::new(1.0, 8.0).build().expect("certified").tree);
+    let mut g = c.benchmark_group("obstacle_game_steps");
+    g.sample_size(10);
+    for (name, tree, sensor, u_trap) in [
+        (
+            "modified_greedy_vs_gadget_k3_lambda4",
+            &gadgets,
+            ObstacleSensor::Geodesic { lambda: 4.0 },
+            false,
+        ),
+        (
+            "greedy_vs_u_trap_k3_lambda8",
+            &traps,
+            ObstacleSensor::Euclidean { lambda: 8.0 },
+            true,
+        ),
+    ] {
+        let tracker = if u_trap { "greedy" } else { "modified-greedy" };
+        let steps = (tree.horizon(dt) / dt).round() as u64;
+        g.throughput(Throughput::Elements(steps));
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                let (o, _) = play_branch(tree, sensor, tracker, u_trap, dt).expect("rules hold");
+                black_box(o.steps_checked)
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, throughput, obstacle_throughput);
 criterion_main!(benches);

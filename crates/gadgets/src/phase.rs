@@ -131,6 +131,7 @@ pub struct PhaseGadget {
     lambda: f64,
     d: f64,
     delta: Option<f64>,
+    rung: f64,
 }
 
 impl PhaseGadget {
@@ -140,7 +141,18 @@ impl PhaseGadget {
             lambda,
             d,
             delta: None,
+            rung: DEFAULT_RUNG,
         }
+    }
+
+    /// The effective rung as a fraction of d/lambda (default
+    /// [`DEFAULT_RUNG`]). The Lemma holds for fractions in (1/2, 1): below,
+    /// the paths run side by side too cheaply joined and P3 fails; above,
+    /// the reports fall too far from the target and P2 fails. The
+    /// certificate, not this setter, decides.
+    pub fn with_rung(mut self, fraction: f64) -> Self {
+        self.rung = fraction;
+        self
     }
 
     /// The corridor half-width (default d / (512 lambda)).
@@ -159,6 +171,7 @@ impl PhaseGadget {
             d0: self.d,
             phases: 1,
             delta: self.delta,
+            rung: self.rung,
         }
         .build()
     }
@@ -177,7 +190,12 @@ pub struct GadgetTree {
     d0: f64,
     phases: usize,
     delta: Option<f64>,
+    rung: f64,
 }
+
+/// The default effective rung, as a fraction of d/lambda: midway between
+/// the 1/2 the growth property needs and the 1 the report bound allows.
+pub const DEFAULT_RUNG: f64 = 0.75;
 
 fn check_positive(name: &'static str, v: f64) -> Result<(), GadgetError> {
     if v.is_finite() && v > 0.0 {
@@ -204,10 +222,10 @@ pub(crate) fn check_lambda(lambda: f64) -> Result<(), GadgetError> {
 }
 
 /// The ribbon of a phase gadget.
-fn gadget_shape(lambda: f64, d: f64, delta: f64) -> RibbonShape {
+fn gadget_shape(lambda: f64, d: f64, delta: f64, rung: f64) -> RibbonShape {
     let length = (1.0 + 1.0 / lambda) * d;
     let sep = d / (8.0 * lambda);
-    let r = 0.75 * d / lambda;
+    let r = rung * d / lambda;
     let reach = reach_for(r, sep);
     let first = reach + 0.5 * sep;
     let n = ((length - first) / (0.5 * reach)).ceil().max(1.0) as usize;
@@ -228,10 +246,30 @@ fn gadget_shape(lambda: f64, d: f64, delta: f64) -> RibbonShape {
 
 /// The largest corridor half-width a gadget for (lambda, d) admits: walls
 /// at least as thick as the corridors between neighbouring rungs and
-/// between a ribbon and its children.
+/// between a ribbon and its children, and corners cut by the corridors'
+/// width that eat at most half of the designed growth margin d/(4 lambda).
+///
+/// Where a rung meets a corridor at the angle phi (tan phi = sep / reach),
+/// a path turning from one into the other cuts the hairpin by at most
+/// 2 delta cot(phi/2); a path from c to q_a crosses one rung (two
+/// hairpins) and may enter through the junction ([`JUNCTION_SLACK`] delta).
 pub fn max_delta(lambda: f64, d: f64) -> f64 {
-    let s = gadget_shape(lambda, d, 0.0);
-    (s.rung_pitch() / 4.0).min(s.turn / 4.0)
+    max_delta_for(lambda, d, DEFAULT_RUNG)
+}
+
+/// [`max_delta`] for an effective rung `rung` d/lambda (the corner budget
+/// is taken from a margin of at least d/(4 lambda), so that a rung outside
+/// the Lemma's range is refused by the certificate, not here).
+pub fn max_delta_for(lambda: f64, d: f64, rung: f64) -> f64 {
+    let s = gadget_shape(lambda, d, 0.0, rung);
+    let walls = (s.rung_pitch() / 4.0).min(s.turn / 4.0);
+    let reach = s.rungs.map_or(1.0, |r| r.reach);
+    // cot(phi/2) = (1 + cos phi) / sin phi, from tan phi = sep / reach.
+    let hyp = (reach * reach + s.sep * s.sep).sqrt();
+    let cot_half = (1.0 + reach / hyp) / (s.sep / hyp);
+    let margin = (rung - 0.5).max(0.25) * d / lambda;
+    let corners = 0.5 * margin / (4.0 * cot_half + JUNCTION_SLACK);
+    walls.min(corners)
 }
 
 impl GadgetTree {
@@ -242,7 +280,15 @@ impl GadgetTree {
             d0,
             phases: k,
             delta: None,
+            rung: DEFAULT_RUNG,
         }
+    }
+
+    /// The effective rung as a fraction of d/lambda (see
+    /// [`PhaseGadget::with_rung`]).
+    pub fn with_rung(mut self, fraction: f64) -> Self {
+        self.rung = fraction;
+        self
     }
 
     /// The corridor half-width (default d0 / (512 lambda)).
@@ -263,20 +309,23 @@ impl GadgetTree {
         let lambda = self.lambda;
         let delta = self.delta.unwrap_or(self.d0 / (512.0 * lambda));
         check_positive("delta", delta)?;
-        let limit = max_delta(lambda, self.d0);
+        check_positive("rung", self.rung)?;
+        let rung = self.rung;
+        let limit = max_delta_for(lambda, self.d0, rung);
         if delta > limit {
             return Err(GadgetError::Parameter {
                 name: "delta",
                 value: delta,
                 why: "too large for the gadget: corridors of width 2 delta would leave no wall \
-                      between neighbouring rungs (at most max_delta(lambda, d0))",
+                      between neighbouring rungs or cut the rungs' corners by more than half the \
+                      growth margin (at most max_delta(lambda, d0))",
             });
         }
         let plan = TreePlan {
             d0: self.d0,
             phases: self.phases,
             next_d: Box::new(move |d| d * (1.0 + 0.5 / lambda)),
-            shape: Box::new(move |d| gadget_shape(lambda, d, delta)),
+            shape: Box::new(move |d| gadget_shape(lambda, d, delta, rung)),
             start_half_width: delta,
         };
         let tree = build_tree(&plan)?;
@@ -507,6 +556,22 @@ mod tests {
             name(GadgetTree::new(2.0, 1.0, 2).with_delta(-1.0).build()),
             "delta"
         );
+    }
+
+    #[test]
+    fn the_certificate_catches_side_by_side_paths_and_distant_reports() {
+        // Cheap rungs: a and c run side by side behind thin walls, close
+        // along shortest paths (P2 holds) but the tracker gains on both
+        // branches at once: P3 fails.
+        match PhaseGadget::new(2.0, 1.0).with_rung(0.3).build() {
+            Err(GadgetError::Certificate(why)) => assert!(why.contains("P3 fails"), "{why}"),
+            other => panic!("{other:?}"),
+        }
+        // Dear rungs: the reports on c are too far from the target.
+        match PhaseGadget::new(2.0, 1.0).with_rung(1.2).build() {
+            Err(GadgetError::Certificate(why)) => assert!(why.contains("P2 fails"), "{why}"),
+            other => panic!("{other:?}"),
+        }
     }
 
     #[test]
