@@ -1,8 +1,10 @@
 //! The paper's results, measured: the rows of `trackability reproduce`
 //! (PAPER-NOTES.md, "Rows of reproduce"): the plane game (T1, T1-slope,
 //! T2, T2-slope, T1-3d, T2-3d, T3, T4, R) and, among obstacles, T6 in a
-//! pillar room (T5, T7 and the obstacle slopes need the gadgets). Each row is measured from the
-//! trajectory of its run, which [`Run`] keeps for writing.
+//! pillar room, and T5, T5-spread, T6 (decoy comb, gadget tree), T7 on the
+//! gadgets ([`crate::gadget_rows`]) with the T6 and T7 slopes. Each row is
+//! measured from the trajectory of its run, which [`Run`] keeps for
+//! writing.
 
 use crate::bounds;
 use crate::sensor::{ReportPolicy, Sensor};
@@ -335,9 +337,9 @@ fn t6_rows(
             });
         }
     }
-    // No T6-slope row yet: these targets stay far below the bound (fleeing
-    // with reports ahead gains almost nothing per phase), so their rates do
-    // not scale like 2/(lambda+1); the slope needs the gadget target (issue 4).
+    // These targets stay far below the bound (fleeing with reports ahead
+    // gains almost nothing per phase): the T6-slope row is taken over the
+    // decoy target, which attains it.
     Ok(())
 }
 
