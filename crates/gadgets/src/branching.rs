@@ -68,6 +68,12 @@ pub struct Branch {
 }
 
 impl Branch {
+    /// How long a target needs for this phase: the longer of the measured
+    /// paths to q_a and q_b.
+    pub fn phase_length(&self) -> f64 {
+        self.paths[0].length.max(self.paths[1].length)
+    }
+
     /// The measured path to an end.
     pub fn path(&self, end: End) -> &Path {
         &self.paths[end as usize]
@@ -101,15 +107,11 @@ impl BranchTree {
     /// The time a target needs to walk every phase when it moves in whole
     /// steps of `dt` and rests until the step ends at each phase's end.
     pub fn horizon(&self, dt: f64) -> f64 {
-        let mut t = 0.0;
-        let mut depth_seen = Vec::new();
+        let mut steps = vec![0.0f64; self.phases()];
         for b in &self.branches {
-            if !depth_seen.contains(&b.depth) {
-                depth_seen.push(b.depth);
-                t += (b.length / dt).ceil() * dt;
-            }
+            steps[b.depth] = steps[b.depth].max((b.phase_length() / dt).ceil());
         }
-        t
+        steps.iter().sum::<f64>() * dt
     }
 }
 

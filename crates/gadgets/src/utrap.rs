@@ -11,17 +11,20 @@
 //! at the junction, so a tracker that is not in the target's branch at the
 //! phase's end is at least the branch's length away.
 //!
-//! Trap i is l_i = 2^(i+1) d0 long and starts where trap i - 1 ended (both of
-//! its ends lead to a next trap: a binary tree, whose branches never
-//! rejoin). Whatever the tracker does, at the end of trap i it is at least
-//! l_i from the end of one of the two branches, which the target (knowing
-//! the tracker's choice by forward simulation) takes: D >= l_i = 2^(i+1) d0
-//! after T = l_0 + ... + l_i = (2^(i+2) - 2) d0. Hence the guaranteed rate
-//! after k traps,
+//! Trap i is l_i = rho^(i+1) d0 long (rho = 2 by default) and starts where
+//! trap i - 1 ended (both of its ends lead to a next trap: a binary tree,
+//! whose branches never rejoin). Whatever the tracker does, at the end of
+//! trap i it is at least l_i from the end of one of the two branches, which
+//! the target (knowing the tracker's choice by forward simulation) takes:
+//! D >= l_i after T = l_0 + ... + l_i. Hence the guaranteed rate after k
+//! traps,
 //!
-//!   c = (l_(k-1) - d0) / (l_0 + ... + l_(k-1)) = (2^k - 1) / (2^(k+1) - 2) = 1/2,
+//!   c = (l_(k-1) - d0) / (l_0 + ... + l_(k-1))
+//!     = (rho^k - 1) / (rho (rho^k - 1)/(rho - 1)) = (rho - 1)/rho,
 //!
-//! for every lambda (the width alone depends on lambda).
+//! 1/2 for rho = 2, for every lambda (the width alone depends on lambda).
+//! The trap's shape sets the rate: longer traps (larger rho) approach rate
+//! 1 against the tracker that waits at the junction, the best response.
 
 use crate::branching::{build_tree, BranchTree, End, TreePlan};
 use crate::phase::check_lambda;
@@ -29,9 +32,15 @@ use crate::ribbon::RibbonShape;
 use crate::GadgetError;
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine};
 
-/// The rate the chain guarantees against every tracker (see the module
-/// documentation), for the prescribed lengths.
+/// The rate the default chain (rho = 2) guarantees against every tracker
+/// (see the module documentation), for the prescribed lengths.
 pub const GUARANTEED_RATE: f64 = 0.5;
+
+/// The rate a chain of growth `rho` guarantees: (rho - 1)/rho, whatever the
+/// number of traps.
+pub fn guaranteed_rate(rho: f64) -> f64 {
+    (rho - 1.0) / rho
+}
 
 /// Builder of a [`UTrapChain`].
 ///
@@ -48,6 +57,7 @@ pub struct UTrap {
     lambda: f64,
     traps: usize,
     width: Option<f64>,
+    growth: f64,
 }
 
 /// What the builder measured on the chain.
@@ -93,12 +103,22 @@ impl UTrap {
             lambda,
             traps: 3,
             width: None,
+            growth: 2.0,
         }
     }
 
     /// The number of traps in a row (the tree's depth; default 3).
     pub fn with_traps(mut self, k: usize) -> Self {
         self.traps = k;
+        self
+    }
+
+    /// The ratio rho of each trap's length to the design distance at its
+    /// start, which is also the growth of that distance per trap (default
+    /// 2): trap i is rho^(i+1) d0 long and the guaranteed rate is
+    /// (rho - 1)/rho ([`guaranteed_rate`]).
+    pub fn with_growth(mut self, rho: f64) -> Self {
+        self.growth = rho;
         self
     }
 
@@ -131,13 +151,21 @@ impl UTrap {
                 why: "the trap's width must be positive and below d0/(2 lambda)",
             });
         }
+        let rho = self.growth;
+        if !(rho.is_finite() && rho > 1.0 && rho <= 64.0) {
+            return Err(GadgetError::Parameter {
+                name: "growth",
+                value: rho,
+                why: "each trap must be longer than the distance at its start: 1 < rho <= 64",
+            });
+        }
         let half_width = width / 16.0;
         let plan = TreePlan {
             d0: self.d0,
             phases: self.traps,
-            next_d: Box::new(|d| 2.0 * d),
+            next_d: Box::new(move |d| rho * d),
             shape: Box::new(move |d| RibbonShape {
-                length: 2.0 * d,
+                length: rho * d,
                 sep: width,
                 turn: 0.5 * width,
                 turn_extra: 0.0,
@@ -260,6 +288,7 @@ mod tests {
             (UTrap::new(-1.0, 2.0), "d0"),
             (UTrap::new(1.0, 2.0).with_width(0.25), "width"),
             (UTrap::new(1.0, 2.0).with_traps(0), "k"),
+            (UTrap::new(1.0, 2.0).with_growth(1.0), "growth"),
         ] {
             match u.build() {
                 Err(GadgetError::Parameter { name: n, .. }) => assert_eq!(n, name),

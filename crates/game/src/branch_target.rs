@@ -70,8 +70,11 @@ impl BranchTarget {
         &self.choices
     }
 
-    fn steps(&self, length: f64, dt: f64) -> u64 {
-        (length / dt).ceil() as u64
+    /// Steps of the phase in ribbon `b`: enough to walk the longer of the
+    /// measured paths to q_a and q_b (they agree with the prescribed length
+    /// to 1e-9, not exactly).
+    fn steps(b: &trackability_gadgets::Branch, dt: f64) -> u64 {
+        (b.phase_length() / dt).ceil() as u64
     }
 
     /// Runs a copy of the tracker through the phase of ribbon `node` and
@@ -88,7 +91,7 @@ impl BranchTarget {
         let c = b.path(End::C);
         let mut clone = tracker.box_clone();
         let mut pp = p;
-        for j in 0..self.steps(b.length, dt) {
+        for j in 0..Self::steps(b, dt) {
             let report = c.point_at(j as f64 * dt);
             let goal = clone.goal(world, pp, report);
             pp = walk(world, pp, goal, self.sigma * dt);
@@ -136,7 +139,7 @@ impl ObstacleTarget for BranchTarget {
         let report = b.path(End::C).point_at(self.step as f64 * dt);
         self.step += 1;
         let walked = self.step as f64 * dt;
-        let phase_end = self.step >= self.steps(b.length, dt);
+        let phase_end = self.step >= Self::steps(b, dt);
         let next = path.point_at(walked);
         if phase_end {
             self.node = b.children[self.choice as usize];

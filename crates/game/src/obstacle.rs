@@ -12,6 +12,13 @@
 //! corner within a step). Every rule is checked every step.
 
 use crate::simulation::SPEED_TOLERANCE;
+
+/// How far a shortest-path length computed by the mesh engine may be off,
+/// relative to the domain's extent (its windows are cut by constructed
+/// intersection points, each rounded). Used where the simulator checks a
+/// length measured along shortest paths: the target's move around a corner
+/// and the geodesic error of a report.
+pub const PATH_LENGTH_TOLERANCE: f64 = 1e-12;
 use std::sync::Arc;
 use trackability_geometry::{Domain, MeshEngine, Path, Point, QueryError, ShortestPathEngine};
 
@@ -541,6 +548,11 @@ pub fn play_obstacles(
     q0: Point,
 ) -> Result<ObstacleOutcome, ObstacleViolation> {
     let steps = (cfg.horizon / cfg.dt).round() as u64;
+    let (lo, hi) = world.domain.bounding_box();
+    let path_slack = PATH_LENGTH_TOLERANCE
+        * [lo.x, lo.y, hi.x, hi.y]
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.abs()));
     let (mut p, mut q) = (p0, q0);
     let mut out = ObstacleOutcome::default();
     let lambda = cfg.sensor.lambda();
@@ -575,15 +587,19 @@ pub fn play_obstacles(
                 y: a.report.y,
             });
         }
-        let (error, bound) = match cfg.sensor {
-            ObstacleSensor::Euclidean { .. } => ((a.report - q).norm(), (p - q).norm() / lambda),
+        let (error, bound, slack) = match cfg.sensor {
+            ObstacleSensor::Euclidean { .. } => {
+                ((a.report - q).norm(), (p - q).norm() / lambda, 0.0)
+            }
             ObstacleSensor::Geodesic { .. } => (
                 world.distance(q, a.report).unwrap_or(f64::INFINITY),
                 d / lambda,
+                path_slack,
             ),
         };
         if error
             > bound * (1.0 + crate::sensor::REPORT_TOLERANCE)
+                + slack
                 + 8.0 * f64::EPSILON * q.x.abs().max(q.y.abs())
         {
             return Err(ObstacleViolation::SensorBound {
@@ -614,12 +630,18 @@ pub fn play_obstacles(
                 y: a.next.y,
             });
         }
-        let moved = if world.domain.sight(q, a.next).is_visible() {
-            (a.next - q).norm()
+        let (moved, slack) = if world.domain.sight(q, a.next).is_visible() {
+            ((a.next - q).norm(), 0.0)
         } else {
-            world.distance(q, a.next).unwrap_or(f64::INFINITY)
+            (
+                world.distance(q, a.next).unwrap_or(f64::INFINITY),
+                path_slack,
+            )
         };
-        if moved > cfg.dt * (1.0 + SPEED_TOLERANCE) + 8.0 * f64::EPSILON * q.x.abs().max(q.y.abs())
+        if moved
+            > cfg.dt * (1.0 + SPEED_TOLERANCE)
+                + slack
+                + 8.0 * f64::EPSILON * q.x.abs().max(q.y.abs())
         {
             return Err(ObstacleViolation::TargetMove {
                 step: k,
