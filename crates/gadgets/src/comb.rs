@@ -14,7 +14,7 @@
 //! and the target at x_0 = d0.
 
 use crate::branching::union_domain;
-use crate::phase::check_lambda;
+use crate::phase::{check_lambda, check_positive};
 use crate::ribbon::thick;
 use crate::GadgetError;
 use std::sync::Arc;
@@ -86,13 +86,7 @@ impl DecoyComb {
     /// lambda < 1, d0 not positive, no phase or more than 64.
     pub fn build(self) -> Result<Comb, GadgetError> {
         check_lambda(self.lambda)?;
-        if !(self.d0.is_finite() && self.d0 > 0.0) {
-            return Err(GadgetError::Parameter {
-                name: "d0",
-                value: self.d0,
-                why: "must be positive and finite",
-            });
-        }
+        check_positive("d0", self.d0)?;
         if self.phases == 0 || self.phases > 64 {
             return Err(GadgetError::Parameter {
                 name: "phases",

@@ -127,53 +127,15 @@ impl GadgetNetwork {
 /// # Ok(()) }
 /// ```
 #[derive(Clone, Copy, Debug)]
-pub struct PhaseGadget {
-    lambda: f64,
-    d: f64,
-    delta: Option<f64>,
-    rung: f64,
-}
+pub struct PhaseGadget;
 
 impl PhaseGadget {
-    /// A gadget for precision `lambda` and distance `d`.
-    pub fn new(lambda: f64, d: f64) -> Self {
-        Self {
-            lambda,
-            d,
-            delta: None,
-            rung: DEFAULT_RUNG,
-        }
-    }
-
-    /// The effective rung as a fraction of d/lambda (default
-    /// [`DEFAULT_RUNG`]). The Lemma holds for fractions in (1/2, 1): below,
-    /// the paths run side by side too cheaply joined and P3 fails; above,
-    /// the reports fall too far from the target and P2 fails. The
-    /// certificate, not this setter, decides.
-    pub fn with_rung(mut self, fraction: f64) -> Self {
-        self.rung = fraction;
-        self
-    }
-
-    /// The corridor half-width (default d / (512 lambda)).
-    pub fn with_delta(mut self, delta: f64) -> Self {
-        self.delta = Some(delta);
-        self
-    }
-
-    /// Builds, measures and certifies.
-    ///
-    /// # Errors
-    /// A parameter out of range, or a property that does not hold.
-    pub fn build(self) -> Result<GadgetNetwork, GadgetError> {
-        GadgetTree {
-            lambda: self.lambda,
-            d0: self.d,
-            phases: 1,
-            delta: self.delta,
-            rung: self.rung,
-        }
-        .build()
+    /// The builder of a gadget for precision `lambda` and distance `d`: a
+    /// [`GadgetTree`] of one phase, so `with_delta`, `with_rung` and `build`
+    /// are the tree's.
+    #[allow(clippy::new_ret_no_self)]
+    pub fn new(lambda: f64, d: f64) -> GadgetTree {
+        GadgetTree::new(lambda, d, 1)
     }
 }
 
@@ -197,7 +159,8 @@ pub struct GadgetTree {
 /// the 1/2 the growth property needs and the 1 the report bound allows.
 pub const DEFAULT_RUNG: f64 = 0.75;
 
-fn check_positive(name: &'static str, v: f64) -> Result<(), GadgetError> {
+/// `v` positive and finite, or a typed error naming `name`.
+pub(crate) fn check_positive(name: &'static str, v: f64) -> Result<(), GadgetError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
@@ -284,8 +247,11 @@ impl GadgetTree {
         }
     }
 
-    /// The effective rung as a fraction of d/lambda (see
-    /// [`PhaseGadget::with_rung`]).
+    /// The effective rung as a fraction of d/lambda (default
+    /// [`DEFAULT_RUNG`]). The Lemma holds for fractions in (1/2, 1): below,
+    /// the paths run side by side too cheaply joined and P3 fails; above,
+    /// the reports fall too far from the target and P2 fails. The
+    /// certificate, not this setter, decides.
     pub fn with_rung(mut self, fraction: f64) -> Self {
         self.rung = fraction;
         self

@@ -27,7 +27,7 @@
 //! 1 against the tracker that waits at the junction, the best response.
 
 use crate::branching::{build_tree, BranchTree, End, TreePlan};
-use crate::phase::check_lambda;
+use crate::phase::{check_lambda, check_positive};
 use crate::ribbon::RibbonShape;
 use crate::GadgetError;
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine};
@@ -135,13 +135,7 @@ impl UTrap {
     /// deep, or a measured property that fails.
     pub fn build(self) -> Result<UTrapChain, GadgetError> {
         check_lambda(self.lambda)?;
-        if !(self.d0.is_finite() && self.d0 > 0.0) {
-            return Err(GadgetError::Parameter {
-                name: "d0",
-                value: self.d0,
-                why: "must be positive and finite",
-            });
-        }
+        check_positive("d0", self.d0)?;
         let limit = self.d0 / (2.0 * self.lambda);
         let width = self.width.unwrap_or(self.d0 / (8.0 * self.lambda));
         if !(width.is_finite() && width > 0.0 && width < limit) {

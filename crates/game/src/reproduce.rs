@@ -13,6 +13,26 @@ use crate::target::{Flee, Phase, RandomWalk, Tangent, Target};
 use crate::tracker::{self, Tracker};
 use crate::Vector;
 
+/// The row ids, in table order (PAPER-NOTES.md, "Rows of reproduce", with
+/// the T5 spread as a row of its own).
+pub const ROW_IDS: &[&str] = &[
+    "T1",
+    "T1-slope",
+    "T2",
+    "T2-slope",
+    "T1-3d",
+    "T2-3d",
+    "T3",
+    "T4",
+    "R",
+    "T5",
+    "T5-spread",
+    "T6",
+    "T7",
+    "T6-slope",
+    "T7-slope",
+];
+
 /// How a row's measurement is compared with its bound.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -570,23 +590,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
         |r| r.id == "T7" && r.tracker == "modified-greedy",
     ));
     // Keep table order.
-    let order = [
-        "T1",
-        "T1-slope",
-        "T2",
-        "T2-slope",
-        "T1-3d",
-        "T2-3d",
-        "T3",
-        "T4",
-        "R",
-        "T5",
-        "T5-spread",
-        "T6",
-        "T7",
-        "T6-slope",
-        "T7-slope",
-    ];
+    let order = ROW_IDS;
     rows.sort_by_key(|r| order.iter().position(|o| *o == r.id).unwrap_or(order.len()));
     Ok(Report { rows, runs })
 }

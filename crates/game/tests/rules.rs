@@ -212,23 +212,7 @@ fn bad_parameters_are_rejected() {
 fn every_row_of_the_quick_reproduce_holds() {
     let report = reproduce(Scale::quick(), |_| {}).unwrap();
     let ids: Vec<&str> = report.rows.iter().map(|r| r.id).collect();
-    for id in [
-        "T1",
-        "T1-slope",
-        "T2",
-        "T2-slope",
-        "T1-3d",
-        "T2-3d",
-        "T3",
-        "T4",
-        "R",
-        "T5",
-        "T5-spread",
-        "T6",
-        "T7",
-        "T6-slope",
-        "T7-slope",
-    ] {
+    for id in trackability_game::reproduce::ROW_IDS {
         assert!(ids.contains(&id), "row {id} missing");
     }
     let failing: Vec<String> = report

@@ -673,12 +673,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
                 radius: r,
             })
             .collect();
-        let rings: Vec<Vec<[f64; 2]>> = domain
-            .polygons()
-            .iter()
-            .flat_map(|p| std::iter::once(&p.outer).chain(p.holes.iter()))
-            .map(|h| h.iter().map(|q| [q.x, q.y]).collect())
-            .collect();
+        let rings = html::domain_rings(&domain);
         std::fs::write(
             a.out.join("replay.html"),
             html::replay(&title, &frames, &rings, 5000),

@@ -361,12 +361,7 @@ fn gadget_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
             radius: r[7] / lambda,
         })
         .collect();
-    let rings: Vec<Vec<[f64; 2]>> = domain
-        .polygons()
-        .iter()
-        .flat_map(|p| std::iter::once(&p.outer).chain(p.holes.iter()))
-        .map(|h| h.iter().map(|q| [q.x, q.y]).collect())
-        .collect();
+    let rings = html::domain_rings(&domain);
     std::fs::write(
         dir.join("gadget_replay.html"),
         html::replay(title, &frames, &rings, 5000),

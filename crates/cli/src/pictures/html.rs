@@ -13,6 +13,16 @@ pub(crate) struct Frame {
     pub radius: f64,
 }
 
+/// Every ring of a domain (outer and holes), as [`replay`] draws them.
+pub(crate) fn domain_rings(domain: &trackability_geometry::Domain) -> Vec<Vec<[f64; 2]>> {
+    domain
+        .polygons()
+        .iter()
+        .flat_map(|p| std::iter::once(&p.outer).chain(p.holes.iter()))
+        .map(|h| h.iter().map(|q| [q.x, q.y]).collect())
+        .collect()
+}
+
 /// The page for these frames (at most `max_frames` kept, evenly spread,
 /// the last one always) and the domain's rings (outer and holes; free
 /// space is drawn where an odd number of them wind, obstacles around).
