@@ -777,3 +777,50 @@ fn play_on_fixtures_runs_the_branch_adversaries_and_refuses_bad_combinations() {
         assert!(stderr(&o).contains(needle), "{all:?}: {}", stderr(&o));
     }
 }
+
+#[test]
+fn sweep_over_fixtures_builds_each_once_and_writes_a_row_per_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let o = run(&[
+        "sweep",
+        "--fixture",
+        "u-trap-lambda2,u-trap-lambda8",
+        "--tracker",
+        "greedy,modified-greedy",
+        "--target",
+        "u-trap",
+        "--sensor",
+        "relative",
+        "--dt",
+        "0.005",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["schema"], 1);
+    assert_eq!(v["runs"], 4);
+    assert!(v["rate"]["min"].as_f64().unwrap() >= 0.5 - 1e-3, "{v}");
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 5);
+    assert!(lines[0].starts_with("run,fixture,tracker,target,sensor,lambda"));
+    assert!(
+        lines[3].starts_with("2,u-trap-lambda8,greedy,u-trap,relative,8.0,"),
+        "{}",
+        lines[3]
+    );
+    let o = run(&[
+        "sweep",
+        "--fixture",
+        "nope",
+        "--target",
+        "gadget",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("unknown fixture"), "{}", stderr(&o));
+}

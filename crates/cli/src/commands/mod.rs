@@ -3,6 +3,7 @@
 pub(crate) mod demo;
 pub(crate) mod distances;
 pub(crate) mod fixtures;
+pub(crate) mod obstacle_game;
 pub(crate) mod path;
 pub(crate) mod play;
 pub(crate) mod render;

@@ -1,5 +1,6 @@
 //! `trackability play`: one game, its trajectory and summary.
 
+use super::obstacle_game::{Ground, ObstacleGame, ObstacleSpec};
 use crate::format::num;
 use crate::Outcome;
 use anyhow::{anyhow, bail, Context, Result};
@@ -124,7 +125,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     }
 }
 
-fn read_script<const D: usize>(path: &PathBuf) -> Result<Vec<Vector<D>>> {
+pub(crate) fn read_script<const D: usize>(path: &PathBuf) -> Result<Vec<Vector<D>>> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("{}: cannot read", path.display()))?;
     let mut out = Vec::new();
@@ -408,178 +409,37 @@ fn write_pictures<const D: usize>(
     Ok(())
 }
 
-/// What an obstacle game is played on, and by whom.
-struct ObstacleSetup {
-    domain: std::sync::Arc<trackability_geometry::Domain>,
-    source: String,
-    p0: trackability_geometry::Point,
-    q0: trackability_geometry::Point,
-    target: Box<dyn trackability_game::obstacle::ObstacleTarget>,
-    horizon: f64,
-    lambda: f64,
-}
-
-/// The environment, the starts and the target of `--domain` or
-/// `--fixture`.
-fn obstacle_setup(a: &PlayArgs) -> Result<ObstacleSetup> {
-    use trackability_game::branch_target::BranchTarget;
-    use trackability_game::decoy_target::DecoyTarget;
-    use trackability_game::obstacle::{self, FleeAhead};
-    use trackability_geometry::Point;
-    let (domain, source, fixture) = match (&a.domain, &a.fixture) {
-        (Some(path), _) => (super::load(path)?, path.display().to_string(), None),
-        (None, Some(name)) => {
-            let f = crate::catalog::build(name).map_err(|e| anyhow!("--fixture: {e}"))?;
-            (f.domain(), format!("fixture {name}"), Some(f))
-        }
-        (None, None) => bail!("an obstacle game needs --domain FILE or --fixture NAME"),
-    };
-    let lambda = a
-        .lambda
-        .or_else(|| fixture.as_ref().and_then(|f| f.lambda()))
-        .unwrap_or(2.0);
-    let tree = fixture
-        .as_ref()
-        .and_then(|f| f.tree())
-        .map(|t| std::sync::Arc::new(t.clone()));
-    let comb = match fixture.as_ref().map(|f| &f.env) {
-        Some(crate::catalog::Environment::Comb(c, _)) => Some(std::sync::Arc::new(c.clone())),
-        _ => None,
-    };
-    let tracker_start = match &a.tracker_start {
-        Some(s) => Some(crate::format::parse_point(s, "--tracker-start")?),
-        None => tree
-            .as_ref()
-            .map(|t| t.start)
-            .or(comb.as_ref().map(|c| c.start)),
-    };
-    let p0 = tracker_start.ok_or_else(|| {
-        anyhow!("--domain games need --tracker-start X,Y (fixtures with a start provide it)")
-    })?;
-    let script = || -> Result<Vec<Point>> {
-        let path = a
-            .script
-            .as_ref()
-            .ok_or_else(|| anyhow!("--target {} needs --script FILE", a.target))?;
-        let pts: Vec<Point> = read_script::<2>(path)?
-            .iter()
-            .map(|v| Point::new(v[0], v[1]))
-            .collect();
-        if pts.is_empty() {
-            bail!("{}: no waypoints", path.display());
-        }
-        Ok(pts)
-    };
-    let (target, q0, horizon): (Box<dyn obstacle::ObstacleTarget>, Point, Option<f64>) =
-        match (a.target.as_str(), &tree, &comb) {
-            ("u-trap", Some(t), _) => (
-                Box::new(BranchTarget::u_trap(t.clone(), a.sigma)),
-                t.branches[0].root,
-                Some(t.horizon(a.dt)),
-            ),
-            ("gadget", Some(t), _) => (
-                Box::new(BranchTarget::gadget(t.clone(), a.sigma)),
-                t.branches[0].root,
-                Some(t.horizon(a.dt)),
-            ),
-            ("decoy", _, Some(c)) => (
-                Box::new(DecoyTarget::new(c.clone(), lambda)),
-                c.target_start,
-                Some(c.duration),
-            ),
-            ("u-trap" | "gadget", None, _) => bail!(
-                "--target {}: needs a tree fixture (--fixture u-trap-lambda.. , phase-gadget-lambda.. or gadget-tree-k3-lambda..)",
-                a.target
-            ),
-            ("decoy", _, None) => bail!("--target decoy: needs --fixture decoy-comb-lambda.."),
-            ("scripted", ..) => {
-                let w = script()?;
-                let q0 = w[0];
-                (Box::new(obstacle::Waypoints::new(w)), q0, None)
-            }
-            ("flee", ..) => {
-                let w = script()?;
-                (Box::new(FleeAhead { lambda }), w[0], None)
-            }
-            (other, ..) => bail!(
-                "--target {other:?}: among obstacles the targets are scripted, flee (both start at the --script's first point), u-trap, gadget and decoy"
-            ),
-        };
-    let p0_what = if a.tracker_start.is_some() {
-        "--tracker-start"
-    } else {
-        "the tracker's start"
-    };
-    let q0_what = if matches!(a.target.as_str(), "scripted" | "flee") {
-        "the script's first waypoint"
-    } else {
-        "the target's start"
-    };
-    for (what, p) in [(p0_what, p0), (q0_what, q0)] {
-        if !domain.contains(p) {
-            bail!("{what} ({}, {}) is not in free space of {source}", p.x, p.y);
-        }
-    }
-    Ok(ObstacleSetup {
-        domain,
-        source,
-        p0,
-        q0,
-        target,
-        horizon: a.time.or(horizon).unwrap_or(100.0),
-        lambda,
-    })
-}
-
 /// The game among obstacles: a domain file or a fixture.
 fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
     use crate::pictures::{html, svg};
-    use trackability_game::obstacle::{self, ObstacleConfig, ObstacleSensor, World};
     use trackability_geometry::Point;
-    let setup = obstacle_setup(a)?;
-    let lambda = setup.lambda;
-    let sensor = match a.sensor.as_str() {
-        "relative" => ObstacleSensor::Euclidean { lambda },
-        "geodesic" => ObstacleSensor::Geodesic { lambda },
-        other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
+    let ground = match (&a.domain, &a.fixture) {
+        (Some(path), _) => Ground::File(path.clone()),
+        (None, Some(name)) => Ground::fixture(name)?,
+        (None, None) => bail!("an obstacle game needs --domain FILE or --fixture NAME"),
     };
-    // The same parameter checks as the plane game.
-    GameConfig {
-        sensor: Sensor::Relative { lambda },
+    let spec = ObstacleSpec {
+        tracker: a.tracker.clone(),
+        target: a.target.clone(),
+        sensor: a.sensor.clone(),
+        lambda: a.lambda,
         sigma: a.sigma,
         d0: a.d0,
-        horizon: setup.horizon,
         dt: a.dt,
-        ..GameConfig::default()
-    }
-    .validate()
-    .map_err(|e| anyhow!("{e}"))?;
-    let mut tracker = obstacle::tracker_by_name(&a.tracker).ok_or_else(|| {
-        anyhow!(
-            "--tracker {:?}: among obstacles the trackers are {}",
-            a.tracker,
-            obstacle::OBSTACLE_TRACKERS.join(", ")
-        )
-    })?;
-    let ObstacleSetup {
+        time: a.time,
+        script: a.script.clone(),
+        tracker_start: a.tracker_start.clone(),
+    };
+    let ObstacleGame {
+        outcome: o,
         domain,
         source,
+        lambda,
+        sensor,
         p0,
         q0,
-        mut target,
         horizon,
-        ..
-    } = setup;
-    let world = World::new(domain.clone());
-    let cfg = ObstacleConfig {
-        sensor,
-        sigma: a.sigma,
-        horizon,
-        dt: a.dt,
-        capture_radius: 1e-9,
-    };
-    let o = obstacle::play_obstacles(&world, &cfg, &mut *tracker, &mut *target, p0, q0)
-        .map_err(|e| anyhow!("rule violation: {e}"))?;
+    } = super::obstacle_game::run(&ground, &spec)?;
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("{}: cannot create", a.out.display()))?;
     let mut csv = String::from("t,px,py,qx,qy,ox,oy,d\n");
@@ -602,21 +462,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
     let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
     // Phases: the target's where it has them (u-trap, gadget), else
     // ModifiedGreedy's.
-    let (phase_ends, phases_of) = if !o.target_phase_ends.is_empty() {
-        (&o.target_phase_ends, "target")
-    } else {
-        (&o.tracker_phase_starts, "tracker")
-    };
-    let mut prev = (0.0, d0);
-    let phase_rates: Vec<f64> = phase_ends
-        .iter()
-        .filter(|(t, _)| *t > 0.0)
-        .map(|&(t, d)| {
-            let r = (d - prev.1) / (t - prev.0);
-            prev = (t, d);
-            r
-        })
-        .collect();
+    let (phase_ends, phases_of, phase_rates) = super::obstacle_game::phases(&o);
     let summary = serde_json::json!({
         "schema": 1,
         "version": env!("CARGO_PKG_VERSION"),

@@ -14,6 +14,11 @@ use trackability_game::{tracker, GameConfig};
 /// Arguments of `trackability sweep` (comma-separated lists).
 #[derive(clap::Args, Debug)]
 pub(crate) struct SweepArgs {
+    /// Fixtures (obstacle games on generated environments), e.g.
+    /// gadget-tree-k3-lambda2,gadget-tree-k3-lambda4; with them the targets
+    /// are u-trap, gadget, decoy and the sensors relative and geodesic.
+    #[arg(long)]
+    fixture: Option<String>,
     /// Trackers, e.g. greedy,predictive.
     #[arg(long, default_value = "greedy")]
     tracker: String,
@@ -23,9 +28,9 @@ pub(crate) struct SweepArgs {
     /// Sensors.
     #[arg(long, default_value = "relative")]
     sensor: String,
-    /// lambda values.
-    #[arg(long, default_value = "2", allow_hyphen_values = true)]
-    lambda: String,
+    /// lambda values (default 2; on fixtures, each fixture's own).
+    #[arg(long, allow_hyphen_values = true)]
+    lambda: Option<String>,
     /// eps values (absolute sensor).
     #[arg(long, default_value = "1", allow_hyphen_values = true)]
     eps: String,
@@ -35,9 +40,9 @@ pub(crate) struct SweepArgs {
     /// Initial distances.
     #[arg(long, default_value = "1", allow_hyphen_values = true)]
     d0: String,
-    /// Horizon.
-    #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
-    time: f64,
+    /// Horizon (default 100; on fixtures, the branch target's schedule).
+    #[arg(long, allow_hyphen_values = true)]
+    time: Option<f64>,
     /// Time step.
     #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     dt: f64,
@@ -84,10 +89,14 @@ struct Spec {
 }
 
 pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
+    if a.fixture.is_some() {
+        return run_obstacles(&a);
+    }
+    let time = a.time.unwrap_or(100.0);
     let trackers: Vec<String> = list(&a.tracker, "tracker")?;
     let targets: Vec<String> = list(&a.target, "target")?;
     let sensors: Vec<String> = list(&a.sensor, "sensor")?;
-    let lambdas: Vec<f64> = list(&a.lambda, "lambda")?;
+    let lambdas: Vec<f64> = list(a.lambda.as_deref().unwrap_or("2"), "lambda")?;
     let epss: Vec<f64> = list(&a.eps, "eps")?;
     let sigmas: Vec<f64> = list(&a.sigma, "sigma")?;
     let d0s: Vec<f64> = list(&a.d0, "d0")?;
@@ -150,7 +159,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
             sensor,
             sigma: s.sigma,
             d0: s.d0,
-            horizon: a.time,
+            horizon: time,
             dt: a.dt,
             ..GameConfig::default()
         };
@@ -196,7 +205,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
                 s.sensor,
                 num(s.sigma),
                 num(s.d0),
-                num(a.time),
+                num(time),
                 num(a.dt),
                 s.seed,
                 s.dim
@@ -230,7 +239,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
         "csv": path.display().to_string(),
         "parameters": {
             "tracker": trackers, "target": targets, "sensor": sensors, "lambda": lambdas, "eps": epss,
-            "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": a.time, "dt": a.dt,
+            "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": time, "dt": a.dt,
         },
         "rate": {
             "min": finite.iter().copied().fold(f64::INFINITY, f64::min),
@@ -273,4 +282,148 @@ fn summarize<const D: usize>((o, _alpha): (trackability_game::Outcome<D>, Option
         num(o.max_rate),
         o.steps_checked
     )
+}
+
+/// The sweep over fixtures: every fixture built once, the games on it run
+/// in parallel.
+fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
+    use super::obstacle_game::{self, Ground, ObstacleSpec};
+    let fixtures: Vec<String> = list(a.fixture.as_deref().unwrap_or(""), "fixture")?;
+    let trackers: Vec<String> = list(&a.tracker, "tracker")?;
+    let targets: Vec<String> = list(&a.target, "target")?;
+    let sensors: Vec<String> = list(&a.sensor, "sensor")?;
+    let lambdas: Vec<Option<f64>> = match &a.lambda {
+        Some(l) => list::<f64>(l, "lambda")?.into_iter().map(Some).collect(),
+        None => vec![None],
+    };
+    let sigmas: Vec<f64> = list(&a.sigma, "sigma")?;
+    let grounds: Vec<Ground> = fixtures
+        .iter()
+        .map(|f| Ground::fixture(f))
+        .collect::<Result<_>>()?;
+    let mut specs = Vec::new();
+    for (g, name) in fixtures.iter().enumerate() {
+        for tr in &trackers {
+            for tg in &targets {
+                for se in &sensors {
+                    for &l in &lambdas {
+                        for &s in &sigmas {
+                            specs.push((
+                                g,
+                                name.clone(),
+                                ObstacleSpec {
+                                    tracker: tr.clone(),
+                                    target: tg.clone(),
+                                    sensor: se.clone(),
+                                    lambda: l,
+                                    sigma: s,
+                                    d0: 1.0,
+                                    dt: a.dt,
+                                    time: a.time,
+                                    script: None,
+                                    tracker_start: None,
+                                },
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    let bar = ProgressBar::new(specs.len() as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs (eta {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    let results: Vec<Result<(String, f64)>> = specs
+        .par_iter()
+        .enumerate()
+        .map(|(id, (g, name, spec))| {
+            let game = obstacle_game::run(&grounds[*g], spec).map_err(|e| {
+                anyhow!(
+                    "run {id} ({name}, {} vs {}): {e}",
+                    spec.tracker,
+                    spec.target
+                )
+            })?;
+            bar.inc(1);
+            let o = &game.outcome;
+            let (_, _, rates) = obstacle_game::phases(o);
+            let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
+            let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
+            let rate = (d_end - d0) / t_end.max(f64::MIN_POSITIVE);
+            let (lo, hi) = rates
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| {
+                    (lo.min(r), hi.max(r))
+                });
+            let opt = |v: f64| if v.is_finite() { num(v) } else { String::new() };
+            Ok((
+                format!(
+                    "{id},{name},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                    spec.tracker,
+                    spec.target,
+                    spec.sensor,
+                    num(game.lambda),
+                    num(spec.sigma),
+                    num(spec.dt),
+                    num(game.horizon),
+                    if o.captured { "captured" } else { "ok" },
+                    num(d0),
+                    num(d_end),
+                    num(t_end),
+                    num(rate),
+                    rates.len(),
+                    opt(lo),
+                    opt(hi),
+                    o.steps_checked
+                ),
+                rate,
+            ))
+        })
+        .collect();
+    bar.finish_and_clear();
+    let mut csv = String::from(
+        "run,fixture,tracker,target,sensor,lambda,sigma,dt,time,status,d0,d_end,t_end,rate,phases,min_phase_rate,max_phase_rate,steps_checked\n",
+    );
+    let mut rates = Vec::new();
+    for r in results {
+        let (line, rate) = r?;
+        rates.push(rate);
+        let _ = writeln!(csv, "{line}");
+    }
+    std::fs::create_dir_all(&a.out)
+        .with_context(|| format!("{}: cannot create", a.out.display()))?;
+    let path = a.out.join("sweep.csv");
+    std::fs::write(&path, csv).with_context(|| format!("{}: cannot write", path.display()))?;
+    let finite: Vec<f64> = rates.iter().copied().filter(|r| r.is_finite()).collect();
+    let summary = serde_json::json!({
+        "schema": 1,
+        "version": env!("CARGO_PKG_VERSION"),
+        "runs": specs.len(),
+        "csv": path.display().to_string(),
+        "parameters": {
+            "fixture": fixtures, "tracker": trackers, "target": targets, "sensor": sensors,
+            "lambda": lambdas, "sigma": sigmas, "time": a.time, "dt": a.dt,
+        },
+        "rate": {
+            "min": finite.iter().copied().fold(f64::INFINITY, f64::min),
+            "max": finite.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            "mean": finite.iter().sum::<f64>() / finite.len().max(1) as f64,
+        },
+    });
+    std::fs::write(
+        a.out.join("summary.json"),
+        serde_json::to_string_pretty(&summary)?,
+    )?;
+    if a.json {
+        println!("{summary}");
+    } else {
+        println!(
+            "{} runs; wrote {} and summary.json",
+            specs.len(),
+            path.display()
+        );
+    }
+    Ok(Outcome::Ok)
 }

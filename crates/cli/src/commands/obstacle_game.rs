@@ -1,0 +1,255 @@
+//! The game among obstacles, shared by `play` and `sweep`: on a domain file
+//! or a fixture (built once, shared by the runs on it), with the targets,
+//! trackers and sensors of the obstacle game.
+
+use super::play::read_script;
+use crate::catalog::{self, Environment, Fixture};
+use anyhow::{anyhow, bail, Result};
+use std::path::PathBuf;
+use std::sync::Arc;
+use trackability_game::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
+use trackability_game::{GameConfig, Sensor};
+use trackability_geometry::{Domain, Point};
+
+/// What the game is played on.
+pub(crate) enum Ground {
+    /// A domain file.
+    File(PathBuf),
+    /// A built fixture and its name.
+    Fixture(String, Arc<Fixture>),
+}
+
+impl Ground {
+    /// The fixture `name`, built.
+    pub(crate) fn fixture(name: &str) -> Result<Self> {
+        let f = catalog::build(name).map_err(|e| anyhow!("--fixture: {e}"))?;
+        Ok(Ground::Fixture(name.to_string(), Arc::new(f)))
+    }
+}
+
+/// Who plays, and how (the options of `play` for obstacle games).
+#[derive(Clone, Debug)]
+pub(crate) struct ObstacleSpec {
+    pub tracker: String,
+    pub target: String,
+    pub sensor: String,
+    pub lambda: Option<f64>,
+    pub sigma: f64,
+    pub d0: f64,
+    pub dt: f64,
+    pub time: Option<f64>,
+    pub script: Option<PathBuf>,
+    pub tracker_start: Option<String>,
+}
+
+/// A game played.
+pub(crate) struct ObstacleGame {
+    pub outcome: ObstacleOutcome,
+    pub domain: Arc<Domain>,
+    pub source: String,
+    pub lambda: f64,
+    pub sensor: ObstacleSensor,
+    pub p0: Point,
+    pub q0: Point,
+    pub horizon: f64,
+}
+
+/// What an obstacle game is played on, and by whom.
+struct ObstacleSetup {
+    domain: Arc<Domain>,
+    source: String,
+    p0: Point,
+    q0: Point,
+    target: Box<dyn trackability_game::obstacle::ObstacleTarget>,
+    horizon: f64,
+    lambda: f64,
+}
+
+/// The environment, the starts and the target of `--domain` or
+/// `--fixture`.
+fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
+    use trackability_game::branch_target::BranchTarget;
+    use trackability_game::decoy_target::DecoyTarget;
+    use trackability_game::obstacle::FleeAhead;
+    let (domain, source, fixture) = match ground {
+        Ground::File(path) => (super::load(path)?, path.display().to_string(), None),
+        Ground::Fixture(name, f) => (f.domain(), format!("fixture {name}"), Some(f.as_ref())),
+    };
+    let lambda = a
+        .lambda
+        .or_else(|| fixture.as_ref().and_then(|f| f.lambda()))
+        .unwrap_or(2.0);
+    let tree = fixture
+        .as_ref()
+        .and_then(|f| f.tree())
+        .map(|t| Arc::new(t.clone()));
+    let comb = match fixture.as_ref().map(|f| &f.env) {
+        Some(Environment::Comb(c, _)) => Some(Arc::new(c.clone())),
+        _ => None,
+    };
+    let tracker_start = match a.tracker_start.as_deref() {
+        Some(s) => Some(crate::format::parse_point(s, "--tracker-start")?),
+        None => tree
+            .as_ref()
+            .map(|t| t.start)
+            .or(comb.as_ref().map(|c| c.start)),
+    };
+    let p0 = tracker_start.ok_or_else(|| {
+        anyhow!("--domain games need --tracker-start X,Y (fixtures with a start provide it)")
+    })?;
+    let script = || -> Result<Vec<Point>> {
+        let path = a
+            .script
+            .as_ref()
+            .ok_or_else(|| anyhow!("--target {} needs --script FILE", a.target))?;
+        let pts: Vec<Point> = read_script::<2>(path)?
+            .iter()
+            .map(|v| Point::new(v[0], v[1]))
+            .collect();
+        if pts.is_empty() {
+            bail!("{}: no waypoints", path.display());
+        }
+        Ok(pts)
+    };
+    let (target, q0, horizon): (Box<dyn obstacle::ObstacleTarget>, Point, Option<f64>) =
+        match (a.target.as_str(), &tree, &comb) {
+            ("u-trap", Some(t), _) => (
+                Box::new(BranchTarget::u_trap(t.clone(), a.sigma)),
+                t.branches[0].root,
+                Some(t.horizon(a.dt)),
+            ),
+            ("gadget", Some(t), _) => (
+                Box::new(BranchTarget::gadget(t.clone(), a.sigma)),
+                t.branches[0].root,
+                Some(t.horizon(a.dt)),
+            ),
+            ("decoy", _, Some(c)) => (
+                Box::new(DecoyTarget::new(c.clone(), lambda)),
+                c.target_start,
+                Some(c.duration),
+            ),
+            ("u-trap" | "gadget", None, _) => bail!(
+                "--target {}: needs a tree fixture (--fixture u-trap-lambda.. , phase-gadget-lambda.. or gadget-tree-k3-lambda..)",
+                a.target
+            ),
+            ("decoy", _, None) => bail!("--target decoy: needs --fixture decoy-comb-lambda.."),
+            ("scripted", ..) => {
+                let w = script()?;
+                let q0 = w[0];
+                (Box::new(obstacle::Waypoints::new(w)), q0, None)
+            }
+            ("flee", ..) => {
+                let w = script()?;
+                (Box::new(FleeAhead { lambda }), w[0], None)
+            }
+            (other, ..) => bail!(
+                "--target {other:?}: among obstacles the targets are scripted, flee (both start at the --script's first point), u-trap, gadget and decoy"
+            ),
+        };
+    let p0_what = if a.tracker_start.is_some() {
+        "--tracker-start"
+    } else {
+        "the tracker's start"
+    };
+    let q0_what = if matches!(a.target.as_str(), "scripted" | "flee") {
+        "the script's first waypoint"
+    } else {
+        "the target's start"
+    };
+    for (what, p) in [(p0_what, p0), (q0_what, q0)] {
+        if !domain.contains(p) {
+            bail!("{what} ({}, {}) is not in free space of {source}", p.x, p.y);
+        }
+    }
+    Ok(ObstacleSetup {
+        domain,
+        source,
+        p0,
+        q0,
+        target,
+        horizon: a.time.or(horizon).unwrap_or(100.0),
+        lambda,
+    })
+}
+
+/// Sets up and plays one game, every rule checked.
+///
+/// # Errors
+/// Bad input (named), or a rule violation (naming the step and the rule).
+pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
+    let setup = setup(ground, a)?;
+    let lambda = setup.lambda;
+    let sensor = match a.sensor.as_str() {
+        "relative" => ObstacleSensor::Euclidean { lambda },
+        "geodesic" => ObstacleSensor::Geodesic { lambda },
+        other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
+    };
+    // The same parameter checks as the plane game.
+    GameConfig {
+        sensor: Sensor::Relative { lambda },
+        sigma: a.sigma,
+        d0: a.d0,
+        horizon: setup.horizon,
+        dt: a.dt,
+        ..GameConfig::default()
+    }
+    .validate()
+    .map_err(|e| anyhow!("{e}"))?;
+    let mut tracker = obstacle::tracker_by_name(&a.tracker).ok_or_else(|| {
+        anyhow!(
+            "--tracker {:?}: among obstacles the trackers are {}",
+            a.tracker,
+            obstacle::OBSTACLE_TRACKERS.join(", ")
+        )
+    })?;
+    let ObstacleSetup {
+        domain,
+        source,
+        p0,
+        q0,
+        mut target,
+        horizon,
+        ..
+    } = setup;
+    let world = World::new(domain.clone());
+    let cfg = ObstacleConfig {
+        sensor,
+        sigma: a.sigma,
+        horizon,
+        dt: a.dt,
+        capture_radius: 1e-9,
+    };
+    let outcome = obstacle::play_obstacles(&world, &cfg, &mut *tracker, &mut *target, p0, q0)
+        .map_err(|e| anyhow!("rule violation: {e}"))?;
+    Ok(ObstacleGame {
+        outcome,
+        domain,
+        source,
+        lambda,
+        sensor,
+        p0,
+        q0,
+        horizon,
+    })
+}
+
+/// The phases of a game: the target's where it has them (u-trap,
+/// gadget), else ModifiedGreedy's; which of the two; the per-phase rates.
+pub(crate) fn phases(o: &ObstacleOutcome) -> (&[(f64, f64)], &'static str, Vec<f64>) {
+    let (ends, of) = if o.target_phase_ends.is_empty() {
+        (&o.tracker_phase_starts, "tracker")
+    } else {
+        (&o.target_phase_ends, "target")
+    };
+    let mut prev = (0.0, o.samples.first().map_or(f64::NAN, |s| s.d));
+    let rates = ends
+        .iter()
+        .filter(|(t, _)| *t > 0.0)
+        .map(|&(t, d)| {
+            let r = (d - prev.1) / (t - prev.0);
+            prev = (t, d);
+            r
+        })
+        .collect();
+    (ends, of, rates)
+}
