@@ -24,6 +24,7 @@
 use crate::branching::{build_tree, BranchTree, End, TreePlan, LENGTH_TOLERANCE};
 use crate::ribbon::{reach_for, RibbonShape, Rungs};
 use crate::GadgetError;
+use trackability_geometry::triangulation::FaceClass;
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
 /// What the builder measured on one phase gadget.
@@ -413,6 +414,17 @@ fn certify(
                 .filter(|v| (*v - b.root).norm() <= reach)
                 .copied(),
         );
+        // And the interior: the centroid and edge midpoints of every free
+        // triangle near Q(t_i).
+        for (t, class) in tree.domain.triangulation().triangles() {
+            if class != FaceClass::Free || t.iter().all(|v| (*v - b.root).norm() > reach) {
+                continue;
+            }
+            near.push(Point::from((t[0].coords + t[1].coords + t[2].coords) / 3.0));
+            for k in 0..3 {
+                near.push(Point::from((t[k].coords + t[(k + 1) % 3].coords) / 2.0));
+            }
+        }
         near.retain(|p| tree.domain.contains(*p));
         let dr = many(b.root, &near)?;
         let da = many(b.ends[0], &near)?;
