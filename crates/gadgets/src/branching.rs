@@ -318,15 +318,9 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[f64]) -> Result<BranchTree, Gadget
         boxes.push(bbox(&ps));
         pieces.extend(ps);
     }
-    // Only a parent and its child may touch (box 0 is the start corridor,
-    // the first ribbon's parent).
-    let parent_of = |k: usize| -> Option<usize> {
-        match k {
-            0 => None,
-            1 => Some(0),
-            _ => Some(placed[k - 1].parent.map_or(0, |(j, _)| j + 1)),
-        }
-    };
+    // Only a parent and its child may touch. Box 0 is the start corridor
+    // (the first ribbon's parent), box k >= 1 the ribbon placed[k - 1].
+    let parent_of = |k: usize| (k > 0).then(|| placed[k - 1].parent.map_or(0, |(j, _)| j + 1));
     for a in 0..boxes.len() {
         for b in a + 1..boxes.len() {
             if parent_of(b) == Some(a) {
@@ -343,8 +337,8 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[f64]) -> Result<BranchTree, Gadget
                 };
                 return Err(GadgetError::Layout(format!(
                     "{} and {} overlap: with {} phases the arms outgrow this H-tree layout \
-                     (lengths grow by d_(i+1)/d_i per level, so the grandchildren of a ribbon \
-                     reach back across it)",
+                     (they grow by d_(i+1)/d_i per level while the tree turns by quarter \
+                     turns, so the deepest ones reach back across the tree)",
                     name(a),
                     name(b),
                     plan.phases
