@@ -270,8 +270,8 @@ fn certificate(mut props: Value) -> Value {
     json!({"type": "Feature", "properties": props, "geometry": null})
 }
 
-/// The start, each ribbon's named points (g<i>.root, .q_a, .q_b, .q_c) and
-/// measured paths (g<i>.a, .b, .c).
+/// The start, each ribbon's named points (`g<i>.root`, `.q_a`, `.q_b`, `.q_c`) and
+/// measured paths (`g<i>.a`, `.b`, `.c`).
 fn tree_features(tree: &BranchTree, out: &mut Vec<Value>) {
     out.push(point_feature("start", tree.start, json!({"d0": tree.d0})));
     for (i, b) in tree.branches.iter().enumerate() {
