@@ -21,7 +21,7 @@ pub const PHASES: usize = 3;
 /// Plays `tracker` against the branch target on a tree.
 ///
 /// # Errors
-/// A broken rule (a bug of the target or the gadget).
+/// An unknown tracker; a broken rule (a bug of the target or the gadget).
 pub fn play_branch(
     tree: &Arc<BranchTree>,
     sensor: ObstacleSensor,
@@ -35,8 +35,10 @@ pub fn play_branch(
     } else {
         BranchTarget::gadget(tree.clone(), 1.0)
     };
-    let mut tr = obstacle::tracker_by_name(tracker)
-        .unwrap_or_else(|| Box::new(obstacle::ModifiedGreedy::default()));
+    let mut tr = obstacle::tracker_by_name(tracker).ok_or_else(|| ReproduceError::Unknown {
+        what: "tracker",
+        name: tracker.to_string(),
+    })?;
     let cfg = ObstacleConfig {
         sensor,
         sigma: 1.0,
@@ -47,20 +49,6 @@ pub fn play_branch(
     let q0 = target.start();
     let o = obstacle::play_obstacles(&world, &cfg, &mut *tr, &mut target, tree.start, q0)?;
     Ok((o, target))
-}
-
-/// Per-phase rates over consecutive (t, D) marks, starting from (0, d0);
-/// and the shortest phase.
-fn rates(d0: f64, ends: &[(f64, f64)]) -> (Vec<f64>, f64) {
-    let mut prev = (0.0, d0);
-    let mut out = Vec::new();
-    let mut shortest = f64::INFINITY;
-    for &(t, d) in ends {
-        out.push((d - prev.1) / (t - prev.0));
-        shortest = shortest.min(t - prev.0);
-        prev = (t, d);
-    }
-    (out, shortest)
 }
 
 fn record(label: String, o: &ObstacleOutcome, marks: Vec<(f64, f64)>) -> Run {
@@ -179,7 +167,7 @@ pub(crate) fn t6_decoy_rows(
         )?;
         let label = format!("T6-decoy-modified-greedy-lambda{l}");
         progress(&label);
-        let (mg_rates, shortest) = rates_between(&o.tracker_phase_starts);
+        let (mg_rates, shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
         runs.push(record(label, &o, o.tracker_phase_starts.clone()));
         rows.push(Row {
             id: "T6",
@@ -218,7 +206,8 @@ pub(crate) fn t7_rows(
             )?;
             let label = format!("T7-gadget-{tracker}-lambda{l}");
             progress(&label);
-            let (target_rates, shortest) = rates(tree.d0, &o.target_phase_ends);
+            let (target_rates, shortest) =
+                obstacle::phase_rates(Some((0.0, tree.d0)), &o.target_phase_ends);
             let bound = bounds::gadget_rate(l);
             // Finite corridors: a path may enter a gadget JUNCTION_SLACK
             // delta shorter than through Q(t_i) (P4) and the growth margin
@@ -226,7 +215,7 @@ pub(crate) fn t7_rows(
             let slack = JUNCTION_SLACK * net.delta + (-net.growth_margin()).max(0.0);
             let tolerance = slack / shortest + bound * dt / shortest;
             if *tracker == "modified-greedy" {
-                let (mg_rates, mg_shortest) = rates_between(&o.tracker_phase_starts);
+                let (mg_rates, mg_shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
                 rows.push(Row {
                     id: "T6",
                     setting: format!(
@@ -265,15 +254,4 @@ pub(crate) fn t7_rows(
         }
     }
     Ok(())
-}
-
-fn rates_between(marks: &[(f64, f64)]) -> (Vec<f64>, f64) {
-    let mut out = Vec::new();
-    let mut shortest = f64::INFINITY;
-    for w in marks.windows(2) {
-        let span = w[1].0 - w[0].0;
-        shortest = shortest.min(span);
-        out.push((w[1].1 - w[0].1) / span);
-    }
-    (out, shortest)
 }

@@ -535,6 +535,24 @@ pub struct ObstacleOutcome {
     pub captured: bool,
 }
 
+/// Per-phase rates `(D_(i+1) - D_i) / (t_(i+1) - t_i)` over consecutive
+/// `(t, D)` marks (after `start`, if given), and the shortest phase.
+pub fn phase_rates(start: Option<(f64, f64)>, marks: &[(f64, f64)]) -> (Vec<f64>, f64) {
+    let mut prev = start;
+    let mut rates = Vec::new();
+    let mut shortest = f64::INFINITY;
+    for &(t, d) in marks {
+        if let Some((t0, d0)) = prev {
+            if t > t0 {
+                rates.push((d - d0) / (t - t0));
+                shortest = shortest.min(t - t0);
+            }
+        }
+        prev = Some((t, d));
+    }
+    (rates, shortest)
+}
+
 /// Plays a game among obstacles.
 ///
 /// # Errors

@@ -249,6 +249,14 @@ pub enum ReproduceError {
     /// A gadget that cannot be built or certified.
     #[error(transparent)]
     Gadget(#[from] trackability_gadgets::GadgetError),
+    /// A strategy name that does not exist.
+    #[error("unknown {what} {name:?}")]
+    Unknown {
+        /// What was named.
+        what: &'static str,
+        /// The name.
+        name: String,
+    },
 }
 
 /// The obstacle field of the T6 rows: a 60 x 60 room with a 4 x 4 grid of
@@ -325,13 +333,7 @@ fn t6_rows(
             let label = format!("T6-{target}-modified-greedy-lambda{l}");
             progress(&label);
             let starts = &o.tracker_phase_starts;
-            let mut rates = Vec::new();
-            let mut shortest = f64::INFINITY;
-            for w in starts.windows(2) {
-                let (dt_phase, dd) = (w[1].0 - w[0].0, w[1].1 - w[0].1);
-                shortest = shortest.min(dt_phase);
-                rates.push(dd / dt_phase);
-            }
+            let (rates, shortest) = obstacle::phase_rates(None, starts);
             let rows_run = o
                 .samples
                 .iter()

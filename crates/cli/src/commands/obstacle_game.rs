@@ -241,15 +241,8 @@ pub(crate) fn phases(o: &ObstacleOutcome) -> (&[(f64, f64)], &'static str, Vec<f
     } else {
         (&o.target_phase_ends, "target")
     };
-    let mut prev = (0.0, o.samples.first().map_or(f64::NAN, |s| s.d));
-    let rates = ends
-        .iter()
-        .filter(|(t, _)| *t > 0.0)
-        .map(|&(t, d)| {
-            let r = (d - prev.1) / (t - prev.0);
-            prev = (t, d);
-            r
-        })
-        .collect();
+    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
+    let start = (of == "target").then_some((0.0, d0));
+    let (rates, _) = obstacle::phase_rates(start, ends);
     (ends, of, rates)
 }
