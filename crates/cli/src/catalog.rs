@@ -25,6 +25,7 @@ pub(crate) const NAMES: &[&str] = &[
     "phase-gadget-lambda8",
     "gadget-tree-k3-lambda2",
     "gadget-tree-k3-lambda4",
+    "gadget-tree-k4-lambda2",
     "decoy-comb-lambda4",
 ];
 
@@ -71,8 +72,12 @@ pub(crate) fn build(name: &str) -> Result<Fixture> {
         Environment::UTrap(UTrap::new(1.0, l).with_traps(PHASES).build()?)
     } else if let Some(l) = lambda_of(name, "phase-gadget-lambda") {
         Environment::Gadgets(PhaseGadget::new(l, 1.0).build()?)
-    } else if let Some(l) = lambda_of(name, "gadget-tree-k3-lambda") {
-        Environment::Gadgets(trackability_gadgets::GadgetTree::new(l, 1.0, 3).build()?)
+    } else if let Some((k, l)) = name
+        .strip_prefix("gadget-tree-k")
+        .and_then(|r| r.split_once("-lambda"))
+        .and_then(|(k, l)| Some((k.parse::<usize>().ok()?, l.parse::<f64>().ok()?)))
+    {
+        Environment::Gadgets(trackability_gadgets::GadgetTree::new(l, 1.0, k).build()?)
     } else if let Some(l) = lambda_of(name, "decoy-comb-lambda") {
         Environment::Comb(DecoyComb::new(l, 1.0).build()?, l)
     } else {

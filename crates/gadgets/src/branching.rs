@@ -3,13 +3,19 @@
 //!
 //! The tracker starts at the end of a straight corridor of length d0 that
 //! leads into the first ribbon's junction. A ribbon's q_a and q_b are the
-//! junctions of its two children, which turn left and right by a quarter
-//! turn (an H-tree whose arms grow with the depth), so that the children
-//! of a ribbon lie on opposite sides of it and never meet; the branches of
-//! the tree never rejoin. The builder checks that no two ribbons other
-//! than a parent and its child come near each other; where they would, the
-//! tree is too deep for this layout and the build fails with
-//! [`GadgetError::Layout`].
+//! junctions of its two children. The first ribbon runs east; a child
+//! leaves its junction at a quarter turn (north from q_a, south from q_b),
+//! runs a leg and bends back east (see [`crate::ribbon::Bend`]), so that
+//! every body runs east and the tree spreads like a drawing of a binary
+//! tree: the legs are as long as the subtrees below need to clear each
+//! other (twice the half-height of a child's subtree, which doubles per
+//! level). The branches never rejoin. The builder checks that no two
+//! ribbons other than a parent and its child come near each other, and
+//! that every leg fits its ribbon; where not, the tree is too deep for this
+//! layout at these parameters and the build fails with
+//! [`GadgetError::Layout`] (for the gadget tree: k = 4 at lambda 2 and 4,
+//! k = 5 at lambda 8; the legs grow like 2^k sep while the ribbons are
+//! about d long, and sep ~ d/lambda).
 //!
 //! After the union of all pieces is a [`Domain`], the builder measures and
 //! tunes: it moves every end point along its dead end (by a secant
@@ -17,7 +23,7 @@
 //! ribbon's junction to it is as long as prescribed, to [`LENGTH_TOLERANCE`]
 //! relative. Only named points move, never the walls.
 
-use crate::ribbon::{thick, Frame, Heading, RibbonShape};
+use crate::ribbon::{thick, Bend, Frame, Heading, RibbonShape};
 use crate::GadgetError;
 use std::sync::Arc;
 use trackability_geometry::{
@@ -139,6 +145,7 @@ struct Placed {
 }
 
 fn bbox(pieces: &[Vec<Point>]) -> (Point, Point) {
+    // The box around every vertex of the pieces.
     let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
     let mut hi = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
     for p in pieces.iter().flatten() {
@@ -230,23 +237,12 @@ pub(crate) fn tune_end(
     Ok((x, path))
 }
 
-/// Lays out, unites and tunes a tree, twice: the first pass measures how
-/// much shorter than their centerlines the paths to q_a and q_b are (the
-/// corridors' width lets them cut corners) and the second lengthens the
-/// side corridors' last turn by that much, so that the tuned end points,
-/// where the next ribbons start, lie at the centers of their junctions.
+/// Lays out, unites and tunes a tree, in passes: each measures how much
+/// shorter than their centerlines the paths to q_a and q_b are (the
+/// corridors' width lets them cut corners) and the next lengthens the side
+/// corridors' last turns by that much, so that the tuned end points, where
+/// the next ribbons start, lie at the centers of their junctions.
 pub(crate) fn build_tree(plan: &TreePlan) -> Result<BranchTree, GadgetError> {
-    let first = build_pass(plan, &vec![0.0; plan.phases])?;
-    let mut adjust = vec![0.0; plan.phases];
-    for b in &first.branches {
-        let local = b.shape.ends();
-        let nominal = b.frame.at(local[0].0, local[0].1);
-        adjust[b.depth] = (b.ends[0] - nominal).dot(&b.frame.dir(0.0, 1.0));
-    }
-    build_pass(plan, &adjust)
-}
-
-fn build_pass(plan: &TreePlan, turn_adjust: &[f64]) -> Result<BranchTree, GadgetError> {
     let ribbons = (1usize << plan.phases.min(30)) - 1;
     if plan.phases == 0 {
         return Err(GadgetError::Parameter {
@@ -262,16 +258,91 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[f64]) -> Result<BranchTree, Gadget
             why: "too deep: 2^k - 1 ribbons would not fit in memory (at most 4095, k <= 12)",
         });
     }
-    // Layout, parents first.
-    let shape_at = |depth: usize, d: f64| {
+    // Lengthen the side corridors' last turns by what the measured paths
+    // fall short, until the tuned ends sit at their junctions' centers
+    // (each pass moves the children, whose junctions change the corners
+    // near the ends a little: a fixed-point iteration).
+    let mut adjust = vec![[0.0; 2]; ribbons];
+    let mut tree = build_pass(plan, &adjust)?;
+    for _ in 0..4 {
+        let mut worst: f64 = 0.0;
+        for (i, b) in tree.branches.iter().enumerate() {
+            let local = b.shape.ends();
+            let dirs = b.shape.end_dirs();
+            for k in 0..2 {
+                let nominal = b.frame.at(local[k].0, local[k].1);
+                let residual = (b.ends[k] - nominal).dot(&b.frame.dir(dirs[k].0, dirs[k].1));
+                adjust[i][k] += residual;
+                worst = worst.max(residual.abs());
+            }
+        }
+        if worst <= 0.01 * plan.start_half_width {
+            break;
+        }
+        tree = build_pass(plan, &adjust)?;
+    }
+    Ok(tree)
+}
+
+/// The half-height of the subtree below each depth (the room its ribbons
+/// and their descendants take on either side of its body) and the leg each
+/// depth >= 1 runs before its bend, so that the subtrees of two siblings
+/// clear each other.
+fn legs(plan: &TreePlan) -> Result<Vec<f64>, GadgetError> {
+    let k = plan.phases;
+    let mut ds = vec![plan.d0];
+    for i in 1..k {
+        ds.push((plan.next_d)(ds[i - 1]));
+    }
+    let shapes: Vec<RibbonShape> = ds.iter().map(|&d| (plan.shape)(d)).collect();
+    // A ribbon's half-height about its body's centerline: the side
+    // corridor, then the inner side's bump (sep more) or the end turn (its
+    // length, the room to tune it and what the tuning adds, about a dozen
+    // half-widths), then a corridor's width.
+    let half = |s: &RibbonShape| {
+        s.sep + s.sep.max(s.turn + s.end_room + 16.0 * s.half_width) + 4.0 * s.half_width
+    };
+    let mut ext = half(&shapes[k - 1]);
+    let mut v = vec![0.0; k];
+    for i in (1..k).rev() {
+        let (parent, child) = (&shapes[i - 1], &shapes[i]);
+        let gap = parent.sep;
+        // Siblings' bodies lie sep + turn + leg above and below the parent's.
+        let leg = child.leg_for(ext - parent.sep - parent.turn + gap);
+        if leg > child.max_leg() {
+            return Err(GadgetError::Layout(format!(
+                "with {k} phases the ribbons at depth {i} need a leg of {leg} before their bend \
+                 to keep their subtrees apart, but they are only {} long (at most {} of it can \
+                 be leg): the tree is too deep for this layout at these parameters",
+                child.length,
+                child.max_leg()
+            )));
+        }
+        v[i] = leg;
+        ext += parent.sep + parent.turn + leg;
+        ext = ext.max(half(parent));
+    }
+    Ok(v)
+}
+
+fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, GadgetError> {
+    let legs = legs(plan)?;
+    // Layout, parents first: the first ribbon heads east; every child turns
+    // a quarter at its junction (left at q_a, right at q_b) and bends back
+    // east after its leg, so that all bodies run east and the tree spreads
+    // north and south like a drawing of a binary tree.
+    let shape_of = |index: usize, depth: usize, d: f64, bend: Option<Bend>| {
         let mut s = (plan.shape)(d);
-        s.turn_extra = turn_adjust[depth];
+        s.turn_extra = turn_adjust[index];
+        if depth > 0 {
+            s.bend = bend;
+        }
         s
     };
     let mut placed: Vec<Placed> = vec![Placed {
         depth: 0,
         d: plan.d0,
-        shape: shape_at(0, plan.d0),
+        shape: shape_of(0, 0, plan.d0, None),
         frame: Frame {
             origin: Point::origin(),
             heading: Heading::East,
@@ -282,22 +353,32 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[f64]) -> Result<BranchTree, Gadget
     let mut i = 0;
     while i < placed.len() {
         if placed[i].depth + 1 < plan.phases {
+            let depth = placed[i].depth + 1;
             let d = (plan.next_d)(placed[i].d);
-            let shape = shape_at(placed[i].depth + 1, d);
             let [qa, qb, _] = placed[i].shape.ends();
             let f = placed[i].frame;
-            for (k, (end, (x, y), heading)) in [
-                (End::A, qa, f.heading.left()),
-                (End::B, qb, f.heading.right()),
+            let last = placed[i].shape.final_heading(&f);
+            for (k, (end, (x, y), heading, left)) in [
+                (End::A, qa, last.left(), false),
+                (End::B, qb, last.right(), true),
             ]
             .into_iter()
             .enumerate()
             {
-                placed[i].children[k] = Some(placed.len());
+                let index = placed.len();
+                placed[i].children[k] = Some(index);
                 placed.push(Placed {
-                    depth: placed[i].depth + 1,
+                    depth,
                     d,
-                    shape,
+                    shape: shape_of(
+                        index,
+                        depth,
+                        d,
+                        Some(Bend {
+                            at: legs[depth],
+                            left,
+                        }),
+                    ),
                     frame: Frame {
                         origin: f.at(x, y),
                         heading,
@@ -312,22 +393,43 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[f64]) -> Result<BranchTree, Gadget
     let start = Point::new(-plan.d0, 0.0);
     let start_piece = thick(start, Point::origin(), plan.start_half_width, true);
     let mut pieces = vec![start_piece.clone()];
-    let mut boxes = vec![bbox(&[start_piece])];
+    // Per box (0: the start corridor, k >= 1: the ribbon placed[k - 1]) the
+    // bounding boxes of its pieces, and of all of them.
+    let mut groups: Vec<Vec<(Point, Point)>> = vec![vec![bbox(&[start_piece])]];
     for p in &placed {
         let ps = p.shape.pieces(&p.frame);
-        boxes.push(bbox(&ps));
+        groups.push(ps.iter().map(|q| bbox(std::slice::from_ref(q))).collect());
         pieces.extend(ps);
     }
-    // Only a parent and its child may touch. Box 0 is the start corridor
-    // (the first ribbon's parent), box k >= 1 the ribbon placed[k - 1].
+    let boxes: Vec<(Point, Point)> = groups
+        .iter()
+        .map(|g| {
+            g.iter().fold(
+                (
+                    Point::new(f64::INFINITY, f64::INFINITY),
+                    Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
+                ),
+                |(lo, hi), (a, b)| {
+                    (
+                        Point::new(lo.x.min(a.x), lo.y.min(a.y)),
+                        Point::new(hi.x.max(b.x), hi.y.max(b.y)),
+                    )
+                },
+            )
+        })
+        .collect();
+    // Only a parent and its child may touch.
     let parent_of = |k: usize| (k > 0).then(|| placed[k - 1].parent.map_or(0, |(j, _)| j + 1));
+    let gap = 2.0 * plan.start_half_width;
     for a in 0..boxes.len() {
         for b in a + 1..boxes.len() {
-            if parent_of(b) == Some(a) {
+            if parent_of(b) == Some(a) || !overlap(boxes[a], boxes[b], gap) {
                 continue;
             }
-            let gap = 2.0 * plan.start_half_width;
-            if overlap(boxes[a], boxes[b], gap) {
+            let touching = groups[a]
+                .iter()
+                .any(|pa| groups[b].iter().any(|pb| overlap(*pa, *pb, gap)));
+            if touching {
                 let name = |k: usize| {
                     if k == 0 {
                         "the start corridor".to_string()
@@ -336,9 +438,8 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[f64]) -> Result<BranchTree, Gadget
                     }
                 };
                 return Err(GadgetError::Layout(format!(
-                    "{} and {} overlap: with {} phases the arms outgrow this H-tree layout \
-                     (they grow by d_(i+1)/d_i per level while the tree turns by quarter \
-                     turns, so the deepest ones reach back across the tree)",
+                    "{} and {} come within {gap} of each other: with {} phases the tree does not \
+                     fit this layout at these parameters",
                     name(a),
                     name(b),
                     plan.phases
@@ -356,16 +457,21 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[f64]) -> Result<BranchTree, Gadget
         };
         let length = p.shape.length;
         let local = p.shape.ends();
-        let dirs = [
-            p.frame.dir(0.0, 1.0),
-            p.frame.dir(0.0, -1.0),
-            p.frame.dir(1.0, 0.0),
-        ];
+        let dirs = p.shape.end_dirs().map(|(x, y)| p.frame.dir(x, y));
         let mut ends = [Point::origin(); 3];
         let mut paths: Vec<Path> = Vec::with_capacity(3);
         for k in 0..3 {
             let guess = p.frame.at(local[k].0, local[k].1);
-            let (x, path) = tune_end(&engine, root, guess, dirs[k], length)?;
+            let (x, path) = tune_end(&engine, root, guess, dirs[k], length).map_err(|e| {
+                GadgetError::Certificate(format!(
+                    "ribbon at depth {}, end {}: {e} (nominal end ({}, {}), in free space: {})",
+                    p.depth,
+                    ["q_a", "q_b", "q_c"][k],
+                    guess.x,
+                    guess.y,
+                    domain.contains(guess)
+                ))
+            })?;
             ends[k] = x;
             paths.push(path);
         }

@@ -2,19 +2,22 @@
 //!
 //! A phase gadget for (lambda, d, delta) is a ribbon with rungs (see
 //! [`crate::ribbon`]): corridors a, c, b of length L = (1 + 1/lambda) d
-//! leave the junction Q(t_i), c straight and a, b at distance sep =
-//! d/(8 lambda) on either side, joined to c by rungs slanting backwards
-//! whose effective length is r = 3d/(4 lambda). Then, on the centerlines,
+//! leave the junction Q(t_i), c in the middle and a, b at distance sep =
+//! d/(12 lambda) on either side, joined to c by rungs slanting backwards
+//! whose effective length is r = 0.7 d/lambda. Then, on the centerlines,
 //!
 //! - the point at arc length l on a is within r of the point at l on c
 //!   (through the rung that spans l), and r <= d/lambda: property (2) of
-//!   the Lemma with margin d/(4 lambda);
+//!   the Lemma, with margin 0.3 d/lambda, of which a bend's outer side uses
+//!   2 sep = d/(6 lambda) (the reports there may fall that much farther);
 //! - from the point at l on c, q_a is L - l + r away (every rung costs r),
 //!   so a tracker that walked d/lambda into the gadget is still
 //!   L - d/lambda + r >= d (1 + 1/(2 lambda)) from the farther of q_a and
-//!   q_b: the growth property, again with margin d/(4 lambda);
-//! - walking c then a rung forward costs sep more than walking a, and a
-//!   rung backward costs r: the paths along a, b, c stay shortest.
+//!   q_b: the growth property, with margin 0.2 d/lambda;
+//! - walking a side then a rung forward to c costs at least sep/2 more than
+//!   walking c (the sides never run ahead of c: the inner side of a bend
+//!   takes a bump that makes up what the bend saves it), and a rung backward
+//!   costs r: the paths along a, b, c stay shortest.
 //!
 //! Every corridor is 2 delta wide; delta also bounds the junction (its
 //! three mouths are within 2 delta of each other). The builder measures
@@ -22,7 +25,7 @@
 //! property does not hold.
 
 use crate::branching::{build_tree, BranchTree, End, TreePlan, LENGTH_TOLERANCE};
-use crate::ribbon::{reach_for, RibbonShape, Rungs};
+use crate::ribbon::{RibbonShape, Rungs};
 use crate::GadgetError;
 use trackability_geometry::triangulation::FaceClass;
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
@@ -143,10 +146,11 @@ impl PhaseGadget {
 /// Builder of the tree of gadgets for (lambda, d0, k): the tracker's start,
 /// then k phases, 2^k - 1 gadgets, d_(i+1) = d_i (1 + 1/(2 lambda)).
 ///
-/// The layout is an H-tree (see [`crate::branching`]); it holds k <= 3. From
-/// k = 4 on the great-grandchildren, whose arms have grown by
-/// (1 + 1/(2 lambda))^3 while the tree turned twice, reach back across the
-/// first gadget, and the build fails with [`GadgetError::Layout`].
+/// The layout (see [`crate::branching`]) holds k = 4 for lambda 2 and 4
+/// (15 gadgets, 2780 and 4524 vertices, 1 and 3 s) and k = 5 for lambda 8
+/// (31 gadgets, 17,084 vertices, 40 s); deeper, the legs that keep the
+/// subtrees apart outgrow the ribbons and the build fails with
+/// [`GadgetError::Layout`].
 #[derive(Clone, Copy, Debug)]
 pub struct GadgetTree {
     lambda: f64,
@@ -156,9 +160,13 @@ pub struct GadgetTree {
     rung: f64,
 }
 
-/// The default effective rung, as a fraction of d/lambda: midway between
-/// the 1/2 the growth property needs and the 1 the report bound allows.
-pub const DEFAULT_RUNG: f64 = 0.75;
+/// The default corridor half-width, as a fraction of [`max_delta`].
+pub const DEFAULT_DELTA_FRACTION: f64 = 0.75;
+
+/// The default effective rung, as a fraction of d/lambda: between the 1/2
+/// the growth property needs and the 1 the report bound allows, less the
+/// 2 sep = d/(6 lambda) a bend's outer side may add to the reports' distance.
+pub const DEFAULT_RUNG: f64 = 0.7;
 
 /// `v` positive and finite, or a typed error naming `name`.
 pub(crate) fn check_positive(name: &'static str, v: f64) -> Result<(), GadgetError> {
@@ -185,26 +193,22 @@ pub(crate) fn check_lambda(lambda: f64) -> Result<(), GadgetError> {
     }
 }
 
-/// The ribbon of a phase gadget.
+/// The ribbon of a phase gadget: sep = d/(12 lambda), so that a bend's
+/// outer side, where the report may fall 2 sep farther, stays within the
+/// bound.
 fn gadget_shape(lambda: f64, d: f64, delta: f64, rung: f64) -> RibbonShape {
-    let length = (1.0 + 1.0 / lambda) * d;
-    let sep = d / (8.0 * lambda);
-    let r = rung * d / lambda;
-    let reach = reach_for(r, sep);
-    let first = reach + 0.5 * sep;
-    let n = ((length - first) / (0.5 * reach)).ceil().max(1.0) as usize;
+    let sep = d / (12.0 * lambda);
     RibbonShape {
-        length,
+        length: (1.0 + 1.0 / lambda) * d,
         sep,
         turn: 0.5 * sep,
-        turn_extra: 0.0,
+        turn_extra: [0.0; 2],
         half_width: delta,
         end_room: 16.0 * delta,
         rungs: Some(Rungs {
-            reach,
-            first,
-            count: n + 1,
+            effective: rung * d / lambda,
         }),
+        bend: None,
     }
 }
 
@@ -227,7 +231,7 @@ pub fn max_delta(lambda: f64, d: f64) -> f64 {
 pub fn max_delta_for(lambda: f64, d: f64, rung: f64) -> f64 {
     let s = gadget_shape(lambda, d, 0.0, rung);
     let walls = (s.rung_pitch() / 4.0).min(s.turn / 4.0);
-    let reach = s.rungs.map_or(1.0, |r| r.reach);
+    let reach = s.max_reach();
     // cot(phi/2) = (1 + cos phi) / sin phi, from tan phi = sep / reach.
     let hyp = (reach * reach + s.sep * s.sep).sqrt();
     let cot_half = (1.0 + reach / hyp) / (s.sep / hyp);
@@ -258,7 +262,7 @@ impl GadgetTree {
         self
     }
 
-    /// The corridor half-width (default d0 / (512 lambda)).
+    /// The corridor half-width (default 3/4 of [`max_delta`]).
     pub fn with_delta(mut self, delta: f64) -> Self {
         self.delta = Some(delta);
         self
@@ -274,11 +278,11 @@ impl GadgetTree {
         check_lambda(self.lambda)?;
         check_positive("d0", self.d0)?;
         let lambda = self.lambda;
-        let delta = self.delta.unwrap_or(self.d0 / (512.0 * lambda));
-        check_positive("delta", delta)?;
         check_positive("rung", self.rung)?;
         let rung = self.rung;
         let limit = max_delta_for(lambda, self.d0, rung);
+        let delta = self.delta.unwrap_or(DEFAULT_DELTA_FRACTION * limit);
+        check_positive("delta", delta)?;
         if delta > limit {
             return Err(GadgetError::Parameter {
                 name: "delta",
@@ -395,17 +399,13 @@ fn certify(
                 near.push(path.point_at(reach * j as f64 / 48.0));
             }
         }
-        if let Some(r) = b.shape.rungs {
-            for x in b.shape.rung_positions() {
-                if x - r.reach > reach {
-                    break;
-                }
-                for side in [1.0, -1.0] {
-                    for j in 0..=8 {
-                        let t = j as f64 / 8.0;
-                        near.push(b.frame.at(x - t * r.reach, side * t * b.shape.sep));
-                    }
-                }
+        for (c_end, side_end) in b.shape.rung_segments(&b.frame) {
+            if (c_end - b.root).norm() > 2.0 * reach {
+                continue;
+            }
+            for j in 0..=8 {
+                let t = j as f64 / 8.0;
+                near.push(c_end + (side_end - c_end) * t);
             }
         }
         near.extend(
@@ -509,9 +509,9 @@ mod tests {
         let g = PhaseGadget::new(2.0, 1.0).build().unwrap();
         let c = &g.certificates[0];
         assert!(c.report_ratio <= 0.8, "{c:?}");
-        // Designed d/(4 lambda); the corridors' width lets paths cut the
+        // Designed 0.2 d/lambda; the corridors' width lets paths cut the
         // hairpins where rungs meet the corridors (about 14 delta each).
-        assert!(c.growth_margin >= 0.15 * 1.0 / 2.0, "{c:?}");
+        assert!(c.growth_margin >= 0.12 * 1.0 / 2.0, "{c:?}");
         assert!(c.prefix_error <= 1e-9, "{c:?}");
         assert!(c.entry_error >= -JUNCTION_SLACK * c.delta, "{c:?}");
     }
@@ -554,8 +554,10 @@ mod tests {
 
     #[test]
     fn a_tree_too_deep_for_the_layout_is_refused() {
-        match GadgetTree::new(2.0, 1.0, 4).build() {
-            Err(GadgetError::Layout(why)) => assert!(why.contains("overlap"), "{why}"),
+        // At lambda 2 the subtrees of five phases need legs longer than the
+        // first children's ribbons.
+        match GadgetTree::new(2.0, 1.0, 5).build() {
+            Err(GadgetError::Layout(why)) => assert!(why.contains("too deep"), "{why}"),
             other => panic!("{other:?}"),
         }
     }

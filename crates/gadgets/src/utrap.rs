@@ -122,7 +122,9 @@ impl UTrap {
         self
     }
 
-    /// The distance between corridor centerlines (default d0/(8 lambda)).
+    /// The distance between corridor centerlines (default d0/(12 lambda):
+    /// where a trap bends, the report on c may fall about 3 widths from the
+    /// target on the outer side, still below d0/(2 lambda)).
     pub fn with_width(mut self, width: f64) -> Self {
         self.width = Some(width);
         self
@@ -137,7 +139,7 @@ impl UTrap {
         check_lambda(self.lambda)?;
         check_positive("d0", self.d0)?;
         let limit = self.d0 / (2.0 * self.lambda);
-        let width = self.width.unwrap_or(self.d0 / (8.0 * self.lambda));
+        let width = self.width.unwrap_or(self.d0 / (12.0 * self.lambda));
         if !(width.is_finite() && width > 0.0 && width < limit) {
             return Err(GadgetError::Parameter {
                 name: "width",
@@ -162,10 +164,11 @@ impl UTrap {
                 length: rho * d,
                 sep: width,
                 turn: 0.5 * width,
-                turn_extra: 0.0,
+                turn_extra: [0.0; 2],
                 half_width,
                 end_room: 16.0 * half_width,
                 rungs: None,
+                bend: None,
             }),
             start_half_width: half_width,
         };

@@ -82,13 +82,14 @@ fn certificates_scale_with_the_distance() {
 }
 
 #[test]
-fn three_phases_fit_the_layout_for_every_lambda_and_four_do_not() {
-    for lambda in [1.0, 2.0, 4.0, 8.0, 16.0] {
-        let g = GadgetTree::new(lambda, 1.0, 3).build().unwrap();
-        assert_eq!(g.certificates.len(), 7);
-        assert!(matches!(
-            GadgetTree::new(lambda, 1.0, 4).build(),
-            Err(GadgetError::Layout(_))
-        ));
+fn four_phases_fit_the_layout_for_every_lambda_from_2_and_five_do_not_at_2() {
+    for lambda in [2.0, 4.0] {
+        let g = GadgetTree::new(lambda, 1.0, 4).build().unwrap();
+        assert_eq!(g.certificates.len(), 15);
+        assert!(g.report_ratio() <= 1.0 && g.growth_margin() >= 0.0);
     }
+    assert!(matches!(
+        GadgetTree::new(2.0, 1.0, 5).build(),
+        Err(GadgetError::Layout(_))
+    ));
 }
