@@ -70,6 +70,24 @@ proptest! {
     }
 }
 
+proptest! {
+    // Trees of two phases: the children bend, so every certificate also
+    // covers a bend (8 cases: each builds and certifies three gadgets).
+    #![proptest_config(ProptestConfig { cases: (cases() / 3).max(1), ..ProptestConfig::default() })]
+
+    #[test]
+    fn bent_gadgets_in_trees_meet_the_lemma(lambda in 1.0f64..12.0, d0 in 0.5f64..2.0) {
+        let g = GadgetTree::new(lambda, d0, 2).build().unwrap();
+        prop_assert_eq!(g.certificates.len(), 3);
+        for c in &g.certificates {
+            prop_assert!(c.report_ratio <= 1.0, "{c:?}");
+            prop_assert!(c.growth_margin >= 0.0, "{c:?}");
+            prop_assert!(c.entry_error >= -JUNCTION_SLACK * c.delta - 1e-9, "{c:?}");
+        }
+        prop_assert!(g.tree.branches[1].shape.bend.is_some());
+    }
+}
+
 #[test]
 fn certificates_scale_with_the_distance() {
     // Every length of a gadget is proportional to d (delta scaled along):
