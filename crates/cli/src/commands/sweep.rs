@@ -227,40 +227,11 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
         );
         let _ = writeln!(csv, "{line}");
     }
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("{}: cannot create", a.out.display()))?;
-    let path = a.out.join("sweep.csv");
-    std::fs::write(&path, csv).with_context(|| format!("{}: cannot write", path.display()))?;
-    let finite: Vec<f64> = rates.iter().copied().filter(|r| r.is_finite()).collect();
-    let summary = serde_json::json!({
-        "schema": 1,
-        "version": env!("CARGO_PKG_VERSION"),
-        "runs": specs.len(),
-        "csv": path.display().to_string(),
-        "parameters": {
-            "tracker": trackers, "target": targets, "sensor": sensors, "lambda": lambdas, "eps": epss,
+    let parameters = serde_json::json!({
+        "tracker": trackers, "target": targets, "sensor": sensors, "lambda": lambdas, "eps": epss,
             "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": time, "dt": a.dt,
-        },
-        "rate": {
-            "min": finite.iter().copied().fold(f64::INFINITY, f64::min),
-            "max": finite.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            "mean": finite.iter().sum::<f64>() / finite.len().max(1) as f64,
-        },
     });
-    std::fs::write(
-        a.out.join("summary.json"),
-        serde_json::to_string_pretty(&summary)?,
-    )?;
-    if a.json {
-        println!("{summary}");
-    } else {
-        println!(
-            "{} runs; wrote {} and summary.json",
-            specs.len(),
-            path.display()
-        );
-    }
-    Ok(Outcome::Ok)
+    write_outputs(&a, &csv, &rates, specs.len(), parameters)
 }
 
 fn summarize<const D: usize>((o, _alpha): (trackability_game::Outcome<D>, Option<f64>)) -> String {
@@ -392,6 +363,22 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
         rates.push(rate);
         let _ = writeln!(csv, "{line}");
     }
+    let parameters = serde_json::json!({
+        "fixture": fixtures, "tracker": trackers, "target": targets, "sensor": sensors,
+            "lambda": lambdas, "sigma": sigmas, "time": a.time, "dt": a.dt,
+    });
+    write_outputs(a, &csv, &rates, specs.len(), parameters)
+}
+
+/// Writes sweep.csv and summary.json (with the rates' range over the runs)
+/// and prints the summary or a line.
+fn write_outputs(
+    a: &SweepArgs,
+    csv: &str,
+    rates: &[f64],
+    runs: usize,
+    parameters: serde_json::Value,
+) -> Result<Outcome> {
     std::fs::create_dir_all(&a.out)
         .with_context(|| format!("{}: cannot create", a.out.display()))?;
     let path = a.out.join("sweep.csv");
@@ -400,12 +387,9 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
     let summary = serde_json::json!({
         "schema": 1,
         "version": env!("CARGO_PKG_VERSION"),
-        "runs": specs.len(),
+        "runs": runs,
         "csv": path.display().to_string(),
-        "parameters": {
-            "fixture": fixtures, "tracker": trackers, "target": targets, "sensor": sensors,
-            "lambda": lambdas, "sigma": sigmas, "time": a.time, "dt": a.dt,
-        },
+        "parameters": parameters,
         "rate": {
             "min": finite.iter().copied().fold(f64::INFINITY, f64::min),
             "max": finite.iter().copied().fold(f64::NEG_INFINITY, f64::max),
@@ -419,11 +403,7 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
     if a.json {
         println!("{summary}");
     } else {
-        println!(
-            "{} runs; wrote {} and summary.json",
-            specs.len(),
-            path.display()
-        );
+        println!("{runs} runs; wrote {} and summary.json", path.display());
     }
     Ok(Outcome::Ok)
 }
