@@ -302,15 +302,24 @@ fn drive_replay(
     (shown, value)
 }
 
+/// Chromium and ChromeDriver, or None after a visible SKIPPED message (a
+/// failure under CI=true, where .ci/run installs them).
+fn browser_or_skip(test: &str) -> Option<(String, String)> {
+    if let (Some(browser), Some(driver)) = (which("chromium"), which("chromedriver")) {
+        return Some((browser, driver));
+    }
+    if std::env::var("CI").as_deref() == Ok("true") {
+        panic!("no Chromium/ChromeDriver under CI=true: .ci/run must install chromium and chromium-driver");
+    }
+    let msg = format!("SKIPPED {test} browser test: chromium and chromedriver not installed (apt-get install chromium chromium-driver)");
+    println!("{msg}");
+    eprintln!("{msg}");
+    None
+}
+
 #[test]
 fn html_replay_shows_the_trajectory_distance_in_a_real_browser() {
-    let (Some(browser), Some(driver)) = (which("chromium"), which("chromedriver")) else {
-        if std::env::var("CI").as_deref() == Ok("true") {
-            panic!("no Chromium/ChromeDriver under CI=true: .ci/run must install chromium and chromium-driver");
-        }
-        let msg = "SKIPPED html_replay browser test: chromium and chromedriver not installed (apt-get install chromium chromium-driver)";
-        println!("{msg}");
-        eprintln!("{msg}");
+    let Some((browser, driver)) = browser_or_skip("html_replay") else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
@@ -379,13 +388,7 @@ fn fixture_pictures_draw_the_domain_paths_and_named_points() {
 
 #[test]
 fn an_obstacle_replay_shows_the_trajectory_distance_in_a_real_browser() {
-    let (Some(browser), Some(driver)) = (which("chromium"), which("chromedriver")) else {
-        if std::env::var("CI").as_deref() == Ok("true") {
-            panic!("no Chromium/ChromeDriver under CI=true: .ci/run must install chromium and chromium-driver");
-        }
-        let msg = "SKIPPED obstacle replay browser test: chromium and chromedriver not installed";
-        println!("{msg}");
-        eprintln!("{msg}");
+    let Some((browser, driver)) = browser_or_skip("obstacle replay") else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();

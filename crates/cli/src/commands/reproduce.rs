@@ -252,12 +252,7 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         .find(|r| r.label == "T2-phase-greedy-lambda2")
     {
         use trackability_geometry::Point;
-        let (ps, qs, os): (Vec<Point>, Vec<Point>, Vec<Point>) = (
-            run.rows.iter().map(|r| Point::new(r[1], r[2])).collect(),
-            run.rows.iter().map(|r| Point::new(r[3], r[4])).collect(),
-            run.rows.iter().map(|r| Point::new(r[5], r[6])).collect(),
-        );
-        let radii: Vec<f64> = run.rows.iter().map(|r| r[7] / 2.0).collect();
+        let (ps, qs, os, radii) = trajectories(run, 2.0);
         std::fs::write(
             dir.join("game.svg"),
             svg::game_svg(
@@ -268,18 +263,7 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
                 "T2: phase target vs greedy, lambda 2",
             ),
         )?;
-        let frames: Vec<html::Frame> = run
-            .rows
-            .iter()
-            .map(|r| html::Frame {
-                t: r[0],
-                p: [r[1], r[2]],
-                q: [r[3], r[4]],
-                o: [r[5], r[6]],
-                d: r[7],
-                radius: r[7] / 2.0,
-            })
-            .collect();
+        let frames = frames(run, 2.0);
         std::fs::write(
             dir.join("replay.html"),
             html::replay("T2: phase target vs greedy, lambda 2", &frames, &[], 5000),
@@ -305,12 +289,7 @@ fn gadget_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
     let lambda = 2.0;
     let net = trackability_gadgets::GadgetTree::new(lambda, 1.0, 3).build()?;
     let domain = net.tree.domain.clone();
-    let (ps, qs, os): (Vec<Point>, Vec<Point>, Vec<Point>) = (
-        run.rows.iter().map(|r| Point::new(r[1], r[2])).collect(),
-        run.rows.iter().map(|r| Point::new(r[3], r[4])).collect(),
-        run.rows.iter().map(|r| Point::new(r[5], r[6])).collect(),
-    );
-    let radii: Vec<f64> = run.rows.iter().map(|r| r[7] / lambda).collect();
+    let (ps, qs, os, radii) = trajectories(run, lambda);
     let title = "T7: gadget target vs ModifiedGreedy on the gadget tree, lambda 2";
     std::fs::write(
         dir.join("gadget_game.svg"),
@@ -349,18 +328,7 @@ fn gadget_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
     std::fs::write(dir.join("gadget_distance.svg"), plot)
         .context("cannot write gadget_distance.svg")?;
-    let frames: Vec<html::Frame> = run
-        .rows
-        .iter()
-        .map(|r| html::Frame {
-            t: r[0],
-            p: [r[1], r[2]],
-            q: [r[3], r[4]],
-            o: [r[5], r[6]],
-            d: r[7],
-            radius: r[7] / lambda,
-        })
-        .collect();
+    let frames = frames(run, lambda);
     let rings = html::domain_rings(&domain);
     std::fs::write(
         dir.join("gadget_replay.html"),
@@ -368,4 +336,44 @@ fn gadget_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
     )
     .context("cannot write gadget_replay.html")?;
     Ok(())
+}
+
+/// A recorded 2D run's P, Q, Q~ and error radii D/lambda (rows
+/// `t, px, py, qx, qy, ox, oy, d`).
+fn trajectories(
+    run: &trackability_game::reproduce::Run,
+    lambda: f64,
+) -> (
+    Vec<trackability_geometry::Point>,
+    Vec<trackability_geometry::Point>,
+    Vec<trackability_geometry::Point>,
+    Vec<f64>,
+) {
+    use trackability_geometry::Point;
+    let at = |k: usize| -> Vec<Point> {
+        run.rows
+            .iter()
+            .map(|r| Point::new(r[k], r[k + 1]))
+            .collect()
+    };
+    let radii = run.rows.iter().map(|r| r[7] / lambda).collect();
+    (at(1), at(3), at(5), radii)
+}
+
+/// The replay frames of a recorded 2D run.
+fn frames(
+    run: &trackability_game::reproduce::Run,
+    lambda: f64,
+) -> Vec<crate::pictures::html::Frame> {
+    run.rows
+        .iter()
+        .map(|r| crate::pictures::html::Frame {
+            t: r[0],
+            p: [r[1], r[2]],
+            q: [r[3], r[4]],
+            o: [r[5], r[6]],
+            d: r[7],
+            radius: r[7] / lambda,
+        })
+        .collect()
 }
