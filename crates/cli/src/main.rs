@@ -8,6 +8,7 @@
 mod catalog;
 mod commands;
 mod format;
+mod output;
 mod pictures;
 
 use clap::{Parser, Subcommand};
@@ -67,9 +68,44 @@ fn main() -> ExitCode {
     match result {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,
         Ok(Outcome::Negative) => ExitCode::from(1),
+        Err(e) if e.is::<output::ClosedPipe>() => ExitCode::from(2),
         Err(e) => {
-            eprintln!("error: {e:#}");
+            eprintln!("error: {}", message(&e));
             ExitCode::from(2)
         }
+    }
+}
+
+/// One message for an error and its causes: each layer is printed once.
+/// Typed errors often say their cause in their own text (a file error
+/// names the line and what is wrong there); a cause whose text the message
+/// already holds adds nothing and is left out.
+fn message(e: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in e.chain() {
+        let part = cause.to_string();
+        if text.contains(&part) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&part);
+    }
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn an_error_chain_prints_each_layer_once() {
+        #[derive(Debug, thiserror::Error)]
+        #[error("line 3: bad number")]
+        struct Inner;
+        #[derive(Debug, thiserror::Error)]
+        #[error("map.poly: {0}")]
+        struct Outer(#[source] Inner);
+        let e = anyhow::Error::new(Outer(Inner)).context("loading the domain");
+        assert_eq!(super::message(&e), "loading the domain: map.poly: line 3: bad number");
     }
 }

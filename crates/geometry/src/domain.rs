@@ -386,9 +386,21 @@ impl Domain {
     }
 
     /// Where a point lies: free, on the boundary, blocked (inside a hole) or
-    /// outside every outer ring.
+    /// outside every outer ring. A point with a coordinate the exact
+    /// predicates cannot handle is reported `Outside` (not in free space);
+    /// [`Domain::try_locate`] says why instead.
     pub fn locate(&self, p: Point) -> PointLocation {
         self.triangulation.classify(p)
+    }
+
+    /// As [`Domain::locate`], with an error for a point whose coordinates
+    /// lie outside the range of [`predicates::validate_coordinate`].
+    ///
+    /// # Errors
+    /// The [`CoordinateError`] of the first bad coordinate.
+    pub fn try_locate(&self, p: Point) -> Result<PointLocation, CoordinateError> {
+        predicates::validate_point(p)?;
+        Ok(self.triangulation.classify(p))
     }
 
     /// Whether a point is in (closed) free space.

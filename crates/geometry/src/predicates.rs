@@ -101,10 +101,37 @@ pub fn orient_sign(a: Point, b: Point, c: Point) -> i8 {
     }
 }
 
-/// Lexicographic comparison of two points (x first, then y). Exact.
+/// Lexicographic comparison of two points (x first, then y). Exact, and
+/// `-0.0` equals `0.0` (as the numbers are equal): ordering by `total_cmp`
+/// would put the same point on two sides of itself.
 #[inline]
 pub fn lex_cmp(a: Point, b: Point) -> std::cmp::Ordering {
-    a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y))
+    cmp_coordinate(a.x, b.x).then(cmp_coordinate(a.y, b.y))
+}
+
+/// Numeric order of two coordinates, `-0.0 == 0.0`; total (a NaN, which
+/// validation keeps out, falls back to `total_cmp`).
+#[inline]
+fn cmp_coordinate(a: f64, b: f64) -> std::cmp::Ordering {
+    a.partial_cmp(&b).unwrap_or_else(|| a.total_cmp(&b))
+}
+
+/// The point with `-0.0` coordinates replaced by `0.0` (the same point; done
+/// once where coordinates enter the crate, so that nothing downstream sees
+/// a signed zero).
+#[inline]
+pub fn normalize_point(p: Point) -> Point {
+    // x + 0.0 is x for every x but -0.0, which it turns into +0.0.
+    Point::new(p.x + 0.0, p.y + 0.0)
+}
+
+/// Checks both coordinates of a point with [`validate_coordinate`].
+///
+/// # Errors
+/// The reason the first bad coordinate is rejected.
+pub fn validate_point(p: Point) -> Result<(), CoordinateError> {
+    validate_coordinate(p.x)?;
+    validate_coordinate(p.y)
 }
 
 /// For collinear points `a`, `b`, `p` with `a != b`, whether `p` lies in the
@@ -242,6 +269,19 @@ mod tests {
         assert!(collinear_beyond(p(0.0, 0.0), p(1.0, 1.0), p(3.0, 3.0)));
         assert!(!collinear_beyond(p(0.0, 0.0), p(1.0, 1.0), p(0.5, 0.5)));
         assert!(collinear_beyond(p(0.0, 5.0), p(0.0, 1.0), p(0.0, -3.0)));
+    }
+
+    /// Guards the -0.0 bug: `total_cmp` ordered -0.0 before 0.0, so a query
+    /// at (-0, 9) was "not between" vertices at x = 0 and the visibility
+    /// engine answered "unreachable" inside a square.
+    #[test]
+    fn negative_zero_equals_zero_in_every_order_test() {
+        assert_eq!(lex_cmp(p(-0.0, 9.0), p(0.0, 9.0)), std::cmp::Ordering::Equal);
+        assert!(collinear_between(p(0.0, 0.0), p(0.0, 10.0), p(-0.0, 9.0)));
+        assert!(collinear_between(p(-0.0, 0.0), p(0.0, 10.0), p(0.0, 10.0)));
+        assert!(!collinear_beyond(p(0.0, 0.0), p(-0.0, 0.0), p(0.0, 3.0)));
+        assert!(normalize_point(p(-0.0, -0.0)).x.is_sign_positive());
+        assert_eq!(normalize_point(p(-1.5, 2.0)), p(-1.5, 2.0));
     }
 
     #[test]

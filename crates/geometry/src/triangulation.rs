@@ -550,7 +550,17 @@ impl Triangulation {
     }
 
     /// Where `p` lies in the triangulation.
+    ///
+    /// A point the exact predicates cannot locate (a coordinate non-finite,
+    /// beyond 2^201 or non-zero below 2^-142, see
+    /// [`crate::predicates::validate_point`]) is not anchored: `Outside`.
+    /// Spade would panic on the first two; callers that take user input
+    /// validate first and report the coordinate instead.
     pub(crate) fn anchor(&self, p: Point) -> Result<Anchor, PointLocation> {
+        if crate::predicates::validate_point(p).is_err() {
+            return Err(PointLocation::Outside);
+        }
+        let p = crate::predicates::normalize_point(p);
         match self.cdt.locate(sp(p)) {
             PositionInTriangulation::OnFace(f) => {
                 let f = f.index() as u32;

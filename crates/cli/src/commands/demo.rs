@@ -1,6 +1,7 @@
 //! `trackability demo`: the main job until `reproduce` lands.
 
 use crate::format::num;
+use crate::output::outln;
 use crate::Outcome;
 use anyhow::{bail, Result};
 use std::sync::Arc;
@@ -37,24 +38,24 @@ pub(crate) fn run(a: DemoArgs) -> Result<Outcome> {
             "visibility_length": v.length,
             "points": m.points.iter().map(|p| serde_json::json!([p.x, p.y])).collect::<Vec<_>>(),
         });
-        println!("{doc}");
+        outln!("{doc}")?;
     } else {
-        println!("domain: {DEMO_WKT}");
-        println!("shortest path from (1, 1) to (19, 11):");
-        println!("  mesh engine       length {}", num(m.length));
-        println!("  visibility engine length {}", num(v.length));
-        println!(
+        outln!("domain: {DEMO_WKT}")?;
+        outln!("shortest path from (1, 1) to (19, 11):")?;
+        outln!("  mesh engine       length {}", num(m.length))?;
+        outln!("  visibility engine length {}", num(v.length))?;
+        outln!(
             "  waypoints: {}",
             m.points
                 .iter()
                 .map(|p| format!("({}, {})", num(p.x), num(p.y)))
                 .collect::<Vec<_>>()
                 .join(" ")
-        );
-        println!(
+        )?;
+        outln!(
             "engines {}",
             if agree { "agree to 1e-9" } else { "DISAGREE" }
-        );
+        )?;
     }
     Ok(if agree {
         Outcome::Ok

@@ -2,14 +2,14 @@
 
 use super::{engine, load, EngineName};
 use crate::format::num;
+use crate::output::{stdout_bytes, write_file};
 use crate::Outcome;
 use anyhow::{bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use std::io::Write;
 use std::path::PathBuf;
 use std::time::Instant;
 use trackability_geometry::io::scenario::{self, Query};
-use trackability_geometry::QueryError;
+use trackability_geometry::{PointLocation, QueryError};
 
 /// Arguments of `trackability distances`.
 #[derive(clap::Args, Debug)]
@@ -64,7 +64,13 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
         let (length, status) = match e.distance(q.from, q.to) {
             Ok(Some(l)) => (num(l), "ok"),
             Ok(None) => (String::new(), "unreachable"),
-            Err(QueryError::NotInFreeSpace { .. } | QueryError::NotFinite { .. }) => {
+            Err(QueryError::NotInFreeSpace {
+                location: PointLocation::Blocked,
+                ..
+            }) => (String::new(), "blocked"),
+            // Outside every outer ring, or beyond the coordinate range that
+            // any domain can reach.
+            Err(QueryError::NotInFreeSpace { .. } | QueryError::BadCoordinate { .. }) => {
                 (String::new(), "outside")
             }
         };
@@ -87,10 +93,8 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
         build.as_secs_f64()
     );
     match &a.out {
-        Some(p) => {
-            std::fs::write(p, rows).with_context(|| format!("{}: cannot write", p.display()))?
-        }
-        None => std::io::stdout().write_all(rows.as_bytes())?,
+        Some(p) => write_file(p, rows)?,
+        None => stdout_bytes(rows.as_bytes())?,
     }
     Ok(Outcome::Ok)
 }

@@ -9,6 +9,7 @@
 
 use crate::catalog;
 use crate::pictures::svg::fixture_svg;
+use crate::output::{outln, write_file};
 use crate::Outcome;
 use anyhow::{Context, Result};
 use std::collections::BTreeMap;
@@ -52,8 +53,7 @@ fn generate() -> Result<BTreeMap<String, String>> {
 fn write_all(dir: &Path, files: &BTreeMap<String, String>) -> Result<()> {
     std::fs::create_dir_all(dir).with_context(|| format!("{}: cannot create", dir.display()))?;
     for (name, text) in files {
-        let p = dir.join(name);
-        std::fs::write(&p, text).with_context(|| format!("{}: cannot write", p.display()))?;
+        write_file(&dir.join(name), text)?;
     }
     Ok(())
 }
@@ -94,11 +94,11 @@ pub(crate) fn run(a: FixturesArgs) -> Result<Outcome> {
         ("extra", &extra),
     ] {
         for n in list {
-            println!("{what}: {}", a.out.join(n).display());
+            outln!("{what}: {}", a.out.join(n).display())?;
         }
     }
     if changed.is_empty() && missing.is_empty() && extra.is_empty() {
-        println!("{} fixtures match {}", files.len(), a.out.display());
+        outln!("{} fixtures match {}", files.len(), a.out.display())?;
         Ok(Outcome::Ok)
     } else {
         Ok(Outcome::Negative)

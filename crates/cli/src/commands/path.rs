@@ -2,6 +2,7 @@
 
 use super::{engine, load, EngineName};
 use crate::format::{num, parse_point, point_json};
+use crate::output::outln;
 use crate::Outcome;
 use anyhow::Result;
 use std::path::PathBuf;
@@ -40,23 +41,23 @@ pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
                     "length": p.length,
                     "points": p.points.iter().map(|&q| point_json(q)).collect::<Vec<_>>(),
                 });
-                println!("{doc}");
+                outln!("{doc}")?;
             } else {
-                println!("length {}", num(p.length));
+                outln!("length {}", num(p.length))?;
                 for q in &p.points {
-                    println!("{} {}", num(q.x), num(q.y));
+                    outln!("{} {}", num(q.x), num(q.y))?;
                 }
             }
             Ok(Outcome::Ok)
         }
         None => {
             if a.json {
-                println!(
+                outln!(
                     "{}",
                     serde_json::json!({"schema": 1, "status": "unreachable"})
-                );
+                )?;
             } else {
-                println!("unreachable");
+                outln!("unreachable")?;
             }
             Ok(Outcome::Negative)
         }

@@ -2,6 +2,7 @@
 
 use super::obstacle_game::{Ground, ObstacleGame, ObstacleSpec};
 use crate::format::num;
+use crate::output::{outln, RunFolder};
 use crate::Outcome;
 use anyhow::{anyhow, bail, Context, Result};
 use std::fmt::Write as _;
@@ -235,9 +236,8 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         a.script.as_ref(),
         cfg,
     )?;
+    let run = RunFolder::create(&a.out)?;
     // Trajectory.
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("{}: cannot create", a.out.display()))?;
     let mut csv = String::from(if D == 3 {
         "t,px,py,qx,qy,ox,oy,d,pz,qz,oz\n"
     } else {
@@ -261,8 +261,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         }
         csv.push('\n');
     }
-    let traj = a.out.join("trajectory.csv");
-    std::fs::write(&traj, csv).with_context(|| format!("{}: cannot write", traj.display()))?;
+    run.write("trajectory.csv", csv)?;
     // Summary.
     let d_end = o.d_end();
     let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
@@ -303,14 +302,13 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         "steps_checked": o.steps_checked,
         "bounds": applicable,
     });
-    let path = a.out.join("summary.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&summary)?)
-        .with_context(|| format!("{}: cannot write", path.display()))?;
-    write_pictures(a, cfg, &o, alpha_played)?;
+    run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
+    write_pictures(&run, a, cfg, &o, alpha_played)?;
+    run.commit()?;
     if a.json {
-        println!("{summary}");
+        outln!("{summary}")?;
     } else {
-        println!(
+        outln!(
             "{} vs {} ({} sensor): D {} -> {} over t = {}, rate {}; {} phases; {} steps checked; wrote {}",
             a.tracker,
             a.target,
@@ -322,7 +320,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
             o.phase_ends.len(),
             o.steps_checked,
             a.out.display()
-        );
+        )?;
     }
     Ok(Outcome::Ok)
 }
@@ -330,6 +328,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
 /// game.svg (trajectories, reports, error disks), distance.svg (D(t) with
 /// the bounds that apply) and, with --html, replay.html.
 fn write_pictures<const D: usize>(
+    run: &RunFolder,
     a: &PlayArgs,
     cfg: &GameConfig,
     o: &trackability_game::Outcome<D>,
@@ -352,7 +351,7 @@ fn write_pictures<const D: usize>(
             .map_or(String::new(), |l| format!(", lambda {l}"))
     );
     let game = svg::game_svg(&ps, &qs, &os, &radii, &title);
-    std::fs::write(a.out.join("game.svg"), game).context("cannot write game.svg")?;
+    run.write("game.svg", game)?;
     let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
     let mut series = vec![plots::Series {
         label: "D(t) measured".into(),
@@ -388,7 +387,7 @@ fn write_pictures<const D: usize>(
     }
     let plot = plots::linear(&format!("D(t): {title}"), "t", "D(t)", &series)
         .map_err(|e| anyhow!("plot: {e}"))?;
-    std::fs::write(a.out.join("distance.svg"), plot).context("cannot write distance.svg")?;
+    run.write("distance.svg", plot)?;
     if a.html {
         let frames: Vec<html::Frame> = o
             .samples
@@ -404,7 +403,7 @@ fn write_pictures<const D: usize>(
             })
             .collect();
         let page = html::replay(&title, &frames, &[], 5000);
-        std::fs::write(a.out.join("replay.html"), page).context("cannot write replay.html")?;
+        run.write("replay.html", page)?;
     }
     Ok(())
 }
@@ -440,8 +439,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         q0,
         horizon,
     } = super::obstacle_game::run(&ground, &spec)?;
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("{}: cannot create", a.out.display()))?;
+    let run = RunFolder::create(&a.out)?;
     let mut csv = String::from("t,px,py,qx,qy,ox,oy,d\n");
     for s in &o.samples {
         let _ = writeln!(
@@ -457,7 +455,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
             num(s.d)
         );
     }
-    std::fs::write(a.out.join("trajectory.csv"), csv).context("cannot write trajectory.csv")?;
+    run.write("trajectory.csv", csv)?;
     let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
     let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
     // Phases: the target's where it has them (u-trap, gadget), else
@@ -483,11 +481,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
             "u_trap_rate": trackability_gadgets::utrap::GUARANTEED_RATE,
         },
     });
-    std::fs::write(
-        a.out.join("summary.json"),
-        serde_json::to_string_pretty(&summary)?,
-    )
-    .context("cannot write summary.json")?;
+    run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
     let ps: Vec<Point> = o.samples.iter().map(|s| s.p).collect();
     let qs: Vec<Point> = o.samples.iter().map(|s| s.q).collect();
     let os: Vec<Point> = o.samples.iter().map(|s| s.o).collect();
@@ -499,12 +493,11 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         sensor.name(),
         lambda
     );
-    std::fs::write(
-        a.out.join("game.svg"),
+    run.write(
+        "game.svg",
         svg::game_svg_in(Some(&domain), &ps, &qs, &os, &radii, &title),
-    )
-    .context("cannot write game.svg")?;
-    distance_plot(a, &o, lambda, phase_ends, &title)?;
+    )?;
+    distance_plot(&run, a, &o, lambda, phase_ends, &title)?;
     if a.html {
         let frames: Vec<html::Frame> = o
             .samples
@@ -520,16 +513,13 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
             })
             .collect();
         let rings = html::domain_rings(&domain);
-        std::fs::write(
-            a.out.join("replay.html"),
-            html::replay(&title, &frames, &rings, 5000),
-        )
-        .context("cannot write replay.html")?;
+        run.write("replay.html", html::replay(&title, &frames, &rings, 5000))?;
     }
+    run.commit()?;
     if a.json {
-        println!("{summary}");
+        outln!("{summary}")?;
     } else {
-        println!(
+        outln!(
             "{} vs {} on {source}: geodesic D {} -> {} over t = {}; {} steps checked; wrote {}",
             a.tracker,
             a.target,
@@ -538,7 +528,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
             num(t_end),
             o.steps_checked,
             a.out.display()
-        );
+        )?;
     }
     Ok(Outcome::Ok)
 }
@@ -546,6 +536,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
 /// D(t) of an obstacle game with the bounds that apply: ModifiedGreedy's
 /// upper bound, and the lower bound of the gadget or U-trap target.
 fn distance_plot(
+    run: &RunFolder,
     a: &PlayArgs,
     o: &trackability_game::obstacle::ObstacleOutcome,
     lambda: f64,
@@ -600,6 +591,6 @@ fn distance_plot(
     }
     let plot = plots::linear(&format!("D(t): {title}"), "t", "D(t)", &series)
         .map_err(|e| anyhow!("plot: {e}"))?;
-    std::fs::write(a.out.join("distance.svg"), plot).context("cannot write distance.svg")?;
+    run.write("distance.svg", plot)?;
     Ok(())
 }

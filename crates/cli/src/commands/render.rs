@@ -3,6 +3,7 @@
 
 use super::load;
 use crate::pictures::svg::domain_svg;
+use crate::output::write_file;
 use crate::Outcome;
 use anyhow::{Context, Result};
 use std::path::PathBuf;
@@ -48,7 +49,7 @@ pub(crate) fn run(a: RenderArgs) -> Result<Outcome> {
     let graph = a.visibility_graph.then(|| VisibilityGraph::build(&domain));
     let title = format!("{}", a.domain.display());
     let svg = domain_svg(&domain, a.triangulation, graph.as_ref(), &paths, &title);
-    std::fs::write(&a.out, svg).with_context(|| format!("{}: cannot write", a.out.display()))?;
+    write_file(&a.out, svg)?;
     eprintln!("wrote {}", a.out.display());
     Ok(Outcome::Ok)
 }

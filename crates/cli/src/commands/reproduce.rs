@@ -1,11 +1,12 @@
 //! `trackability reproduce`: the paper's results, measured.
 
 use crate::format::num;
+use crate::output::{outln, RunFolder};
 use crate::Outcome;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use trackability_game::reproduce::{reproduce, Report, Scale};
 
 /// Arguments of `trackability reproduce`.
@@ -53,14 +54,14 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<Outcome> {
                 v
             })
             .collect();
-        println!("{}", serde_json::Value::Array(rows));
+        outln!("{}", serde_json::Value::Array(rows))?;
     } else {
-        println!(
+        outln!(
             "{:<9} {:<16} {:<12} {:>7} {:>9} {:>14} {:>14} {:>11} {:<7} holds",
             "id", "tracker", "target", "lambda", "sigma", "measured", "bound", "tolerance", "kind"
-        );
+        )?;
         for r in &report.rows {
-            println!(
+            outln!(
                 "{:<9} {:<16} {:<12} {:>7} {:>9.6} {:>14.6e} {:>14.6e} {:>11.3e} {:<7} {}",
                 r.id,
                 r.tracker,
@@ -72,18 +73,22 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<Outcome> {
                 r.tolerance,
                 r.kind.name(),
                 if r.holds() { "yes" } else { "NO" }
-            );
+            )?;
         }
-        println!(
+        outln!(
             "{} rows, {}",
             report.rows.len(),
             if all { "all hold" } else { "SOME FAIL" }
-        );
+        )?;
     }
     Ok(if all { Outcome::Ok } else { Outcome::Negative })
 }
 
-fn write_out(dir: &PathBuf, report: &Report) -> Result<()> {
+/// Writes the run folder whole (see [`RunFolder`]): the runs' trajectories,
+/// the pictures and rows.json.
+fn write_out(dest: &Path, report: &Report) -> Result<()> {
+    let folder = RunFolder::create(dest)?;
+    let dir = folder.dir();
     let runs = dir.join("runs");
     std::fs::create_dir_all(&runs).with_context(|| format!("{}: cannot create", runs.display()))?;
     for run in &report.runs {
@@ -113,6 +118,7 @@ fn write_out(dir: &PathBuf, report: &Report) -> Result<()> {
     let path = dir.join("rows.json");
     std::fs::write(&path, serde_json::to_string_pretty(&doc)?)
         .with_context(|| format!("{}: cannot write", path.display()))?;
+    folder.commit()?;
     Ok(())
 }
 
@@ -251,7 +257,6 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         .iter()
         .find(|r| r.label == "T2-phase-greedy-lambda2")
     {
-        use trackability_geometry::Point;
         let (ps, qs, os, radii) = trajectories(run, 2.0);
         std::fs::write(
             dir.join("game.svg"),
@@ -278,7 +283,6 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
 fn gadget_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
     use crate::pictures::{html, plots, svg};
     use plotters::style::RGBColor;
-    use trackability_geometry::Point;
     let Some(run) = report
         .runs
         .iter()

@@ -3,8 +3,9 @@
 
 use super::play::{make_sensor, play_one};
 use crate::format::num;
+use crate::output::{outln, RunFolder};
 use crate::Outcome;
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{anyhow, bail, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -379,10 +380,9 @@ fn write_outputs(
     runs: usize,
     parameters: serde_json::Value,
 ) -> Result<Outcome> {
-    std::fs::create_dir_all(&a.out)
-        .with_context(|| format!("{}: cannot create", a.out.display()))?;
+    let folder = RunFolder::create(&a.out)?;
+    folder.write("sweep.csv", csv)?;
     let path = a.out.join("sweep.csv");
-    std::fs::write(&path, csv).with_context(|| format!("{}: cannot write", path.display()))?;
     let finite: Vec<f64> = rates.iter().copied().filter(|r| r.is_finite()).collect();
     let summary = serde_json::json!({
         "schema": 1,
@@ -396,14 +396,12 @@ fn write_outputs(
             "mean": finite.iter().sum::<f64>() / finite.len().max(1) as f64,
         },
     });
-    std::fs::write(
-        a.out.join("summary.json"),
-        serde_json::to_string_pretty(&summary)?,
-    )?;
+    folder.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
+    folder.commit()?;
     if a.json {
-        println!("{summary}");
+        outln!("{summary}")?;
     } else {
-        println!("{runs} runs; wrote {} and summary.json", path.display());
+        outln!("{runs} runs; wrote {} and summary.json", path.display())?;
     }
     Ok(Outcome::Ok)
 }

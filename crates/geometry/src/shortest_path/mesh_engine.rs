@@ -706,8 +706,8 @@ impl MeshEngine {
     /// Runs a search and also returns the number of expanded nodes.
     fn path_with_stats(&self, from: Point, to: Point) -> Result<(Option<Path>, usize), QueryError> {
         let t = self.domain.triangulation();
-        let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let b = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
+        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let (to, b) = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
         if !t.connected(a, b) {
             return Ok((None, 0));
         }
@@ -778,14 +778,15 @@ impl ShortestPathEngine for MeshEngine {
         targets: &[Point],
     ) -> Result<Vec<Option<f64>>, QueryError> {
         let t = self.domain.triangulation();
-        let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-
+        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let mut normalized = Vec::with_capacity(targets.len());
         let mut by_face: FxMap<u32, Vec<u32>> = FxMap::default();
         let mut best = vec![f64::INFINITY; targets.len()];
         let mut pending = 0;
         let mut reachable = vec![false; targets.len()];
         for (i, &p) in targets.iter().enumerate() {
-            let b = anchor_endpoint(&self.domain, p, Endpoint::Target(i))?;
+            let (p, b) = anchor_endpoint(&self.domain, p, Endpoint::Target(i))?;
+            normalized.push(p);
             if !t.connected(a, b) {
                 continue;
             }
@@ -802,7 +803,7 @@ impl ShortestPathEngine for MeshEngine {
         if pending < ONE_TO_MANY_MIN_TARGETS {
             // Few targets: independent goal-directed searches are cheaper than
             // one exploration of everything up to the farthest target.
-            for (i, &p) in targets.iter().enumerate() {
+            for (i, &p) in normalized.iter().enumerate() {
                 if reachable[i] && best[i].is_infinite() {
                     best[i] = self
                         .path_with_stats(from, p)?
@@ -819,7 +820,7 @@ impl ShortestPathEngine for MeshEngine {
         let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
         let mut search = Search::new(t, from, start_vertex);
         let mut sink = TargetsSink {
-            targets: targets.to_vec(),
+            targets: normalized,
             by_face,
             best,
             pending,

@@ -127,11 +127,17 @@ pub enum QueryError {
         /// Where it lies.
         location: PointLocation,
     },
-    /// An endpoint has a non-finite coordinate.
-    #[error("{endpoint} point has a non-finite coordinate")]
-    NotFinite {
+    /// An endpoint has a coordinate the exact predicates cannot handle
+    /// (non-finite, beyond 2^201, or non-zero below 2^-142: the same limits
+    /// as a domain's vertices).
+    #[error("{endpoint} point ({}, {}): {reason}", point.x, point.y)]
+    BadCoordinate {
         /// Which endpoint.
         endpoint: Endpoint,
+        /// The point.
+        point: Point,
+        /// What is wrong with it.
+        reason: crate::predicates::CoordinateError,
     },
 }
 
@@ -175,23 +181,30 @@ pub trait ShortestPathEngine {
     }
 }
 
-/// Locates a query endpoint, as an error if it is not in closed free space.
+/// Validates and locates a query endpoint: the point with signed zeros
+/// normalized (the engines use it in place of the input) and its anchor,
+/// or an error if a coordinate is out of range or the point is not in
+/// closed free space.
 pub(crate) fn anchor_endpoint(
     domain: &Domain,
     p: Point,
     endpoint: Endpoint,
-) -> Result<crate::triangulation::Anchor, QueryError> {
-    if !p.x.is_finite() || !p.y.is_finite() {
-        return Err(QueryError::NotFinite { endpoint });
-    }
-    domain
+) -> Result<(Point, crate::triangulation::Anchor), QueryError> {
+    crate::predicates::validate_point(p).map_err(|reason| QueryError::BadCoordinate {
+        endpoint,
+        point: p,
+        reason,
+    })?;
+    let p = crate::predicates::normalize_point(p);
+    let anchor = domain
         .triangulation()
         .anchor(p)
         .map_err(|location| QueryError::NotInFreeSpace {
             endpoint,
             point: p,
             location,
-        })
+        })?;
+    Ok((p, anchor))
 }
 
 /// A fast hasher for small integer keys (FxHash's multiply-rotate).

@@ -1,6 +1,8 @@
 //! Hand-computed cases for both engines.
 use super::*;
 use crate::domain::PolygonWithHoles;
+use crate::predicates::CoordinateError;
+use crate::Sight;
 use crate::{MeshEngine, VisibilityEngine};
 use approx::assert_relative_eq;
 use std::sync::Arc;
@@ -152,10 +154,28 @@ fn unreachable_and_outside() {
         let err = e.shortest_path(p(0.5, 0.5), p(f64::NAN, 0.5)).unwrap_err();
         assert!(matches!(
             err,
-            QueryError::NotFinite {
-                endpoint: Endpoint::Goal
+            QueryError::BadCoordinate {
+                endpoint: Endpoint::Goal,
+                reason: CoordinateError::NotFinite,
+                ..
             }
         ));
+        // Guards the spade panic "Failed to locate position" on an endpoint
+        // near f64::MAX: it is a coordinate error, like a domain vertex's.
+        let err = e.shortest_path(p(0.5, 0.5), p(3.0, 1e308)).unwrap_err();
+        assert!(matches!(
+            err,
+            QueryError::BadCoordinate {
+                reason: CoordinateError::TooLarge,
+                ..
+            }
+        ));
+        assert_eq!(e.domain().locate(p(3.0, 1e308)), PointLocation::Outside);
+        assert_eq!(
+            e.domain().try_locate(p(1e-300, 0.5)),
+            Err(CoordinateError::TooSmall)
+        );
+        assert_eq!(e.domain().sight(p(0.5, 0.5), p(-1e308, 0.5)), Sight::Blocked);
     }
     let (_, m, _) =
         engines(Domain::new(rect(0.0, 0.0, 4.0, 4.0), vec![rect(1.0, 1.0, 2.0, 2.0)]).unwrap());
@@ -222,5 +242,26 @@ fn one_source_many_targets_by_exploration_matches_single_queries() {
         let single = m.distance(src, *t).unwrap().unwrap();
         assert_relative_eq!(a.unwrap(), single, max_relative = 1e-12);
         assert_relative_eq!(b.unwrap(), single, max_relative = 1e-9);
+    }
+}
+
+/// Guards the -0.0 bug: in the square (0,0)-(10,10) the visibility engine
+/// answered "unreachable" from (0, 1) to (-0, 9) (lex_cmp ordered -0.0
+/// before 0.0, so the goal on the left wall was "outside" its edge).
+#[test]
+fn negative_zero_endpoint_is_the_same_point_as_zero() {
+    let (_, m, v) = engines(Domain::new(rect(0.0, 0.0, 10.0, 10.0), vec![]).unwrap());
+    for (a, b) in [
+        (p(0.0, 1.0), p(-0.0, 9.0)),
+        (p(-0.0, 1.0), p(0.0, 9.0)),
+        (p(-0.0, -0.0), p(10.0, 10.0)),
+        (p(5.0, -0.0), p(-0.0, 5.0)),
+    ] {
+        let expected = (b - a).norm();
+        assert_eq!(both(&m, &v, a, b), Some(expected), "{a:?} -> {b:?}");
+        let path = v.shortest_path(a, b).unwrap().unwrap();
+        assert!(path.points.iter().all(|q| !q.x.is_sign_negative() || q.x != 0.0));
+        assert_eq!(v.distances_from(a, &[b]).unwrap(), vec![Some(expected)]);
+        assert_eq!(m.distances_from(a, &[b]).unwrap(), vec![Some(expected)]);
     }
 }

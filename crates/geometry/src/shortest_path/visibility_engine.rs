@@ -113,8 +113,8 @@ impl ShortestPathEngine for VisibilityEngine {
 
     fn shortest_path(&self, from: Point, to: Point) -> Result<Option<Path>, QueryError> {
         let t = self.domain.triangulation();
-        let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let b = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
+        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let (to, b) = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
         if !t.connected(a, b) {
             return Ok(None);
         }
@@ -143,8 +143,8 @@ impl ShortestPathEngine for VisibilityEngine {
         targets: &[Point],
     ) -> Result<Vec<Option<f64>>, QueryError> {
         let t = self.domain.triangulation();
-        let a = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let anchors = targets
+        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let anchored = targets
             .iter()
             .enumerate()
             .map(|(i, &p)| anchor_endpoint(&self.domain, p, Endpoint::Target(i)))
@@ -179,10 +179,9 @@ impl ShortestPathEngine for VisibilityEngine {
             }
         }
 
-        Ok(targets
-            .iter()
-            .zip(anchors)
-            .map(|(&p, b)| {
+        Ok(anchored
+            .into_iter()
+            .map(|(p, b)| {
                 if !t.connected(a, b) {
                     return None;
                 }

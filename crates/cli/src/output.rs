@@ -1,0 +1,256 @@
+//! Everything the tool writes: standard output that reports its failures,
+//! files written atomically, and run folders written whole or not at all.
+//!
+//! - [`outln!`] prints a line on stdout and returns an error when stdout
+//!   fails (a full disk, a closed pipe) instead of panicking as `println!`
+//!   does; a closed pipe ends the command quietly ([`ClosedPipe`]).
+//! - [`write_file`] writes to a temporary name in the destination's folder
+//!   and renames it into place, so that a reader sees the old file or the
+//!   new one, never a file cut mid-row.
+//! - [`RunFolder`] collects a run's files in a staging folder beside the
+//!   destination and swaps it in when every file is written: no folder ever
+//!   mixes two runs.
+
+use anyhow::{bail, Context, Result};
+use std::fmt;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Standard output was closed by its reader (`trackability ... | head`):
+/// the command stops quietly, as Unix tools do.
+#[derive(Debug)]
+pub(crate) struct ClosedPipe;
+
+impl fmt::Display for ClosedPipe {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "standard output was closed")
+    }
+}
+
+impl std::error::Error for ClosedPipe {}
+
+/// Writes formatted text and a newline to stdout, reporting failure.
+///
+/// # Errors
+/// [`ClosedPipe`] when the reader went away, else the I/O error with the
+/// context "cannot write to standard output".
+pub(crate) fn stdout_line(args: fmt::Arguments<'_>) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    let written = out
+        .write_fmt(args)
+        .and_then(|()| out.write_all(b"\n"))
+        .and_then(|()| out.flush());
+    match written {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(ClosedPipe.into()),
+        Err(e) => Err(anyhow::Error::new(e).context("cannot write to standard output")),
+    }
+}
+
+/// `println!` that returns a `Result` (see [`stdout_line`]).
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        $crate::output::stdout_line(format_args!($($arg)*))
+    };
+}
+pub(crate) use outln;
+
+/// Writes raw bytes to stdout, reporting failure as [`stdout_line`] does.
+///
+/// # Errors
+/// As [`stdout_line`].
+pub(crate) fn stdout_bytes(bytes: &[u8]) -> Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(bytes).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(ClosedPipe.into()),
+        Err(e) => Err(anyhow::Error::new(e).context("cannot write to standard output")),
+    }
+}
+
+/// A name beside `path` for a temporary file or folder of this process.
+fn sibling(path: &Path, tag: &str) -> PathBuf {
+    let name = path
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    path.with_file_name(format!(".{name}.{tag}-{}", std::process::id()))
+}
+
+/// Writes `bytes` to `path` atomically: a temporary file in the same folder,
+/// flushed to disk, then renamed over `path`. On failure the temporary file
+/// is removed and `path` is untouched.
+///
+/// # Errors
+/// The I/O error, naming `path`.
+pub(crate) fn write_file(path: &Path, bytes: impl AsRef<[u8]>) -> Result<()> {
+    let tmp = sibling(path, "partial");
+    let result = (|| -> std::io::Result<()> {
+        let mut f = std::fs::File::create(&tmp)?;
+        f.write_all(bytes.as_ref())?;
+        f.sync_all()?;
+        std::fs::rename(&tmp, path)
+    })();
+    if let Err(e) = result {
+        // Best effort: the temporary file may not exist.
+        let _ = std::fs::remove_file(&tmp);
+        return Err(anyhow::Error::new(e).context(format!("{}: cannot write", path.display())));
+    }
+    Ok(())
+}
+
+/// Files that mark a folder as one of this tool's run folders (a previous
+/// run's output may be replaced; any other folder is refused).
+const RUN_MARKERS: [&str; 3] = ["summary.json", "rows.json", "runs.csv"];
+
+/// A run folder under construction: files go to a staging folder beside the
+/// destination; [`RunFolder::commit`] swaps it in whole. Dropped without a
+/// commit (an error on the way), the staging folder is removed and the
+/// destination keeps the previous run.
+pub(crate) struct RunFolder {
+    dest: PathBuf,
+    staging: PathBuf,
+    committed: bool,
+}
+
+impl RunFolder {
+    /// Starts a run folder for `dest`. `dest` may be missing, empty, or a
+    /// previous run's folder (it holds `summary.json`, `rows.json` or
+    /// `runs.csv`); anything else is refused rather than replaced.
+    ///
+    /// # Errors
+    /// `dest` is a file or a folder that is not a run's, or the staging
+    /// folder cannot be created.
+    pub(crate) fn create(dest: &Path) -> Result<Self> {
+        if dest.exists() {
+            if !dest.is_dir() {
+                bail!("{}: --out names a file, not a folder", dest.display());
+            }
+            let mut entries = std::fs::read_dir(dest)
+                .with_context(|| format!("{}: cannot read", dest.display()))?;
+            let empty = entries.next().is_none();
+            if !empty && !RUN_MARKERS.iter().any(|m| dest.join(m).exists()) {
+                bail!(
+                    "{}: refusing to replace a folder that is not a run folder (it holds none of {}); name a new or empty folder",
+                    dest.display(),
+                    RUN_MARKERS.join(", ")
+                );
+            }
+        }
+        if let Some(parent) = dest.parent().filter(|p| !p.as_os_str().is_empty()) {
+            std::fs::create_dir_all(parent)
+                .with_context(|| format!("{}: cannot create", parent.display()))?;
+        }
+        let staging = sibling(dest, "staging");
+        if staging.exists() {
+            std::fs::remove_dir_all(&staging)
+                .with_context(|| format!("{}: cannot remove", staging.display()))?;
+        }
+        std::fs::create_dir(&staging)
+            .with_context(|| format!("{}: cannot create", staging.display()))?;
+        Ok(Self {
+            dest: dest.to_path_buf(),
+            staging,
+            committed: false,
+        })
+    }
+
+    /// The staging folder: where the run's files are written before the
+    /// swap.
+    pub(crate) fn dir(&self) -> &Path {
+        &self.staging
+    }
+
+    /// Where a file of the run is staged (its name inside the folder).
+    pub(crate) fn path(&self, name: &str) -> PathBuf {
+        self.staging.join(name)
+    }
+
+    /// Writes one file of the run (see [`write_file`]).
+    ///
+    /// # Errors
+    /// The I/O error, naming the file.
+    pub(crate) fn write(&self, name: &str, bytes: impl AsRef<[u8]>) -> Result<()> {
+        write_file(&self.path(name), bytes)
+    }
+
+    /// Swaps the staged folder in for the destination.
+    ///
+    /// # Errors
+    /// A rename failed; the destination then holds the previous run (or
+    /// nothing, if there was none).
+    pub(crate) fn commit(mut self) -> Result<PathBuf> {
+        let old = sibling(&self.dest, "previous");
+        if self.dest.exists() {
+            std::fs::rename(&self.dest, &old)
+                .with_context(|| format!("{}: cannot replace", self.dest.display()))?;
+        }
+        if let Err(e) = std::fs::rename(&self.staging, &self.dest) {
+            if old.exists() {
+                let _ = std::fs::rename(&old, &self.dest);
+            }
+            return Err(anyhow::Error::new(e)
+                .context(format!("{}: cannot write the run folder", self.dest.display())));
+        }
+        self.committed = true;
+        if old.exists() {
+            std::fs::remove_dir_all(&old)
+                .with_context(|| format!("{}: cannot remove", old.display()))?;
+        }
+        Ok(self.dest.clone())
+    }
+}
+
+impl Drop for RunFolder {
+    fn drop(&mut self) {
+        if !self.committed {
+            // Best effort: an unfinished run leaves nothing behind.
+            let _ = std::fs::remove_dir_all(&self.staging);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn write_file_replaces_whole_and_leaves_no_temporary() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("a.csv");
+        write_file(&p, "one\n").unwrap();
+        write_file(&p, "two\n").unwrap();
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "two\n");
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn run_folder_is_swapped_in_whole_or_not_at_all() {
+        let dir = tempfile::tempdir().unwrap();
+        let dest = dir.path().join("run");
+        let run = RunFolder::create(&dest).unwrap();
+        run.write("summary.json", "{}").unwrap();
+        run.write("trajectory.csv", "t\n").unwrap();
+        run.commit().unwrap();
+        // A second run that fails half-way leaves the first one intact.
+        let run = RunFolder::create(&dest).unwrap();
+        run.write("summary.json", "{\"second\":1}").unwrap();
+        drop(run);
+        assert_eq!(std::fs::read_to_string(dest.join("summary.json")).unwrap(), "{}");
+        assert!(dest.join("trajectory.csv").exists());
+        // A finished second run replaces every file of the first.
+        let run = RunFolder::create(&dest).unwrap();
+        run.write("summary.json", "{\"third\":1}").unwrap();
+        run.commit().unwrap();
+        assert!(!dest.join("trajectory.csv").exists());
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn run_folder_refuses_a_folder_that_is_not_a_run() {
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::write(dir.path().join("thesis.tex"), "x").unwrap();
+        let err = RunFolder::create(dir.path()).err().unwrap();
+        assert!(err.to_string().contains("not a run folder"), "{err}");
+        assert!(dir.path().join("thesis.tex").exists());
+    }
+}
