@@ -80,7 +80,7 @@ fn main() -> ExitCode {
 /// Typed errors often say their cause in their own text (a file error
 /// names the line and what is wrong there); a cause whose text the message
 /// already holds adds nothing and is left out.
-fn message(e: &anyhow::Error) -> String {
+pub(crate) fn message(e: &anyhow::Error) -> String {
     let mut text = String::new();
     for cause in e.chain() {
         let part = cause.to_string();

@@ -249,7 +249,7 @@ fn distances_from_csv_and_scen() {
     let l = 2.0 * 10f64.sqrt() + 2.0;
     assert_eq!(
         text,
-        format!("sx,sy,tx,ty,length,status\n1.0,5.0,9.0,5.0,{l:?},ok\n5.0,5.0,1.0,1.0,,outside\n-3.0,1.0,1.0,1.0,,outside\n1.0,1.0,1.0,1.0,0.0,ok\n")
+        format!("sx,sy,tx,ty,length,status\n1.0,5.0,9.0,5.0,{l:?},ok\n5.0,5.0,1.0,1.0,,blocked\n-3.0,1.0,1.0,1.0,,outside\n1.0,1.0,1.0,1.0,0.0,ok\n")
     );
     let s = write(
         dir.path(),

@@ -34,6 +34,8 @@ pub struct BranchTarget {
     step: u64,
     choice: End,
     choices: Vec<(usize, End)>,
+    /// Tracker steps forward-simulated so far.
+    simulated: u64,
 }
 
 impl BranchTarget {
@@ -57,6 +59,7 @@ impl BranchTarget {
             step: 0,
             choice: End::A,
             choices: Vec::new(),
+            simulated: 0,
         }
     }
 
@@ -114,6 +117,10 @@ impl ObstacleTarget for BranchTarget {
         self.name
     }
 
+    fn forward_steps(&self) -> u64 {
+        self.simulated
+    }
+
     fn act(
         &mut self,
         world: &World,
@@ -132,6 +139,9 @@ impl ObstacleTarget for BranchTarget {
         };
         if self.step == 0 {
             self.choice = self.choose(world, node, p, dt, tracker);
+            self.simulated = self
+                .simulated
+                .saturating_add(Self::steps(&self.tree.branches[node], dt));
             self.choices.push((node, self.choice));
         }
         let b = &self.tree.branches[node];

@@ -45,6 +45,7 @@ pub fn play_branch(
         horizon: tree.horizon(dt),
         dt,
         capture_radius: 0.0,
+        max_steps: crate::simulation::DEFAULT_MAX_STEPS,
     };
     let q0 = target.start();
     let o = obstacle::play_obstacles(&world, &cfg, &mut *tr, &mut target, tree.start, q0)?;
@@ -155,6 +156,7 @@ pub(crate) fn t6_decoy_rows(
             horizon: comb.duration,
             dt,
             capture_radius: 0.0,
+            max_steps: crate::simulation::DEFAULT_MAX_STEPS,
         };
         let mut mg = obstacle::ModifiedGreedy::default();
         let o = obstacle::play_obstacles(

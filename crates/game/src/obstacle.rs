@@ -287,6 +287,11 @@ pub trait ObstacleTarget {
         dt: f64,
         tracker: &dyn ObstacleTracker,
     ) -> ObstacleAction;
+    /// How many tracker steps this target has forward-simulated so far
+    /// (counted against [`ObstacleConfig::max_steps`]).
+    fn forward_steps(&self) -> u64 {
+        0
+    }
 }
 
 /// Flees from the tracker at full speed, continuing the direction of the
@@ -488,6 +493,20 @@ pub enum ObstacleViolation {
         /// Step index.
         step: u64,
     },
+    /// The game's parameters are invalid (checked before the first step).
+    #[error("{0}")]
+    Config(#[from] crate::simulation::ConfigError),
+    /// The game's steps and its target's forward simulations passed the
+    /// step cap.
+    #[error("step {step}: {simulated} steps simulated (the target's forward simulations included), more than the cap of {cap} (--max-steps)")]
+    WorkCap {
+        /// Step index.
+        step: u64,
+        /// Steps simulated so far.
+        simulated: u64,
+        /// The cap.
+        cap: u64,
+    },
 }
 
 /// Parameters of an obstacle game.
@@ -503,6 +522,28 @@ pub struct ObstacleConfig {
     pub dt: f64,
     /// Capture radius (absolute).
     pub capture_radius: f64,
+    /// The cap on simulated steps, forward simulations included (as
+    /// [`crate::GameConfig::max_steps`]).
+    pub max_steps: u64,
+}
+
+impl ObstacleConfig {
+    /// Checks every parameter: lambda >= 1, sigma > 0, the horizon, dt and
+    /// the step cap.
+    ///
+    /// # Errors
+    /// The first invalid parameter.
+    pub fn validate(&self) -> Result<(), crate::simulation::ConfigError> {
+        use crate::simulation::ConfigError;
+        let lambda = self.sensor.lambda();
+        if !(lambda.is_finite() && lambda >= 1.0) {
+            return Err(ConfigError::Lambda(lambda));
+        }
+        if !(self.sigma.is_finite() && self.sigma > 0.0) {
+            return Err(ConfigError::Sigma(self.sigma));
+        }
+        crate::simulation::validate_schedule(self.horizon, self.dt, self.max_steps)
+    }
 }
 
 /// A recorded step: time, positions, report, geodesic distance.
@@ -565,7 +606,8 @@ pub fn play_obstacles(
     p0: Point,
     q0: Point,
 ) -> Result<ObstacleOutcome, ObstacleViolation> {
-    let steps = (cfg.horizon / cfg.dt).round() as u64;
+    cfg.validate()?;
+    let steps = crate::simulation::step_count(cfg.horizon, cfg.dt);
     let (lo, hi) = world.domain.bounding_box();
     let path_slack = PATH_LENGTH_TOLERANCE
         * [lo.x, lo.y, hi.x, hi.y]
@@ -596,6 +638,14 @@ pub fn play_obstacles(
             break;
         }
         let a = target.act(world, p, q, d, cfg.dt, &*tracker);
+        let simulated = (k + 1).saturating_add(target.forward_steps());
+        if simulated > cfg.max_steps {
+            return Err(ObstacleViolation::WorkCap {
+                step: k,
+                simulated,
+                cap: cfg.max_steps,
+            });
+        }
         if !world.domain.contains(a.report) {
             return Err(ObstacleViolation::OutsideFreeSpace {
                 step: k,
@@ -721,6 +771,7 @@ mod tests {
             horizon: 4.0,
             dt: 0.05,
             capture_radius: 1e-9,
+            max_steps: crate::simulation::DEFAULT_MAX_STEPS,
         }
     }
 

@@ -307,6 +307,7 @@ fn t6_rows(
                 horizon: scale.obstacle_horizon,
                 dt: scale.dt.max(0.01),
                 capture_radius: 1e-9,
+                max_steps: crate::simulation::DEFAULT_MAX_STEPS,
             };
             let mut tg: Box<dyn obstacle::ObstacleTarget> = if target == "flee" {
                 Box::new(FleeAhead { lambda: l })

@@ -24,6 +24,20 @@ fn rounding<const D: usize>(a: &Vector<D>, b: &Vector<D>) -> f64 {
     COORDINATE_ULPS * f64::EPSILON * a.amax().max(b.amax())
 }
 
+/// The default cap on simulated steps ([`GameConfig::max_steps`]): the
+/// game's own steps plus every step a target forward-simulates. It admits
+/// every run of `reproduce` (the largest plays about 2 * 10^6 steps with
+/// their forward simulations) with room to spare, and bounds a run to
+/// minutes, not days.
+pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
+
+/// How many steps a game of `horizon` and `dt` plays: the horizon rounded
+/// to whole steps (saturating; [`GameConfig::validate`] refuses counts over
+/// the cap before anything runs).
+pub fn step_count(horizon: f64, dt: f64) -> u64 {
+    (horizon / dt).round() as u64
+}
+
 /// A game's parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GameConfig {
@@ -42,6 +56,11 @@ pub struct GameConfig {
     /// Keep every n-th step in the recorded trajectory (phase ends and the
     /// last step always kept); 1 keeps all.
     pub record_every: usize,
+    /// The cap on simulated steps, forward simulations included
+    /// ([`DEFAULT_MAX_STEPS`]): a game whose horizon needs more steps is
+    /// refused before it starts, and one whose target's forward simulations
+    /// pass it stops with [`RuleViolation::WorkCap`].
+    pub max_steps: u64,
 }
 
 impl Default for GameConfig {
@@ -54,6 +73,7 @@ impl Default for GameConfig {
             dt: 0.01,
             capture_radius: 1e-9,
             record_every: 1,
+            max_steps: DEFAULT_MAX_STEPS,
         }
     }
 }
@@ -84,6 +104,42 @@ pub enum ConfigError {
         /// The horizon.
         horizon: f64,
     },
+    /// The horizon needs more steps than the cap allows.
+    #[error("the horizon {horizon} at dt {dt} needs {steps} steps, more than the cap of {cap} (--max-steps)")]
+    TooManySteps {
+        /// The horizon.
+        horizon: f64,
+        /// The step.
+        dt: f64,
+        /// Steps needed (saturated at u64::MAX).
+        steps: u64,
+        /// The cap.
+        cap: u64,
+    },
+}
+
+/// Checks the horizon, the step and the step cap shared by both games.
+///
+/// # Errors
+/// The first invalid parameter.
+pub fn validate_schedule(horizon: f64, dt: f64, max_steps: u64) -> Result<(), ConfigError> {
+    let pos = |x: f64| x.is_finite() && x > 0.0;
+    if !pos(horizon) {
+        return Err(ConfigError::Horizon(horizon));
+    }
+    if !pos(dt) || dt > horizon {
+        return Err(ConfigError::Dt { dt, horizon });
+    }
+    let steps = step_count(horizon, dt);
+    if steps > max_steps {
+        return Err(ConfigError::TooManySteps {
+            horizon,
+            dt,
+            steps,
+            cap: max_steps,
+        });
+    }
+    Ok(())
 }
 
 impl GameConfig {
@@ -106,16 +162,7 @@ impl GameConfig {
         if !pos(self.d0) {
             return Err(ConfigError::D0(self.d0));
         }
-        if !pos(self.horizon) {
-            return Err(ConfigError::Horizon(self.horizon));
-        }
-        if !pos(self.dt) || self.dt > self.horizon {
-            return Err(ConfigError::Dt {
-                dt: self.dt,
-                horizon: self.horizon,
-            });
-        }
-        Ok(())
+        validate_schedule(self.horizon, self.dt, self.max_steps)
     }
 }
 
@@ -165,6 +212,20 @@ pub enum RuleViolation {
         step: u64,
         /// Time.
         t: f64,
+    },
+    /// The game's parameters are invalid (checked before the first step).
+    #[error("{0}")]
+    Config(#[from] ConfigError),
+    /// The game's steps and its target's forward simulations passed the
+    /// step cap.
+    #[error("step {step}: {simulated} steps simulated (the target's forward simulations included), more than the cap of {cap} (--max-steps)")]
+    WorkCap {
+        /// Step index.
+        step: u64,
+        /// Steps simulated so far.
+        simulated: u64,
+        /// The cap.
+        cap: u64,
     },
 }
 
@@ -251,7 +312,8 @@ pub fn play_with<const D: usize>(
     p0: Vector<D>,
     q0: Vector<D>,
 ) -> Result<Outcome<D>, RuleViolation> {
-    let steps = (cfg.horizon / cfg.dt).round() as u64;
+    cfg.validate()?;
+    let steps = step_count(cfg.horizon, cfg.dt);
     let (mut p, mut q) = (p0, q0);
     let d0 = (q - p).norm();
     let mut out = Outcome {
@@ -276,8 +338,17 @@ pub fn play_with<const D: usize>(
             q,
             sensor: cfg.sensor,
             sigma: cfg.sigma,
+            steps_left: steps - k,
         };
         let action = target.act(&ctx, &*tracker);
+        let simulated = (k + 1).saturating_add(target.forward_steps());
+        if simulated > cfg.max_steps {
+            return Err(RuleViolation::WorkCap {
+                step: k,
+                simulated,
+                cap: cfg.max_steps,
+            });
+        }
         let error = model.error(&q, &action.report);
         let bound = model.bound(&p, &q);
         if error - rounding(&action.report, &q) > bound * (1.0 + crate::sensor::REPORT_TOLERANCE) {

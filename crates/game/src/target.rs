@@ -34,6 +34,9 @@ pub struct Context<const D: usize> {
     pub sensor: Sensor,
     /// Tracker speed.
     pub sigma: f64,
+    /// Steps left in the game, this one included: a forward simulation
+    /// never plans past them.
+    pub steps_left: u64,
 }
 
 /// An evasion strategy.
@@ -46,6 +49,11 @@ pub trait Target<const D: usize> {
     /// The alpha played, for phase strategies.
     fn alpha(&self) -> Option<f64> {
         None
+    }
+    /// How many tracker steps this target has forward-simulated so far
+    /// (counted against [`crate::GameConfig::max_steps`]).
+    fn forward_steps(&self) -> u64 {
+        0
     }
 }
 
@@ -242,6 +250,8 @@ pub struct Phase<const D: usize> {
     alpha: Option<f64>,
     alpha_played: f64,
     plan: Option<PhasePlan<D>>,
+    /// Tracker steps forward-simulated so far (plans and look-aheads).
+    simulated: u64,
 }
 
 #[derive(Clone, Copy, Debug)]
@@ -265,6 +275,7 @@ impl<const D: usize> Phase<D> {
             alpha,
             alpha_played: alpha.unwrap_or(0.0),
             plan: None,
+            simulated: 0,
         }
     }
 
@@ -286,11 +297,15 @@ impl<const D: usize> Phase<D> {
         // takes a partial step while the tracker takes a full one.
         let steps = (2.0 * d / ctx.dt - 1e-9).ceil().max(1.0) as u64;
         let length = steps as f64 * ctx.dt;
+        // The forward simulation stops where the game does: a phase longer
+        // than the remaining horizon is played (and simulated) only up to it.
+        let simulated_steps = steps.min(ctx.steps_left);
+        self.simulated = self.simulated.saturating_add(simulated_steps);
         let cos = (1.0 - (h / length).powi(2)).max(0.0).sqrt();
         // Forward-simulate a clone with the reports both branches share.
         let mut clone = tracker.box_clone();
         let mut p = ctx.p;
-        for k in 0..steps {
+        for k in 0..simulated_steps {
             let report = ctx.q + axis * (k as f64 * ctx.dt * cos);
             p = clone.step(&p, &report, ctx.dt, ctx.sigma);
         }
@@ -321,6 +336,9 @@ impl<const D: usize> Target<D> for Phase<D> {
     fn name(&self) -> &'static str {
         "phase"
     }
+    fn forward_steps(&self) -> u64 {
+        self.simulated
+    }
     fn alpha(&self) -> Option<f64> {
         Some(self.alpha_played)
     }
@@ -343,6 +361,7 @@ impl<const D: usize> Target<D> for Phase<D> {
         if !phase_end {
             // Look ahead with a clone of the tracker: if the next report
             // would leave the error bound, end the phase now instead.
+            self.simulated += 1;
             let p_next = tracker.box_clone().step(&ctx.p, &report, ctx.dt, ctx.sigma);
             let next_report = plan.start + plan.axis * (walked * plan.cos);
             if (next - next_report).norm() > ctx.sensor.aim((next - p_next).norm()) {

@@ -156,6 +156,48 @@ pub fn collinear_beyond(a: Point, b: Point, p: Point) -> bool {
     ab != std::cmp::Ordering::Equal && ab == bp
 }
 
+/// For points `a`, `b` collinear with `c` (and distinct from it), whether
+/// they lie on the same ray from `c`. Exact: along a line, direction is the
+/// sign of the lexicographic comparison.
+#[inline]
+pub fn same_direction(c: Point, a: Point, b: Point) -> bool {
+    lex_cmp(c, a) == lex_cmp(c, b)
+}
+
+/// The clockwise angle from the ray `c -> r` to the ray `c -> w`, in
+/// [0, 2 pi), as a half (0: [0, pi), 1: [pi, 2 pi)); exact.
+fn clockwise_half(c: Point, r: Point, w: Point) -> u8 {
+    match orient(c, r, w) {
+        Orientation::Right => 0,
+        Orientation::Left => 1,
+        Orientation::Collinear => u8::from(!same_direction(c, r, w)),
+    }
+}
+
+/// Orders directions around `c` by their clockwise angle from the ray
+/// `c -> r` (0 for the ray itself, growing clockwise up to 2 pi): `Less`
+/// when `c -> a` comes first. Exact (no `atan2`): the half-plane of each
+/// direction, then the orientation of the pair. All points distinct from
+/// `c`.
+///
+/// ```
+/// use trackability_geometry::{Point, predicates::clockwise_from};
+/// use std::cmp::Ordering;
+/// let (c, r) = (Point::new(0.0, 0.0), Point::new(1.0, 0.0));
+/// // Clockwise from east: south (90 degrees) before west (180) before north (270).
+/// assert_eq!(clockwise_from(c, r, Point::new(0.0, -1.0), Point::new(-1.0, 0.0)), Ordering::Less);
+/// assert_eq!(clockwise_from(c, r, Point::new(0.0, 1.0), Point::new(-1.0, 0.0)), Ordering::Greater);
+/// ```
+pub fn clockwise_from(c: Point, r: Point, a: Point, b: Point) -> std::cmp::Ordering {
+    let (ha, hb) = (clockwise_half(c, r, a), clockwise_half(c, r, b));
+    ha.cmp(&hb).then_with(|| match orient(c, a, b) {
+        // b clockwise of a: a comes first.
+        Orientation::Right => std::cmp::Ordering::Less,
+        Orientation::Left => std::cmp::Ordering::Greater,
+        Orientation::Collinear => std::cmp::Ordering::Equal,
+    })
+}
+
 /// How two closed segments meet.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SegmentIntersection {
@@ -282,6 +324,25 @@ mod tests {
         assert!(!collinear_beyond(p(0.0, 0.0), p(-0.0, 0.0), p(0.0, 3.0)));
         assert!(normalize_point(p(-0.0, -0.0)).x.is_sign_positive());
         assert_eq!(normalize_point(p(-1.5, 2.0)), p(-1.5, 2.0));
+    }
+
+    /// The exact replacement of the `atan2` ordering in the `.mesh` reader.
+    #[test]
+    fn clockwise_order_is_exact_and_total() {
+        use std::cmp::Ordering::*;
+        let c = p(0.0, 0.0);
+        let r = p(1.0, 0.0);
+        let dirs = [p(1.0, 0.0), p(1.0, -1.0), p(0.0, -1.0), p(-1.0, -1e-300), p(-1.0, 0.0), p(-1.0, 1e-300), p(0.0, 1.0), p(1.0, 1e-300)];
+        for i in 0..dirs.len() {
+            for j in 0..dirs.len() {
+                assert_eq!(clockwise_from(c, r, dirs[i], dirs[j]), i.cmp(&j), "{i} {j}");
+            }
+        }
+        // Same ray, different lengths: equal.
+        assert_eq!(clockwise_from(c, r, p(0.0, -1.0), p(0.0, -5.0)), Equal);
+        assert_eq!(clockwise_from(c, r, p(3.0, 0.0), p(0.0, -5.0)), Less);
+        assert_eq!(clockwise_from(c, r, p(-3.0, 0.0), p(0.0, 5.0)), Less);
+        assert_eq!(clockwise_from(c, r, p(0.0, 5.0), p(-3.0, 0.0)), Greater);
     }
 
     #[test]

@@ -381,7 +381,7 @@ impl Triangulation {
                     Orientation::Right => true,
                     Orientation::Left => false,
                     // Straight (180 degrees), or a full turn around a spike.
-                    Orientation::Collinear => (w0 - pv).dot(&(w1 - pv)) > 0.0,
+                    Orientation::Collinear => crate::predicates::same_direction(pv, w0, w1),
                 };
                 sectors += 1;
                 j += 1;

@@ -35,7 +35,6 @@ pub(crate) struct ObstacleSpec {
     pub sensor: String,
     pub lambda: Option<f64>,
     pub sigma: f64,
-    pub d0: f64,
     pub dt: f64,
     pub time: Option<f64>,
     pub script: Option<PathBuf>,
@@ -188,7 +187,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
     GameConfig {
         sensor: Sensor::Relative { lambda },
         sigma: a.sigma,
-        d0: a.d0,
+        d0: setup.domain_d0,
         horizon: setup.horizon,
         dt: a.dt,
         ..GameConfig::default()
@@ -218,6 +217,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         horizon,
         dt: a.dt,
         capture_radius: 1e-9,
+        max_steps: a.max_steps,
     };
     let outcome = obstacle::play_obstacles(&world, &cfg, &mut *tracker, &mut *target, p0, q0)
         .map_err(|e| anyhow!("rule violation: {e}"))?;

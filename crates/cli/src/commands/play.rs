@@ -44,18 +44,18 @@ pub(crate) struct PlayArgs {
     /// default 2, or the fixture's).
     #[arg(long, allow_hyphen_values = true)]
     lambda: Option<f64>,
-    /// Absolute error bound eps > 0 (absolute sensor).
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-    eps: f64,
+    /// Absolute error bound eps > 0 (absolute sensor; default 1).
+    #[arg(long, allow_hyphen_values = true)]
+    eps: Option<f64>,
     /// Tracker speed sigma > 0 (the target's is 1).
     #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     sigma: f64,
     /// Phase target's alpha (default alpha_max(lambda, sigma)).
     #[arg(long, allow_hyphen_values = true)]
     alpha: Option<f64>,
-    /// Initial distance d0 > 0.
-    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-    d0: f64,
+    /// Initial distance d0 > 0 (the unobstructed game; default 1).
+    #[arg(long, allow_hyphen_values = true)]
+    d0: Option<f64>,
     /// Horizon T (default 100, or the branch target's schedule on a
     /// fixture).
     #[arg(long, allow_hyphen_values = true)]
@@ -63,12 +63,13 @@ pub(crate) struct PlayArgs {
     /// Time step dt (0 < dt <= T).
     #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     dt: f64,
-    /// Seed of the random reports and walks.
-    #[arg(long, default_value_t = 0)]
-    seed: u64,
-    /// Dimension of the unobstructed game: 2 or 3.
-    #[arg(long, default_value_t = 2)]
-    dim: usize,
+    /// Seed of the random reports and walks (the unobstructed game, whose
+    /// sensors and targets draw; default 0).
+    #[arg(long)]
+    seed: Option<u64>,
+    /// Dimension of the unobstructed game: 2 or 3 (default 2).
+    #[arg(long)]
+    dim: Option<usize>,
     /// Waypoints of the scripted target: CSV with header x,y (or x,y,z).
     #[arg(long)]
     script: Option<PathBuf>,
@@ -91,13 +92,46 @@ impl PlayArgs {
     fn time(&self) -> f64 {
         self.time.unwrap_or(100.0)
     }
+
+    fn eps(&self) -> f64 {
+        self.eps.unwrap_or(1.0)
+    }
+
+    fn d0(&self) -> f64 {
+        self.d0.unwrap_or(1.0)
+    }
+
+    fn seed(&self) -> u64 {
+        self.seed.unwrap_or(0)
+    }
+
+    /// The options of the unobstructed game that an obstacle game has no
+    /// use for: given there, each is an error, never silently ignored (its
+    /// D0 comes from the starts, it draws nothing at random, it is planar,
+    /// and its sensors have no absolute error).
+    fn refuse_plane_options(&self) -> Result<()> {
+        let given = [
+            ("--d0", self.d0.is_some(), "D(0) is the distance between the starts"),
+            ("--seed", self.seed.is_some(), "the obstacle game draws nothing at random"),
+            ("--dim", self.dim.is_some(), "the obstacle game is planar"),
+            ("--eps", self.eps.is_some(), "its sensors are relative and geodesic"),
+            ("--alpha", self.alpha.is_some(), "alpha belongs to the plane's phase target"),
+        ];
+        for (option, is_given, why) in given {
+            if is_given {
+                bail!("{option} does not apply to an obstacle game (--domain or --fixture): {why}");
+            }
+        }
+        Ok(())
+    }
 }
 
 pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     if a.fixture.is_some() || a.domain.is_some() {
+        a.refuse_plane_options()?;
         return play_obstacles(&a);
     }
-    let sensor = make_sensor(&a.sensor, a.lambda(), a.eps)?;
+    let sensor = make_sensor(&a.sensor, a.lambda(), a.eps())?;
     if !tracker::TRACKERS.contains(&a.tracker.as_str()) {
         bail!(
             "--tracker: unknown tracker {:?} (expected one of {})",
@@ -108,7 +142,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     let cfg = GameConfig {
         sensor,
         sigma: a.sigma,
-        d0: a.d0,
+        d0: a.d0(),
         horizon: a.time(),
         dt: a.dt,
         ..GameConfig::default()
@@ -119,7 +153,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
             bail!("--alpha must be in (0, 1], got {al}");
         }
     }
-    match a.dim {
+    match a.dim.unwrap_or(2) {
         2 => play_dim::<2>(&a, &cfg),
         3 => play_dim::<3>(&a, &cfg),
         d => bail!("--dim must be 2 or 3, got {d}"),
@@ -232,7 +266,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         &a.tracker,
         &a.target,
         a.alpha,
-        a.seed,
+        a.seed(),
         a.script.as_ref(),
         cfg,
     )?;
@@ -292,7 +326,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         "d0": cfg.d0,
         "time": cfg.horizon,
         "dt": cfg.dt,
-        "seed": a.seed,
+        "seed": a.seed(),
         "dim": D,
         "d_end": d_end,
         "t_end": t_end,
@@ -423,7 +457,6 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         sensor: a.sensor.clone(),
         lambda: a.lambda,
         sigma: a.sigma,
-        d0: a.d0,
         dt: a.dt,
         time: a.time,
         script: a.script.clone(),
@@ -468,7 +501,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         "domain": source,
         "fixture": a.fixture,
         "tracker": a.tracker, "target": a.target, "sensor": sensor.name(), "lambda": lambda, "sigma": a.sigma,
-        "time": horizon, "dt": a.dt, "seed": a.seed, "dim": 2,
+        "time": horizon, "dt": a.dt, "seed": null, "dim": 2,
         "tracker_start": [p0.x, p0.y], "target_start": [q0.x, q0.y],
         "d0": d0, "d_end": d_end, "t_end": t_end, "rate": (d_end - d0) / t_end.max(f64::MIN_POSITIVE),
         "phases_of": phases_of,

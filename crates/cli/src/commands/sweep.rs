@@ -152,43 +152,17 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
             }
         }
     }
-    // Validate everything before running anything.
-    let mut cfgs = Vec::with_capacity(specs.len());
-    for s in &specs {
-        let sensor = make_sensor(&s.sensor, s.lambda, s.eps)?;
-        let cfg = GameConfig {
-            sensor,
-            sigma: s.sigma,
-            d0: s.d0,
-            horizon: time,
-            dt: a.dt,
-            ..GameConfig::default()
-        };
-        cfg.validate().map_err(|e| anyhow!("{e}"))?;
-        if s.dim != 2 && s.dim != 3 {
-            bail!("--dim must be 2 or 3, got {}", s.dim);
-        }
-        cfgs.push(cfg);
-    }
     let bar = ProgressBar::new(specs.len() as u64);
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} runs (eta {eta})")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let results: Vec<Result<String>> = specs
+    // Each run is checked and played on its own: a bad combination (an
+    // out-of-range d0, a rule violation) fails its row, not the sweep.
+    let results: Vec<(String, Result<String>)> = specs
         .par_iter()
-        .zip(cfgs.par_iter())
         .enumerate()
-        .map(|(id, (s, cfg))| {
-            let row = match s.dim {
-                3 => summarize(play_one::<3>(
-                    &s.tracker, &s.target, None, s.seed, None, cfg,
-                )?),
-                _ => summarize(play_one::<2>(
-                    &s.tracker, &s.target, None, s.seed, None, cfg,
-                )?),
-            };
-            bar.inc(1);
+        .map(|(id, s)| {
             let lam = if s.lambda.is_nan() {
                 String::new()
             } else {
@@ -199,8 +173,8 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
             } else {
                 num(s.eps)
             };
-            Ok(format!(
-                "{id},{},{},{},{lam},{eps},{},{},{},{},{},{},{row}",
+            let params = format!(
+                "{id},{},{},{},{lam},{eps},{},{},{},{},{},{}",
                 s.tracker,
                 s.target,
                 s.sensor,
@@ -210,29 +184,56 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
                 num(a.dt),
                 s.seed,
                 s.dim
-            ))
+            );
+            let row = (|| -> Result<String> {
+                let sensor = make_sensor(&s.sensor, s.lambda, s.eps)?;
+                let cfg = GameConfig {
+                    sensor,
+                    sigma: s.sigma,
+                    d0: s.d0,
+                    horizon: time,
+                    dt: a.dt,
+                    ..GameConfig::default()
+                };
+                cfg.validate().map_err(|e| anyhow!("{e}"))?;
+                Ok(match s.dim {
+                    2 => summarize(play_one::<2>(&s.tracker, &s.target, None, s.seed, None, &cfg)?),
+                    3 => summarize(play_one::<3>(&s.tracker, &s.target, None, s.seed, None, &cfg)?),
+                    d => bail!("--dim must be 2 or 3, got {d}"),
+                })
+            })();
+            bar.inc(1);
+            (params, row)
         })
         .collect();
     bar.finish_and_clear();
-    let mut csv = String::from(
-        "run,tracker,target,sensor,lambda,eps,sigma,d0,time,dt,seed,dim,status,d_end,rate,phases,min_phase_rate,max_rate,steps_checked\n",
-    );
+    let csv_header = "run,tracker,target,sensor,lambda,eps,sigma,d0,time,dt,seed,dim,status,d_end,rate,phases,min_phase_rate,max_rate,steps_checked,error";
+    let mut csv = format!("{csv_header}\n");
     let mut rates = Vec::new();
-    for r in results {
-        let line = r?;
-        rates.push(
-            line.split(',')
-                .nth(14)
-                .and_then(|x| x.parse::<f64>().ok())
-                .unwrap_or(f64::NAN),
-        );
-        let _ = writeln!(csv, "{line}");
+    let mut failed = Vec::new();
+    for (params, row) in results {
+        match row {
+            Ok(line) => {
+                rates.push(
+                    line.split(',')
+                        .nth(2)
+                        .and_then(|x| x.parse::<f64>().ok())
+                        .unwrap_or(f64::NAN),
+                );
+                let _ = writeln!(csv, "{params},{line},");
+            }
+            Err(e) => {
+                let message = crate::message(&e);
+                let _ = writeln!(csv, "{params},error,,,,,,,{}", csv_field(&message));
+                failed.push(format!("{}: {message}", describe(&csv_header, &params)));
+            }
+        }
     }
     let parameters = serde_json::json!({
         "tracker": trackers, "target": targets, "sensor": sensors, "lambda": lambdas, "eps": epss,
             "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": time, "dt": a.dt,
     });
-    write_outputs(&a, &csv, &rates, specs.len(), parameters)
+    write_outputs(&a, &csv, &rates, specs.len(), parameters, &failed)
 }
 
 fn summarize<const D: usize>((o, _alpha): (trackability_game::Outcome<D>, Option<f64>)) -> String {
@@ -289,7 +290,6 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
                                     sensor: se.clone(),
                                     lambda: l,
                                     sigma: s,
-                                    d0: 1.0,
                                     dt: a.dt,
                                     time: a.time,
                                     script: None,
@@ -307,78 +307,116 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
         ProgressStyle::with_template("{bar:40} {pos}/{len} runs (eta {eta})")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let results: Vec<Result<(String, f64)>> = specs
+    let results: Vec<(String, Result<(String, f64)>)> = specs
         .par_iter()
         .enumerate()
         .map(|(id, (g, name, spec))| {
-            let game = obstacle_game::run(&grounds[*g], spec).map_err(|e| {
-                anyhow!(
-                    "run {id} ({name}, {} vs {}): {e}",
-                    spec.tracker,
-                    spec.target
-                )
-            })?;
-            bar.inc(1);
-            let o = &game.outcome;
-            let (_, _, rates) = obstacle_game::phases(o);
-            let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
-            let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
-            let rate = (d_end - d0) / t_end.max(f64::MIN_POSITIVE);
-            let (lo, hi) = rates
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| {
-                    (lo.min(r), hi.max(r))
-                });
-            let opt = |v: f64| if v.is_finite() { num(v) } else { String::new() };
-            Ok((
-                format!(
-                    "{id},{name},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-                    spec.tracker,
-                    spec.target,
-                    spec.sensor,
-                    num(game.lambda),
-                    num(spec.sigma),
-                    num(spec.dt),
-                    num(game.horizon),
-                    if o.captured { "captured" } else { "ok" },
-                    num(d0),
-                    num(d_end),
-                    num(t_end),
-                    num(rate),
-                    rates.len(),
-                    opt(lo),
-                    opt(hi),
-                    o.steps_checked
+            let game = obstacle_game::run(&grounds[*g], spec);
+            // Success rows show the lambda and horizon the game resolved (a
+            // fixture's own); failed rows what was asked.
+            let (lambda, time) = match &game {
+                Ok(game) => (num(game.lambda), num(game.horizon)),
+                Err(_) => (
+                    spec.lambda.map_or(String::new(), num),
+                    spec.time.map_or(String::new(), num),
                 ),
-                rate,
-            ))
+            };
+            let params = format!(
+                "{id},{name},{},{},{},{lambda},{},{},{time}",
+                spec.tracker,
+                spec.target,
+                spec.sensor,
+                num(spec.sigma),
+                num(spec.dt),
+            );
+            let row = game.map(|game| {
+                let o = &game.outcome;
+                let (_, _, rates) = obstacle_game::phases(o);
+                let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
+                let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
+                let rate = (d_end - d0) / t_end.max(f64::MIN_POSITIVE);
+                let (lo, hi) = rates
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &r| {
+                        (lo.min(r), hi.max(r))
+                    });
+                let opt = |v: f64| if v.is_finite() { num(v) } else { String::new() };
+                (
+                    format!(
+                        "{},{},{},{},{},{},{},{},{}",
+                        if o.captured { "captured" } else { "ok" },
+                        num(d0),
+                        num(d_end),
+                        num(t_end),
+                        num(rate),
+                        rates.len(),
+                        opt(lo),
+                        opt(hi),
+                        o.steps_checked,
+                    ),
+                    rate,
+                )
+            });
+            bar.inc(1);
+            (params, row)
         })
         .collect();
     bar.finish_and_clear();
-    let mut csv = String::from(
-        "run,fixture,tracker,target,sensor,lambda,sigma,dt,time,status,d0,d_end,t_end,rate,phases,min_phase_rate,max_phase_rate,steps_checked\n",
-    );
+    let header = "run,fixture,tracker,target,sensor,lambda,sigma,dt,time,status,d0,d_end,t_end,rate,phases,min_phase_rate,max_phase_rate,steps_checked,error";
+    let mut csv = format!("{header}\n");
     let mut rates = Vec::new();
-    for r in results {
-        let (line, rate) = r?;
-        rates.push(rate);
-        let _ = writeln!(csv, "{line}");
+    let mut failed = Vec::new();
+    for (params, row) in results {
+        match row {
+            Ok((line, rate)) => {
+                rates.push(rate);
+                let _ = writeln!(csv, "{params},{line},");
+            }
+            Err(e) => {
+                let message = crate::message(&e);
+                let _ = writeln!(csv, "{params},error,,,,,,,,,{}", csv_field(&message));
+                failed.push(format!("{}: {message}", describe(header, &params)));
+            }
+        }
     }
     let parameters = serde_json::json!({
         "fixture": fixtures, "tracker": trackers, "target": targets, "sensor": sensors,
             "lambda": lambdas, "sigma": sigmas, "time": a.time, "dt": a.dt,
     });
-    write_outputs(a, &csv, &rates, specs.len(), parameters)
+    write_outputs(a, &csv, &rates, specs.len(), parameters, &failed)
 }
 
-/// Writes sweep.csv and summary.json (with the rates' range over the runs)
-/// and prints the summary or a line.
+/// A CSV field, quoted when it holds a comma, a quote or a line break.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
+
+/// A run's parameters as `name value` pairs, for messages: the first
+/// columns of `header` beside the fields of `params`.
+fn describe(header: &str, params: &str) -> String {
+    let mut fields = header.split(',').zip(params.split(','));
+    let id = fields.next().map_or("?", |(_, v)| v);
+    let rest: Vec<String> = fields
+        .filter(|(_, v)| !v.is_empty())
+        .map(|(k, v)| format!("{k} {v}"))
+        .collect();
+    format!("run {id} ({})", rest.join(", "))
+}
+
+/// Writes sweep.csv and summary.json (with the rates' range over the runs
+/// that finished) and prints the summary or a line; then, if any run
+/// failed, names each on stderr and ends with an error (exit 2).
 fn write_outputs(
     a: &SweepArgs,
     csv: &str,
     rates: &[f64],
     runs: usize,
     parameters: serde_json::Value,
+    failed: &[String],
 ) -> Result<Outcome> {
     let folder = RunFolder::create(&a.out)?;
     folder.write("sweep.csv", csv)?;
@@ -388,6 +426,7 @@ fn write_outputs(
         "schema": 1,
         "version": env!("CARGO_PKG_VERSION"),
         "runs": runs,
+        "failed": failed.len(),
         "csv": path.display().to_string(),
         "parameters": parameters,
         "rate": {
@@ -403,5 +442,35 @@ fn write_outputs(
     } else {
         outln!("{runs} runs; wrote {} and summary.json", path.display())?;
     }
+    for f in failed {
+        eprintln!("failed: {f}");
+    }
+    if !failed.is_empty() {
+        bail!(
+            "{} of {runs} runs failed (their rows in {} have status error and the message in error)",
+            failed.len(),
+            path.display()
+        );
+    }
     Ok(Outcome::Ok)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_fields_are_quoted_only_when_needed() {
+        assert_eq!(csv_field("plain"), "plain");
+        assert_eq!(csv_field("a, b"), "\"a, b\"");
+        assert_eq!(csv_field("say \"x\""), "\"say \"\"x\"\"\"");
+    }
+
+    #[test]
+    fn a_failed_run_is_named_with_its_parameters() {
+        assert_eq!(
+            describe("run,tracker,lambda,eps,status", "7,greedy,2.0,"),
+            "run 7 (tracker greedy, lambda 2.0)"
+        );
+    }
 }

@@ -2,23 +2,71 @@
 //!
 //! Accepted: a Polygon or MultiPolygon geometry, a Feature, or a
 //! FeatureCollection. In features, the property `role` says what a polygon
-//! is: `domain` (also assumed when a polygon feature has no role) or
-//! `obstacle`. Obstacles are unioned and subtracted from the domain
-//! polygon(s). Features of other roles or geometry types (the named points
-//! and paths of a fixture, say) are ignored, so every fixture file is itself
-//! a valid domain file.
+//! is, matched without regard to case: `domain` (also assumed when a
+//! polygon feature has no role) or `obstacle`; the roles `point`, `path`
+//! and `certificate` of a fixture are ignored, and so are geometries that
+//! are not polygons, so every fixture file is itself a valid domain file.
+//! Any other role on a polygon is an error naming the feature (a building
+//! layer whose role is misspelt must not become free space). Obstacles are
+//! unioned and subtracted from the domain polygon(s).
+//!
+//! With [`GeoJsonOptions::obstacles_only`] (a footprint layer, as GIS tools
+//! export it, without roles) every polygon is an obstacle and the domain is
+//! the bounding box of them all grown by a margin.
 //!
 //! Obstacles that are disjoint and inside a domain polygon become its holes
 //! exactly as given; only when they overlap (or cross the domain's boundary)
 //! is the polygon boolean algebra of `geo` used, which may round the
 //! coordinates of the new intersection points.
+//!
+//! Numbers are read by serde_json with `float_roundtrip`: a decimal in the
+//! file becomes the nearest double, as in the WKT and `.poly` readers.
 
-use super::FormatError;
+use super::{FormatError, ReadLimits};
 use crate::domain::{point_in_ring, PolygonWithHoles};
 use crate::{Domain, Point};
 use geojson::{Feature, GeoJson, Geometry, Value};
 
 type Rings = Vec<Vec<Vec<f64>>>;
+
+/// How a GeoJSON file is read.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct GeoJsonOptions {
+    /// `Some(margin)`: every polygon is an obstacle, inside the bounding box
+    /// of all of them grown by `margin` on every side (`None` for the
+    /// margin: 1 % of the box's diagonal). `None`: the roles decide.
+    pub obstacles_only: Option<Option<f64>>,
+}
+
+/// What a GeoJSON file held, for the loader's one-line summary.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Summary {
+    /// Polygons read as the domain.
+    pub domain_polygons: usize,
+    /// Polygons read as obstacles.
+    pub obstacles: usize,
+    /// Features ignored (fixture points, paths, certificates, geometries
+    /// that are not polygons, features without geometry).
+    pub ignored: usize,
+}
+
+impl std::fmt::Display for Summary {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let plural = |n: usize, one: &str, many: &str| {
+            format!("{n} {}", if n == 1 { one } else { many })
+        };
+        write!(
+            f,
+            "{}, {}, {} ignored",
+            plural(self.domain_polygons, "domain polygon", "domain polygons"),
+            plural(self.obstacles, "obstacle", "obstacles"),
+            self.ignored
+        )
+    }
+}
+
+/// The roles a feature may have (compared without regard to case).
+pub const ROLES: [&str; 5] = ["domain", "obstacle", "point", "path", "certificate"];
 
 fn ring_points(ring: &[Vec<f64>], place: &str) -> Result<Vec<Point>, FormatError> {
     ring.iter()
@@ -30,7 +78,14 @@ fn ring_points(ring: &[Vec<f64>], place: &str) -> Result<Vec<Point>, FormatError
                     message: "a position needs two coordinates".into(),
                 });
             }
-            Ok(Point::new(pos[0], pos[1]))
+            let p = Point::new(pos[0], pos[1]);
+            // Checked here, before any boolean operation sees the
+            // coordinate (i_overlay panics on very large ones).
+            crate::predicates::validate_point(p).map_err(|e| FormatError::Content {
+                place: format!("{place}, vertex {k}"),
+                message: format!("({}, {}): {e}", pos[0], pos[1]),
+            })?;
+            Ok(p)
         })
         .collect()
 }
@@ -61,8 +116,17 @@ fn polygons(g: &Geometry, place: &str) -> Result<Option<Vec<PolygonWithHoles>>, 
     })
 }
 
-fn role(f: &Feature) -> Option<&str> {
-    f.properties.as_ref()?.get("role")?.as_str()
+/// A feature's role, lower-cased: `Ok(None)` without one, an error for a
+/// `role` that is not a string.
+fn role(f: &Feature, place: &str) -> Result<Option<String>, FormatError> {
+    match f.properties.as_ref().and_then(|p| p.get("role")) {
+        None | Some(serde_json::Value::Null) => Ok(None),
+        Some(serde_json::Value::String(r)) => Ok(Some(r.to_lowercase())),
+        Some(other) => Err(FormatError::Content {
+            place: place.into(),
+            message: format!("the role must be a string, found {}", super::cut(&other.to_string())),
+        }),
+    }
 }
 
 /// Parses a GeoJSON domain.
@@ -73,7 +137,7 @@ fn role(f: &Feature) -> Option<&str> {
 ///    "coordinates":[[[0,0],[10,0],[10,10],[0,10],[0,0]]]}},
 ///   {"type":"Feature","properties":{"role":"obstacle"},"geometry":{"type":"Polygon",
 ///    "coordinates":[[[2,2],[5,2],[5,5],[2,5],[2,2]]]}},
-///   {"type":"Feature","properties":{"role":"obstacle"},"geometry":{"type":"Polygon",
+///   {"type":"Feature","properties":{"role":"Obstacle"},"geometry":{"type":"Polygon",
 ///    "coordinates":[[[4,4],[7,4],[7,7],[4,7],[4,4]]]}}]}"#;
 /// let d = trackability_geometry::io::geojson_format::parse(text).unwrap();
 /// // The two overlapping obstacles became one hole.
@@ -84,26 +148,66 @@ fn role(f: &Feature) -> Option<&str> {
 /// A [`FormatError`] naming the line and column of a JSON syntax error, or
 /// the feature, polygon, ring and vertex of invalid geometry.
 pub fn parse(text: &str) -> Result<Domain, FormatError> {
+    parse_with(text, &ReadLimits::default())
+}
+
+/// As [`parse`], within `limits`.
+///
+/// # Errors
+/// As [`parse`], and [`FormatError::TooLarge`] past the vertex cap.
+pub fn parse_with(text: &str, limits: &ReadLimits) -> Result<Domain, FormatError> {
+    read(text, limits, &GeoJsonOptions::default()).map(|(d, _)| d)
+}
+
+/// Reads a GeoJSON domain with options, and what the file held.
+///
+/// # Errors
+/// As [`parse_with`]; with `obstacles_only`, a margin that is not a finite
+/// positive number.
+pub fn read(
+    text: &str,
+    limits: &ReadLimits,
+    options: &GeoJsonOptions,
+) -> Result<(Domain, Summary), FormatError> {
+    let text = super::strip_bom(text);
     let value: serde_json::Value = serde_json::from_str(text).map_err(|e| FormatError::Syntax {
         line: e.line(),
-        message: format!("malformed JSON: {e}"),
+        message: format!("column {}: malformed JSON: {}", e.column(), json_reason(&e)),
     })?;
     let gj = GeoJson::from_json_value(value).map_err(|e| FormatError::Content {
         place: "document".into(),
-        message: format!("not GeoJSON: {e}"),
+        message: format!("not GeoJSON: {}", super::cut(&e.to_string())),
     })?;
+    let mut summary = Summary::default();
     let mut domain: Vec<(String, PolygonWithHoles)> = Vec::new();
     let mut obstacles: Vec<(String, PolygonWithHoles)> = Vec::new();
+    let all_obstacles = options.obstacles_only.is_some();
     let mut take = |f: &Feature, place: String| -> Result<(), FormatError> {
-        let Some(g) = &f.geometry else { return Ok(()) };
-        let target = match role(f) {
+        let role = role(f, &place)?;
+        let Some(ps) = f.geometry.as_ref().map(|g| polygons(g, &place)).transpose()?.flatten() else {
+            summary.ignored += 1;
+            return Ok(());
+        };
+        let target = match role.as_deref() {
+            _ if all_obstacles => &mut obstacles,
             None | Some("domain") => &mut domain,
             Some("obstacle") => &mut obstacles,
-            Some(_) => return Ok(()),
+            Some("point" | "path" | "certificate") => {
+                summary.ignored += 1;
+                return Ok(());
+            }
+            Some(other) => {
+                return Err(FormatError::Content {
+                    place,
+                    message: format!(
+                        "unknown role {:?} on a polygon (expected one of {}, in any case)",
+                        super::cut(other),
+                        ROLES.join(", ")
+                    ),
+                })
+            }
         };
-        if let Some(ps) = polygons(g, &place)? {
-            target.extend(ps.into_iter().map(|p| (place.clone(), p)));
-        }
+        target.extend(ps.into_iter().map(|p| (place.clone(), p)));
         Ok(())
     };
     match &gj {
@@ -112,7 +216,8 @@ pub fn parse(text: &str) -> Result<Domain, FormatError> {
                 place: "geometry".into(),
                 message: "expected a Polygon or MultiPolygon".into(),
             })?;
-            domain.extend(ps.into_iter().map(|p| ("geometry".to_string(), p)));
+            let target = if all_obstacles { &mut obstacles } else { &mut domain };
+            target.extend(ps.into_iter().map(|p| ("geometry".to_string(), p)));
         }
         GeoJson::Feature(f) => take(f, "feature".into())?,
         GeoJson::FeatureCollection(fc) => {
@@ -121,13 +226,69 @@ pub fn parse(text: &str) -> Result<Domain, FormatError> {
             }
         }
     }
+    let vertices: usize = domain
+        .iter()
+        .chain(&obstacles)
+        .map(|(_, p)| p.outer.len() + p.holes.iter().map(Vec::len).sum::<usize>())
+        .sum();
+    limits.check(vertices)?;
+    if let Some(margin) = options.obstacles_only {
+        if obstacles.is_empty() {
+            return Err(FormatError::Content {
+                place: "document".into(),
+                message: "no polygon to use as an obstacle".into(),
+            });
+        }
+        domain = vec![("the bounding box of the obstacles".into(), grown_box(&obstacles, margin)?)];
+    }
+    summary.domain_polygons = domain.len();
+    summary.obstacles = obstacles.len();
     if domain.is_empty() {
         return Err(FormatError::Content {
             place: "document".into(),
             message: "no domain polygon (a Polygon or MultiPolygon, role \"domain\")".into(),
         });
     }
-    build(domain, obstacles)
+    Ok((build(domain, obstacles)?, summary))
+}
+
+/// The reason of a JSON error without serde_json's own "at line L column C"
+/// (the message names the line and column once).
+fn json_reason(e: &serde_json::Error) -> String {
+    let text = e.to_string();
+    let reason = text.rsplit_once(" at line ").map_or(text.as_str(), |(r, _)| r);
+    super::cut(reason)
+}
+
+/// The bounding box of the obstacles grown by `margin` (default 1 % of its
+/// diagonal) on every side, as a domain polygon.
+fn grown_box(
+    obstacles: &[(String, PolygonWithHoles)],
+    margin: Option<f64>,
+) -> Result<PolygonWithHoles, FormatError> {
+    let mut lo = Point::new(f64::INFINITY, f64::INFINITY);
+    let mut hi = Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for q in obstacles.iter().flat_map(|(_, p)| p.outer.iter()) {
+        lo = Point::new(lo.x.min(q.x), lo.y.min(q.y));
+        hi = Point::new(hi.x.max(q.x), hi.y.max(q.y));
+    }
+    let m = margin.unwrap_or(0.01 * (hi - lo).norm());
+    if !(m.is_finite() && m > 0.0) {
+        return Err(FormatError::Content {
+            place: "--margin".into(),
+            message: format!("the margin must be a finite positive number, got {m}"),
+        });
+    }
+    let (x0, y0, x1, y1) = (lo.x - m, lo.y - m, hi.x + m, hi.y + m);
+    Ok(PolygonWithHoles::new(
+        vec![
+            Point::new(x0, y0),
+            Point::new(x1, y0),
+            Point::new(x1, y1),
+            Point::new(x0, y1),
+        ],
+        Vec::new(),
+    ))
 }
 
 fn build(

@@ -14,7 +14,7 @@
 //!   a non-traversable one, 0 none).
 
 use super::tokens::Tokens;
-use super::FormatError;
+use super::{FormatError, ReadLimits};
 use crate::{Domain, Point};
 use std::collections::HashMap;
 
@@ -25,13 +25,21 @@ const MAX_COUNT: usize = 50_000_000;
 /// # Errors
 /// A [`FormatError`] naming the line or the face.
 pub fn parse(text: &str) -> Result<Domain, FormatError> {
+    parse_with(text, &ReadLimits::default())
+}
+
+/// As [`parse`], within `limits`.
+///
+/// # Errors
+/// As [`parse`], and [`FormatError::TooLarge`] past the vertex cap.
+pub fn parse_with(text: &str, limits: &ReadLimits) -> Result<Domain, FormatError> {
     let mut t = Tokens::new(text);
     t.expect("mesh")?;
     let line = t.peek_line();
     let version = t.integer("the version")?;
-    let (points, faces) = match version {
-        2 => parse_v2(&mut t)?,
-        3 => parse_v3(&mut t)?,
+    let ((points, faces), base) = match version {
+        2 => (parse_v2(&mut t, limits)?, 0),
+        3 => (parse_v3(&mut t, limits)?, 1),
         v => {
             return Err(FormatError::Syntax {
                 line,
@@ -46,18 +54,23 @@ pub fn parse(text: &str) -> Result<Domain, FormatError> {
             message: "unexpected content after the last face".into(),
         });
     }
-    domain_from_faces(&points, &faces)
+    domain_from_faces(&points, &faces, base)
 }
 
-/// A traversable face: its vertices (counterclockwise) and, per edge
-/// (from vertex i - 1 to vertex i), whether a traversable face lies across.
+/// A traversable face: its number in the file, its vertices
+/// (counterclockwise) and, per edge (from vertex i - 1 to vertex i),
+/// whether a traversable face lies across.
 struct Face {
+    id: usize,
     vertices: Vec<usize>,
     open: Vec<bool>,
 }
 
-fn parse_v2(t: &mut Tokens<'_>) -> Result<(Vec<Point>, Vec<Face>), FormatError> {
+type Faces = (Vec<Point>, Vec<Face>);
+
+fn parse_v2(t: &mut Tokens<'_>, limits: &ReadLimits) -> Result<Faces, FormatError> {
     let nv = t.count("the vertex count", MAX_COUNT)?;
+    limits.check(nv)?;
     let np = t.count("the polygon count", MAX_COUNT)?;
     let mut points = Vec::with_capacity(nv);
     for i in 0..nv {
@@ -103,13 +116,18 @@ fn parse_v2(t: &mut Tokens<'_>) -> Result<(Vec<Point>, Vec<Face>), FormatError> 
                 message: format!("polygon {i} has {n} vertices (needs 3)"),
             });
         }
-        faces.push(Face { vertices, open });
+        faces.push(Face {
+            id: i,
+            vertices,
+            open,
+        });
     }
     Ok((points, faces))
 }
 
-fn parse_v3(t: &mut Tokens<'_>) -> Result<(Vec<Point>, Vec<Face>), FormatError> {
+fn parse_v3(t: &mut Tokens<'_>, limits: &ReadLimits) -> Result<Faces, FormatError> {
     let nv = t.count("the vertex count", MAX_COUNT)?;
+    limits.check(nv)?;
     let nf = t.count("the face count", MAX_COUNT)?;
     let mut points = Vec::with_capacity(nv);
     for i in 0..nv {
@@ -121,6 +139,14 @@ fn parse_v3(t: &mut Tokens<'_>) -> Result<(Vec<Point>, Vec<Face>), FormatError> 
     for i in 1..=nf {
         let line = t.peek_line();
         let trav = t.integer(&format!("the traversable flag of face {i}"))?;
+        if trav != 0 && trav != 1 {
+            return Err(FormatError::Syntax {
+                line,
+                message: format!(
+                    "face {i}: traversable flag {trav} (expected 0, not traversable, or 1)"
+                ),
+            });
+        }
         let n = t.count(&format!("the edge count of face {i}"), MAX_COUNT)?;
         let mut vertices = Vec::with_capacity(n);
         for _ in 0..n {
@@ -157,23 +183,34 @@ fn parse_v3(t: &mut Tokens<'_>) -> Result<(Vec<Point>, Vec<Face>), FormatError> 
     let trav: Vec<bool> = raw.iter().map(|r| r.0).collect();
     let faces = raw
         .into_iter()
-        .filter(|r| r.0)
-        .map(|(_, vertices, nbrs)| {
+        .enumerate()
+        .filter(|(_, r)| r.0)
+        .map(|(i, (_, vertices, nbrs))| {
             let open = nbrs
                 .iter()
                 .map(|&k| k > 0 && trav[k as usize - 1])
                 .collect();
-            Face { vertices, open }
+            Face {
+                id: i + 1,
+                vertices,
+                open,
+            }
         })
         .collect();
     Ok((points, faces))
 }
 
-/// Chains the boundary edges of the traversable faces into loops.
-fn domain_from_faces(points: &[Point], faces: &[Face]) -> Result<Domain, FormatError> {
+/// Chains the boundary edges of the traversable faces into loops. `base`
+/// is the format's first index (0 in version 2, 1 in version 3), so that
+/// messages number vertices and faces as the file does.
+fn domain_from_faces(points: &[Point], faces: &[Face], base: usize) -> Result<Domain, FormatError> {
     // Directed boundary edges, free space on the left. An edge and its
-    // reverse both present (a wall between two traversable faces) cancel.
+    // reverse both present is a wall between two traversable faces: a
+    // zero-width obstacle that a domain of polygons with holes cannot hold,
+    // so it is an error naming the edge (never dropped, which would let
+    // paths cross it).
     let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
+    let mut owner: HashMap<(usize, usize), usize> = HashMap::new();
     for f in faces {
         let n = f.vertices.len();
         // Faces should be counterclockwise; accept clockwise ones (as in the
@@ -192,14 +229,22 @@ fn domain_from_faces(points: &[Point], faces: &[Face]) -> Result<Domain, FormatE
                 if a == b {
                     continue;
                 }
-                if let Some(c) = edges.get_mut(&(b, a)) {
-                    *c -= 1;
-                    if *c == 0 {
-                        edges.remove(&(b, a));
-                    }
-                } else {
-                    *edges.entry((a, b)).or_insert(0) += 1;
+                if let Some(&other) = owner.get(&(b, a)) {
+                    return Err(FormatError::Content {
+                        place: format!(
+                            "edge from vertex {} to vertex {} (faces {} and {})",
+                            a + base,
+                            b + base,
+                            other,
+                            f.id
+                        ),
+                        message: "a wall between two traversable faces (the edge is marked as not \
+                                  crossable on both sides): zero-width walls are not supported"
+                            .into(),
+                    });
                 }
+                owner.entry((a, b)).or_insert(f.id);
+                *edges.entry((a, b)).or_insert(0) += 1;
             }
         }
     }
@@ -221,10 +266,6 @@ fn domain_from_faces(points: &[Point], faces: &[Face]) -> Result<Domain, FormatE
     for v in out.values_mut() {
         v.sort_unstable();
     }
-    let angle = |from: usize, to: usize| {
-        let d = points[to] - points[from];
-        d.y.atan2(d.x)
-    };
     let mut loops = Vec::new();
     for &(a0, b0) in &keys {
         // Start a loop at an unused edge.
@@ -241,15 +282,17 @@ fn domain_from_faces(points: &[Point], faces: &[Face]) -> Result<Domain, FormatE
             ring.push(cur);
             let list = out.get_mut(&cur).filter(|l| !l.is_empty()).ok_or_else(|| {
                 FormatError::Content {
-                    place: format!("vertex {cur}"),
+                    place: format!("vertex {}", cur + base),
                     message: "the boundary of the traversable faces does not close here".into(),
                 }
             })?;
-            // At a pinch point take the out-edge first clockwise from the way back.
-            let back = angle(cur, prev);
-            let turn = |w: usize| (back - angle(cur, w)).rem_euclid(std::f64::consts::TAU);
+            // At a pinch point take the out-edge first clockwise from the
+            // way back (exactly: no angle is computed).
+            let (c, back) = (points[cur], points[prev]);
             let k = (0..list.len())
-                .min_by(|&i, &j| turn(list[i]).total_cmp(&turn(list[j])))
+                .min_by(|&i, &j| {
+                    crate::predicates::clockwise_from(c, back, points[list[i]], points[list[j]])
+                })
                 .unwrap_or(0);
             let next = list.swap_remove(k);
             prev = cur;

@@ -69,6 +69,71 @@ pub enum FormatError {
     /// The geometry does not form a valid domain.
     #[error("invalid domain: {0}")]
     Domain(#[from] DomainError),
+    /// More vertices than the cap allows (checked while reading, before
+    /// anything is triangulated).
+    #[error("more than {cap} vertices (the cap; raise it with --max-vertices)")]
+    TooLarge {
+        /// Vertices read when the cap was passed.
+        vertices: usize,
+        /// The cap.
+        cap: usize,
+    },
+}
+
+/// The default cap on a domain's vertices ([`ReadLimits::max_vertices`]):
+/// room for the 1,000,000-vertex benchmark domains, and far below what
+/// exhausts the memory of a laptop (a triangulated vertex costs about 1 KB
+/// with both engines' structures).
+pub const DEFAULT_MAX_VERTICES: usize = 2_000_000;
+
+/// Work caps of the readers.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ReadLimits {
+    /// Most vertices a domain file may hold.
+    pub max_vertices: usize,
+}
+
+impl Default for ReadLimits {
+    fn default() -> Self {
+        Self {
+            max_vertices: DEFAULT_MAX_VERTICES,
+        }
+    }
+}
+
+impl ReadLimits {
+    /// Checks a running vertex count against the cap.
+    ///
+    /// # Errors
+    /// [`FormatError::TooLarge`] past the cap.
+    pub fn check(&self, vertices: usize) -> Result<(), FormatError> {
+        if vertices > self.max_vertices {
+            Err(FormatError::TooLarge {
+                vertices,
+                cap: self.max_vertices,
+            })
+        } else {
+            Ok(())
+        }
+    }
+}
+
+/// The longest excerpt of input text an error message quotes.
+pub const MESSAGE_EXCERPT: usize = 40;
+
+/// A token cut to [`MESSAGE_EXCERPT`] characters (with "..." when cut), so
+/// that a 2 MB token does not make a 4 MB message.
+pub(crate) fn cut(token: &str) -> String {
+    match token.char_indices().nth(MESSAGE_EXCERPT) {
+        None => token.to_string(),
+        Some((i, _)) => format!("{}...", &token[..i]),
+    }
+}
+
+/// The text without a leading UTF-8 byte-order mark (Windows editors and
+/// some GIS exports write one).
+pub fn strip_bom(text: &str) -> &str {
+    text.strip_prefix('\u{feff}').unwrap_or(text)
 }
 
 /// A domain file that could not be loaded.
@@ -105,11 +170,26 @@ pub enum LoadError {
 /// # Errors
 /// A [`FormatError`] naming the place.
 pub fn parse_domain(text: &str, format: Format) -> Result<Domain, FormatError> {
+    parse_domain_with(text, format, &ReadLimits::default())
+}
+
+/// As [`parse_domain`], within `limits`. A leading byte-order mark is
+/// skipped.
+///
+/// # Errors
+/// A [`FormatError`] naming the place; [`FormatError::TooLarge`] past the
+/// vertex cap.
+pub fn parse_domain_with(
+    text: &str,
+    format: Format,
+    limits: &ReadLimits,
+) -> Result<Domain, FormatError> {
+    let text = strip_bom(text);
     match format {
-        Format::GeoJson => geojson_format::parse(text),
-        Format::Wkt => wkt_format::parse(text),
-        Format::Poly => poly::parse(text),
-        Format::Mesh => mesh::parse(text),
+        Format::GeoJson => geojson_format::parse_with(text, limits),
+        Format::Wkt => wkt_format::parse_with(text, limits),
+        Format::Poly => poly::parse_with(text, limits),
+        Format::Mesh => mesh::parse_with(text, limits),
     }
 }
 
@@ -118,6 +198,14 @@ pub fn parse_domain(text: &str, format: Format) -> Result<Domain, FormatError> {
 /// # Errors
 /// A [`LoadError`] naming the file and, inside, the place.
 pub fn load_domain(path: impl AsRef<Path>) -> Result<Domain, LoadError> {
+    load_domain_with(path, &ReadLimits::default())
+}
+
+/// As [`load_domain`], within `limits`.
+///
+/// # Errors
+/// A [`LoadError`] naming the file and, inside, the place.
+pub fn load_domain_with(path: impl AsRef<Path>, limits: &ReadLimits) -> Result<Domain, LoadError> {
     let path = path.as_ref();
     let format = Format::from_path(path).ok_or_else(|| LoadError::UnknownFormat {
         path: path.to_path_buf(),
@@ -126,7 +214,7 @@ pub fn load_domain(path: impl AsRef<Path>) -> Result<Domain, LoadError> {
         path: path.to_path_buf(),
         source,
     })?;
-    parse_domain(&text, format).map_err(|source| LoadError::Format {
+    parse_domain_with(&text, format, limits).map_err(|source| LoadError::Format {
         path: path.to_path_buf(),
         source,
     })

@@ -7,7 +7,7 @@
 //! listed outside ring 0; see [`Domain::from_rings_even_odd`].
 
 use super::tokens::Tokens;
-use super::FormatError;
+use super::{FormatError, ReadLimits};
 use crate::{Domain, Point};
 
 /// Most rings or vertices per ring accepted (guards against absurd counts).
@@ -25,7 +25,16 @@ const MAX_COUNT: usize = 50_000_000;
 /// A [`FormatError`] naming the line, or the ring and vertex for invalid
 /// geometry (ring 0 is the exterior ring, ring k is interior ring k - 1).
 pub fn parse(text: &str) -> Result<Domain, FormatError> {
+    parse_with(text, &ReadLimits::default())
+}
+
+/// As [`parse`], within `limits`.
+///
+/// # Errors
+/// As [`parse`], and [`FormatError::TooLarge`] past the vertex cap.
+pub fn parse_with(text: &str, limits: &ReadLimits) -> Result<Domain, FormatError> {
     let mut t = Tokens::new(text);
+    let mut total = 0usize;
     t.expect("poly")?;
     let line = t.peek_line();
     let version = t.integer("the version")?;
@@ -45,6 +54,8 @@ pub fn parse(text: &str) -> Result<Domain, FormatError> {
     let mut rings = Vec::with_capacity(r);
     for i in 0..r {
         let n = t.count(&format!("the vertex count of ring {i}"), MAX_COUNT)?;
+        total = total.saturating_add(n);
+        limits.check(total)?;
         let mut ring = Vec::with_capacity(n);
         for k in 0..n {
             let x = t.number(&format!("x of vertex {k} of ring {i}"))?;

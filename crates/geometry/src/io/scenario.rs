@@ -19,18 +19,20 @@ pub struct Query {
 fn num(s: &str, line: usize, what: &str) -> Result<f64, FormatError> {
     let v: f64 = s.trim().parse().map_err(|_| FormatError::Syntax {
         line,
-        message: format!("{what}: expected a number, found {s:?}"),
+        message: format!("{what}: expected a number, found {:?}", super::cut(s)),
     })?;
     if !v.is_finite() {
         return Err(FormatError::Syntax {
             line,
-            message: format!("{what}: {s:?} is not finite"),
+            message: format!("{what}: {:?} is not finite", super::cut(s)),
         });
     }
     Ok(v)
 }
 
-/// Parses a Moving AI / Polyanya `.scen` file.
+/// Parses a Moving AI / Polyanya `.scen` file. Fields are separated by
+/// tabs (a map name may hold spaces); a line has 8 fields, or 9 with the
+/// optimal length, and no more.
 ///
 /// ```
 /// let q = trackability_geometry::io::scenario::parse_scen(
@@ -44,15 +46,18 @@ pub fn parse_scen(text: &str) -> Result<Vec<Query>, FormatError> {
     let mut out = Vec::new();
     for (i, l) in text.lines().enumerate() {
         let line = i + 1;
-        let l = l.trim();
-        if l.is_empty() || (line == 1 && l.starts_with("version")) {
+        let l = l.trim_end_matches(['\r', '\n']);
+        if l.trim().is_empty() || (line == 1 && l.trim_start().starts_with("version")) {
             continue;
         }
-        let f: Vec<&str> = l.split_whitespace().collect();
-        if f.len() < 8 {
+        let f: Vec<&str> = l.split('\t').collect();
+        if f.len() != 8 && f.len() != 9 {
             return Err(FormatError::Syntax {
                 line,
-                message: format!("expected at least 8 fields, found {}", f.len()),
+                message: format!(
+                    "expected 8 or 9 tab-separated fields (bucket, map, width, height, sx, sy, tx, ty[, optimal]), found {}",
+                    f.len()
+                ),
             });
         }
         let from = Point::new(num(f[4], line, "sx")?, num(f[5], line, "sy")?);
@@ -101,4 +106,25 @@ pub fn parse_queries_csv(text: &str) -> Result<Vec<Query>, FormatError> {
         });
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Guards the column shift: fields were split on any white space, so a
+    /// map name with a space moved every column and (3,3)->(20,20) was read
+    /// as (50,3)->(3,20), reported `outside` with exit 0.
+    #[test]
+    fn scen_fields_are_split_on_tabs_only() {
+        let q = parse_scen("version 1\n0\tmy map.mesh\t50\t50\t3\t3\t20\t20\t24.04\n").unwrap();
+        assert_eq!(q[0].from, Point::new(3.0, 3.0));
+        assert_eq!(q[0].to, Point::new(20.0, 20.0));
+        assert_eq!(q[0].expected, Some(24.04));
+        let e = parse_scen("version 1\n0 m 50 50 3 3 20 20 1\n").unwrap_err().to_string();
+        assert!(e.contains("line 2") && e.contains("found 1"), "{e}");
+        let e = parse_scen("0\tm\t5\t5\t1\t1\t2\t2\t1\textra\n").unwrap_err().to_string();
+        assert!(e.contains("found 10"), "{e}");
+        assert!(parse_scen("0\tm\t5\t5\t1\t1\t2\t2\n").is_ok());
+    }
 }

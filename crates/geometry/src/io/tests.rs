@@ -80,3 +80,146 @@ fn syntax_errors_name_the_line() {
     let e = scenario::parse_queries_csv("a,b\n").unwrap_err();
     assert!(e.to_string().contains("expected the header sx,sy,tx,ty"));
 }
+
+fn collection(features: &[(&str, &str)]) -> String {
+    let fs: Vec<String> = features
+        .iter()
+        .map(|(props, coords)| {
+            format!(
+                r#"{{"type":"Feature","properties":{props},"geometry":{{"type":"Polygon","coordinates":{coords}}}}}"#
+            )
+        })
+        .collect();
+    format!(r#"{{"type":"FeatureCollection","features":[{}]}}"#, fs.join(","))
+}
+
+const ROOM: &str = "[[[0,0],[10,0],[10,10],[0,10],[0,0]]]";
+const BLOCK: &str = "[[[4,2],[6,2],[6,8],[4,8],[4,2]]]";
+
+/// Guards the building layer that became free space: `role: "Obstacle"`
+/// (capitalised) was ignored and the path ran straight through it.
+#[test]
+fn geojson_roles_match_without_regard_to_case() {
+    for role in ["obstacle", "Obstacle", "OBSTACLE"] {
+        let text = collection(&[
+            (r#"{"role":"Domain"}"#, ROOM),
+            (&format!(r#"{{"role":"{role}"}}"#), BLOCK),
+        ]);
+        let d = geojson_format::parse(&text).unwrap();
+        assert_eq!(d.locate(Point::new(5.0, 5.0)), PointLocation::Blocked, "{role}");
+    }
+}
+
+/// Guards the silent drop of polygons with a role nobody knows.
+#[test]
+fn geojson_unknown_role_on_a_polygon_is_an_error_naming_the_feature() {
+    let text = collection(&[(r#"{"role":"domain"}"#, ROOM), (r#"{"role":"building"}"#, BLOCK)]);
+    let e = geojson_format::parse(&text).unwrap_err().to_string();
+    assert!(e.contains("feature 1") && e.contains("\"building\""), "{e}");
+    let text = collection(&[(r#"{"role":"domain"}"#, ROOM), (r#"{"role":7}"#, BLOCK)]);
+    let e = geojson_format::parse(&text).unwrap_err().to_string();
+    assert!(e.contains("feature 1") && e.contains("must be a string"), "{e}");
+}
+
+#[test]
+fn geojson_summary_counts_what_was_read() {
+    let mut text = collection(&[(r#"{"role":"domain"}"#, ROOM), (r#"{"role":"obstacle"}"#, BLOCK)]);
+    let end = text.rfind("]}").unwrap();
+    text.insert_str(
+        end,
+        r#",{"type":"Feature","properties":{"role":"point"},"geometry":{"type":"Point","coordinates":[1,1]}}"#,
+    );
+    let (_, s) = geojson_format::read(&text, &ReadLimits::default(), &Default::default()).unwrap();
+    assert_eq!(s.to_string(), "1 domain polygon, 1 obstacle, 1 ignored");
+}
+
+/// A footprint layer without roles (as QGIS exports one) read with
+/// `--obstacles-only`: every polygon is an obstacle in its grown box.
+#[test]
+fn geojson_obstacles_only_puts_every_polygon_in_a_grown_box() {
+    let text = collection(&[("{}", BLOCK), ("{}", "[[[7,2],[8,2],[8,3],[7,3],[7,2]]]")]);
+    let opts = geojson_format::GeoJsonOptions {
+        obstacles_only: Some(Some(1.0)),
+    };
+    let (d, s) = geojson_format::read(&text, &ReadLimits::default(), &opts).unwrap();
+    assert_eq!((s.domain_polygons, s.obstacles), (1, 2));
+    assert_eq!(d.bounding_box(), (Point::new(3.0, 1.0), Point::new(9.0, 9.0)));
+    assert_eq!(d.locate(Point::new(5.0, 5.0)), PointLocation::Blocked);
+    assert_eq!(d.locate(Point::new(6.5, 5.0)), PointLocation::Free);
+    let opts = geojson_format::GeoJsonOptions {
+        obstacles_only: Some(Some(-1.0)),
+    };
+    assert!(geojson_format::read(&text, &ReadLimits::default(), &opts).is_err());
+}
+
+/// Guards the inexact float parser: a vertex 1 ulp off the decimal in the
+/// file (serde_json without `float_roundtrip`).
+#[test]
+fn geojson_numbers_are_correctly_rounded() {
+    let x = "0.30000000000000004441";
+    let text = collection(&[("{}", &format!("[[[0,0],[{x},0],[0,1],[0,0]]]"))]);
+    let d = geojson_format::parse(&text).unwrap();
+    let xs: Vec<f64> = d.polygons()[0].outer.iter().map(|p| p.x).collect();
+    assert!(xs.contains(&x.parse::<f64>().unwrap()), "{xs:?}");
+}
+
+#[test]
+fn a_byte_order_mark_is_skipped_in_every_format() {
+    let bom = '\u{feff}';
+    for (text, format) in [
+        (format!("{bom}{}", collection(&[("{}", ROOM)])), Format::GeoJson),
+        (format!("{bom}POLYGON ((0 0, 1 0, 0 1, 0 0))"), Format::Wkt),
+        (format!("{bom}poly 1 1\n3 0 0 1 0 0 1\n"), Format::Poly),
+    ] {
+        parse_domain(&text, format).unwrap();
+    }
+}
+
+/// Guards the i_float panic ("CoordinatesOutOfRange"): a coordinate above
+/// about 1e200 on the union path; the coordinate-range error comes first.
+#[test]
+fn geojson_huge_coordinates_are_a_coordinate_error_before_any_union() {
+    let text = collection(&[
+        ("{}", ROOM),
+        (r#"{"role":"obstacle"}"#, "[[[8,2],[1e250,2],[1e250,4],[8,4],[8,2]]]"),
+    ]);
+    let e = geojson_format::parse(&text).unwrap_err().to_string();
+    assert!(e.contains("feature 1, exterior ring, vertex 1") && e.contains("2^201"), "{e}");
+}
+
+/// Guards the dropped wall: a negative neighbour between two traversable
+/// faces ("cannot cross this edge") cancelled out and paths crossed it.
+#[test]
+fn mesh_walls_between_traversable_faces_are_an_error_naming_the_edge() {
+    // Two triangles of a square, both traversable, the diagonal a wall.
+    let v3 = "mesh\n3\n4 2\n0 0\n10 0\n10 10\n0 10\n1 3 1 2 3 0 0 -2\n1 3 1 3 4 -1 0 0\n";
+    let e = mesh::parse(v3).unwrap_err().to_string();
+    assert!(e.contains("vertex 3 to vertex 1") || e.contains("vertex 1 to vertex 3"), "{e}");
+    assert!(e.contains("faces 1 and 2") && e.contains("wall"), "{e}");
+    let v2 = "mesh\n2\n4 2\n0 0 0\n10 0 0\n10 10 0\n0 10 0\n3 0 1 2 -1 -1 -1\n3 0 2 3 -1 -1 -1\n";
+    let e = mesh::parse(v2).unwrap_err().to_string();
+    assert!(e.contains("faces 0 and 1"), "{e}");
+}
+
+#[test]
+fn mesh_unknown_traversable_flags_are_refused() {
+    let v3 = "mesh\n3\n3 1\n0 0\n10 0\n0 10\n2 3 1 2 3 0 0 0\n";
+    let e = mesh::parse(v3).unwrap_err().to_string();
+    assert!(e.contains("line 7") && e.contains("traversable flag 2"), "{e}");
+}
+
+#[test]
+fn readers_stop_at_the_vertex_cap() {
+    let limits = ReadLimits { max_vertices: 5 };
+    let poly = "poly 1 2\n4 0 0 10 0 10 10 0 10\n4 2 2 2 4 4 4 4 2\n";
+    assert!(matches!(
+        parse_domain_with(poly, Format::Poly, &limits),
+        Err(FormatError::TooLarge { cap: 5, .. })
+    ));
+    assert!(parse_domain_with(poly, Format::Poly, &ReadLimits { max_vertices: 8 }).is_ok());
+    let text = collection(&[("{}", ROOM), (r#"{"role":"obstacle"}"#, BLOCK)]);
+    assert!(matches!(
+        parse_domain_with(&text, Format::GeoJson, &limits),
+        Err(FormatError::TooLarge { .. })
+    ));
+}
