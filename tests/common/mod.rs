@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 /// The public benchmark data folder: `TRACKABILITY_DATA`, else
 /// `../shared/data` beside the checkout if it exists. `None` (and a visible
-/// message) when absent, so that a clone elsewhere still passes.
+/// message) when absent, so that a clone elsewhere still passes; under
+/// `CI=true` a missing folder fails the test.
 pub fn data_dir(test: &str) -> Option<PathBuf> {
     let dir = match std::env::var_os("TRACKABILITY_DATA") {
         Some(d) => PathBuf::from(d),
@@ -17,6 +18,12 @@ pub fn data_dir(test: &str) -> Option<PathBuf> {
         let msg = format!(
             "SKIPPED {test}: public map data not found at {} (set TRACKABILITY_DATA; see README)",
             dir.display()
+        );
+        // On CI the data is part of the run (../shared beside the clone):
+        // its absence is a failure, not a skip.
+        assert!(
+            std::env::var("CI").as_deref() != Ok("true"),
+            "CI=true and the public map data is missing: {msg}"
         );
         println!("{msg}");
         eprintln!("{msg}");

@@ -12,20 +12,29 @@ pub(crate) fn num(x: f64) -> String {
 pub(crate) fn parse_point(s: &str, what: &str) -> Result<Point> {
     let parts: Vec<&str> = s.split(',').collect();
     if parts.len() != 2 {
-        bail!("{what}: expected X,Y, found {s:?}");
+        bail!("{what}: expected X,Y, found {:?}", cut(s));
     }
     let x: f64 = parts[0]
         .trim()
         .parse()
-        .with_context(|| format!("{what}: x is not a number in {s:?}"))?;
+        .with_context(|| format!("{what}: x is not a number in {:?}", cut(s)))?;
     let y: f64 = parts[1]
         .trim()
         .parse()
-        .with_context(|| format!("{what}: y is not a number in {s:?}"))?;
-    if !x.is_finite() || !y.is_finite() {
-        bail!("{what}: coordinates must be finite, found {s:?}");
+        .with_context(|| format!("{what}: y is not a number in {:?}", cut(s)))?;
+    let p = Point::new(x, y);
+    if let Err(e) = trackability_geometry::predicates::validate_point(p) {
+        bail!("{what}: ({}, {}): {e}", num(x), num(y));
     }
-    Ok(Point::new(x, y))
+    Ok(p)
+}
+
+/// Text cut to 40 characters for a message.
+fn cut(s: &str) -> String {
+    match s.char_indices().nth(40) {
+        None => s.to_string(),
+        Some((i, _)) => format!("{}...", &s[..i]),
+    }
 }
 
 /// A JSON array `[x, y]`.
@@ -61,5 +70,9 @@ mod tests {
             .to_string()
             .contains("--to"));
         assert!(parse_point("nan,1", "--to").is_err());
+        // Guards the spade panic near f64::MAX: the domain's coordinate
+        // limits apply to points given on the command line too.
+        let e = parse_point("3,1e308", "--to").unwrap_err().to_string();
+        assert!(e.contains("--to") && e.contains("2^201"), "{e}");
     }
 }

@@ -106,6 +106,9 @@ mod tests {
         #[error("map.poly: {0}")]
         struct Outer(#[source] Inner);
         let e = anyhow::Error::new(Outer(Inner)).context("loading the domain");
-        assert_eq!(super::message(&e), "loading the domain: map.poly: line 3: bad number");
+        assert_eq!(
+            super::message(&e),
+            "loading the domain: map.poly: line 3: bad number"
+        );
     }
 }

@@ -188,8 +188,10 @@ impl RunFolder {
             if old.exists() {
                 let _ = std::fs::rename(&old, &self.dest);
             }
-            return Err(anyhow::Error::new(e)
-                .context(format!("{}: cannot write the run folder", self.dest.display())));
+            return Err(anyhow::Error::new(e).context(format!(
+                "{}: cannot write the run folder",
+                self.dest.display()
+            )));
         }
         self.committed = true;
         if old.exists() {
@@ -235,7 +237,10 @@ mod tests {
         let run = RunFolder::create(&dest).unwrap();
         run.write("summary.json", "{\"second\":1}").unwrap();
         drop(run);
-        assert_eq!(std::fs::read_to_string(dest.join("summary.json")).unwrap(), "{}");
+        assert_eq!(
+            std::fs::read_to_string(dest.join("summary.json")).unwrap(),
+            "{}"
+        );
         assert!(dest.join("trajectory.csv").exists());
         // A finished second run replaces every file of the first.
         let run = RunFolder::create(&dest).unwrap();

@@ -123,11 +123,11 @@ fn bad_input_exits_2_with_a_message_naming_what_and_where() {
     let cases: Vec<(Vec<String>, &str)> = vec![
         (
             vec!["--from".into(), "5,5".into(), "--to".into(), "1,1".into()],
-            "start point (5, 5) is not in free space: it is inside an obstacle",
+            "start point (5.0, 5.0) is not in free space: it is inside an obstacle",
         ),
         (
             vec!["--from".into(), "1,1".into(), "--to".into(), "50,1".into()],
-            "goal point (50, 1) is not in free space: it is outside the domain",
+            "goal point (50.0, 1.0) is not in free space: it is outside the domain",
         ),
         (
             vec!["--from".into(), "1;1".into(), "--to".into(), "2,2".into()],
@@ -189,7 +189,7 @@ fn bad_input_exits_2_with_a_message_naming_what_and_where() {
         (
             "bad.geojson",
             "{\"type\": \"Polygon\",\n \"coordinates\": [[[0,0],[1,0]]]",
-            "bad.geojson: line 2: malformed JSON",
+            "bad.geojson: line 2: column 31: malformed JSON",
         ),
         (
             "hole.geojson",
@@ -575,7 +575,7 @@ fn play_among_obstacles_with_a_domain_file() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("--tracker-start (5, 5) is not in free space"),
+        stderr(&o).contains("--tracker-start (5.0, 5.0) is not in free space"),
         "{}",
         stderr(&o)
     );

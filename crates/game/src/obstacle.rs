@@ -448,7 +448,7 @@ pub(crate) fn walk(world: &World, p: Point, goal: Point, len: f64) -> Point {
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum ObstacleViolation {
     /// A position or report outside free space.
-    #[error("step {step} (t = {t}): the {what} ({x}, {y}) is not in free space")]
+    #[error("step {step} (t = {t}): the {what} ({x:?}, {y:?}) is not in free space")]
     OutsideFreeSpace {
         /// Step index.
         step: u64,

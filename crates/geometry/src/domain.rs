@@ -106,7 +106,7 @@ pub enum DomainError {
         ring: RingId,
     },
     /// Holes whose interiors overlap (one inside another, or identical).
-    #[error("interior rings overlap in area near ({x}, {y}): {rings}")]
+    #[error("interior rings overlap in area near ({x:?}, {y:?}): {rings}")]
     HolesOverlap {
         /// The rings containing the overlap, as text.
         rings: String,
@@ -116,7 +116,7 @@ pub enum DomainError {
         y: f64,
     },
     /// Components of a multi-polygon that overlap in area.
-    #[error("polygons overlap in area near ({x}, {y}): {rings}")]
+    #[error("polygons overlap in area near ({x:?}, {y:?}): {rings}")]
     PolygonsOverlap {
         /// The rings containing the overlap, as text.
         rings: String,

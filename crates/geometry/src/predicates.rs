@@ -318,7 +318,10 @@ mod tests {
     /// engine answered "unreachable" inside a square.
     #[test]
     fn negative_zero_equals_zero_in_every_order_test() {
-        assert_eq!(lex_cmp(p(-0.0, 9.0), p(0.0, 9.0)), std::cmp::Ordering::Equal);
+        assert_eq!(
+            lex_cmp(p(-0.0, 9.0), p(0.0, 9.0)),
+            std::cmp::Ordering::Equal
+        );
         assert!(collinear_between(p(0.0, 0.0), p(0.0, 10.0), p(-0.0, 9.0)));
         assert!(collinear_between(p(-0.0, 0.0), p(0.0, 10.0), p(0.0, 10.0)));
         assert!(!collinear_beyond(p(0.0, 0.0), p(-0.0, 0.0), p(0.0, 3.0)));
@@ -332,7 +335,16 @@ mod tests {
         use std::cmp::Ordering::*;
         let c = p(0.0, 0.0);
         let r = p(1.0, 0.0);
-        let dirs = [p(1.0, 0.0), p(1.0, -1.0), p(0.0, -1.0), p(-1.0, -1e-300), p(-1.0, 0.0), p(-1.0, 1e-300), p(0.0, 1.0), p(1.0, 1e-300)];
+        let dirs = [
+            p(1.0, 0.0),
+            p(1.0, -1.0),
+            p(0.0, -1.0),
+            p(-1.0, -1e-300),
+            p(-1.0, 0.0),
+            p(-1.0, 1e-300),
+            p(0.0, 1.0),
+            p(1.0, 1e-300),
+        ];
         for i in 0..dirs.len() {
             for j in 0..dirs.len() {
                 assert_eq!(clockwise_from(c, r, dirs[i], dirs[j]), i.cmp(&j), "{i} {j}");

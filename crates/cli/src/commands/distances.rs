@@ -17,6 +17,8 @@ pub(crate) struct DistancesArgs {
     /// Domain file (.geojson, .json, .wkt, .poly, .mesh).
     #[arg(long)]
     domain: PathBuf,
+    #[command(flatten)]
+    read: super::ReadArgs,
     /// Query CSV with the header `sx,sy,tx,ty`.
     #[arg(long, conflicts_with = "scen", required_unless_present = "scen")]
     queries: Option<PathBuf>,
@@ -49,7 +51,7 @@ fn read_queries(a: &DistancesArgs) -> Result<Vec<Query>> {
 
 pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
     let queries = read_queries(&a)?;
-    let domain = load(&a.domain)?;
+    let domain = load(&a.domain, &a.read)?;
     let t0 = Instant::now();
     let e = engine(domain, a.engine);
     let build = t0.elapsed();

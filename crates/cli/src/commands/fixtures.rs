@@ -8,8 +8,8 @@
 //! with `fixtures/`, listing changed, missing and extra files.
 
 use crate::catalog;
-use crate::pictures::svg::fixture_svg;
 use crate::output::{outln, write_file};
+use crate::pictures::svg::fixture_svg;
 use crate::Outcome;
 use anyhow::{Context, Result};
 use std::collections::BTreeMap;

@@ -25,9 +25,56 @@ pub(crate) enum EngineName {
     Visibility,
 }
 
-/// Loads a domain file (format by extension).
-pub(crate) fn load(path: &Path) -> Result<Arc<Domain>> {
-    Ok(Arc::new(io::load_domain(path)?))
+/// How domain files are read: the options every command that reads one
+/// shares.
+#[derive(clap::Args, Clone, Debug)]
+pub(crate) struct ReadArgs {
+    /// GeoJSON: every polygon is an obstacle (a footprint layer without
+    /// roles), inside the bounding box of them all grown by --margin.
+    #[arg(long)]
+    obstacles_only: bool,
+    /// With --obstacles-only: how far the box reaches beyond the obstacles
+    /// (default 1 % of the box's diagonal).
+    #[arg(long, requires = "obstacles_only", allow_hyphen_values = true)]
+    margin: Option<f64>,
+    /// Most vertices a domain may have; a larger file is refused while it
+    /// is read.
+    #[arg(long, default_value_t = io::DEFAULT_MAX_VERTICES)]
+    max_vertices: usize,
+}
+
+impl ReadArgs {
+    /// The read limits these options set.
+    pub(crate) fn limits(&self) -> io::ReadLimits {
+        io::ReadLimits {
+            max_vertices: self.max_vertices,
+        }
+    }
+}
+
+/// Loads a domain file (format by extension). GeoJSON files print a
+/// one-line summary of what they held on stderr.
+pub(crate) fn load(path: &Path, read: &ReadArgs) -> Result<Arc<Domain>> {
+    let limits = read.limits();
+    let geojson = io::Format::from_path(path) == Some(io::Format::GeoJson);
+    if read.obstacles_only && !geojson {
+        anyhow::bail!(
+            "--obstacles-only reads GeoJSON files; {} is not one",
+            path.display()
+        );
+    }
+    if !geojson {
+        return Ok(Arc::new(io::load_domain_with(path, &limits)?));
+    }
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| anyhow::anyhow!("{}: cannot read: {e}", path.display()))?;
+    let options = io::geojson_format::GeoJsonOptions {
+        obstacles_only: read.obstacles_only.then_some(read.margin),
+    };
+    let (domain, summary) = io::geojson_format::read(&text, &limits, &options)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    eprintln!("{}: {summary}", path.display());
+    Ok(Arc::new(domain))
 }
 
 /// Builds the chosen engine over the domain.

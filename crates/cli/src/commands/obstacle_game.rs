@@ -4,17 +4,17 @@
 
 use super::play::read_script;
 use crate::catalog::{self, Environment, Fixture};
+use crate::format::num;
 use anyhow::{anyhow, bail, Result};
 use std::path::PathBuf;
 use std::sync::Arc;
 use trackability_game::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
-use trackability_game::{GameConfig, Sensor};
-use trackability_geometry::{Domain, Point};
+use trackability_geometry::{Domain, Point, PointLocation};
 
 /// What the game is played on.
 pub(crate) enum Ground {
-    /// A domain file.
-    File(PathBuf),
+    /// A domain file and how to read it.
+    File(PathBuf, super::ReadArgs),
     /// A built fixture and its name.
     Fixture(String, Arc<Fixture>),
 }
@@ -39,6 +39,7 @@ pub(crate) struct ObstacleSpec {
     pub time: Option<f64>,
     pub script: Option<PathBuf>,
     pub tracker_start: Option<String>,
+    pub max_steps: u64,
 }
 
 /// A game played.
@@ -71,7 +72,7 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
     use trackability_game::decoy_target::DecoyTarget;
     use trackability_game::obstacle::FleeAhead;
     let (domain, source, fixture) = match ground {
-        Ground::File(path) => (super::load(path)?, path.display().to_string(), None),
+        Ground::File(path, read) => (super::load(path, read)?, path.display().to_string(), None),
         Ground::Fixture(name, f) => (f.domain(), format!("fixture {name}"), Some(f.as_ref())),
     };
     let lambda = a
@@ -107,6 +108,32 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
             .collect();
         if pts.is_empty() {
             bail!("{}: no waypoints", path.display());
+        }
+        // A waypoint the target cannot reach would make it stand still for
+        // the rest of the game: refused, naming the waypoint.
+        for (i, p) in pts.iter().enumerate() {
+            let location = domain.try_locate(*p).map_err(|e| {
+                anyhow!(
+                    "{}: waypoint {} ({}, {}): {e}",
+                    path.display(),
+                    i + 1,
+                    num(p.x),
+                    num(p.y)
+                )
+            })?;
+            if !matches!(location, PointLocation::Free | PointLocation::Boundary) {
+                bail!(
+                    "{}: waypoint {} ({}, {}) is not in free space of {source}: it is {}",
+                    path.display(),
+                    i + 1,
+                    num(p.x),
+                    num(p.y),
+                    match location {
+                        PointLocation::Blocked => "inside an obstacle",
+                        _ => "outside the domain",
+                    }
+                );
+            }
         }
         Ok(pts)
     };
@@ -157,7 +184,11 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
     };
     for (what, p) in [(p0_what, p0), (q0_what, q0)] {
         if !domain.contains(p) {
-            bail!("{what} ({}, {}) is not in free space of {source}", p.x, p.y);
+            bail!(
+                "{what} ({}, {}) is not in free space of {source}",
+                num(p.x),
+                num(p.y)
+            );
         }
     }
     Ok(ObstacleSetup {
@@ -183,17 +214,6 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         "geodesic" => ObstacleSensor::Geodesic { lambda },
         other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
     };
-    // The same parameter checks as the plane game.
-    GameConfig {
-        sensor: Sensor::Relative { lambda },
-        sigma: a.sigma,
-        d0: setup.domain_d0,
-        horizon: setup.horizon,
-        dt: a.dt,
-        ..GameConfig::default()
-    }
-    .validate()
-    .map_err(|e| anyhow!("{e}"))?;
     let mut tracker = obstacle::tracker_by_name(&a.tracker).ok_or_else(|| {
         anyhow!(
             "--tracker {:?}: among obstacles the trackers are {}",
@@ -219,6 +239,9 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         capture_radius: 1e-9,
         max_steps: a.max_steps,
     };
+    // Every parameter checked before the first step (play_obstacles checks
+    // again; here the message needs no step number).
+    cfg.validate().map_err(|e| anyhow!("{e}"))?;
     let outcome = obstacle::play_obstacles(&world, &cfg, &mut *tracker, &mut *target, p0, q0)
         .map_err(|e| anyhow!("rule violation: {e}"))?;
     Ok(ObstacleGame {

@@ -13,6 +13,8 @@ pub(crate) struct PathArgs {
     /// Domain file (.geojson, .json, .wkt, .poly, .mesh).
     #[arg(long)]
     domain: PathBuf,
+    #[command(flatten)]
+    read: super::ReadArgs,
     /// Start point `X,Y`.
     #[arg(long, allow_hyphen_values = true)]
     from: String,
@@ -30,7 +32,7 @@ pub(crate) struct PathArgs {
 pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
     let from = parse_point(&a.from, "--from")?;
     let to = parse_point(&a.to, "--to")?;
-    let domain = load(&a.domain)?;
+    let domain = load(&a.domain, &a.read)?;
     let e = engine(domain, a.engine);
     match e.shortest_path(from, to)? {
         Some(p) => {

@@ -20,6 +20,8 @@ pub(crate) struct PlayArgs {
     /// starts at --tracker-start).
     #[arg(long, conflicts_with = "fixture")]
     domain: Option<PathBuf>,
+    #[command(flatten)]
+    read: super::ReadArgs,
     /// A generated environment by name (those `trackability fixtures`
     /// writes, built in memory): the tracker starts at its start, the
     /// target at its first junction; targets u-trap and gadget (trees),
@@ -76,6 +78,10 @@ pub(crate) struct PlayArgs {
     /// Output folder for trajectory.csv and summary.json.
     #[arg(long, default_value = "out/play")]
     out: PathBuf,
+    /// Most simulated steps, the target's forward simulations included: a
+    /// game that needs more is refused before it starts, or stopped.
+    #[arg(long, default_value_t = trackability_game::simulation::DEFAULT_MAX_STEPS)]
+    max_steps: u64,
     /// Print only the summary JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -111,11 +117,27 @@ impl PlayArgs {
     /// and its sensors have no absolute error).
     fn refuse_plane_options(&self) -> Result<()> {
         let given = [
-            ("--d0", self.d0.is_some(), "D(0) is the distance between the starts"),
-            ("--seed", self.seed.is_some(), "the obstacle game draws nothing at random"),
+            (
+                "--d0",
+                self.d0.is_some(),
+                "D(0) is the distance between the starts",
+            ),
+            (
+                "--seed",
+                self.seed.is_some(),
+                "the obstacle game draws nothing at random",
+            ),
             ("--dim", self.dim.is_some(), "the obstacle game is planar"),
-            ("--eps", self.eps.is_some(), "its sensors are relative and geodesic"),
-            ("--alpha", self.alpha.is_some(), "alpha belongs to the plane's phase target"),
+            (
+                "--eps",
+                self.eps.is_some(),
+                "its sensors are relative and geodesic",
+            ),
+            (
+                "--alpha",
+                self.alpha.is_some(),
+                "alpha belongs to the plane's phase target",
+            ),
         ];
         for (option, is_given, why) in given {
             if is_given {
@@ -145,6 +167,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         d0: a.d0(),
         horizon: a.time(),
         dt: a.dt,
+        max_steps: a.max_steps,
         ..GameConfig::default()
     };
     cfg.validate().map_err(|e| anyhow!("{e}"))?;
@@ -447,7 +470,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
     use crate::pictures::{html, svg};
     use trackability_geometry::Point;
     let ground = match (&a.domain, &a.fixture) {
-        (Some(path), _) => Ground::File(path.clone()),
+        (Some(path), _) => Ground::File(path.clone(), a.read.clone()),
         (None, Some(name)) => Ground::fixture(name)?,
         (None, None) => bail!("an obstacle game needs --domain FILE or --fixture NAME"),
     };
@@ -461,6 +484,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         time: a.time,
         script: a.script.clone(),
         tracker_start: a.tracker_start.clone(),
+        max_steps: a.max_steps,
     };
     let ObstacleGame {
         outcome: o,

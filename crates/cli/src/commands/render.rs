@@ -2,8 +2,8 @@
 //! visibility graph and the shortest paths of queries) as SVG.
 
 use super::load;
-use crate::pictures::svg::domain_svg;
 use crate::output::write_file;
+use crate::pictures::svg::domain_svg;
 use crate::Outcome;
 use anyhow::{Context, Result};
 use std::path::PathBuf;
@@ -16,6 +16,8 @@ pub(crate) struct RenderArgs {
     /// Domain file (.geojson, .json, .wkt, .poly, .mesh).
     #[arg(long)]
     domain: PathBuf,
+    #[command(flatten)]
+    read: super::ReadArgs,
     /// Queries (CSV sx,sy,tx,ty) whose shortest paths are drawn.
     #[arg(long)]
     queries: Option<PathBuf>,
@@ -31,7 +33,7 @@ pub(crate) struct RenderArgs {
 }
 
 pub(crate) fn run(a: RenderArgs) -> Result<Outcome> {
-    let domain = load(&a.domain)?;
+    let domain = load(&a.domain, &a.read)?;
     let mut paths = Vec::new();
     if let Some(q) = &a.queries {
         let text =

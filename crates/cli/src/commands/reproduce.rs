@@ -58,7 +58,15 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<Outcome> {
     } else {
         outln!(
             "{:<9} {:<16} {:<12} {:>7} {:>9} {:>14} {:>14} {:>11} {:<7} holds",
-            "id", "tracker", "target", "lambda", "sigma", "measured", "bound", "tolerance", "kind"
+            "id",
+            "tracker",
+            "target",
+            "lambda",
+            "sigma",
+            "measured",
+            "bound",
+            "tolerance",
+            "kind"
         )?;
         for r in &report.rows {
             outln!(

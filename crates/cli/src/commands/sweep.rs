@@ -32,30 +32,33 @@ pub(crate) struct SweepArgs {
     /// lambda values (default 2; on fixtures, each fixture's own).
     #[arg(long, allow_hyphen_values = true)]
     lambda: Option<String>,
-    /// eps values (absolute sensor).
-    #[arg(long, default_value = "1", allow_hyphen_values = true)]
-    eps: String,
+    /// eps values (absolute sensor; default 1; not for fixtures).
+    #[arg(long, allow_hyphen_values = true)]
+    eps: Option<String>,
     /// Tracker speeds.
     #[arg(long, default_value = "1", allow_hyphen_values = true)]
     sigma: String,
-    /// Initial distances.
-    #[arg(long, default_value = "1", allow_hyphen_values = true)]
-    d0: String,
+    /// Initial distances (default 1; not for fixtures, whose starts set D0).
+    #[arg(long, allow_hyphen_values = true)]
+    d0: Option<String>,
     /// Horizon (default 100; on fixtures, the branch target's schedule).
     #[arg(long, allow_hyphen_values = true)]
     time: Option<f64>,
     /// Time step.
     #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
     dt: f64,
-    /// Seeds.
-    #[arg(long, default_value = "0")]
-    seed: String,
-    /// Dimensions (2, 3).
-    #[arg(long, default_value = "2")]
-    dim: String,
+    /// Seeds (default 0; not for fixtures: the obstacle game draws nothing).
+    #[arg(long)]
+    seed: Option<String>,
+    /// Dimensions, 2 or 3 (default 2; not for fixtures).
+    #[arg(long)]
+    dim: Option<String>,
     /// Output folder for sweep.csv and summary.json.
     #[arg(long, default_value = "out/sweep")]
     out: PathBuf,
+    /// Most simulated steps per run, forward simulations included.
+    #[arg(long, default_value_t = trackability_game::simulation::DEFAULT_MAX_STEPS)]
+    max_steps: u64,
     /// Print only the summary JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -98,11 +101,11 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
     let targets: Vec<String> = list(&a.target, "target")?;
     let sensors: Vec<String> = list(&a.sensor, "sensor")?;
     let lambdas: Vec<f64> = list(a.lambda.as_deref().unwrap_or("2"), "lambda")?;
-    let epss: Vec<f64> = list(&a.eps, "eps")?;
+    let epss: Vec<f64> = list(a.eps.as_deref().unwrap_or("1"), "eps")?;
     let sigmas: Vec<f64> = list(&a.sigma, "sigma")?;
-    let d0s: Vec<f64> = list(&a.d0, "d0")?;
-    let seeds: Vec<u64> = list(&a.seed, "seed")?;
-    let dims: Vec<usize> = list(&a.dim, "dim")?;
+    let d0s: Vec<f64> = list(a.d0.as_deref().unwrap_or("1"), "d0")?;
+    let seeds: Vec<u64> = list(a.seed.as_deref().unwrap_or("0"), "seed")?;
+    let dims: Vec<usize> = list(a.dim.as_deref().unwrap_or("2"), "dim")?;
     for t in &trackers {
         if !tracker::TRACKERS.contains(&t.as_str()) {
             bail!(
@@ -193,12 +196,17 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
                     d0: s.d0,
                     horizon: time,
                     dt: a.dt,
+                    max_steps: a.max_steps,
                     ..GameConfig::default()
                 };
                 cfg.validate().map_err(|e| anyhow!("{e}"))?;
                 Ok(match s.dim {
-                    2 => summarize(play_one::<2>(&s.tracker, &s.target, None, s.seed, None, &cfg)?),
-                    3 => summarize(play_one::<3>(&s.tracker, &s.target, None, s.seed, None, &cfg)?),
+                    2 => summarize(play_one::<2>(
+                        &s.tracker, &s.target, None, s.seed, None, &cfg,
+                    )?),
+                    3 => summarize(play_one::<3>(
+                        &s.tracker, &s.target, None, s.seed, None, &cfg,
+                    )?),
                     d => bail!("--dim must be 2 or 3, got {d}"),
                 })
             })();
@@ -261,6 +269,16 @@ fn summarize<const D: usize>((o, _alpha): (trackability_game::Outcome<D>, Option
 /// in parallel.
 fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
     use super::obstacle_game::{self, Ground, ObstacleSpec};
+    for (option, given) in [
+        ("--d0", a.d0.is_some()),
+        ("--seed", a.seed.is_some()),
+        ("--eps", a.eps.is_some()),
+        ("--dim", a.dim.is_some()),
+    ] {
+        if given {
+            bail!("{option} does not apply to fixture sweeps (obstacle games: D0 comes from the fixture's starts, nothing is drawn at random, the game is planar with relative sensors)");
+        }
+    }
     let fixtures: Vec<String> = list(a.fixture.as_deref().unwrap_or(""), "fixture")?;
     let trackers: Vec<String> = list(&a.tracker, "tracker")?;
     let targets: Vec<String> = list(&a.target, "target")?;
@@ -294,6 +312,7 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
                                     time: a.time,
                                     script: None,
                                     tracker_start: None,
+                                    max_steps: a.max_steps,
                                 },
                             ));
                         }

@@ -52,9 +52,8 @@ pub struct Summary {
 
 impl std::fmt::Display for Summary {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let plural = |n: usize, one: &str, many: &str| {
-            format!("{n} {}", if n == 1 { one } else { many })
-        };
+        let plural =
+            |n: usize, one: &str, many: &str| format!("{n} {}", if n == 1 { one } else { many });
         write!(
             f,
             "{}, {}, {} ignored",
@@ -83,7 +82,7 @@ fn ring_points(ring: &[Vec<f64>], place: &str) -> Result<Vec<Point>, FormatError
             // coordinate (i_overlay panics on very large ones).
             crate::predicates::validate_point(p).map_err(|e| FormatError::Content {
                 place: format!("{place}, vertex {k}"),
-                message: format!("({}, {}): {e}", pos[0], pos[1]),
+                message: format!("({:?}, {:?}): {e}", pos[0], pos[1]),
             })?;
             Ok(p)
         })
@@ -124,7 +123,10 @@ fn role(f: &Feature, place: &str) -> Result<Option<String>, FormatError> {
         Some(serde_json::Value::String(r)) => Ok(Some(r.to_lowercase())),
         Some(other) => Err(FormatError::Content {
             place: place.into(),
-            message: format!("the role must be a string, found {}", super::cut(&other.to_string())),
+            message: format!(
+                "the role must be a string, found {}",
+                super::cut(&other.to_string())
+            ),
         }),
     }
 }
@@ -184,7 +186,13 @@ pub fn read(
     let all_obstacles = options.obstacles_only.is_some();
     let mut take = |f: &Feature, place: String| -> Result<(), FormatError> {
         let role = role(f, &place)?;
-        let Some(ps) = f.geometry.as_ref().map(|g| polygons(g, &place)).transpose()?.flatten() else {
+        let Some(ps) = f
+            .geometry
+            .as_ref()
+            .map(|g| polygons(g, &place))
+            .transpose()?
+            .flatten()
+        else {
             summary.ignored += 1;
             return Ok(());
         };
@@ -216,7 +224,11 @@ pub fn read(
                 place: "geometry".into(),
                 message: "expected a Polygon or MultiPolygon".into(),
             })?;
-            let target = if all_obstacles { &mut obstacles } else { &mut domain };
+            let target = if all_obstacles {
+                &mut obstacles
+            } else {
+                &mut domain
+            };
             target.extend(ps.into_iter().map(|p| ("geometry".to_string(), p)));
         }
         GeoJson::Feature(f) => take(f, "feature".into())?,
@@ -239,7 +251,10 @@ pub fn read(
                 message: "no polygon to use as an obstacle".into(),
             });
         }
-        domain = vec![("the bounding box of the obstacles".into(), grown_box(&obstacles, margin)?)];
+        domain = vec![(
+            "the bounding box of the obstacles".into(),
+            grown_box(&obstacles, margin)?,
+        )];
     }
     summary.domain_polygons = domain.len();
     summary.obstacles = obstacles.len();
@@ -256,7 +271,9 @@ pub fn read(
 /// (the message names the line and column once).
 fn json_reason(e: &serde_json::Error) -> String {
     let text = e.to_string();
-    let reason = text.rsplit_once(" at line ").map_or(text.as_str(), |(r, _)| r);
+    let reason = text
+        .rsplit_once(" at line ")
+        .map_or(text.as_str(), |(r, _)| r);
     super::cut(reason)
 }
 

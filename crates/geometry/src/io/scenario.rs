@@ -121,9 +121,13 @@ mod tests {
         assert_eq!(q[0].from, Point::new(3.0, 3.0));
         assert_eq!(q[0].to, Point::new(20.0, 20.0));
         assert_eq!(q[0].expected, Some(24.04));
-        let e = parse_scen("version 1\n0 m 50 50 3 3 20 20 1\n").unwrap_err().to_string();
+        let e = parse_scen("version 1\n0 m 50 50 3 3 20 20 1\n")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("line 2") && e.contains("found 1"), "{e}");
-        let e = parse_scen("0\tm\t5\t5\t1\t1\t2\t2\t1\textra\n").unwrap_err().to_string();
+        let e = parse_scen("0\tm\t5\t5\t1\t1\t2\t2\t1\textra\n")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("found 10"), "{e}");
         assert!(parse_scen("0\tm\t5\t5\t1\t1\t2\t2\n").is_ok());
     }

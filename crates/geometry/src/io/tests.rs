@@ -90,7 +90,10 @@ fn collection(features: &[(&str, &str)]) -> String {
             )
         })
         .collect();
-    format!(r#"{{"type":"FeatureCollection","features":[{}]}}"#, fs.join(","))
+    format!(
+        r#"{{"type":"FeatureCollection","features":[{}]}}"#,
+        fs.join(",")
+    )
 }
 
 const ROOM: &str = "[[[0,0],[10,0],[10,10],[0,10],[0,0]]]";
@@ -106,24 +109,37 @@ fn geojson_roles_match_without_regard_to_case() {
             (&format!(r#"{{"role":"{role}"}}"#), BLOCK),
         ]);
         let d = geojson_format::parse(&text).unwrap();
-        assert_eq!(d.locate(Point::new(5.0, 5.0)), PointLocation::Blocked, "{role}");
+        assert_eq!(
+            d.locate(Point::new(5.0, 5.0)),
+            PointLocation::Blocked,
+            "{role}"
+        );
     }
 }
 
 /// Guards the silent drop of polygons with a role nobody knows.
 #[test]
 fn geojson_unknown_role_on_a_polygon_is_an_error_naming_the_feature() {
-    let text = collection(&[(r#"{"role":"domain"}"#, ROOM), (r#"{"role":"building"}"#, BLOCK)]);
+    let text = collection(&[
+        (r#"{"role":"domain"}"#, ROOM),
+        (r#"{"role":"building"}"#, BLOCK),
+    ]);
     let e = geojson_format::parse(&text).unwrap_err().to_string();
     assert!(e.contains("feature 1") && e.contains("\"building\""), "{e}");
     let text = collection(&[(r#"{"role":"domain"}"#, ROOM), (r#"{"role":7}"#, BLOCK)]);
     let e = geojson_format::parse(&text).unwrap_err().to_string();
-    assert!(e.contains("feature 1") && e.contains("must be a string"), "{e}");
+    assert!(
+        e.contains("feature 1") && e.contains("must be a string"),
+        "{e}"
+    );
 }
 
 #[test]
 fn geojson_summary_counts_what_was_read() {
-    let mut text = collection(&[(r#"{"role":"domain"}"#, ROOM), (r#"{"role":"obstacle"}"#, BLOCK)]);
+    let mut text = collection(&[
+        (r#"{"role":"domain"}"#, ROOM),
+        (r#"{"role":"obstacle"}"#, BLOCK),
+    ]);
     let end = text.rfind("]}").unwrap();
     text.insert_str(
         end,
@@ -143,7 +159,10 @@ fn geojson_obstacles_only_puts_every_polygon_in_a_grown_box() {
     };
     let (d, s) = geojson_format::read(&text, &ReadLimits::default(), &opts).unwrap();
     assert_eq!((s.domain_polygons, s.obstacles), (1, 2));
-    assert_eq!(d.bounding_box(), (Point::new(3.0, 1.0), Point::new(9.0, 9.0)));
+    assert_eq!(
+        d.bounding_box(),
+        (Point::new(3.0, 1.0), Point::new(9.0, 9.0))
+    );
     assert_eq!(d.locate(Point::new(5.0, 5.0)), PointLocation::Blocked);
     assert_eq!(d.locate(Point::new(6.5, 5.0)), PointLocation::Free);
     let opts = geojson_format::GeoJsonOptions {
@@ -167,7 +186,10 @@ fn geojson_numbers_are_correctly_rounded() {
 fn a_byte_order_mark_is_skipped_in_every_format() {
     let bom = '\u{feff}';
     for (text, format) in [
-        (format!("{bom}{}", collection(&[("{}", ROOM)])), Format::GeoJson),
+        (
+            format!("{bom}{}", collection(&[("{}", ROOM)])),
+            Format::GeoJson,
+        ),
         (format!("{bom}POLYGON ((0 0, 1 0, 0 1, 0 0))"), Format::Wkt),
         (format!("{bom}poly 1 1\n3 0 0 1 0 0 1\n"), Format::Poly),
     ] {
@@ -181,10 +203,16 @@ fn a_byte_order_mark_is_skipped_in_every_format() {
 fn geojson_huge_coordinates_are_a_coordinate_error_before_any_union() {
     let text = collection(&[
         ("{}", ROOM),
-        (r#"{"role":"obstacle"}"#, "[[[8,2],[1e250,2],[1e250,4],[8,4],[8,2]]]"),
+        (
+            r#"{"role":"obstacle"}"#,
+            "[[[8,2],[1e250,2],[1e250,4],[8,4],[8,2]]]",
+        ),
     ]);
     let e = geojson_format::parse(&text).unwrap_err().to_string();
-    assert!(e.contains("feature 1, exterior ring, vertex 1") && e.contains("2^201"), "{e}");
+    assert!(
+        e.contains("feature 1, exterior ring, vertex 1") && e.contains("2^201"),
+        "{e}"
+    );
 }
 
 /// Guards the dropped wall: a negative neighbour between two traversable
@@ -194,7 +222,10 @@ fn mesh_walls_between_traversable_faces_are_an_error_naming_the_edge() {
     // Two triangles of a square, both traversable, the diagonal a wall.
     let v3 = "mesh\n3\n4 2\n0 0\n10 0\n10 10\n0 10\n1 3 1 2 3 0 0 -2\n1 3 1 3 4 -1 0 0\n";
     let e = mesh::parse(v3).unwrap_err().to_string();
-    assert!(e.contains("vertex 3 to vertex 1") || e.contains("vertex 1 to vertex 3"), "{e}");
+    assert!(
+        e.contains("vertex 3 to vertex 1") || e.contains("vertex 1 to vertex 3"),
+        "{e}"
+    );
     assert!(e.contains("faces 1 and 2") && e.contains("wall"), "{e}");
     let v2 = "mesh\n2\n4 2\n0 0 0\n10 0 0\n10 10 0\n0 10 0\n3 0 1 2 -1 -1 -1\n3 0 2 3 -1 -1 -1\n";
     let e = mesh::parse(v2).unwrap_err().to_string();
@@ -205,7 +236,10 @@ fn mesh_walls_between_traversable_faces_are_an_error_naming_the_edge() {
 fn mesh_unknown_traversable_flags_are_refused() {
     let v3 = "mesh\n3\n3 1\n0 0\n10 0\n0 10\n2 3 1 2 3 0 0 0\n";
     let e = mesh::parse(v3).unwrap_err().to_string();
-    assert!(e.contains("line 7") && e.contains("traversable flag 2"), "{e}");
+    assert!(
+        e.contains("line 7") && e.contains("traversable flag 2"),
+        "{e}"
+    );
 }
 
 #[test]

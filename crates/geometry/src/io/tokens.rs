@@ -42,12 +42,12 @@ impl<'a> Tokens<'a> {
         let (line, t) = self.next(what)?;
         let v: f64 = t.parse().map_err(|_| FormatError::Syntax {
             line,
-            message: format!("expected {what}, found {t:?}"),
+            message: format!("expected {what}, found {:?}", super::cut(t)),
         })?;
         if !v.is_finite() {
             return Err(FormatError::Syntax {
                 line,
-                message: format!("{what} is not finite: {t:?}"),
+                message: format!("{what} is not finite: {:?}", super::cut(t)),
             });
         }
         Ok(v)
@@ -57,7 +57,7 @@ impl<'a> Tokens<'a> {
         let (line, t) = self.next(what)?;
         t.parse().map_err(|_| FormatError::Syntax {
             line,
-            message: format!("expected {what} (an integer), found {t:?}"),
+            message: format!("expected {what} (an integer), found {:?}", super::cut(t)),
         })
     }
 
@@ -78,7 +78,7 @@ impl<'a> Tokens<'a> {
         if t != word {
             return Err(FormatError::Syntax {
                 line,
-                message: format!("expected {word:?}, found {t:?}"),
+                message: format!("expected {word:?}, found {:?}", super::cut(t)),
             });
         }
         Ok(())

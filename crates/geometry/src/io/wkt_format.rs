@@ -28,9 +28,10 @@ impl<'a> Cursor<'a> {
     fn place(&self, at: usize) -> (usize, usize) {
         let before = &self.text[..at];
         let line = before.matches('\n').count() + 1;
-        let column = before.rfind('\n').map_or(before.chars().count(), |i| {
-            before[i + 1..].chars().count()
-        }) + 1;
+        let column = before
+            .rfind('\n')
+            .map_or(before.chars().count(), |i| before[i + 1..].chars().count())
+            + 1;
         (line, column)
     }
 
@@ -90,7 +91,10 @@ impl<'a> Cursor<'a> {
         let (at, tok) = self.next();
         match tok.parse::<f64>() {
             Ok(v) if v.is_finite() => Ok(v),
-            _ => Err(self.error(at, format!("expected a finite number, found {}", shown(tok)))),
+            _ => Err(self.error(
+                at,
+                format!("expected a finite number, found {}", shown(tok)),
+            )),
         }
     }
 }
@@ -105,7 +109,12 @@ fn shown(tok: &str) -> String {
 }
 
 /// Reads `( x y [z [m]], ... )`.
-fn ring(c: &mut Cursor<'_>, dims: usize, limits: &ReadLimits, count: &mut usize) -> Result<Vec<Point>, FormatError> {
+fn ring(
+    c: &mut Cursor<'_>,
+    dims: usize,
+    limits: &ReadLimits,
+    count: &mut usize,
+) -> Result<Vec<Point>, FormatError> {
     c.expect("(")?;
     let mut pts = Vec::new();
     loop {
@@ -124,7 +133,10 @@ fn ring(c: &mut Cursor<'_>, dims: usize, limits: &ReadLimits, count: &mut usize)
             _ => {
                 return Err(c.error(
                     at,
-                    format!("expected \",\" or \")\" after a coordinate of {dims} ordinates, found {}", shown(tok)),
+                    format!(
+                        "expected \",\" or \")\" after a coordinate of {dims} ordinates, found {}",
+                        shown(tok)
+                    ),
                 ))
             }
         }
@@ -133,7 +145,12 @@ fn ring(c: &mut Cursor<'_>, dims: usize, limits: &ReadLimits, count: &mut usize)
 }
 
 /// Reads `( ring, ring, ... )`.
-fn polygon(c: &mut Cursor<'_>, dims: usize, limits: &ReadLimits, count: &mut usize) -> Result<PolygonWithHoles, FormatError> {
+fn polygon(
+    c: &mut Cursor<'_>,
+    dims: usize,
+    limits: &ReadLimits,
+    count: &mut usize,
+) -> Result<PolygonWithHoles, FormatError> {
     c.expect("(")?;
     let outer = ring(c, dims, limits, count)?;
     let mut holes = Vec::new();
@@ -169,7 +186,10 @@ pub(crate) fn read(text: &str, limits: &ReadLimits) -> Result<Vec<PolygonWithHol
         c.expect("=")?;
         let (at, srid) = c.next();
         if srid.parse::<i64>().is_err() {
-            return Err(c.error(at, format!("expected an SRID number, found {}", shown(srid))));
+            return Err(c.error(
+                at,
+                format!("expected an SRID number, found {}", shown(srid)),
+            ));
         }
         c.expect(";")?;
     } else if word.is_empty() {
@@ -188,8 +208,7 @@ pub(crate) fn read(text: &str, limits: &ReadLimits) -> Result<Vec<PolygonWithHol
             vec![polygon(&mut c, dims, limits, &mut count)?]
         }
         "MULTIPOLYGON" | "MULTIPOLYGONZ" | "MULTIPOLYGONM" | "MULTIPOLYGONZM" => {
-            let dims =
-                dims_of(&kind["MULTIPOLYGON".len()..]).unwrap_or_else(|| dimensions(&mut c));
+            let dims = dims_of(&kind["MULTIPOLYGON".len()..]).unwrap_or_else(|| dimensions(&mut c));
             let (at, word) = c.peek();
             if word.eq_ignore_ascii_case("EMPTY") {
                 return Err(c.error(at, "MULTIPOLYGON EMPTY has no area"));
@@ -292,7 +311,10 @@ mod tests {
     #[test]
     fn trailing_text_is_an_error_with_its_position() {
         let e = err("POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0)) garbage");
-        assert!(e.contains("line 1: column 37") && e.contains("\"garbage\""), "{e}");
+        assert!(
+            e.contains("line 1: column 37") && e.contains("\"garbage\""),
+            "{e}"
+        );
         let e = err("POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0))), (1 1, 1 2, 2 2, 2 1, 1 1))");
         assert!(e.contains("unexpected text after the geometry"), "{e}");
         let e = err("POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0))\nPOLYGON ((5 5, 6 5, 6 6, 5 5))");

@@ -118,7 +118,7 @@ impl fmt::Display for Endpoint {
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum QueryError {
     /// An endpoint lies outside closed free space.
-    #[error("{endpoint} point ({}, {}) is not in free space: it is {}", point.x, point.y, describe(*location))]
+    #[error("{endpoint} point ({:?}, {:?}) is not in free space: it is {}", point.x, point.y, describe(*location))]
     NotInFreeSpace {
         /// Which endpoint.
         endpoint: Endpoint,
@@ -130,7 +130,7 @@ pub enum QueryError {
     /// An endpoint has a coordinate the exact predicates cannot handle
     /// (non-finite, beyond 2^201, or non-zero below 2^-142: the same limits
     /// as a domain's vertices).
-    #[error("{endpoint} point ({}, {}): {reason}", point.x, point.y)]
+    #[error("{endpoint} point ({:?}, {:?}): {reason}", point.x, point.y)]
     BadCoordinate {
         /// Which endpoint.
         endpoint: Endpoint,
@@ -196,14 +196,15 @@ pub(crate) fn anchor_endpoint(
         reason,
     })?;
     let p = crate::predicates::normalize_point(p);
-    let anchor = domain
-        .triangulation()
-        .anchor(p)
-        .map_err(|location| QueryError::NotInFreeSpace {
-            endpoint,
-            point: p,
-            location,
-        })?;
+    let anchor =
+        domain
+            .triangulation()
+            .anchor(p)
+            .map_err(|location| QueryError::NotInFreeSpace {
+                endpoint,
+                point: p,
+                location,
+            })?;
     Ok((p, anchor))
 }
 

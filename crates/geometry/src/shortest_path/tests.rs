@@ -175,7 +175,10 @@ fn unreachable_and_outside() {
             e.domain().try_locate(p(1e-300, 0.5)),
             Err(CoordinateError::TooSmall)
         );
-        assert_eq!(e.domain().sight(p(0.5, 0.5), p(-1e308, 0.5)), Sight::Blocked);
+        assert_eq!(
+            e.domain().sight(p(0.5, 0.5), p(-1e308, 0.5)),
+            Sight::Blocked
+        );
     }
     let (_, m, _) =
         engines(Domain::new(rect(0.0, 0.0, 4.0, 4.0), vec![rect(1.0, 1.0, 2.0, 2.0)]).unwrap());
@@ -260,7 +263,10 @@ fn negative_zero_endpoint_is_the_same_point_as_zero() {
         let expected = (b - a).norm();
         assert_eq!(both(&m, &v, a, b), Some(expected), "{a:?} -> {b:?}");
         let path = v.shortest_path(a, b).unwrap().unwrap();
-        assert!(path.points.iter().all(|q| !q.x.is_sign_negative() || q.x != 0.0));
+        assert!(path
+            .points
+            .iter()
+            .all(|q| !q.x.is_sign_negative() || q.x != 0.0));
         assert_eq!(v.distances_from(a, &[b]).unwrap(), vec![Some(expected)]);
         assert_eq!(m.distances_from(a, &[b]).unwrap(), vec![Some(expected)]);
     }

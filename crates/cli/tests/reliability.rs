@@ -1,0 +1,619 @@
+//! Regression tests of the reliability issue: every input here once gave a
+//! wrong answer with exit 0, a panic, a hang or a lost file. Each test is
+//! named after what it guards.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::time::{Duration, Instant};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_trackability"))
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
+    let p = dir.join(name);
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+const SQUARE_WITH_HOLE: &str = "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 4 6, 6 6, 6 4, 4 4))";
+
+fn s(p: &Path) -> &str {
+    p.to_str().unwrap()
+}
+
+/// Exit 2 and a message containing every one of `needles`, no panic.
+fn assert_bad_input(o: &Output, needles: &[&str]) {
+    let e = stderr(o);
+    assert_eq!(o.status.code(), Some(2), "stderr: {e}");
+    assert!(!e.contains("panicked"), "{e}");
+    for n in needles {
+        assert!(e.contains(n), "missing {n:?} in: {e}");
+    }
+}
+
+#[test]
+fn endpoint_near_f64_max_is_bad_input_not_a_spade_panic() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "1,1",
+        "--to",
+        "3,1e308",
+    ]);
+    assert_bad_input(&o, &["--to", "2^201"]);
+    // One bad row does not kill the file: it is `outside`.
+    let q = write(dir.path(), "q.csv", "sx,sy,tx,ty\n1,1,3,1e308\n1,1,9,1\n");
+    let o = run(&["distances", "--domain", s(&f), "--queries", s(&q)]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let rows: Vec<String> = stdout(&o).lines().map(String::from).collect();
+    assert!(rows[1].ends_with(",,outside"), "{rows:?}");
+    assert!(rows[2].ends_with(",ok"), "{rows:?}");
+    // The obstacle game's start.
+    let o = run(&[
+        "play",
+        "--domain",
+        s(&f),
+        "--tracker",
+        "greedy",
+        "--target",
+        "flee",
+        "--sensor",
+        "relative",
+        "--tracker-start",
+        "1e308,1",
+        "--script",
+        s(&q),
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_bad_input(&o, &["--tracker-start"]);
+}
+
+#[test]
+fn distances_status_blocked_is_told_apart_from_outside() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let q = write(dir.path(), "q.csv", "sx,sy,tx,ty\n5,5,1,1\n-3,1,1,1\n");
+    let o = run(&["distances", "--domain", s(&f), "--queries", s(&q)]);
+    assert_eq!(
+        stdout(&o),
+        "sx,sy,tx,ty,length,status\n5.0,5.0,1.0,1.0,,blocked\n-3.0,1.0,1.0,1.0,,outside\n"
+    );
+}
+
+/// `path` and `play --json` panicked when stdout failed.
+#[test]
+fn a_full_stdout_is_exit_2_with_a_message() {
+    let Ok(full) = std::fs::OpenOptions::new().write(true).open("/dev/full") else {
+        eprintln!("SKIPPED a_full_stdout_is_exit_2_with_a_message: no /dev/full here");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let o = bin()
+        .args([
+            "path",
+            "--domain",
+            s(&f),
+            "--from",
+            "1,5",
+            "--to",
+            "9,5",
+            "--json",
+        ])
+        .stdout(Stdio::from(full.try_clone().unwrap()))
+        .output()
+        .unwrap();
+    assert_bad_input(&o, &["cannot write to standard output"]);
+    let out = dir.path().join("game");
+    let o = bin()
+        .args([
+            "play",
+            "--tracker",
+            "greedy",
+            "--target",
+            "tangent",
+            "--sensor",
+            "relative",
+            "--time",
+            "1",
+            "--out",
+            s(&out),
+            "--json",
+        ])
+        .stdout(Stdio::from(full))
+        .output()
+        .unwrap();
+    assert_bad_input(&o, &["cannot write to standard output"]);
+}
+
+/// A closed pipe (`trackability ... | head -0`) ends quietly, no panic.
+#[test]
+fn a_closed_pipe_ends_quietly() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let mut q = String::from("sx,sy,tx,ty\n");
+    for _ in 0..20_000 {
+        q.push_str("1,5,9,5\n");
+    }
+    let q = write(dir.path(), "q.csv", &q);
+    let mut child = bin()
+        .args(["distances", "--domain", s(&f), "--queries", s(&q)])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take());
+    let o = child.wait_with_output().unwrap();
+    let e = stderr(&o);
+    assert!(!e.contains("panicked"), "{e}");
+    assert_ne!(o.status.code(), Some(101), "{e}");
+}
+
+/// `--script` waypoints inside an obstacle made the target stand still
+/// with exit 0.
+#[test]
+fn a_script_waypoint_inside_an_obstacle_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let w = write(dir.path(), "w.csv", "x,y\n1,1\n5,5\n9,9\n");
+    let o = run(&[
+        "play",
+        "--domain",
+        s(&f),
+        "--tracker",
+        "greedy",
+        "--target",
+        "scripted",
+        "--script",
+        s(&w),
+        "--tracker-start",
+        "1,9",
+        "--sensor",
+        "geodesic",
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_bad_input(&o, &["waypoint 2 (5.0, 5.0)", "inside an obstacle"]);
+}
+
+/// `play --domain ... --dim 3` (and --d0, --seed, --eps) were silently
+/// ignored by the obstacle game; sweep ignored them for fixtures.
+#[test]
+fn plane_only_options_are_refused_by_obstacle_games() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let w = write(dir.path(), "w.csv", "x,y\n9,9\n");
+    for (option, value) in [
+        ("--dim", "3"),
+        ("--d0", "2"),
+        ("--seed", "7"),
+        ("--eps", "1"),
+    ] {
+        let o = run(&[
+            "play",
+            "--domain",
+            s(&f),
+            "--tracker",
+            "greedy",
+            "--target",
+            "scripted",
+            "--script",
+            s(&w),
+            "--tracker-start",
+            "1,9",
+            "--sensor",
+            "geodesic",
+            option,
+            value,
+            "--out",
+            s(&dir.path().join("o")),
+        ]);
+        assert_bad_input(&o, &[option, "does not apply"]);
+        let o = run(&[
+            "sweep",
+            "--fixture",
+            "u-trap-lambda2",
+            "--target",
+            "u-trap",
+            option,
+            value,
+            "--out",
+            s(&dir.path().join("sw")),
+        ]);
+        assert_bad_input(&o, &[option, "does not apply"]);
+    }
+}
+
+/// The phase target forward-simulated ceil(2 d/dt) steps whatever the
+/// horizon: `--d0 1e308 --time 0.02` never ended.
+#[test]
+fn forward_simulation_never_plans_past_the_horizon() {
+    let dir = tempfile::tempdir().unwrap();
+    let t0 = Instant::now();
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "phase",
+        "--sensor",
+        "relative",
+        "--d0",
+        "1e12",
+        "--time",
+        "0.02",
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(t0.elapsed() < Duration::from_secs(20));
+    // At 1e308 positions overflow: a typed rule violation, not a hang.
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "phase",
+        "--sensor",
+        "relative",
+        "--d0",
+        "1e308",
+        "--time",
+        "0.02",
+        "--out",
+        s(&dir.path().join("o2")),
+    ]);
+    assert!(matches!(o.status.code(), Some(0 | 2)), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("panicked"));
+}
+
+#[test]
+fn the_step_cap_refuses_a_run_before_it_starts() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "relative",
+        "--time",
+        "1e9",
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_bad_input(&o, &["--max-steps", "100000000"]);
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "relative",
+        "--time",
+        "10",
+        "--max-steps",
+        "500",
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_bad_input(&o, &["--max-steps", "1000 steps"]);
+    // Forward simulations count: 900 game steps fit in 1000, but the phase
+    // target's plans do not.
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "phase",
+        "--sensor",
+        "relative",
+        "--time",
+        "9",
+        "--max-steps",
+        "1000",
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_bad_input(&o, &["--max-steps", "forward simulations"]);
+    let o = run(&[
+        "play",
+        "--fixture",
+        "u-trap-lambda2",
+        "--tracker",
+        "greedy",
+        "--target",
+        "u-trap",
+        "--sensor",
+        "geodesic",
+        "--max-steps",
+        "100",
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_bad_input(&o, &["--max-steps"]);
+}
+
+#[test]
+fn the_vertex_cap_refuses_a_large_domain_while_reading() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "1,5",
+        "--to",
+        "9,5",
+        "--max-vertices",
+        "6",
+    ]);
+    assert_bad_input(&o, &["--max-vertices", "more than 6 vertices"]);
+}
+
+/// `dt = 0` saturated the step count; the command line refused it, the
+/// library did not.
+#[test]
+fn dt_zero_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "relative",
+        "--dt",
+        "0",
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_bad_input(&o, &["dt must be"]);
+}
+
+/// One bad run (`--d0 1,2,1e308`) lost every other run of the sweep.
+#[test]
+fn a_failed_sweep_run_keeps_its_row_and_the_others() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sw");
+    let o = run(&[
+        "sweep",
+        "--target",
+        "tangent",
+        "--d0",
+        "1,-2,3",
+        "--time",
+        "2",
+        "--out",
+        s(&out),
+    ]);
+    assert_bad_input(
+        &o,
+        &["1 of 3 runs failed", "run 1 (", "d0 -2.0", "d0 must be"],
+    );
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let lines: Vec<&str> = csv.lines().collect();
+    assert_eq!(lines.len(), 4, "{csv}");
+    assert!(lines[0].ends_with(",error"));
+    assert!(
+        lines[1].contains(",ok,") && lines[3].contains(",ok,"),
+        "{csv}"
+    );
+    assert!(
+        lines[2].contains(",error,") && lines[2].contains("d0 must be"),
+        "{csv}"
+    );
+    let cols = lines[0].split(',').count();
+    assert!(lines.iter().all(|l| l.split(',').count() >= cols), "{csv}");
+    // Fixtures: u-trap on the decoy comb fails, the trap runs are kept.
+    let out = dir.path().join("sw2");
+    let o = run(&[
+        "sweep",
+        "--fixture",
+        "u-trap-lambda2,decoy-comb-lambda4",
+        "--target",
+        "u-trap",
+        "--out",
+        s(&out),
+    ]);
+    assert_bad_input(&o, &["1 of 2 runs failed", "decoy-comb-lambda4"]);
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    assert_eq!(
+        csv.lines().filter(|l| l.contains(",error,")).count(),
+        1,
+        "{csv}"
+    );
+    assert_eq!(
+        csv.lines().filter(|l| l.contains(",ok,")).count(),
+        1,
+        "{csv}"
+    );
+}
+
+/// A run folder is written whole or not at all: a failing run leaves the
+/// previous run's files, and a folder that is not a run is never replaced.
+#[test]
+fn a_run_folder_never_mixes_two_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("game");
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "relative",
+        "--time",
+        "1",
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let before = std::fs::read(out.join("trajectory.csv")).unwrap();
+    // A second run that fails (a rule violation cannot happen here; a bad
+    // script file stops it before anything is written).
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "scripted",
+        "--script",
+        s(&dir.path().join("missing.csv")),
+        "--sensor",
+        "relative",
+        "--out",
+        s(&out),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert_eq!(std::fs::read(out.join("trajectory.csv")).unwrap(), before);
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        vec!["game".to_string()],
+        "no staging folder left behind"
+    );
+    let mine = dir.path().join("thesis");
+    std::fs::create_dir(&mine).unwrap();
+    std::fs::write(mine.join("chapter1.tex"), "x").unwrap();
+    let o = run(&[
+        "play",
+        "--tracker",
+        "greedy",
+        "--target",
+        "tangent",
+        "--sensor",
+        "relative",
+        "--time",
+        "1",
+        "--out",
+        s(&mine),
+    ]);
+    assert_bad_input(&o, &["not a run folder"]);
+    assert!(mine.join("chapter1.tex").exists());
+}
+
+/// Domain-file errors printed their text two or three times and echoed
+/// whole tokens.
+#[test]
+fn a_file_error_is_one_message_with_a_short_excerpt() {
+    let dir = tempfile::tempdir().unwrap();
+    let long = "7".repeat(100_000);
+    let f = write(
+        dir.path(),
+        "d.poly",
+        &format!("poly 1 1\n3 0 0 1 0 0 x{long}\n"),
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "0.1,0.1",
+        "--to",
+        "0.2,0.2",
+    ]);
+    assert_bad_input(&o, &["d.poly", "line 2"]);
+    let e = stderr(&o);
+    assert!(e.len() < 400, "{} characters: {e}", e.len());
+    assert_eq!(e.matches("line 2").count(), 1, "{e}");
+    let f = write(
+        dir.path(),
+        "d.wkt",
+        "POLYGON ((0 0, 4 0, 4 4, 0 0)) POLYGON",
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "1,0.5",
+        "--to",
+        "3,0.5",
+    ]);
+    assert_bad_input(&o, &["d.wkt", "column 32"]);
+    assert_eq!(stderr(&o).matches("column 32").count(), 1, "{}", stderr(&o));
+}
+
+/// Numbers in messages in the shortest form, not 300-digit expansions.
+#[test]
+fn numbers_in_messages_are_short() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let o = run(&["path", "--domain", s(&f), "--from", "1e60,1", "--to", "9,5"]);
+    assert_bad_input(&o, &["1e60"]);
+    assert!(stderr(&o).len() < 200, "{}", stderr(&o));
+}
+
+#[test]
+fn geojson_loads_print_a_one_line_summary() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(
+        dir.path(),
+        "d.geojson",
+        r#"{"type":"FeatureCollection","features":[
+        {"type":"Feature","properties":{"role":"Domain"},"geometry":{"type":"Polygon","coordinates":[[[0,0],[10,0],[10,10],[0,10],[0,0]]]}},
+        {"type":"Feature","properties":{"role":"OBSTACLE"},"geometry":{"type":"Polygon","coordinates":[[[4,0],[6,0],[6,8],[4,8],[4,0]]]}}]}"#,
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "1,1",
+        "--to",
+        "9,1",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("1 domain polygon, 1 obstacle, 0 ignored"),
+        "{}",
+        stderr(&o)
+    );
+    let doc: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert!(
+        doc["length"].as_f64().unwrap() > 17.0,
+        "around the wall, not through it: {doc}"
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "1,1",
+        "--to",
+        "9,1",
+        "--obstacles-only",
+        "--margin",
+        "1",
+    ]);
+    // Both polygons are obstacles now: the room covers the start.
+    assert_bad_input(&o, &["1 domain polygon, 2 obstacles", "inside an obstacle"]);
+}
