@@ -2,6 +2,8 @@
 //! the Iron Harvest answer key reproduced by both engines, and seeded
 //! queries on every `.poly` map with the engines agreeing. Skips visibly
 //! when the data is absent.
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
 
 mod common;
 

@@ -89,6 +89,9 @@ pub(crate) fn build(name: &str) -> Result<Fixture> {
     Ok(Fixture { env })
 }
 
+/// A polyline to draw and its CSS class.
+pub(crate) type ClassedPath = (Vec<Point>, &'static str);
+
 impl Fixture {
     /// The domain.
     pub(crate) fn domain(&self) -> Arc<Domain> {
@@ -221,7 +224,7 @@ impl Fixture {
     }
 
     /// The paths to draw (with a class each) and the points to mark.
-    pub(crate) fn drawing(&self) -> (Vec<(Vec<Point>, &'static str)>, Vec<(Point, String)>) {
+    pub(crate) fn drawing(&self) -> (Vec<ClassedPath>, Vec<(Point, String)>) {
         let mut paths = Vec::new();
         let mut points = Vec::new();
         if let Some(tree) = self.tree() {

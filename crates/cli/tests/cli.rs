@@ -1,5 +1,7 @@
 //! The command-line contract: outputs, JSON keys, exit codes 0/1/2 and the
 //! messages for bad input.
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};

@@ -1,6 +1,8 @@
 //! Every picture written parses as XML (SVG) and holds the expected
 //! elements; the HTML replay is driven in headless Chromium (skipped with a
 //! visible message where no browser is installed, except under CI=true).
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
 
 use std::path::Path;
 use std::process::Command;

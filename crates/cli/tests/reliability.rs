@@ -1,6 +1,8 @@
 //! Regression tests of the reliability issue: every input here once gave a
 //! wrong answer with exit 0, a panic, a hang or a lost file. Each test is
 //! named after what it guards.
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};

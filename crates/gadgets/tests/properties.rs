@@ -1,6 +1,8 @@
 //! Properties of the gadget builders over random parameters: every build
 //! that succeeds is certified (the Lemma's properties measured), lengths are
 //! tuned, the U-trap stays narrow, and the geometry scales with d.
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
 
 use proptest::prelude::*;
 use trackability_gadgets::phase::{max_delta, JUNCTION_SLACK};

@@ -1,6 +1,8 @@
 //! The obstacle lower bounds played on the gadgets: the branch adversary
 //! forward-simulates the tracker exactly, every report keeps its bound, and
 //! the distance grows as the lemmas say.
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
 
 use std::sync::Arc;
 use trackability_gadgets::{End, GadgetTree, UTrap};

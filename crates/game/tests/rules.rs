@@ -1,6 +1,8 @@
 //! The simulator's rule checks, the adversary's branch choice against a
 //! tracker defined only here, determinism, and the paper's results in their
 //! quick form (every row of `reproduce --quick` holds).
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
 
 use trackability_game::reproduce::{reproduce, run_game, Scale};
 use trackability_game::sensor::ReportPolicy;
@@ -213,7 +215,7 @@ fn every_row_of_the_quick_reproduce_holds() {
     let report = reproduce(Scale::quick(), |_| {}).unwrap();
     let ids: Vec<&str> = report.rows.iter().map(|r| r.id).collect();
     for id in trackability_game::reproduce::ROW_IDS {
-        assert!(ids.contains(&id), "row {id} missing");
+        assert!(ids.contains(id), "row {id} missing");
     }
     let failing: Vec<String> = report
         .rows

@@ -2,6 +2,8 @@
 //! agree, paths lie in free space, lengths are metric, a visible pair's
 //! length is the straight-line distance, and the visibility graph connects
 //! every pair that the brute-force oracle finds.
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
 
 use petgraph::algo::dijkstra;
 use proptest::prelude::*;

@@ -419,7 +419,7 @@ fn write_pictures<const D: usize>(
     if let Sensor::Relative { lambda } = cfg.sensor {
         let up = bounds::greedy_rate(lambda);
         series.push(plots::Series {
-            label: format!("D0 + t (1 - sqrt(1 - 1/lambda^2)): GreedyTrack's upper bound"),
+            label: "D0 + t (1 - sqrt(1 - 1/lambda^2)): GreedyTrack's upper bound".into(),
             points: vec![(0.0, cfg.d0), (t_end, cfg.d0 + up * t_end)],
             color: plotters::style::RGBColor(208, 2, 27),
             markers: false,

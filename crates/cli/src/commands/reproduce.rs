@@ -179,7 +179,9 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         },
     ];
     let mut series = series;
-    let obstacle_lines: [(&str, &str, &str, &str, fn(f64) -> f64, RGBColor); 2] = [
+    // (row, tracker, target, label, bound, colour)
+    type Line<'a> = (&'a str, &'a str, &'a str, &'a str, fn(f64) -> f64, RGBColor);
+    let obstacle_lines: [Line; 2] = [
         (
             "T6",
             "modified-greedy",

@@ -233,7 +233,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
             Err(e) => {
                 let message = crate::message(&e);
                 let _ = writeln!(csv, "{params},error,,,,,,,{}", csv_field(&message));
-                failed.push(format!("{}: {message}", describe(&csv_header, &params)));
+                failed.push(format!("{}: {message}", describe(csv_header, &params)));
             }
         }
     }
