@@ -346,10 +346,24 @@ fn build(
         _ => {}
     }
     // Overlapping obstacles: union them and subtract from the domain.
+    // Every ring oriented before the boolean operations (exterior rings
+    // counterclockwise, interior rings clockwise, decided exactly): their
+    // fill rule follows the winding, so rings of mixed orientation would
+    // cancel (overlapping obstacles becoming free, an annulus's hole
+    // filling).
     let to_geo = |p: &PolygonWithHoles| {
-        let ring =
-            |r: &[Point]| geo::LineString::from(r.iter().map(|q| (q.x, q.y)).collect::<Vec<_>>());
-        geo::Polygon::new(ring(&p.outer), p.holes.iter().map(|h| ring(h)).collect())
+        let ring = |r: &[Point], ccw: bool| {
+            let mut pts: Vec<(f64, f64)> = r.iter().map(|q| (q.x, q.y)).collect();
+            let clean = ring_without_repeats(r);
+            if clean.len() >= 3 && crate::domain::ring_is_ccw(&clean) != ccw {
+                pts.reverse();
+            }
+            geo::LineString::from(pts)
+        };
+        geo::Polygon::new(
+            ring(&p.outer, true),
+            p.holes.iter().map(|h| ring(h, false)).collect(),
+        )
     };
     use geo::BooleanOps;
     let dom = geo::MultiPolygon::new(domain.iter().map(|(_, p)| to_geo(p)).collect());
@@ -375,6 +389,17 @@ fn build(
         place: "domain minus the union of obstacles".into(),
         message: format!("invalid domain: {e}"),
     })
+}
+
+/// A ring without repeated consecutive vertices or a repeated closing one
+/// (what the exact orientation test expects).
+fn ring_without_repeats(r: &[Point]) -> Vec<Point> {
+    let mut v = r.to_vec();
+    v.dedup();
+    while v.len() > 1 && v.first() == v.last() {
+        v.pop();
+    }
+    v
 }
 
 fn ring_json(r: &[Point]) -> serde_json::Value {

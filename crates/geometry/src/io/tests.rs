@@ -257,3 +257,39 @@ fn readers_stop_at_the_vertex_cap() {
         Err(FormatError::TooLarge { .. })
     ));
 }
+
+/// Guards the cancelling union: geo's fill rule follows the first ring's
+/// winding, so overlapping obstacle squares of opposite orientation became
+/// free space, and an annulus-shaped obstacle's hole filled.
+#[test]
+fn geojson_union_orients_rings_before_boolean_operations() {
+    let ccw = "[[[2,2],[6,2],[6,6],[2,6],[2,2]]]";
+    let cw = "[[[4,4],[4,8],[8,8],[8,4],[4,4]]]";
+    let text = collection(&[
+        ("{}", ROOM),
+        (r#"{"role":"obstacle"}"#, ccw),
+        (r#"{"role":"obstacle"}"#, cw),
+    ]);
+    let d = geojson_format::parse(&text).unwrap();
+    for p in [
+        Point::new(3.0, 3.0),
+        Point::new(5.0, 5.0),
+        Point::new(7.0, 7.0),
+    ] {
+        assert_eq!(d.locate(p), PointLocation::Blocked, "{p:?}");
+    }
+    assert_eq!(d.locate(Point::new(3.0, 7.0)), PointLocation::Free);
+    // An annulus (clockwise exterior, counterclockwise hole) overlapping a
+    // second obstacle: its hole stays free.
+    let annulus = "[[[1,1],[1,9],[9,9],[9,1],[1,1]],[[3,3],[7,3],[7,7],[3,7],[3,3]]]";
+    let bar = "[[[0.5,4],[2,4],[2,5],[0.5,5],[0.5,4]]]";
+    let text = collection(&[
+        ("{}", ROOM),
+        (r#"{"role":"obstacle"}"#, annulus),
+        (r#"{"role":"obstacle"}"#, bar),
+    ]);
+    let d = geojson_format::parse(&text).unwrap();
+    assert_eq!(d.locate(Point::new(5.0, 5.0)), PointLocation::Free);
+    assert_eq!(d.locate(Point::new(2.0, 2.0)), PointLocation::Blocked);
+    assert_eq!(d.locate(Point::new(0.75, 4.5)), PointLocation::Blocked);
+}
