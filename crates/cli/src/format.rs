@@ -1,6 +1,7 @@
 //! Number and coordinate formatting and parsing shared by the commands.
 
 use anyhow::{bail, Context, Result};
+use trackability_geometry::io::cut;
 use trackability_geometry::Point;
 
 /// An `f64` in the shortest form that parses back to the same value.
@@ -27,14 +28,6 @@ pub(crate) fn parse_point(s: &str, what: &str) -> Result<Point> {
         bail!("{what}: ({}, {}): {e}", num(x), num(y));
     }
     Ok(p)
-}
-
-/// Text cut to 40 characters for a message.
-fn cut(s: &str) -> String {
-    match s.char_indices().nth(40) {
-        None => s.to_string(),
-        Some((i, _)) => format!("{}...", &s[..i]),
-    }
 }
 
 /// A JSON array `[x, y]`.

@@ -123,7 +123,13 @@ pub const MESSAGE_EXCERPT: usize = 40;
 
 /// A token cut to [`MESSAGE_EXCERPT`] characters (with "..." when cut), so
 /// that a 2 MB token does not make a 4 MB message.
-pub(crate) fn cut(token: &str) -> String {
+///
+/// ```
+/// use trackability_geometry::io::cut;
+/// assert_eq!(cut("short"), "short");
+/// assert_eq!(cut(&"x".repeat(100)).len(), 43);
+/// ```
+pub fn cut(token: &str) -> String {
     match token.char_indices().nth(MESSAGE_EXCERPT) {
         None => token.to_string(),
         Some((i, _)) => format!("{}...", &token[..i]),
