@@ -29,22 +29,13 @@ impl fmt::Display for ClosedPipe {
 
 impl std::error::Error for ClosedPipe {}
 
-/// Writes formatted text and a newline to stdout, reporting failure.
+/// Writes formatted text and a newline to stdout, reporting failure (see
+/// [`stdout_bytes`]).
 ///
 /// # Errors
-/// [`ClosedPipe`] when the reader went away, else the I/O error with the
-/// context "cannot write to standard output".
+/// As [`stdout_bytes`].
 pub(crate) fn stdout_line(args: fmt::Arguments<'_>) -> Result<()> {
-    let mut out = std::io::stdout().lock();
-    let written = out
-        .write_fmt(args)
-        .and_then(|()| out.write_all(b"\n"))
-        .and_then(|()| out.flush());
-    match written {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Err(ClosedPipe.into()),
-        Err(e) => Err(anyhow::Error::new(e).context("cannot write to standard output")),
-    }
+    stdout_bytes(format!("{args}\n").as_bytes())
 }
 
 /// `println!` that returns a `Result` (see [`stdout_line`]).
@@ -55,10 +46,11 @@ macro_rules! outln {
 }
 pub(crate) use outln;
 
-/// Writes raw bytes to stdout, reporting failure as [`stdout_line`] does.
+/// Writes raw bytes to stdout and flushes, reporting failure.
 ///
 /// # Errors
-/// As [`stdout_line`].
+/// [`ClosedPipe`] when the reader went away, else the I/O error with the
+/// context "cannot write to standard output".
 pub(crate) fn stdout_bytes(bytes: &[u8]) -> Result<()> {
     let mut out = std::io::stdout().lock();
     match out.write_all(bytes).and_then(|()| out.flush()) {

@@ -229,39 +229,35 @@ fn plane_only_options_are_refused_by_obstacle_games() {
 fn forward_simulation_never_plans_past_the_horizon() {
     let dir = tempfile::tempdir().unwrap();
     let t0 = Instant::now();
-    let o = run(&[
-        "play",
-        "--tracker",
+    let o = play(
         "greedy",
-        "--target",
         "phase",
-        "--sensor",
         "relative",
-        "--d0",
-        "1e12",
-        "--time",
-        "0.02",
-        "--out",
-        s(&dir.path().join("o")),
-    ]);
+        &[
+            "--d0",
+            "1e12",
+            "--time",
+            "0.02",
+            "--out",
+            s(&dir.path().join("o")),
+        ],
+    );
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     assert!(t0.elapsed() < Duration::from_secs(20));
     // At 1e308 positions overflow: a typed rule violation, not a hang.
-    let o = run(&[
-        "play",
-        "--tracker",
+    let o = play(
         "greedy",
-        "--target",
         "phase",
-        "--sensor",
         "relative",
-        "--d0",
-        "1e308",
-        "--time",
-        "0.02",
-        "--out",
-        s(&dir.path().join("o2")),
-    ]);
+        &[
+            "--d0",
+            "1e308",
+            "--time",
+            "0.02",
+            "--out",
+            s(&dir.path().join("o2")),
+        ],
+    );
     assert!(matches!(o.status.code(), Some(0 | 2)), "{}", stderr(&o));
     assert!(!stderr(&o).contains("panicked"));
 }
@@ -269,53 +265,42 @@ fn forward_simulation_never_plans_past_the_horizon() {
 #[test]
 fn the_step_cap_refuses_a_run_before_it_starts() {
     let dir = tempfile::tempdir().unwrap();
-    let o = run(&[
-        "play",
-        "--tracker",
+    let o = play(
         "greedy",
-        "--target",
         "tangent",
-        "--sensor",
         "relative",
-        "--time",
-        "1e9",
-        "--out",
-        s(&dir.path().join("o")),
-    ]);
+        &["--time", "1e9", "--out", s(&dir.path().join("o"))],
+    );
     assert_bad_input(&o, &["--max-steps", "100000000"]);
-    let o = run(&[
-        "play",
-        "--tracker",
+    let o = play(
         "greedy",
-        "--target",
         "tangent",
-        "--sensor",
         "relative",
-        "--time",
-        "10",
-        "--max-steps",
-        "500",
-        "--out",
-        s(&dir.path().join("o")),
-    ]);
+        &[
+            "--time",
+            "10",
+            "--max-steps",
+            "500",
+            "--out",
+            s(&dir.path().join("o")),
+        ],
+    );
     assert_bad_input(&o, &["--max-steps", "1000 steps"]);
     // Forward simulations count: 900 game steps fit in 1000, but the phase
     // target's plans do not.
-    let o = run(&[
-        "play",
-        "--tracker",
+    let o = play(
         "greedy",
-        "--target",
         "phase",
-        "--sensor",
         "relative",
-        "--time",
-        "9",
-        "--max-steps",
-        "1000",
-        "--out",
-        s(&dir.path().join("o")),
-    ]);
+        &[
+            "--time",
+            "9",
+            "--max-steps",
+            "1000",
+            "--out",
+            s(&dir.path().join("o")),
+        ],
+    );
     assert_bad_input(&o, &["--max-steps", "forward simulations"]);
     let o = run(&[
         "play",
@@ -358,19 +343,12 @@ fn the_vertex_cap_refuses_a_large_domain_while_reading() {
 #[test]
 fn dt_zero_is_refused() {
     let dir = tempfile::tempdir().unwrap();
-    let o = run(&[
-        "play",
-        "--tracker",
+    let o = play(
         "greedy",
-        "--target",
         "tangent",
-        "--sensor",
         "relative",
-        "--dt",
-        "0",
-        "--out",
-        s(&dir.path().join("o")),
-    ]);
+        &["--dt", "0", "--out", s(&dir.path().join("o"))],
+    );
     assert_bad_input(&o, &["dt must be"]);
 }
 
@@ -439,19 +417,12 @@ fn a_failed_sweep_run_keeps_its_row_and_the_others() {
 fn a_run_folder_never_mixes_two_runs() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("game");
-    let o = run(&[
-        "play",
-        "--tracker",
+    let o = play(
         "greedy",
-        "--target",
         "tangent",
-        "--sensor",
         "relative",
-        "--time",
-        "1",
-        "--out",
-        s(&out),
-    ]);
+        &["--time", "1", "--out", s(&out)],
+    );
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let before = std::fs::read(out.join("trajectory.csv")).unwrap();
     // A second run that fails (a rule violation cannot happen here; a bad
@@ -483,19 +454,12 @@ fn a_run_folder_never_mixes_two_runs() {
     let mine = dir.path().join("thesis");
     std::fs::create_dir(&mine).unwrap();
     std::fs::write(mine.join("chapter1.tex"), "x").unwrap();
-    let o = run(&[
-        "play",
-        "--tracker",
+    let o = play(
         "greedy",
-        "--target",
         "tangent",
-        "--sensor",
         "relative",
-        "--time",
-        "1",
-        "--out",
-        s(&mine),
-    ]);
+        &["--time", "1", "--out", s(&mine)],
+    );
     assert_bad_input(&o, &["not a run folder"]);
     assert!(mine.join("chapter1.tex").exists());
 }

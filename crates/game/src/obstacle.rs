@@ -496,17 +496,9 @@ pub enum ObstacleViolation {
     /// The game's parameters are invalid (checked before the first step).
     #[error("{0}")]
     Config(#[from] crate::simulation::ConfigError),
-    /// The game's steps and its target's forward simulations passed the
-    /// step cap.
-    #[error("step {step}: {simulated} steps simulated (the target's forward simulations included), more than the cap of {cap} (--max-steps)")]
-    WorkCap {
-        /// Step index.
-        step: u64,
-        /// Steps simulated so far.
-        simulated: u64,
-        /// The cap.
-        cap: u64,
-    },
+    /// The step cap was passed.
+    #[error("{0}")]
+    WorkCap(#[from] crate::simulation::WorkCapExceeded),
 }
 
 /// Parameters of an obstacle game.
@@ -534,15 +526,10 @@ impl ObstacleConfig {
     /// # Errors
     /// The first invalid parameter.
     pub fn validate(&self) -> Result<(), crate::simulation::ConfigError> {
-        use crate::simulation::ConfigError;
-        let lambda = self.sensor.lambda();
-        if !(lambda.is_finite() && lambda >= 1.0) {
-            return Err(ConfigError::Lambda(lambda));
-        }
-        if !(self.sigma.is_finite() && self.sigma > 0.0) {
-            return Err(ConfigError::Sigma(self.sigma));
-        }
-        crate::simulation::validate_schedule(self.horizon, self.dt, self.max_steps)
+        use crate::simulation::{check_lambda, check_sigma, validate_schedule};
+        check_lambda(self.sensor.lambda())?;
+        check_sigma(self.sigma)?;
+        validate_schedule(self.horizon, self.dt, self.max_steps)
     }
 }
 
@@ -638,14 +625,7 @@ pub fn play_obstacles(
             break;
         }
         let a = target.act(world, p, q, d, cfg.dt, &*tracker);
-        let simulated = (k + 1).saturating_add(target.forward_steps());
-        if simulated > cfg.max_steps {
-            return Err(ObstacleViolation::WorkCap {
-                step: k,
-                simulated,
-                cap: cfg.max_steps,
-            });
-        }
+        crate::simulation::check_work(k, target.forward_steps(), cfg.max_steps)?;
         if !world.domain.contains(a.report) {
             return Err(ObstacleViolation::OutsideFreeSpace {
                 step: k,

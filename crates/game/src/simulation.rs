@@ -150,15 +150,11 @@ impl GameConfig {
     pub fn validate(&self) -> Result<(), ConfigError> {
         let pos = |x: f64| x.is_finite() && x > 0.0;
         match self.sensor {
-            Sensor::Relative { lambda } if !(lambda.is_finite() && lambda >= 1.0) => {
-                return Err(ConfigError::Lambda(lambda))
-            }
+            Sensor::Relative { lambda } => check_lambda(lambda)?,
             Sensor::Absolute { eps } if !pos(eps) => return Err(ConfigError::Eps(eps)),
             _ => {}
         }
-        if !pos(self.sigma) {
-            return Err(ConfigError::Sigma(self.sigma));
-        }
+        check_sigma(self.sigma)?;
         if !pos(self.d0) {
             return Err(ConfigError::D0(self.d0));
         }
@@ -216,17 +212,57 @@ pub enum RuleViolation {
     /// The game's parameters are invalid (checked before the first step).
     #[error("{0}")]
     Config(#[from] ConfigError),
-    /// The game's steps and its target's forward simulations passed the
-    /// step cap.
-    #[error("step {step}: {simulated} steps simulated (the target's forward simulations included), more than the cap of {cap} (--max-steps)")]
-    WorkCap {
-        /// Step index.
-        step: u64,
-        /// Steps simulated so far.
-        simulated: u64,
-        /// The cap.
-        cap: u64,
-    },
+    /// The step cap was passed.
+    #[error("{0}")]
+    WorkCap(#[from] WorkCapExceeded),
+}
+
+/// The game's steps and its target's forward simulations passed the step
+/// cap (both games stop with this).
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("step {step}: {simulated} steps simulated (the target's forward simulations included), more than the cap of {cap} (--max-steps)")]
+pub struct WorkCapExceeded {
+    /// Step index.
+    pub step: u64,
+    /// Steps simulated so far.
+    pub simulated: u64,
+    /// The cap.
+    pub cap: u64,
+}
+
+/// Checks the work done by step `step` (its steps so far plus `forward`
+/// forward-simulated ones) against `cap`.
+///
+/// # Errors
+/// [`WorkCapExceeded`] past the cap.
+pub(crate) fn check_work(step: u64, forward: u64, cap: u64) -> Result<(), WorkCapExceeded> {
+    let simulated = (step + 1).saturating_add(forward);
+    if simulated > cap {
+        return Err(WorkCapExceeded {
+            step,
+            simulated,
+            cap,
+        });
+    }
+    Ok(())
+}
+
+/// Checks lambda (finite, at least 1).
+pub(crate) fn check_lambda(lambda: f64) -> Result<(), ConfigError> {
+    if lambda.is_finite() && lambda >= 1.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::Lambda(lambda))
+    }
+}
+
+/// Checks the tracker's speed (finite, positive).
+pub(crate) fn check_sigma(sigma: f64) -> Result<(), ConfigError> {
+    if sigma.is_finite() && sigma > 0.0 {
+        Ok(())
+    } else {
+        Err(ConfigError::Sigma(sigma))
+    }
 }
 
 /// A recorded sample of the game.
@@ -341,14 +377,7 @@ pub fn play_with<const D: usize>(
             steps_left: steps - k,
         };
         let action = target.act(&ctx, &*tracker);
-        let simulated = (k + 1).saturating_add(target.forward_steps());
-        if simulated > cfg.max_steps {
-            return Err(RuleViolation::WorkCap {
-                step: k,
-                simulated,
-                cap: cfg.max_steps,
-            });
-        }
+        check_work(k, target.forward_steps(), cfg.max_steps)?;
         let error = model.error(&q, &action.report);
         let bound = model.bound(&p, &q);
         if error - rounding(&action.report, &q) > bound * (1.0 + crate::sensor::REPORT_TOLERANCE) {

@@ -67,6 +67,18 @@ pub enum PointLocation {
     Outside,
 }
 
+impl PointLocation {
+    /// Where the point is, in words: "in free space", "inside an obstacle"
+    /// or "outside the domain" (for messages).
+    pub fn description(self) -> &'static str {
+        match self {
+            PointLocation::Blocked => "inside an obstacle",
+            PointLocation::Outside => "outside the domain",
+            PointLocation::Free | PointLocation::Boundary => "in free space",
+        }
+    }
+}
+
 /// Where a point in closed free space sits in the triangulation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Anchor {
@@ -555,12 +567,18 @@ impl Triangulation {
     /// beyond 2^201 or non-zero below 2^-142, see
     /// [`crate::predicates::validate_point`]) is not anchored: `Outside`.
     /// Spade would panic on the first two; callers that take user input
-    /// validate first and report the coordinate instead.
+    /// validate first, report the coordinate instead, and call
+    /// [`Self::anchor_valid`].
     pub(crate) fn anchor(&self, p: Point) -> Result<Anchor, PointLocation> {
         if crate::predicates::validate_point(p).is_err() {
             return Err(PointLocation::Outside);
         }
-        let p = crate::predicates::normalize_point(p);
+        self.anchor_valid(p)
+    }
+
+    /// As [`Self::anchor`], for a point whose coordinates are already
+    /// validated.
+    pub(crate) fn anchor_valid(&self, p: Point) -> Result<Anchor, PointLocation> {
         match self.cdt.locate(sp(p)) {
             PositionInTriangulation::OnFace(f) => {
                 let f = f.index() as u32;

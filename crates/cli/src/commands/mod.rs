@@ -44,10 +44,15 @@ pub(crate) struct ReadArgs {
 }
 
 impl ReadArgs {
-    /// The read limits these options set.
-    pub(crate) fn limits(&self) -> io::ReadLimits {
-        io::ReadLimits {
-            max_vertices: self.max_vertices,
+    /// The reading options these arguments set.
+    fn options(&self) -> io::ReadOptions {
+        io::ReadOptions {
+            limits: io::ReadLimits {
+                max_vertices: self.max_vertices,
+            },
+            geojson: io::geojson_format::GeoJsonOptions {
+                obstacles_only: self.obstacles_only.then_some(self.margin),
+            },
         }
     }
 }
@@ -55,26 +60,17 @@ impl ReadArgs {
 /// Loads a domain file (format by extension). GeoJSON files print a
 /// one-line summary of what they held on stderr.
 pub(crate) fn load(path: &Path, read: &ReadArgs) -> Result<Arc<Domain>> {
-    let limits = read.limits();
-    let geojson = io::Format::from_path(path) == Some(io::Format::GeoJson);
-    if read.obstacles_only && !geojson {
+    if read.obstacles_only && io::Format::from_path(path) != Some(io::Format::GeoJson) {
         anyhow::bail!(
             "--obstacles-only reads GeoJSON files; {} is not one",
             path.display()
         );
     }
-    if !geojson {
-        return Ok(Arc::new(io::load_domain_with(path, &limits)?));
+    let loaded = io::load_domain_with(path, &read.options())?;
+    if let Some(summary) = loaded.summary {
+        eprintln!("{}: {summary}", path.display());
     }
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| anyhow::anyhow!("{}: cannot read: {e}", path.display()))?;
-    let options = io::geojson_format::GeoJsonOptions {
-        obstacles_only: read.obstacles_only.then_some(read.margin),
-    };
-    let (domain, summary) = io::geojson_format::read(&text, &limits, &options)
-        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
-    eprintln!("{}: {summary}", path.display());
-    Ok(Arc::new(domain))
+    Ok(Arc::new(loaded.domain))
 }
 
 /// Builds the chosen engine over the domain.

@@ -27,6 +27,26 @@ impl Ground {
     }
 }
 
+/// The options of the unobstructed game that an obstacle game has no use
+/// for, and why: given there, each is an error, never silently ignored.
+const PLANE_ONLY: [(&str, &str); 5] = [
+    ("--d0", "D(0) is the distance between the starts"),
+    ("--seed", "the obstacle game draws nothing at random"),
+    ("--dim", "the obstacle game is planar"),
+    ("--eps", "its sensors are relative and geodesic"),
+    ("--alpha", "alpha belongs to the plane's phase target"),
+];
+
+/// Refuses the first plane-only option that `given` says was given.
+pub(crate) fn refuse_plane_options(given: impl Fn(&str) -> bool) -> Result<()> {
+    match PLANE_ONLY.iter().find(|(option, _)| given(option)) {
+        Some((option, why)) => {
+            bail!("{option} does not apply to an obstacle game (--domain or --fixture): {why}")
+        }
+        None => Ok(()),
+    }
+}
+
 /// Who plays, and how (the options of `play` for obstacle games).
 #[derive(Clone, Debug)]
 pub(crate) struct ObstacleSpec {
@@ -111,29 +131,13 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
         }
         // A waypoint the target cannot reach would make it stand still for
         // the rest of the game: refused, naming the waypoint.
-        for (i, p) in pts.iter().enumerate() {
-            let location = domain.try_locate(*p).map_err(|e| {
-                anyhow!(
-                    "{}: waypoint {} ({}, {}): {e}",
-                    path.display(),
-                    i + 1,
-                    num(p.x),
-                    num(p.y)
-                )
-            })?;
-            if !matches!(location, PointLocation::Free | PointLocation::Boundary) {
-                bail!(
-                    "{}: waypoint {} ({}, {}) is not in free space of {source}: it is {}",
-                    path.display(),
-                    i + 1,
-                    num(p.x),
-                    num(p.y),
-                    match location {
-                        PointLocation::Blocked => "inside an obstacle",
-                        _ => "outside the domain",
-                    }
-                );
-            }
+        for (i, &p) in pts.iter().enumerate() {
+            require_free(
+                &domain,
+                &source,
+                &format!("{}: waypoint {}", path.display(), i + 1),
+                p,
+            )?;
         }
         Ok(pts)
     };
@@ -183,13 +187,7 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
         "the target's start"
     };
     for (what, p) in [(p0_what, p0), (q0_what, q0)] {
-        if !domain.contains(p) {
-            bail!(
-                "{what} ({}, {}) is not in free space of {source}",
-                num(p.x),
-                num(p.y)
-            );
-        }
+        require_free(&domain, &source, what, p)?;
     }
     Ok(ObstacleSetup {
         domain,
@@ -200,6 +198,22 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
         horizon: a.time.or(horizon).unwrap_or(100.0),
         lambda,
     })
+}
+
+/// Checks that `p` lies in closed free space of the domain (`source` names
+/// it), naming `what` and where the point lies otherwise.
+fn require_free(domain: &Domain, source: &str, what: &str, p: Point) -> Result<()> {
+    let (x, y) = (num(p.x), num(p.y));
+    let location = domain
+        .try_locate(p)
+        .map_err(|e| anyhow!("{what} ({x}, {y}): {e}"))?;
+    if !matches!(location, PointLocation::Free | PointLocation::Boundary) {
+        bail!(
+            "{what} ({x}, {y}) is not in free space of {source}: it is {}",
+            location.description()
+        );
+    }
+    Ok(())
 }
 
 /// Sets up and plays one game, every rule checked.

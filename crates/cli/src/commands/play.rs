@@ -110,47 +110,18 @@ impl PlayArgs {
     fn seed(&self) -> u64 {
         self.seed.unwrap_or(0)
     }
-
-    /// The options of the unobstructed game that an obstacle game has no
-    /// use for: given there, each is an error, never silently ignored (its
-    /// D0 comes from the starts, it draws nothing at random, it is planar,
-    /// and its sensors have no absolute error).
-    fn refuse_plane_options(&self) -> Result<()> {
-        let given = [
-            (
-                "--d0",
-                self.d0.is_some(),
-                "D(0) is the distance between the starts",
-            ),
-            (
-                "--seed",
-                self.seed.is_some(),
-                "the obstacle game draws nothing at random",
-            ),
-            ("--dim", self.dim.is_some(), "the obstacle game is planar"),
-            (
-                "--eps",
-                self.eps.is_some(),
-                "its sensors are relative and geodesic",
-            ),
-            (
-                "--alpha",
-                self.alpha.is_some(),
-                "alpha belongs to the plane's phase target",
-            ),
-        ];
-        for (option, is_given, why) in given {
-            if is_given {
-                bail!("{option} does not apply to an obstacle game (--domain or --fixture): {why}");
-            }
-        }
-        Ok(())
-    }
 }
 
 pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     if a.fixture.is_some() || a.domain.is_some() {
-        a.refuse_plane_options()?;
+        super::obstacle_game::refuse_plane_options(|option| match option {
+            "--d0" => a.d0.is_some(),
+            "--seed" => a.seed.is_some(),
+            "--dim" => a.dim.is_some(),
+            "--eps" => a.eps.is_some(),
+            "--alpha" => a.alpha.is_some(),
+            _ => false,
+        })?;
         return play_obstacles(&a);
     }
     let sensor = make_sensor(&a.sensor, a.lambda(), a.eps())?;

@@ -155,14 +155,10 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
             }
         }
     }
-    let bar = ProgressBar::new(specs.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} runs (eta {eta})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
+    let bar = progress(specs.len());
     // Each run is checked and played on its own: a bad combination (an
     // out-of-range d0, a rule violation) fails its row, not the sweep.
-    let results: Vec<(String, Result<String>)> = specs
+    let results: Vec<(String, Result<(String, f64)>)> = specs
         .par_iter()
         .enumerate()
         .map(|(id, s)| {
@@ -188,7 +184,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
                 s.seed,
                 s.dim
             );
-            let row = (|| -> Result<String> {
+            let row = (|| -> Result<(String, f64)> {
                 let sensor = make_sensor(&s.sensor, s.lambda, s.eps)?;
                 let cfg = GameConfig {
                     sensor,
@@ -215,28 +211,10 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
         })
         .collect();
     bar.finish_and_clear();
-    let csv_header = "run,tracker,target,sensor,lambda,eps,sigma,d0,time,dt,seed,dim,status,d_end,rate,phases,min_phase_rate,max_rate,steps_checked,error";
-    let mut csv = format!("{csv_header}\n");
-    let mut rates = Vec::new();
-    let mut failed = Vec::new();
-    for (params, row) in results {
-        match row {
-            Ok(line) => {
-                rates.push(
-                    line.split(',')
-                        .nth(2)
-                        .and_then(|x| x.parse::<f64>().ok())
-                        .unwrap_or(f64::NAN),
-                );
-                let _ = writeln!(csv, "{params},{line},");
-            }
-            Err(e) => {
-                let message = crate::message(&e);
-                let _ = writeln!(csv, "{params},error,,,,,,,{}", csv_field(&message));
-                failed.push(format!("{}: {message}", describe(csv_header, &params)));
-            }
-        }
-    }
+    let (csv, rates, failed) = table(
+        "run,tracker,target,sensor,lambda,eps,sigma,d0,time,dt,seed,dim,status,d_end,rate,phases,min_phase_rate,max_rate,steps_checked,error",
+        results,
+    );
     let parameters = serde_json::json!({
         "tracker": trackers, "target": targets, "sensor": sensors, "lambda": lambdas, "eps": epss,
             "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": time, "dt": a.dt,
@@ -244,16 +222,20 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
     write_outputs(&a, &csv, &rates, specs.len(), parameters, &failed)
 }
 
-fn summarize<const D: usize>((o, _alpha): (trackability_game::Outcome<D>, Option<f64>)) -> String {
+/// A finished plane run's result columns (from `status` on) and its rate.
+fn summarize<const D: usize>(
+    (o, _alpha): (trackability_game::Outcome<D>, Option<f64>),
+) -> (String, f64) {
     let d_end = o.d_end();
     let t_end = o.samples.last().map_or(0.0, |s| s.t);
     let rates = o.phase_rates(o.samples.first().map_or(1.0, |s| s.d));
     let min_phase = rates.iter().copied().fold(f64::INFINITY, f64::min);
-    format!(
+    let rate = (d_end - o.samples.first().map_or(d_end, |s| s.d)) / t_end;
+    let line = format!(
         "{},{},{},{},{},{},{}",
         if o.captured { "captured" } else { "ok" },
         num(d_end),
-        num((d_end - o.samples.first().map_or(d_end, |s| s.d)) / t_end),
+        num(rate),
         rates.len(),
         if rates.is_empty() {
             String::new()
@@ -262,23 +244,21 @@ fn summarize<const D: usize>((o, _alpha): (trackability_game::Outcome<D>, Option
         },
         num(o.max_rate),
         o.steps_checked
-    )
+    );
+    (line, rate)
 }
 
 /// The sweep over fixtures: every fixture built once, the games on it run
 /// in parallel.
 fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
     use super::obstacle_game::{self, Ground, ObstacleSpec};
-    for (option, given) in [
-        ("--d0", a.d0.is_some()),
-        ("--seed", a.seed.is_some()),
-        ("--eps", a.eps.is_some()),
-        ("--dim", a.dim.is_some()),
-    ] {
-        if given {
-            bail!("{option} does not apply to fixture sweeps (obstacle games: D0 comes from the fixture's starts, nothing is drawn at random, the game is planar with relative sensors)");
-        }
-    }
+    obstacle_game::refuse_plane_options(|option| match option {
+        "--d0" => a.d0.is_some(),
+        "--seed" => a.seed.is_some(),
+        "--dim" => a.dim.is_some(),
+        "--eps" => a.eps.is_some(),
+        _ => false,
+    })?;
     let fixtures: Vec<String> = list(a.fixture.as_deref().unwrap_or(""), "fixture")?;
     let trackers: Vec<String> = list(&a.tracker, "tracker")?;
     let targets: Vec<String> = list(&a.target, "target")?;
@@ -321,11 +301,7 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
             }
         }
     }
-    let bar = ProgressBar::new(specs.len() as u64);
-    bar.set_style(
-        ProgressStyle::with_template("{bar:40} {pos}/{len} runs (eta {eta})")
-            .unwrap_or_else(|_| ProgressStyle::default_bar()),
-    );
+    let bar = progress(specs.len());
     let results: Vec<(String, Result<(String, f64)>)> = specs
         .par_iter()
         .enumerate()
@@ -381,7 +357,30 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
         })
         .collect();
     bar.finish_and_clear();
-    let header = "run,fixture,tracker,target,sensor,lambda,sigma,dt,time,status,d0,d_end,t_end,rate,phases,min_phase_rate,max_phase_rate,steps_checked,error";
+    let (csv, rates, failed) = table(
+        "run,fixture,tracker,target,sensor,lambda,sigma,dt,time,status,d0,d_end,t_end,rate,phases,min_phase_rate,max_phase_rate,steps_checked,error",
+        results,
+    );
+    let parameters = serde_json::json!({
+        "fixture": fixtures, "tracker": trackers, "target": targets, "sensor": sensors,
+            "lambda": lambdas, "sigma": sigmas, "time": a.time, "dt": a.dt,
+    });
+    write_outputs(a, &csv, &rates, specs.len(), parameters, &failed)
+}
+
+/// The sweep CSV (one schema for plane and obstacle sweeps: the run's
+/// parameters, `status`, the result columns, `error`) from each run's
+/// parameter columns and its result columns and rate, or its error; also
+/// the finished runs' rates and the failed runs named with their
+/// parameters. A failed run's row has `status` = `error`, empty result
+/// columns and the message in `error`.
+fn table(
+    header: &str,
+    results: Vec<(String, Result<(String, f64)>)>,
+) -> (String, Vec<f64>, Vec<String>) {
+    let columns: Vec<&str> = header.split(',').collect();
+    let status = columns.iter().position(|&c| c == "status").unwrap_or(0);
+    let blanks = ",".repeat(columns.len() - status - 2);
     let mut csv = format!("{header}\n");
     let mut rates = Vec::new();
     let mut failed = Vec::new();
@@ -393,16 +392,22 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
             }
             Err(e) => {
                 let message = crate::message(&e);
-                let _ = writeln!(csv, "{params},error,,,,,,,,,{}", csv_field(&message));
+                let _ = writeln!(csv, "{params},error,{blanks}{}", csv_field(&message));
                 failed.push(format!("{}: {message}", describe(header, &params)));
             }
         }
     }
-    let parameters = serde_json::json!({
-        "fixture": fixtures, "tracker": trackers, "target": targets, "sensor": sensors,
-            "lambda": lambdas, "sigma": sigmas, "time": a.time, "dt": a.dt,
-    });
-    write_outputs(a, &csv, &rates, specs.len(), parameters, &failed)
+    (csv, rates, failed)
+}
+
+/// The progress bar of a sweep of `runs` runs.
+fn progress(runs: usize) -> ProgressBar {
+    let bar = ProgressBar::new(runs as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs (eta {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar
 }
 
 /// A CSV field, quoted when it holds a comma, a quote or a line break.

@@ -15,6 +15,21 @@ pub fn run(args: &[&str]) -> Output {
     bin().args(args).output().expect("the binary runs")
 }
 
+/// Runs `play --tracker T --target A --sensor S` followed by `extra`.
+pub fn play(tracker: &str, target: &str, sensor: &str, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "play",
+        "--tracker",
+        tracker,
+        "--target",
+        target,
+        "--sensor",
+        sensor,
+    ];
+    args.extend_from_slice(extra);
+    run(&args)
+}
+
 /// Standard output as text.
 pub fn stdout(o: &Output) -> String {
     String::from_utf8_lossy(&o.stdout).into_owned()

@@ -209,8 +209,8 @@ fn domain_from_faces(points: &[Point], faces: &[Face], base: usize) -> Result<Do
     // zero-width obstacle that a domain of polygons with holes cannot hold,
     // so it is an error naming the edge (never dropped, which would let
     // paths cross it).
-    let mut edges: HashMap<(usize, usize), usize> = HashMap::new();
-    let mut owner: HashMap<(usize, usize), usize> = HashMap::new();
+    // Per directed edge: how often it occurs, and the first face it bounds.
+    let mut edges: HashMap<(usize, usize), (usize, usize)> = HashMap::new();
     for f in faces {
         let n = f.vertices.len();
         // Faces should be counterclockwise; accept clockwise ones (as in the
@@ -229,7 +229,7 @@ fn domain_from_faces(points: &[Point], faces: &[Face], base: usize) -> Result<Do
                 if a == b {
                     continue;
                 }
-                if let Some(&other) = owner.get(&(b, a)) {
+                if let Some(&(_, other)) = edges.get(&(b, a)) {
                     return Err(FormatError::Content {
                         place: format!(
                             "edge from vertex {} to vertex {} (faces {} and {})",
@@ -243,8 +243,7 @@ fn domain_from_faces(points: &[Point], faces: &[Face], base: usize) -> Result<Do
                             .into(),
                     });
                 }
-                owner.entry((a, b)).or_insert(f.id);
-                *edges.entry((a, b)).or_insert(0) += 1;
+                edges.entry((a, b)).or_insert((0, f.id)).0 += 1;
             }
         }
     }
@@ -256,7 +255,7 @@ fn domain_from_faces(points: &[Point], faces: &[Face], base: usize) -> Result<Do
     }
     let mut out: HashMap<usize, Vec<usize>> = HashMap::new();
     let mut keys: Vec<(usize, usize)> = Vec::new();
-    for (&(a, b), &c) in &edges {
+    for (&(a, b), &(c, _)) in &edges {
         for _ in 0..c {
             out.entry(a).or_default().push(b);
             keys.push((a, b));

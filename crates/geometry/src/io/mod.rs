@@ -204,14 +204,36 @@ pub fn parse_domain_with(
 /// # Errors
 /// A [`LoadError`] naming the file and, inside, the place.
 pub fn load_domain(path: impl AsRef<Path>) -> Result<Domain, LoadError> {
-    load_domain_with(path, &ReadLimits::default())
+    load_domain_with(path, &ReadOptions::default()).map(|l| l.domain)
 }
 
-/// As [`load_domain`], within `limits`.
+/// How domain files are read: the work caps, and the options of GeoJSON.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ReadOptions {
+    /// Work caps.
+    pub limits: ReadLimits,
+    /// How GeoJSON files are read (other formats ignore it).
+    pub geojson: geojson_format::GeoJsonOptions,
+}
+
+/// A domain read from a file, with what a GeoJSON file held.
+#[derive(Debug)]
+pub struct Loaded {
+    /// The domain.
+    pub domain: Domain,
+    /// For GeoJSON files, the polygons and features read (for the loader's
+    /// one-line summary); `None` for the other formats.
+    pub summary: Option<geojson_format::Summary>,
+}
+
+/// As [`load_domain`], with options, and the GeoJSON summary.
 ///
 /// # Errors
 /// A [`LoadError`] naming the file and, inside, the place.
-pub fn load_domain_with(path: impl AsRef<Path>, limits: &ReadLimits) -> Result<Domain, LoadError> {
+pub fn load_domain_with(
+    path: impl AsRef<Path>,
+    options: &ReadOptions,
+) -> Result<Loaded, LoadError> {
     let path = path.as_ref();
     let format = Format::from_path(path).ok_or_else(|| LoadError::UnknownFormat {
         path: path.to_path_buf(),
@@ -220,7 +242,20 @@ pub fn load_domain_with(path: impl AsRef<Path>, limits: &ReadLimits) -> Result<D
         path: path.to_path_buf(),
         source,
     })?;
-    parse_domain_with(&text, format, limits).map_err(|source| LoadError::Format {
+    let loaded = if format == Format::GeoJson {
+        geojson_format::read(&text, &options.limits, &options.geojson).map(|(domain, summary)| {
+            Loaded {
+                domain,
+                summary: Some(summary),
+            }
+        })
+    } else {
+        parse_domain_with(&text, format, &options.limits).map(|domain| Loaded {
+            domain,
+            summary: None,
+        })
+    };
+    loaded.map_err(|source| LoadError::Format {
         path: path.to_path_buf(),
         source,
     })

@@ -161,19 +161,15 @@ fn polygon(
     Ok(PolygonWithHoles::new(outer, holes))
 }
 
-/// Reads the optional dimension tag (`Z`, `M`, `ZM`) and returns the
-/// number of ordinates per coordinate.
+/// Reads the optional dimension tag (`Z`, `M`, `ZM`) after the type name
+/// and returns the number of ordinates per coordinate.
 fn dimensions(c: &mut Cursor<'_>) -> usize {
-    match c.peek().1.to_ascii_uppercase().as_str() {
-        "Z" | "M" => {
+    match dims_of(&c.peek().1.to_ascii_uppercase()) {
+        Some(dims) => {
             c.next();
-            3
+            dims
         }
-        "ZM" => {
-            c.next();
-            4
-        }
-        _ => 2,
+        None => 2,
     }
 }
 
@@ -197,37 +193,39 @@ pub(crate) fn read(text: &str, limits: &ReadLimits) -> Result<Vec<PolygonWithHol
     }
     let (at, kind) = c.next();
     let kind = kind.to_ascii_uppercase();
+    // The type, and a dimension tag glued to it (`POLYGONZ`) if any.
+    let typed = kind
+        .strip_prefix("MULTIPOLYGON")
+        .map(|tag| ("MULTIPOLYGON", tag))
+        .or_else(|| kind.strip_prefix("POLYGON").map(|tag| ("POLYGON", tag)));
+    let dims = typed.and_then(|(_, tag)| {
+        if tag.is_empty() {
+            Some(dimensions(&mut c))
+        } else {
+            dims_of(tag)
+        }
+    });
+    let (Some((name, _)), Some(dims)) = (typed, dims) else {
+        return Err(c.error(
+            at,
+            format!("expected POLYGON or MULTIPOLYGON, found {}", shown(&kind)),
+        ));
+    };
+    let (empty_at, word) = c.peek();
+    if word.eq_ignore_ascii_case("EMPTY") {
+        return Err(c.error(empty_at, format!("{name} EMPTY has no area")));
+    }
     let mut count = 0;
-    let polys = match kind.as_str() {
-        "POLYGON" | "POLYGONZ" | "POLYGONM" | "POLYGONZM" => {
-            let dims = dims_of(&kind["POLYGON".len()..]).unwrap_or_else(|| dimensions(&mut c));
-            let (at, word) = c.peek();
-            if word.eq_ignore_ascii_case("EMPTY") {
-                return Err(c.error(at, "POLYGON EMPTY has no area"));
-            }
-            vec![polygon(&mut c, dims, limits, &mut count)?]
+    let polys = if name == "POLYGON" {
+        vec![polygon(&mut c, dims, limits, &mut count)?]
+    } else {
+        c.expect("(")?;
+        let mut v = vec![polygon(&mut c, dims, limits, &mut count)?];
+        while c.eat(",") {
+            v.push(polygon(&mut c, dims, limits, &mut count)?);
         }
-        "MULTIPOLYGON" | "MULTIPOLYGONZ" | "MULTIPOLYGONM" | "MULTIPOLYGONZM" => {
-            let dims = dims_of(&kind["MULTIPOLYGON".len()..]).unwrap_or_else(|| dimensions(&mut c));
-            let (at, word) = c.peek();
-            if word.eq_ignore_ascii_case("EMPTY") {
-                return Err(c.error(at, "MULTIPOLYGON EMPTY has no area"));
-            }
-            c.expect("(")?;
-            let mut v = vec![polygon(&mut c, dims, limits, &mut count)?];
-            while c.eat(",") {
-                v.push(polygon(&mut c, dims, limits, &mut count)?);
-            }
-            c.expect(")")?;
-            v
-        }
-        "" => return Err(c.error(at, "expected POLYGON or MULTIPOLYGON")),
-        other => {
-            return Err(c.error(
-                at,
-                format!("expected POLYGON or MULTIPOLYGON, found {}", shown(other)),
-            ))
-        }
+        c.expect(")")?;
+        v
     };
     let (at, rest) = c.peek();
     if !rest.is_empty() {

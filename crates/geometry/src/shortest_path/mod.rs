@@ -118,7 +118,7 @@ impl fmt::Display for Endpoint {
 #[derive(Clone, Copy, Debug, PartialEq, thiserror::Error)]
 pub enum QueryError {
     /// An endpoint lies outside closed free space.
-    #[error("{endpoint} point ({:?}, {:?}) is not in free space: it is {}", point.x, point.y, describe(*location))]
+    #[error("{endpoint} point ({:?}, {:?}) is not in free space: it is {}", point.x, point.y, location.description())]
     NotInFreeSpace {
         /// Which endpoint.
         endpoint: Endpoint,
@@ -139,14 +139,6 @@ pub enum QueryError {
         /// What is wrong with it.
         reason: crate::predicates::CoordinateError,
     },
-}
-
-fn describe(l: PointLocation) -> &'static str {
-    match l {
-        PointLocation::Blocked => "inside an obstacle",
-        PointLocation::Outside => "outside the domain",
-        PointLocation::Free | PointLocation::Boundary => "in free space",
-    }
 }
 
 /// An exact shortest-path engine over a domain.
@@ -199,7 +191,7 @@ pub(crate) fn anchor_endpoint(
     let anchor =
         domain
             .triangulation()
-            .anchor(p)
+            .anchor_valid(p)
             .map_err(|location| QueryError::NotInFreeSpace {
                 endpoint,
                 point: p,
