@@ -159,40 +159,22 @@ fn overlap(a: (Point, Point), b: (Point, Point), gap: f64) -> bool {
     a.0.x < b.1.x + gap && b.0.x < a.1.x + gap && a.0.y < b.1.y + gap && b.0.y < a.1.y + gap
 }
 
-/// The union of convex pieces as one domain.
+/// The union of convex pieces as one domain (the exact overlay: every
+/// vertex the union does not cut is kept bit for bit).
 pub(crate) fn union_domain(pieces: &[Vec<Point>]) -> Result<Domain, GadgetError> {
-    use geo::{LineString, Polygon};
-    let polys: Vec<Polygon<f64>> = pieces
+    let pieces: Vec<PolygonWithHoles> = pieces
         .iter()
-        .map(|p| {
-            Polygon::new(
-                LineString::from(p.iter().map(|q| (q.x, q.y)).collect::<Vec<_>>()),
-                vec![],
-            )
-        })
+        .map(|p| PolygonWithHoles::new(p.clone(), Vec::new()))
         .collect();
-    let union = geo::unary_union(&polys);
-    let ring = |r: &LineString<f64>| {
-        let mut pts: Vec<Point> = r.0.iter().map(|c| Point::new(c.x, c.y)).collect();
-        if pts.len() > 1 && pts.first() == pts.last() {
-            pts.pop();
-        }
-        pts
-    };
-    let polygons: Vec<PolygonWithHoles> = union
-        .0
-        .iter()
-        .map(|p| {
-            PolygonWithHoles::new(ring(p.exterior()), p.interiors().iter().map(ring).collect())
-        })
-        .collect();
-    if polygons.len() != 1 {
+    let union = trackability_geometry::overlay::union(&pieces)
+        .map_err(|e| GadgetError::Layout(format!("the union of the corridors: {e}")))?;
+    if union.polygons().len() != 1 {
         return Err(GadgetError::Layout(format!(
             "the corridors form {} separate regions instead of one",
-            polygons.len()
+            union.polygons().len()
         )));
     }
-    Ok(Domain::from_polygons(polygons)?)
+    Ok(union)
 }
 
 /// Moves `guess` along `dir` until the shortest path from `from` to it is

@@ -275,38 +275,7 @@ impl Domain {
     /// A [`DomainError`]; polygon indices refer to counterclockwise loops in
     /// input order.
     pub fn from_boundary_loops(loops: Vec<Vec<Point>>) -> Result<Self, DomainError> {
-        let mut outers: Vec<(Vec<Point>, f64)> = Vec::new();
-        let mut holes: Vec<(usize, Vec<Point>)> = Vec::new();
-        for (i, l) in loops.into_iter().enumerate() {
-            let id = RingId {
-                polygon: i,
-                role: RingRole::Outer,
-            };
-            let cleaned = clean_ring_keep_orientation(id, &l)?;
-            let area = signed_area(&cleaned.points);
-            if ring_is_ccw(&cleaned.points) {
-                outers.push((cleaned.points, area));
-            } else {
-                holes.push((i, cleaned.points));
-            }
-        }
-        let mut polys: Vec<PolygonWithHoles> = outers
-            .iter()
-            .map(|(o, _)| PolygonWithHoles::new(o.clone(), Vec::new()))
-            .collect();
-        for (index, hole) in holes {
-            let mut best: Option<(usize, f64)> = None;
-            for (oi, (outer, area)) in outers.iter().enumerate() {
-                if ring_contains_ring(outer, &hole) && best.is_none_or(|(_, a)| *area < a) {
-                    best = Some((oi, *area));
-                }
-            }
-            match best {
-                Some((oi, _)) => polys[oi].holes.push(hole),
-                None => return Err(DomainError::LoopOutside { index }),
-            }
-        }
-        Self::from_polygons_with(polys, PinchPoints::Closed)
+        Self::from_polygons_with(polygons_from_loops(loops)?, PinchPoints::Closed)
     }
 
     /// A domain from rings read with the even-odd rule, as grid-derived maps
@@ -564,6 +533,46 @@ pub(crate) fn ring_is_ccw(pts: &[Point]) -> bool {
         Orientation::Right => false,
         Orientation::Collinear => signed_area(pts) > 0.0,
     }
+}
+
+/// Polygons from boundary loops with free space on their left:
+/// counterclockwise loops bound components, clockwise loops bound holes,
+/// each hole assigned to the innermost counterclockwise loop containing it.
+pub(crate) fn polygons_from_loops(
+    loops: Vec<Vec<Point>>,
+) -> Result<Vec<PolygonWithHoles>, DomainError> {
+    let mut outers: Vec<(Vec<Point>, f64)> = Vec::new();
+    let mut holes: Vec<(usize, Vec<Point>)> = Vec::new();
+    for (i, l) in loops.into_iter().enumerate() {
+        let id = RingId {
+            polygon: i,
+            role: RingRole::Outer,
+        };
+        let cleaned = clean_ring_keep_orientation(id, &l)?;
+        let area = signed_area(&cleaned.points);
+        if ring_is_ccw(&cleaned.points) {
+            outers.push((cleaned.points, area));
+        } else {
+            holes.push((i, cleaned.points));
+        }
+    }
+    let mut polys: Vec<PolygonWithHoles> = outers
+        .iter()
+        .map(|(o, _)| PolygonWithHoles::new(o.clone(), Vec::new()))
+        .collect();
+    for (index, hole) in holes {
+        let mut best: Option<(usize, f64)> = None;
+        for (oi, (outer, area)) in outers.iter().enumerate() {
+            if ring_contains_ring(outer, &hole) && best.is_none_or(|(_, a)| *area < a) {
+                best = Some((oi, *area));
+            }
+        }
+        match best {
+            Some((oi, _)) => polys[oi].holes.push(hole),
+            None => return Err(DomainError::LoopOutside { index }),
+        }
+    }
+    Ok(polys)
 }
 
 /// Exact point-in-ring test by the crossing rule: `Some(true)` strictly

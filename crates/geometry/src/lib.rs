@@ -32,6 +32,7 @@
 
 pub mod domain;
 pub mod io;
+pub mod overlay;
 pub mod predicates;
 pub mod shortest_path;
 pub mod triangulation;

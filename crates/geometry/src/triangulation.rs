@@ -23,7 +23,7 @@ use spade::{
 };
 use std::collections::HashMap;
 
-type Cdt =
+pub(crate) type Cdt =
     ConstrainedDelaunayTriangulation<spade::Point2<f64>, (), (), (), HierarchyHintGenerator<f64>>;
 
 /// No face / no vertex.
@@ -143,11 +143,11 @@ impl std::fmt::Debug for Triangulation {
     }
 }
 
-fn key(p: Point) -> (u64, u64) {
+pub(crate) fn key(p: Point) -> (u64, u64) {
     (p.x.to_bits(), p.y.to_bits())
 }
 
-fn sp(p: Point) -> spade::Point2<f64> {
+pub(crate) fn sp(p: Point) -> spade::Point2<f64> {
     spade::Point2::new(p.x, p.y)
 }
 
@@ -525,6 +525,59 @@ impl Triangulation {
         (1..self.tri.len()).map(|f| (self.tri[f].map(|v| self.points[v as usize]), self.class[f]))
     }
 
+    /// Checks the triangulation's invariants, as spade's own sanity check
+    /// does for its triangulation: every face counterclockwise, neighbours
+    /// symmetric, a class that changes only across a constraint edge (so
+    /// free space is walled off from the outer face), every fan entry a face around its
+    /// vertex, one component across each free edge. For proptests and fuzz
+    /// targets (the `testing` feature).
+    ///
+    /// # Errors
+    /// The first invariant that does not hold, in words.
+    #[cfg(any(test, feature = "testing"))]
+    pub fn sanity_check(&self) -> Result<(), String> {
+        for face in self.cdt.inner_faces() {
+            let f = face.fix().index();
+            let [a, b, c] = self.tri[f].map(|v| self.points[v as usize]);
+            if orient(a, b, c) != Orientation::Left {
+                return Err(format!("face {f} is not counterclockwise"));
+            }
+            for (i, e) in face.adjacent_edges().iter().enumerate() {
+                let g = self.adj[f][i] as usize;
+                if g != e.rev().face().fix().index() {
+                    return Err(format!("face {f}: neighbour {i} is not spade's"));
+                }
+                if g != 0 && !self.adj[g].contains(&(f as u32)) {
+                    return Err(format!("faces {f} and {g}: neighbours not symmetric"));
+                }
+                let (cf, cg) = (self.class[f], self.class[g]);
+                if !e.is_constraint_edge() && cf != cg {
+                    return Err(format!(
+                        "faces {f} and {g}: classes differ across a free edge"
+                    ));
+                }
+                if cf == FaceClass::Free
+                    && cg == FaceClass::Free
+                    && !e.is_constraint_edge()
+                    && self.component[f] != self.component[g]
+                {
+                    return Err(format!(
+                        "faces {f} and {g}: components differ across a free edge"
+                    ));
+                }
+            }
+        }
+        for v in 0..self.points.len() as u32 {
+            for entry in self.fan(v) {
+                let f = entry.face as usize;
+                if f != 0 && f != NONE as usize && !self.tri[f].contains(&v) {
+                    return Err(format!("vertex {v}: fan face {f} does not hold it"));
+                }
+            }
+        }
+        Ok(())
+    }
+
     #[inline]
     pub(crate) fn is_free(&self, f: u32) -> bool {
         f != NONE && self.class[f as usize] == FaceClass::Free
@@ -838,7 +891,7 @@ fn ring_nesting(
 
 /// The sub-edges of the CDT that make up the constraint from `a` to `b`
 /// (split at vertices lying on it), as directed edges from `a` towards `b`.
-fn walk_constraint(
+pub(crate) fn walk_constraint(
     cdt: &Cdt,
     points: &[Point],
     a: u32,

@@ -332,74 +332,51 @@ fn build(
     let direct = Domain::from_polygons(polys);
     match direct {
         Ok(d) if all_placed => return Ok(d),
-        Err(e) if obstacles.is_empty() => {
-            let place = if domain.len() == 1 {
-                domain[0].0.clone()
-            } else {
-                "domain polygons".into()
-            };
+        Err(e) if obstacles.is_empty() && domain.len() == 1 => {
             return Err(FormatError::Content {
-                place,
+                place: domain[0].0.clone(),
                 message: format!("invalid domain: {e}"),
             });
         }
         _ => {}
     }
-    // Overlapping obstacles: union them and subtract from the domain.
-    // Every ring oriented before the boolean operations (exterior rings
-    // counterclockwise, interior rings clockwise, decided exactly): their
-    // fill rule follows the winding, so rings of mixed orientation would
-    // cancel (overlapping obstacles becoming free, an annulus's hole
-    // filling).
-    let to_geo = |p: &PolygonWithHoles| {
-        let ring = |r: &[Point], ccw: bool| {
-            let mut pts: Vec<(f64, f64)> = r.iter().map(|q| (q.x, q.y)).collect();
-            let clean = ring_without_repeats(r);
-            if clean.len() >= 3 && crate::domain::ring_is_ccw(&clean) != ccw {
-                pts.reverse();
-            }
-            geo::LineString::from(pts)
+    // Overlapping obstacles, or obstacles crossing the boundary: the exact
+    // overlay (every vertex it does not cut kept bit for bit).
+    let polys =
+        |v: &[(String, PolygonWithHoles)]| v.iter().map(|(_, p)| p.clone()).collect::<Vec<_>>();
+    crate::overlay::free_space(&polys(&domain), &polys(&obstacles)).map_err(|e| {
+        use crate::overlay::OverlayError;
+        let name = |v: &[(String, PolygonWithHoles)], i: usize| {
+            v.get(i)
+                .map_or_else(|| format!("polygon {i}"), |(n, _)| n.clone())
         };
-        geo::Polygon::new(
-            ring(&p.outer, true),
-            p.holes.iter().map(|h| ring(h, false)).collect(),
-        )
-    };
-    use geo::BooleanOps;
-    let dom = geo::MultiPolygon::new(domain.iter().map(|(_, p)| to_geo(p)).collect());
-    let obs: Vec<geo::Polygon> = obstacles.iter().map(|(_, p)| to_geo(p)).collect();
-    let obs_union = geo::unary_union(&obs);
-    let free = dom.difference(&obs_union);
-    let polys: Vec<PolygonWithHoles> = free
-        .0
-        .iter()
-        .map(|p| {
-            let ring =
-                |r: &geo::LineString| r.0.iter().map(|c| Point::new(c.x, c.y)).collect::<Vec<_>>();
-            PolygonWithHoles::new(ring(p.exterior()), p.interiors().iter().map(ring).collect())
-        })
-        .collect();
-    if polys.is_empty() {
-        return Err(FormatError::Content {
-            place: "document".into(),
-            message: "the obstacles cover the whole domain".into(),
-        });
-    }
-    Domain::from_polygons(polys).map_err(|e| FormatError::Content {
-        place: "domain minus the union of obstacles".into(),
-        message: format!("invalid domain: {e}"),
+        match e {
+            OverlayError::Invalid {
+                index,
+                obstacle,
+                error,
+            } => FormatError::Content {
+                place: name(if obstacle { &obstacles } else { &domain }, index),
+                message: format!("invalid polygon: {error}"),
+            },
+            OverlayError::DomainsOverlap { a, b, x, y } => FormatError::Content {
+                place: format!("{} and {}", name(&domain, a), name(&domain, b)),
+                message: format!("domain polygons overlap in area near ({}, {})", x, y),
+            },
+            OverlayError::Empty => FormatError::Content {
+                place: "document".into(),
+                message: "the obstacles cover the whole domain".into(),
+            },
+            OverlayError::Lost { index, x, y } => FormatError::Content {
+                place: name(&obstacles, index),
+                message: format!("the overlay lost its vertex ({x}, {y}) to free space"),
+            },
+            other => FormatError::Content {
+                place: "domain minus the union of obstacles".into(),
+                message: other.to_string(),
+            },
+        }
     })
-}
-
-/// A ring without repeated consecutive vertices or a repeated closing one
-/// (what the exact orientation test expects).
-fn ring_without_repeats(r: &[Point]) -> Vec<Point> {
-    let mut v = r.to_vec();
-    v.dedup();
-    while v.len() > 1 && v.first() == v.last() {
-        v.pop();
-    }
-    v
 }
 
 fn ring_json(r: &[Point]) -> serde_json::Value {

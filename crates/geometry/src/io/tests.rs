@@ -293,3 +293,93 @@ fn geojson_union_orients_rings_before_boolean_operations() {
     assert_eq!(d.locate(Point::new(2.0, 2.0)), PointLocation::Blocked);
     assert_eq!(d.locate(Point::new(0.75, 4.5)), PointLocation::Blocked);
 }
+
+/// Guards the erased obstacles: an obstacle vertex far outside the domain
+/// made the boolean operations' grid so coarse that two obstacles vanished
+/// and the path ran straight through them.
+#[test]
+fn geojson_far_obstacle_vertices_keep_every_obstacle() {
+    let text = collection(&[
+        ("{}", "[[[0,0],[100,0],[100,100],[0,100],[0,0]]]"),
+        (
+            r#"{"role":"obstacle"}"#,
+            "[[[30,40],[1e50,40],[1e50,60],[30,60],[30,40]]]",
+        ),
+        (
+            r#"{"role":"obstacle"}"#,
+            "[[[20,20],[40,20],[40,45],[20,45],[20,20]]]",
+        ),
+    ]);
+    let d = geojson_format::parse(&text).unwrap();
+    for q in [
+        Point::new(90.0, 50.0),
+        Point::new(25.0, 30.0),
+        Point::new(35.0, 42.0),
+    ] {
+        assert!(!d.contains(q), "{q:?}");
+    }
+    let mesh = crate::MeshEngine::new(std::sync::Arc::new(d));
+    use crate::ShortestPathEngine;
+    let path = mesh
+        .shortest_path(Point::new(10.0, 30.0), Point::new(90.0, 70.0))
+        .unwrap()
+        .unwrap();
+    // Around the block's top-left corner and the wall's end (30, 60).
+    let expected = (10f64.hypot(15.0)) + (10f64.hypot(15.0)) + 60f64.hypot(10.0);
+    assert!(
+        (path.length - expected).abs() < 1e-9,
+        "{} vs {expected}",
+        path.length
+    );
+}
+
+/// Guards the snapped grid: the union moved every vertex onto a grid of
+/// 2^-31 of the box, so a 1e-12 gap between two rectangles closed; the
+/// overlay keeps the vertices it does not cut bit for bit.
+#[test]
+fn geojson_union_keeps_a_narrow_gap_and_every_vertex() {
+    let text = collection(&[
+        ("{}", ROOM),
+        (
+            r#"{"role":"obstacle"}"#,
+            "[[[2,2],[5,2],[5,8],[2,8],[2,2]]]",
+        ),
+        (
+            r#"{"role":"obstacle"}"#,
+            "[[[5.000000000001,2],[8,2],[8,8],[5.000000000001,8],[5.000000000001,2]]]",
+        ),
+        (
+            r#"{"role":"obstacle"}"#,
+            "[[[-1,-1],[1,-1],[1,1],[-1,1],[-1,-1]]]",
+        ),
+    ]);
+    let d = geojson_format::parse(&text).unwrap();
+    let holes = &d.polygons()[0].holes;
+    assert_eq!(holes.len(), 2);
+    assert!(holes
+        .iter()
+        .flatten()
+        .any(|q| q.x == 5.000000000001 && q.y == 8.0));
+    assert_eq!(
+        d.locate(Point::new(5.0000000000005, 5.0)),
+        PointLocation::Free
+    );
+}
+
+/// Two overlapping `role: domain` polygons are an error naming both, with
+/// or without obstacles.
+#[test]
+fn geojson_overlapping_domain_polygons_are_an_error() {
+    let other = "[[[5,5],[15,5],[15,15],[5,15],[5,5]]]";
+    for extra in [None, Some(BLOCK)] {
+        let mut features = vec![("{}", ROOM), ("{}", other)];
+        if let Some(b) = extra {
+            features.push((r#"{"role":"obstacle"}"#, b));
+        }
+        let e = geojson_format::parse(&collection(&features))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("overlap"), "{e}");
+        assert!(e.contains("feature 0") && e.contains("feature 1"), "{e}");
+    }
+}
