@@ -1,7 +1,6 @@
 //! Number and coordinate formatting and parsing shared by the commands.
 
-use anyhow::{bail, Context, Result};
-use trackability_geometry::io::cut;
+use anyhow::Result;
 use trackability_geometry::Point;
 
 /// An `f64` in the shortest form that parses back to the same value.
@@ -9,25 +8,15 @@ pub(crate) fn num(x: f64) -> String {
     format!("{x:?}")
 }
 
-/// Parses `X,Y` (negative numbers allowed) for the option `what`.
+/// Parses `X,Y` for the option `what` (the library's reader, the message
+/// prefixed with the option).
 pub(crate) fn parse_point(s: &str, what: &str) -> Result<Point> {
-    let parts: Vec<&str> = s.split(',').collect();
-    if parts.len() != 2 {
-        bail!("{what}: expected X,Y, found {:?}", cut(s));
-    }
-    let x: f64 = parts[0]
-        .trim()
-        .parse()
-        .with_context(|| format!("{what}: x is not a number in {:?}", cut(s)))?;
-    let y: f64 = parts[1]
-        .trim()
-        .parse()
-        .with_context(|| format!("{what}: y is not a number in {:?}", cut(s)))?;
-    let p = Point::new(x, y);
-    if let Err(e) = trackability_geometry::predicates::validate_point(p) {
-        bail!("{what}: ({}, {}): {e}", num(x), num(y));
-    }
-    Ok(p)
+    trackability_geometry::io::points::parse_point(s).map_err(|e| match e {
+        trackability_geometry::io::FormatError::Content { message, .. } => {
+            anyhow::anyhow!("{what}: {message}")
+        }
+        other => anyhow::anyhow!("{what}: {other}"),
+    })
 }
 
 /// A JSON array `[x, y]`.

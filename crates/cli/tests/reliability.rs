@@ -338,6 +338,65 @@ fn the_vertex_cap_refuses_a_large_domain_while_reading() {
     assert_bad_input(&o, &["--max-vertices", "more than 6 vertices"]);
 }
 
+/// Guards the abort (SIGABRT after gigabytes): `--fixture
+/// phase-gadget-lambda1e10` asked for about 1e11 rungs.
+#[test]
+fn a_fixture_too_large_is_refused_naming_the_cap() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "play",
+        "--fixture",
+        "phase-gadget-lambda1e10",
+        "--tracker",
+        "greedy",
+        "--target",
+        "gadget",
+        "--sensor",
+        "geodesic",
+        "--out",
+        s(&dir.path().join("o")),
+    ]);
+    assert_bad_input(&o, &["MAX_GADGET_VERTICES", "2000000"]);
+}
+
+/// A bad `--dt` in a fixture game was reported as a bad horizon.
+#[test]
+fn a_bad_dt_in_a_fixture_game_is_named_as_dt() {
+    let dir = tempfile::tempdir().unwrap();
+    for dt in ["0", "-1", "nan"] {
+        let o = run(&[
+            "play",
+            "--fixture",
+            "u-trap-lambda2",
+            "--tracker",
+            "greedy",
+            "--target",
+            "gadget",
+            "--sensor",
+            "geodesic",
+            "--dt",
+            dt,
+            "--out",
+            s(&dir.path().join("o")),
+        ]);
+        assert_bad_input(&o, &["--dt", "dt must be"]);
+    }
+}
+
+/// Guards the silent "invalid domain" without a place: validity errors
+/// give the coordinates of the crossing, as GEOS does.
+#[test]
+fn validity_errors_give_the_coordinates_of_the_crossing() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(
+        dir.path(),
+        "bow.wkt",
+        "POLYGON((0 0,10 0,0 10,10 10,0 0))\n",
+    );
+    let o = run(&["path", "--domain", s(&f), "--from", "1,1", "--to", "2,1"]);
+    assert_bad_input(&o, &["self-intersection", "near (5.0, 5.0)"]);
+}
+
 /// `dt = 0` saturated the step count; the command line refused it, the
 /// library did not.
 #[test]

@@ -240,6 +240,7 @@ pub(crate) fn build_tree(plan: &TreePlan) -> Result<BranchTree, GadgetError> {
             why: "too deep: 2^k - 1 ribbons would not fit in memory (at most 4095, k <= 12)",
         });
     }
+    check_size(plan)?;
     // Lengthen the side corridors' last turns by what the measured paths
     // fall short, until the tuned ends sit at their junctions' centers
     // (each pass moves the children, whose junctions change the corners
@@ -264,6 +265,31 @@ pub(crate) fn build_tree(plan: &TreePlan) -> Result<BranchTree, GadgetError> {
         tree = build_pass(plan, &adjust)?;
     }
     Ok(tree)
+}
+
+/// The cap on a gadget's vertices: the domain reader's default cap
+/// (`trackability_geometry::io::DEFAULT_MAX_VERTICES`), so a gadget is never
+/// larger than a domain file the tool would read.
+pub const MAX_GADGET_VERTICES: usize = trackability_geometry::io::DEFAULT_MAX_VERTICES;
+
+/// Refuses a tree whose ribbons would hold more than
+/// [`MAX_GADGET_VERTICES`] vertices (every rung a quadrilateral, a few
+/// dozen more per ribbon), counted before anything is allocated.
+fn check_size(plan: &TreePlan) -> Result<(), GadgetError> {
+    let mut d = plan.d0;
+    let mut vertices = 0.0;
+    for depth in 0..plan.phases {
+        let shape = (plan.shape)(d);
+        vertices += 2f64.powi(depth as i32) * (4.0 * shape.rung_count() + 64.0);
+        d = (plan.next_d)(d);
+    }
+    if vertices.is_nan() || vertices > MAX_GADGET_VERTICES as f64 {
+        return Err(GadgetError::TooLarge {
+            vertices,
+            cap: MAX_GADGET_VERTICES,
+        });
+    }
+    Ok(())
 }
 
 /// The half-height of the subtree below each depth (the room its ribbons

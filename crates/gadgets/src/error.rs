@@ -23,6 +23,18 @@ pub enum GadgetError {
     /// layout).
     #[error("layout: {0}")]
     Layout(String),
+    /// The gadget would have more vertices than the cap allows (counted
+    /// before anything is built).
+    #[error(
+        "the gadget would have about {vertices:.3e} vertices, more than the cap of {cap} \
+         (MAX_GADGET_VERTICES): lambda or the depth is too large"
+    )]
+    TooLarge {
+        /// The estimated vertex count.
+        vertices: f64,
+        /// The cap.
+        cap: usize,
+    },
     /// A measured property failed.
     #[error("certificate failed: {0}")]
     Certificate(String),

@@ -516,6 +516,19 @@ mod tests {
         assert!(c.entry_error >= -JUNCTION_SLACK * c.delta, "{c:?}");
     }
 
+    /// Guards the abort: a phase gadget at lambda 1e10 asked for about
+    /// 1e11 rungs and the allocation of gigabytes aborted the process.
+    #[test]
+    fn a_gadget_too_large_is_refused_before_anything_is_built() {
+        let e = PhaseGadget::new(1e10, 1.0).build().unwrap_err();
+        assert!(
+            matches!(e, GadgetError::TooLarge { vertices, cap } if vertices > cap as f64),
+            "{e}"
+        );
+        let e = GadgetTree::new(1e6, 1.0, 3).build().unwrap_err();
+        assert!(matches!(e, GadgetError::TooLarge { .. }), "{e}");
+    }
+
     #[test]
     fn bad_parameters_are_typed_errors() {
         let name = |r: Result<GadgetNetwork, GadgetError>| match r {

@@ -239,6 +239,16 @@ impl RibbonShape {
         runs
     }
 
+    /// How many rungs the ribbon has, counted in f64 before anything is
+    /// built (a lambda of 1e10 asks for about 1e11 of them).
+    pub fn rung_count(&self) -> f64 {
+        self.rung_runs()
+            .iter()
+            .filter(|run| run.to >= run.from)
+            .map(|run| ((run.to - run.from) / run.spacing).ceil().max(1.0))
+            .sum()
+    }
+
     /// The rungs as segments from their c end to their side end, in local
     /// coordinates.
     fn local_rungs(&self) -> Vec<((f64, f64), (f64, f64))> {

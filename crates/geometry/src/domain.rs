@@ -76,7 +76,9 @@ pub enum DomainError {
         ring: RingId,
     },
     /// Two edges of one ring cross or overlap.
-    #[error("{ring} has a self-intersection: edge {edge_a} and edge {edge_b} {how}")]
+    #[error(
+        "{ring} has a self-intersection: edge {edge_a} and edge {edge_b} {how} near ({x:?}, {y:?})"
+    )]
     SelfIntersection {
         /// The ring.
         ring: RingId,
@@ -86,9 +88,13 @@ pub enum DomainError {
         edge_b: usize,
         /// "cross" or "overlap".
         how: &'static str,
+        /// A point of the crossing or overlap (approximate).
+        x: f64,
+        /// A point of the crossing or overlap (approximate).
+        y: f64,
     },
     /// Edges of two different rings cross.
-    #[error("{a} and {b} cross: edge {edge_a} of the first and edge {edge_b} of the second")]
+    #[error("{a} and {b} cross: edge {edge_a} of the first and edge {edge_b} of the second, near ({x:?}, {y:?})")]
     RingsCross {
         /// First ring.
         a: RingId,
@@ -98,6 +104,10 @@ pub enum DomainError {
         edge_a: usize,
         /// Edge of the second ring.
         edge_b: usize,
+        /// The crossing point (approximate).
+        x: f64,
+        /// The crossing point (approximate).
+        y: f64,
     },
     /// A hole that is not inside the outer ring of its polygon.
     #[error("{ring} is not inside the exterior ring of polygon {}", ring.polygon)]

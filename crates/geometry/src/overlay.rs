@@ -21,7 +21,7 @@
 
 use crate::domain::{point_in_ring, polygons_from_loops, DomainError, PolygonWithHoles};
 use crate::predicates::{
-    collinear_between, orient_sign, segment_intersection, SegmentIntersection,
+    collinear_between, crossing_point, orient_sign, segment_intersection, SegmentIntersection,
 };
 use crate::triangulation::{key, sp, walk_constraint, Cdt};
 use crate::{Domain, Point};
@@ -415,7 +415,7 @@ fn node(regions: &[Region]) -> Noded {
             match segment_intersection(a, b, c, d) {
                 SegmentIntersection::None => {}
                 SegmentIntersection::Proper => {
-                    let p = crossing(a, b, c, d);
+                    let p = crossing_point(a, b, c, d);
                     found.push((i, p));
                     found.push((j, p));
                 }
@@ -457,90 +457,6 @@ fn node(regions: &[Region]) -> Noded {
         points,
         inputs,
         pieces,
-    }
-}
-
-/// The crossing point of two properly crossing segments, to about one ulp:
-/// computed in double-double arithmetic (about 106 bits) and rounded once,
-/// then kept inside both segments' boxes.
-fn crossing(a: Point, b: Point, c: Point, d: Point) -> Point {
-    let sub = |x: f64, y: f64| Dd::sum(x, -y);
-    let (rx, ry, sx, sy) = (sub(b.x, a.x), sub(b.y, a.y), sub(d.x, c.x), sub(d.y, c.y));
-    let (cx, cy) = (sub(c.x, a.x), sub(c.y, a.y));
-    let num = cx.mul(sy).add(cy.mul(sx).neg());
-    let den = rx.mul(sy).add(ry.mul(sx).neg());
-    let t = num.div(den);
-    let x = Dd::sum(a.x, 0.0).add(rx.mul(t)).value();
-    let y = Dd::sum(a.y, 0.0).add(ry.mul(t)).value();
-    let clamp = |v: f64, e: [f64; 4]| {
-        let lo = e[0].min(e[1]).max(e[2].min(e[3]));
-        let hi = e[0].max(e[1]).min(e[2].max(e[3]));
-        if lo <= hi {
-            v.clamp(lo, hi)
-        } else {
-            v
-        }
-    };
-    let x = clamp(x, [a.x, b.x, c.x, d.x]);
-    let y = clamp(y, [a.y, b.y, c.y, d.y]);
-    Point::new(x + 0.0, y + 0.0)
-}
-
-/// A double-double number `hi + lo` (|lo| at most half an ulp of `hi`).
-#[derive(Clone, Copy)]
-struct Dd {
-    hi: f64,
-    lo: f64,
-}
-
-impl Dd {
-    /// The exact sum of two f64 (Knuth's two-sum).
-    fn sum(a: f64, b: f64) -> Self {
-        let s = a + b;
-        let bb = s - a;
-        Self {
-            hi: s,
-            lo: (a - (s - bb)) + (b - bb),
-        }
-    }
-
-    fn normalized(hi: f64, lo: f64) -> Self {
-        let s = hi + lo;
-        Self {
-            hi: s,
-            lo: lo - (s - hi),
-        }
-    }
-
-    fn add(self, o: Self) -> Self {
-        let s = Self::sum(self.hi, o.hi);
-        Self::normalized(s.hi, s.lo + self.lo + o.lo)
-    }
-
-    fn neg(self) -> Self {
-        Self {
-            hi: -self.hi,
-            lo: -self.lo,
-        }
-    }
-
-    fn mul(self, o: Self) -> Self {
-        let p = self.hi * o.hi;
-        let e = self.hi.mul_add(o.hi, -p) + (self.hi * o.lo + self.lo * o.hi);
-        Self::normalized(p, e)
-    }
-
-    fn div(self, o: Self) -> Self {
-        let q1 = self.hi / o.hi;
-        let r = self.add(o.mul(Self { hi: q1, lo: 0.0 }).neg());
-        let q2 = r.hi / o.hi;
-        let r = r.add(o.mul(Self { hi: q2, lo: 0.0 }).neg());
-        let q3 = r.hi / o.hi;
-        Self::normalized(q1, q2).add(Self { hi: q3, lo: 0.0 })
-    }
-
-    fn value(self) -> f64 {
-        self.hi + self.lo
     }
 }
 

@@ -236,11 +236,15 @@ impl Triangulation {
                     let c = &mut cover[idx / 2];
                     if c.0 == ri as u32 && c.1 != k as u32 {
                         let ring = &rings[ri];
+                        let edge = cdt.directed_edge(e);
+                        let [p, q] = [edge.from(), edge.to()].map(|v| points[v.fix().index()]);
                         return Err(DomainError::SelfIntersection {
                             ring: ring.id,
                             edge_a: ring.input_edge(c.1 as usize),
                             edge_b: ring.input_edge(k),
                             how: "overlap",
+                            x: 0.5 * (p.x + q.x),
+                            y: 0.5 * (p.y + q.y),
                         });
                     }
                     if c.0 == NONE {
@@ -1011,12 +1015,15 @@ fn crossing_error(
             let (u, w) = (points[vids[k] as usize], points[vids[(k + 1) % n] as usize]);
             if segment_intersection(pa, pb, u, w) == SegmentIntersection::Proper {
                 let (ea, eb) = (rings[ra].input_edge(ka), rings[ri].input_edge(k));
+                let at = crate::predicates::crossing_point(pa, pb, u, w);
                 return if ri == ra {
                     DomainError::SelfIntersection {
                         ring: rings[ra].id,
                         edge_a: ea.min(eb),
                         edge_b: ea.max(eb),
                         how: "cross",
+                        x: at.x,
+                        y: at.y,
                     }
                 } else {
                     DomainError::RingsCross {
@@ -1024,6 +1031,8 @@ fn crossing_error(
                         b: rings[ri].id,
                         edge_a: ea,
                         edge_b: eb,
+                        x: at.x,
+                        y: at.y,
                     }
                 };
             }

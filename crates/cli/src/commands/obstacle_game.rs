@@ -126,9 +126,6 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
             .iter()
             .map(|v| Point::new(v[0], v[1]))
             .collect();
-        if pts.is_empty() {
-            bail!("{}: no waypoints", path.display());
-        }
         // A waypoint the target cannot reach would make it stand still for
         // the rest of the game: refused, naming the waypoint.
         for (i, &p) in pts.iter().enumerate() {
@@ -141,6 +138,11 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
         }
         Ok(pts)
     };
+    // The fixtures' horizons are counted in steps of dt: a bad dt is named
+    // before it turns into a bad horizon.
+    if !(a.dt.is_finite() && a.dt > 0.0) {
+        bail!("--dt: dt must be a finite positive number, got {}", a.dt);
+    }
     let (target, q0, horizon): (Box<dyn obstacle::ObstacleTarget>, Point, Option<f64>) =
         match (a.target.as_str(), &tree, &comb) {
             ("u-trap", Some(t), _) => (

@@ -154,46 +154,14 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     }
 }
 
+/// A waypoint script read by the library's parser
+/// (`io::points::parse_waypoints`), as vectors.
 pub(crate) fn read_script<const D: usize>(path: &PathBuf) -> Result<Vec<Vector<D>>> {
     let text = std::fs::read_to_string(path)
         .with_context(|| format!("{}: cannot read", path.display()))?;
-    let mut out = Vec::new();
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || (i == 0 && line.starts_with('x')) {
-            continue;
-        }
-        let f: Vec<&str> = line.split(',').collect();
-        if f.len() != D {
-            bail!(
-                "{}: line {}: expected {D} comma-separated coordinates, found {}",
-                path.display(),
-                i + 1,
-                f.len()
-            );
-        }
-        let mut v = Vector::<D>::zeros();
-        for (k, s) in f.iter().enumerate() {
-            v[k] = s
-                .trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| {
-                    anyhow!(
-                        "{}: line {}: {:?} is not a finite number",
-                        path.display(),
-                        i + 1,
-                        s
-                    )
-                })?;
-        }
-        out.push(v);
-    }
-    if out.is_empty() {
-        bail!("{}: no waypoints", path.display());
-    }
-    Ok(out)
+    let points = trackability_geometry::io::points::parse_waypoints::<D>(&text)
+        .with_context(|| format!("{}", path.display()))?;
+    Ok(points.into_iter().map(Vector::<D>::from).collect())
 }
 
 /// The target named on the command line, in R^D.

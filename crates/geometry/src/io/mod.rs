@@ -12,6 +12,7 @@
 
 pub mod geojson_format;
 pub mod mesh;
+pub mod points;
 pub mod poly;
 pub mod scenario;
 mod tokens;
