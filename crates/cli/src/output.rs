@@ -203,6 +203,43 @@ impl Drop for RunFolder {
     }
 }
 
+/// A progress bar over a game's steps on stderr, shown only for games of
+/// at least [`StepProgress::MIN_STEPS`] steps and only on a terminal
+/// (indicatif hides it otherwise); cleared when dropped.
+#[derive(Default)]
+pub(crate) struct StepProgress {
+    bar: Option<indicatif::ProgressBar>,
+}
+
+impl StepProgress {
+    /// Games shorter than this (about a second) get no bar.
+    pub(crate) const MIN_STEPS: u64 = 1 << 20;
+
+    /// Records `done` of `total` steps (the simulators' progress callback).
+    pub(crate) fn update(&mut self, done: u64, total: u64) {
+        if total < Self::MIN_STEPS {
+            return;
+        }
+        let bar = self.bar.get_or_insert_with(|| {
+            let bar = indicatif::ProgressBar::new(total);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps (eta {eta})")
+                    .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+            );
+            bar
+        });
+        bar.set_position(done);
+    }
+}
+
+impl Drop for StepProgress {
+    fn drop(&mut self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -359,6 +359,32 @@ fn a_fixture_too_large_is_refused_naming_the_cap() {
     assert_bad_input(&o, &["MAX_GADGET_VERTICES", "2000000"]);
 }
 
+/// Guards the 9 GB run folder: a game of 50 million steps wrote every step
+/// to trajectory.csv and every point into the pictures. Rows are capped by
+/// `--max-samples` (the stride on stderr and in summary.json), pictures by
+/// their own cap.
+#[test]
+fn long_games_are_recorded_with_a_stride_and_the_final_state() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let o = play(
+        "greedy",
+        "tangent",
+        "relative",
+        &["--time", "100", "--max-samples", "100", "--out", s(&out)],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(stderr(&o).contains("one row every 100 steps"), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert!(rows.len() <= 102, "{} rows", rows.len());
+    assert!(rows.last().unwrap().starts_with("100.0,"), "{}", rows.last().unwrap());
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["record_every"], 100);
+    assert_eq!(summary["steps_checked"], 10_000);
+}
+
 /// A bad `--dt` in a fixture game was reported as a bad horizon.
 #[test]
 fn a_bad_dt_in_a_fixture_game_is_named_as_dt() {

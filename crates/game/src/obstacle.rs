@@ -593,6 +593,23 @@ pub fn play_obstacles(
     p0: Point,
     q0: Point,
 ) -> Result<ObstacleOutcome, ObstacleViolation> {
+    play_obstacles_observed(world, cfg, tracker, target, p0, q0, &mut |_, _| {})
+}
+
+/// As [`play_obstacles`], calling `progress(steps done, steps in all)`
+/// every [`crate::simulation::PROGRESS_EVERY`] steps.
+///
+/// # Errors
+/// The first broken rule, naming the step.
+pub fn play_obstacles_observed(
+    world: &World,
+    cfg: &ObstacleConfig,
+    tracker: &mut dyn ObstacleTracker,
+    target: &mut dyn ObstacleTarget,
+    p0: Point,
+    q0: Point,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<ObstacleOutcome, ObstacleViolation> {
     cfg.validate()?;
     let steps = crate::simulation::step_count(cfg.horizon, cfg.dt);
     let (lo, hi) = world.domain.bounding_box();
@@ -604,6 +621,9 @@ pub fn play_obstacles(
     let mut out = ObstacleOutcome::default();
     let lambda = cfg.sensor.lambda();
     for k in 0..steps {
+        if k % crate::simulation::PROGRESS_EVERY == 0 {
+            progress(k, steps);
+        }
         let t = k as f64 * cfg.dt;
         for (what, x) in [("tracker", p), ("target", q)] {
             if !world.domain.contains(x) {

@@ -348,6 +348,26 @@ pub fn play_with<const D: usize>(
     p0: Vector<D>,
     q0: Vector<D>,
 ) -> Result<Outcome<D>, RuleViolation> {
+    play_observed(cfg, model, tracker, target, p0, q0, &mut |_, _| {})
+}
+
+/// How often (in steps) the simulators report progress.
+pub const PROGRESS_EVERY: u64 = 1 << 16;
+
+/// As [`play_with`], calling `progress(steps done, steps in all)` every
+/// [`PROGRESS_EVERY`] steps (for a progress bar).
+///
+/// # Errors
+/// The first rule broken, naming the step.
+pub fn play_observed<const D: usize>(
+    cfg: &GameConfig,
+    model: &dyn ErrorModel<D>,
+    tracker: &mut dyn Tracker<D>,
+    target: &mut dyn Target<D>,
+    p0: Vector<D>,
+    q0: Vector<D>,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<Outcome<D>, RuleViolation> {
     cfg.validate()?;
     let steps = step_count(cfg.horizon, cfg.dt);
     let (mut p, mut q) = (p0, q0);
@@ -365,6 +385,9 @@ pub fn play_with<const D: usize>(
     let mut force = true;
     let mut t_end = 0.0;
     for k in 0..steps {
+        if k % PROGRESS_EVERY == 0 {
+            progress(k, steps);
+        }
         let t = k as f64 * cfg.dt;
         let d = (q - p).norm();
         let ctx = Context {

@@ -127,6 +127,10 @@ fn free_points(d: &Domain, seed: u64, n: usize) -> Vec<Point> {
 }
 
 fn check_invariants(domain: Domain, seed: u64) -> Result<(), TestCaseError> {
+    domain
+        .triangulation()
+        .sanity_check()
+        .map_err(TestCaseError::fail)?;
     let domain = Arc::new(domain);
     let mesh = MeshEngine::new(domain.clone());
     let vis = VisibilityEngine::new(domain.clone());

@@ -258,8 +258,18 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
     // Every parameter checked before the first step (play_obstacles checks
     // again; here the message needs no step number).
     cfg.validate().map_err(|e| anyhow!("{e}"))?;
-    let outcome = obstacle::play_obstacles(&world, &cfg, &mut *tracker, &mut *target, p0, q0)
-        .map_err(|e| anyhow!("rule violation: {e}"))?;
+    let mut bar = crate::output::StepProgress::default();
+    let outcome = obstacle::play_obstacles_observed(
+        &world,
+        &cfg,
+        &mut *tracker,
+        &mut *target,
+        p0,
+        q0,
+        &mut |done, total| bar.update(done, total),
+    )
+    .map_err(|e| anyhow!("rule violation: {e}"))?;
+    drop(bar);
     Ok(ObstacleGame {
         outcome,
         domain,

@@ -7,7 +7,6 @@ use crate::Outcome;
 use anyhow::{anyhow, bail, Context, Result};
 use std::fmt::Write as _;
 use std::path::PathBuf;
-use trackability_game::reproduce::run_game;
 use trackability_game::sensor::ReportPolicy;
 use trackability_game::target::{Flee, Phase, RandomWalk, Scripted, Tangent, Target};
 use trackability_game::{bounds, tracker, GameConfig, Sensor, Vector};
@@ -82,6 +81,12 @@ pub(crate) struct PlayArgs {
     /// game that needs more is refused before it starts, or stopped.
     #[arg(long, default_value_t = trackability_game::simulation::DEFAULT_MAX_STEPS)]
     max_steps: u64,
+    /// Most rows of trajectory.csv (and points of the pictures) of a game
+    /// in the plane: a longer game is recorded every k-th step (phase ends
+    /// and the final state always), k given on stderr and in summary.json
+    /// as `record_every`.
+    #[arg(long, default_value_t = DEFAULT_MAX_SAMPLES)]
+    max_samples: u64,
     /// Print only the summary JSON on stdout.
     #[arg(long)]
     json: bool,
@@ -142,6 +147,20 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         ..GameConfig::default()
     };
     cfg.validate().map_err(|e| anyhow!("{e}"))?;
+    if a.max_samples == 0 {
+        bail!("--max-samples must be at least 1");
+    }
+    let steps = trackability_game::simulation::step_count(cfg.horizon, cfg.dt);
+    let cfg = GameConfig {
+        record_every: usize::try_from(steps.div_ceil(a.max_samples)).unwrap_or(usize::MAX),
+        ..cfg
+    };
+    if cfg.record_every > 1 {
+        eprintln!(
+            "trajectory.csv: one row every {} steps of {steps} (--max-samples {})",
+            cfg.record_every, a.max_samples
+        );
+    }
     if let Some(al) = a.alpha {
         if !(al.is_finite() && al > 0.0 && al <= 1.0) {
             bail!("--alpha must be in (0, 1], got {al}");
@@ -187,6 +206,9 @@ pub(crate) fn make_target<const D: usize>(
     })
 }
 
+/// The default of `--max-samples`: a trajectory.csv of about 150 MB.
+pub(crate) const DEFAULT_MAX_SAMPLES: u64 = 1_000_000;
+
 /// The sensor named on the command line.
 pub(crate) fn make_sensor(name: &str, lambda: f64, eps: f64) -> Result<Sensor> {
     Ok(match name {
@@ -210,6 +232,7 @@ pub(crate) fn play_one<const D: usize>(
     seed: u64,
     script: Option<&PathBuf>,
     cfg: &GameConfig,
+    progress: &mut dyn FnMut(u64, u64),
 ) -> Result<(trackability_game::Outcome<D>, Option<f64>)> {
     let mut target = make_target::<D>(target_name, alpha, seed, script)?;
     let mut tr = tracker::by_name::<D>(tracker_name).ok_or_else(|| {
@@ -218,12 +241,24 @@ pub(crate) fn play_one<const D: usize>(
             tracker::TRACKERS.join(", ")
         )
     })?;
-    let o =
-        run_game::<D>(cfg, &mut *tr, &mut *target).map_err(|e| anyhow!("rule violation: {e}"))?;
+    let p0 = Vector::<D>::zeros();
+    let mut q0 = Vector::<D>::zeros();
+    q0[0] = cfg.d0;
+    let o = trackability_game::simulation::play_observed(
+        cfg,
+        &cfg.sensor,
+        &mut *tr,
+        &mut *target,
+        p0,
+        q0,
+        progress,
+    )
+    .map_err(|e| anyhow!("rule violation: {e}"))?;
     Ok((o, target.alpha()))
 }
 
 fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
+    let mut bar = crate::output::StepProgress::default();
     let (o, alpha_played) = play_one::<D>(
         &a.tracker,
         &a.target,
@@ -231,7 +266,9 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         a.seed(),
         a.script.as_ref(),
         cfg,
+        &mut |done, total| bar.update(done, total),
     )?;
+    drop(bar);
     let run = RunFolder::create(&a.out)?;
     // Trajectory.
     let mut csv = String::from(if D == 3 {
@@ -296,6 +333,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         "phase_ends": o.phase_ends.iter().map(|&(t, d)| serde_json::json!({"t": t, "d": d})).collect::<Vec<_>>(),
         "phase_rates": o.phase_rates(cfg.d0),
         "steps_checked": o.steps_checked,
+        "record_every": cfg.record_every,
         "bounds": applicable,
     });
     run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
@@ -333,10 +371,11 @@ fn write_pictures<const D: usize>(
     use crate::pictures::{html, plots, svg};
     use trackability_geometry::Point;
     let pt = |v: &Vector<D>| Point::new(v[0], v[1]);
-    let ps: Vec<Point> = o.samples.iter().map(|s| pt(&s.p)).collect();
-    let qs: Vec<Point> = o.samples.iter().map(|s| pt(&s.q)).collect();
-    let os: Vec<Point> = o.samples.iter().map(|s| pt(&s.o)).collect();
-    let radii: Vec<f64> = o.samples.iter().map(|s| cfg.sensor.radius(s.d)).collect();
+    let pic = crate::pictures::thin(&o.samples, crate::pictures::MAX_PICTURE_POINTS);
+    let ps: Vec<Point> = pic.iter().map(|s| pt(&s.p)).collect();
+    let qs: Vec<Point> = pic.iter().map(|s| pt(&s.q)).collect();
+    let os: Vec<Point> = pic.iter().map(|s| pt(&s.o)).collect();
+    let radii: Vec<f64> = pic.iter().map(|s| cfg.sensor.radius(s.d)).collect();
     let title = format!(
         "{} vs {}, {} sensor{}",
         a.tracker,
@@ -351,7 +390,7 @@ fn write_pictures<const D: usize>(
     let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
     let mut series = vec![plots::Series {
         label: "D(t) measured".into(),
-        points: o.samples.iter().map(|s| (s.t, s.d)).collect(),
+        points: pic.iter().map(|s| (s.t, s.d)).collect(),
         color: plotters::style::RGBColor(31, 95, 191),
         markers: false,
     }];
@@ -385,8 +424,7 @@ fn write_pictures<const D: usize>(
         .map_err(|e| anyhow!("plot: {e}"))?;
     run.write("distance.svg", plot)?;
     if a.html {
-        let frames: Vec<html::Frame> = o
-            .samples
+        let frames: Vec<html::Frame> = pic
             .iter()
             .zip(&radii)
             .map(|(s, &r)| html::Frame {
@@ -478,10 +516,11 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         },
     });
     run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
-    let ps: Vec<Point> = o.samples.iter().map(|s| s.p).collect();
-    let qs: Vec<Point> = o.samples.iter().map(|s| s.q).collect();
-    let os: Vec<Point> = o.samples.iter().map(|s| s.o).collect();
-    let radii: Vec<f64> = o.samples.iter().map(|s| s.d / lambda).collect();
+    let pic = crate::pictures::thin(&o.samples, crate::pictures::MAX_PICTURE_POINTS);
+    let ps: Vec<Point> = pic.iter().map(|s| s.p).collect();
+    let qs: Vec<Point> = pic.iter().map(|s| s.q).collect();
+    let os: Vec<Point> = pic.iter().map(|s| s.o).collect();
+    let radii: Vec<f64> = pic.iter().map(|s| s.d / lambda).collect();
     let title = format!(
         "{} vs {} on {source}, {} sensor, lambda {}",
         a.tracker,
@@ -495,8 +534,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
     )?;
     distance_plot(&run, a, &o, lambda, phase_ends, &title)?;
     if a.html {
-        let frames: Vec<html::Frame> = o
-            .samples
+        let frames: Vec<html::Frame> = pic
             .iter()
             .zip(&radii)
             .map(|(s, &r)| html::Frame {
@@ -545,7 +583,10 @@ fn distance_plot(
     let t_end = o.samples.last().map_or(0.0, |s| s.t);
     let mut series = vec![plots::Series {
         label: "D(t), geodesic".into(),
-        points: o.samples.iter().map(|s| (s.t, s.d)).collect(),
+        points: crate::pictures::thin(&o.samples, crate::pictures::MAX_PICTURE_POINTS)
+            .iter()
+            .map(|s| (s.t, s.d))
+            .collect(),
         color: RGBColor(31, 95, 191),
         markers: false,
     }];

@@ -198,10 +198,22 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
                 cfg.validate().map_err(|e| anyhow!("{e}"))?;
                 Ok(match s.dim {
                     2 => summarize(play_one::<2>(
-                        &s.tracker, &s.target, None, s.seed, None, &cfg,
+                        &s.tracker,
+                        &s.target,
+                        None,
+                        s.seed,
+                        None,
+                        &cfg,
+                        &mut |_, _| {},
                     )?),
                     3 => summarize(play_one::<3>(
-                        &s.tracker, &s.target, None, s.seed, None, &cfg,
+                        &s.tracker,
+                        &s.target,
+                        None,
+                        s.seed,
+                        None,
+                        &cfg,
+                        &mut |_, _| {},
                     )?),
                     d => bail!("--dim must be 2 or 3, got {d}"),
                 })
