@@ -10,24 +10,11 @@
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode};
 use std::hint::black_box;
-use std::path::PathBuf;
 use std::sync::Arc;
 use trackability::geometry::{io, Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
-fn data_dir() -> Option<PathBuf> {
-    let dir = std::env::var_os("TRACKABILITY_DATA")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../shared/data"));
-    if dir.join("poly").is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "SKIPPED public-map benches: no data at {} (set TRACKABILITY_DATA)",
-            dir.display()
-        );
-        None
-    }
-}
+#[path = "../tests/common/mod.rs"]
+mod common;
 
 fn points(d: &Domain, n: usize, seed: u64) -> Vec<Point> {
     d.random_free_points(n, seed)
@@ -38,13 +25,8 @@ fn points(d: &Domain, n: usize, seed: u64) -> Vec<Point> {
 fn random_domain(n: usize, seed: u64) -> Domain {
     let holes = (n / 8).max(1);
     let side = (holes as f64).sqrt().ceil() as usize;
-    let mut s = seed | 1;
-    let mut rnd = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = trackability::geometry::seeded::Xorshift::from_state(seed | 1);
+    let mut rnd = || rng.next_f64();
     let size = side as f64 * 10.0;
     let outer = vec![
         Point::new(0.0, 0.0),
@@ -73,7 +55,9 @@ fn random_domain(n: usize, seed: u64) -> Domain {
 }
 
 fn public_maps(c: &mut Criterion) {
-    let Some(dir) = data_dir() else { return };
+    let Some(dir) = common::data_dir("public-map benches") else {
+        return;
+    };
     let maps = [
         "arena",
         "brc202d",
@@ -131,7 +115,9 @@ fn public_maps(c: &mut Criterion) {
 }
 
 fn visibility(c: &mut Criterion) {
-    let Some(dir) = data_dir() else { return };
+    let Some(dir) = common::data_dir("public-map benches") else {
+        return;
+    };
     let mut g = c.benchmark_group("visibility_engine");
     g.sampling_mode(SamplingMode::Flat).sample_size(10);
     for m in ["arena", "Denver_2_256", "brc202d", "AR0602SR", "300"] {

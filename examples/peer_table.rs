@@ -9,6 +9,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 use trackability::geometry::{io, Domain, Point};
 
+#[path = "../tests/common/mod.rs"]
+mod common;
+
 const MAPS: &[&str] = &[
     "poly/arena.poly",
     "poly/brc202d.poly",
@@ -24,18 +27,13 @@ const MAPS: &[&str] = &[
     "mesh/v3-scene_mp_2p_01.mesh",
 ];
 
-fn free_points(d: &Domain, n: usize, mut s: u64) -> Vec<Point> {
+fn free_points(d: &Domain, n: usize, s: u64) -> Vec<Point> {
     let (lo, hi) = d.bounding_box();
+    let mut rng = trackability::geometry::seeded::Xorshift::from_state(s);
     let mut out = Vec::new();
     while out.len() < n {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        let x = (s >> 11) as f64 / (1u64 << 53) as f64;
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        let y = (s >> 11) as f64 / (1u64 << 53) as f64;
+        let x = rng.next_f64();
+        let y = rng.next_f64();
         // Integer-and-a-half grid points, exactly representable in f32 too.
         let p = Point::new(
             ((lo.x + x * (hi.x - lo.x)) * 4.0).floor() / 4.0 + 0.125,
@@ -65,9 +63,9 @@ fn run(bin: &Path, args: &[&str]) -> Option<serde_json::Value> {
 }
 
 fn main() {
-    let data = std::env::var_os("TRACKABILITY_DATA")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("../shared/data"));
+    let Some(data) = common::data_dir("peer_table") else {
+        return;
+    };
     let ours = PathBuf::from("target/release/examples/bench_side");
     let peer = PathBuf::from("benches/peers/polyanya/target/release/polyanya-peer");
     let only = std::env::var("PEER_ONLY").ok();

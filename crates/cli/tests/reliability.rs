@@ -374,11 +374,19 @@ fn long_games_are_recorded_with_a_stride_and_the_final_state() {
         &["--time", "100", "--max-samples", "100", "--out", s(&out)],
     );
     assert!(o.status.success(), "{}", stderr(&o));
-    assert!(stderr(&o).contains("one row every 100 steps"), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("one row every 100 steps"),
+        "{}",
+        stderr(&o)
+    );
     let csv = std::fs::read_to_string(out.join("trajectory.csv")).unwrap();
     let rows: Vec<&str> = csv.lines().skip(1).collect();
     assert!(rows.len() <= 102, "{} rows", rows.len());
-    assert!(rows.last().unwrap().starts_with("100.0,"), "{}", rows.last().unwrap());
+    assert!(
+        rows.last().unwrap().starts_with("100.0,"),
+        "{}",
+        rows.last().unwrap()
+    );
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
     assert_eq!(summary["record_every"], 100);

@@ -415,13 +415,8 @@ impl Domain {
     /// ```
     pub fn random_free_points(&self, n: usize, seed: u64) -> Vec<Point> {
         let (lo, hi) = self.bounding_box();
-        let mut s = seed ^ 0x9e37_79b9_7f4a_7c15;
-        let mut next = move || {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            (s >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = crate::seeded::Xorshift::new(seed);
+        let mut next = move || rng.next_f64();
         let mut out = Vec::with_capacity(n);
         let mut draws = 0usize;
         while out.len() < n && draws < 1_000_000 + 100 * n {

@@ -126,6 +126,12 @@ pub struct Triangulation {
     /// the out-edge targets where the sector starts and ends
     /// (counterclockwise); NONE otherwise.
     pub(crate) sector_bounds: Vec<[u32; 2]>,
+    /// Every free sector's bounds (the out-edge targets where it starts
+    /// and ends, counterclockwise), sectors of vertex v at
+    /// `sector_edges[sector_base[v]..sector_base[v + 1]]`; a whole free fan
+    /// has one sector and no bounds (NONE).
+    sector_base: Vec<u32>,
+    sector_edges: Vec<[u32; 2]>,
     /// Connected component of closed free space, per free face.
     pub(crate) component: Vec<u32>,
     /// Whether paths may cross pinch points.
@@ -332,6 +338,8 @@ impl Triangulation {
             turning: Vec::new(),
             pinch: Vec::new(),
             sector_bounds: Vec::new(),
+            sector_base: Vec::new(),
+            sector_edges: Vec::new(),
             pinch_points,
             component: Vec::new(),
         };
@@ -349,7 +357,10 @@ impl Triangulation {
         self.turning = vec![false; nv];
         self.pinch = vec![false; nv];
         self.sector_bounds = vec![[NONE; 2]; nv];
+        self.sector_base = Vec::with_capacity(nv + 1);
+        self.sector_edges.clear();
         for v in 0..nv {
+            self.sector_base.push(self.sector_edges.len() as u32);
             let (s, e) = (self.fan_start[v] as usize, self.fan_start[v + 1] as usize);
             let m = e - s;
             let free: Vec<bool> = (s..e).map(|k| self.is_free(self.fan[k].face)).collect();
@@ -358,6 +369,7 @@ impl Triangulation {
                     for k in s..e {
                         self.fan_sector[k] = 0;
                     }
+                    self.sector_edges.push([NONE; 2]);
                 }
                 continue;
             }
@@ -393,6 +405,7 @@ impl Triangulation {
                     self.fan[s + first].target,
                     self.fan[s + (last + 1) % m].target,
                 ];
+                self.sector_edges.push(self.sector_bounds[v]);
                 reflex |= match orient(pv, w0, w1) {
                     Orientation::Right => true,
                     Orientation::Left => false,
@@ -409,6 +422,7 @@ impl Triangulation {
                 self.sector_bounds[v] = [NONE; 2];
             }
         }
+        self.sector_base.push(self.sector_edges.len() as u32);
     }
 
     fn build_components(&mut self) {
@@ -603,6 +617,17 @@ impl Triangulation {
     pub(crate) fn fan_sectors(&self, v: u32) -> &[u32] {
         &self.fan_sector
             [self.fan_start[v as usize] as usize..self.fan_start[v as usize + 1] as usize]
+    }
+
+    /// The bounds of free sector `sector` of vertex `v`: the out-edge
+    /// targets where it starts and ends (counterclockwise), or `None` for a
+    /// fan that is free all around (or an unknown sector).
+    #[inline]
+    pub(crate) fn sector_edges(&self, v: u32, sector: u32) -> Option<[u32; 2]> {
+        let base = self.sector_base[v as usize];
+        let end = self.sector_base[v as usize + 1];
+        let k = base.checked_add(sector).filter(|&k| k < end)?;
+        Some(self.sector_edges[k as usize]).filter(|b| b[0] != NONE)
     }
 
     /// Local index (0..3) of vertex `v` in face `f`.

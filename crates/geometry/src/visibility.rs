@@ -506,9 +506,6 @@ fn first_face(t: &Triangulation, v: u32, sector: u32) -> u32 {
 /// corner lies on one side of the line. A passable pinch point allows every
 /// direction.
 pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
-    let fan = t.fan(u);
-    let sectors = t.fan_sectors(u);
-    let m = fan.len();
     if t.pinch[u as usize] && t.pinch_points == crate::PinchPoints::Passable {
         return true;
     }
@@ -516,23 +513,12 @@ pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
     if s == NONE {
         return true;
     }
-    let mut bounds = (NONE, NONE);
-    for k in 0..m {
-        let here = sectors[k] == s;
-        let before = sectors[(k + m - 1) % m] == s;
-        if here && !before {
-            bounds.0 = fan[k].target; // the sector starts at out-edge k
-        }
-        if !here && before {
-            bounds.1 = fan[k].target; // and ends at out-edge k
-        }
-    }
-    if bounds.0 == NONE || bounds.1 == NONE {
+    let Some([start, end]) = t.sector_edges(u, s) else {
         return true;
-    }
+    };
     let (pu, pw) = (t.p(u), t.p(w));
-    let a = orient(pw, pu, t.p(bounds.0));
-    let b = orient(pw, pu, t.p(bounds.1));
+    let a = orient(pw, pu, t.p(start));
+    let b = orient(pw, pu, t.p(end));
     !(a == Orientation::Left && b == Orientation::Right
         || a == Orientation::Right && b == Orientation::Left)
 }

@@ -96,13 +96,8 @@ fn grid_domain() -> impl Strategy<Value = Domain> {
 
 fn free_points(d: &Domain, seed: u64, n: usize) -> Vec<Point> {
     let (lo, hi) = d.bounding_box();
-    let mut s = seed | 1;
-    let mut rnd = || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = trackability_geometry::seeded::Xorshift::from_state(seed | 1);
+    let mut rnd = || rng.next_f64();
     let mut out = Vec::new();
     // Some ring vertices, then random points.
     // (A vertex shared by obstacles all around it is not free: skip those.)

@@ -270,8 +270,8 @@ proptest! {
             Err(e) => return Err(TestCaseError::fail(e.to_string())),
         };
         d.triangulation().sanity_check().map_err(TestCaseError::fail)?;
-        let mut s = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
-        let mut next = || { s ^= s << 13; s ^= s >> 7; s ^= s << 17; (s >> 11) as f64 / (1u64 << 53) as f64 };
+        let mut rng = crate::seeded::Xorshift::new(seed);
+        let mut next = || rng.next_f64();
         for _ in 0..200 {
             let q = p(-7.0 + 14.0 * next(), -7.0 + 14.0 * next());
             let truth_free = regions[0].locate(q) == Some(true)
