@@ -45,8 +45,8 @@ fn throughput(c: &mut Criterion) {
 fn obstacle_throughput(c: &mut Criterion) {
     use std::sync::Arc;
     use trackability::gadgets::{GadgetTree, UTrap};
-    use trackability::game::gadget_rows::play_branch;
     use trackability::game::obstacle::ObstacleSensor;
+    use trackability::game::reproduce::gadget_rows::play_branch;
     let dt = 4e-3;
     let gadgets = Arc::new(
         GadgetTree::new(4.0, 1.0, 3)

@@ -10,7 +10,7 @@ use trackability_gadgets::{
     BranchTree, Channel, ChannelGadget, End, GadgetNetwork, Intersection, IntersectionGadget,
     PhaseGadget, UTrap, UTrapChain,
 };
-use trackability_game::gadget_rows::PHASES;
+use trackability_game::reproduce::gadget_rows::PHASES;
 use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine};
 
 /// Every fixture's name, in the order written.

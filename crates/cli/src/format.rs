@@ -1,6 +1,8 @@
 //! Number and coordinate formatting and parsing shared by the commands.
 
-use anyhow::Result;
+use anyhow::{Context, Result};
+use std::path::Path;
+use trackability_game::Vector;
 use trackability_geometry::Point;
 
 /// An `f64` in the shortest form that parses back to the same value.
@@ -17,6 +19,16 @@ pub(crate) fn parse_point(s: &str, what: &str) -> Result<Point> {
         }
         other => anyhow::anyhow!("{what}: {other}"),
     })
+}
+
+/// A waypoint script read by the library's parser
+/// (`io::points::parse_waypoints`), as vectors.
+pub(crate) fn read_script<const D: usize>(path: &Path) -> Result<Vec<Vector<D>>> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("{}: cannot read", path.display()))?;
+    let points = trackability_geometry::io::points::parse_waypoints::<D>(&text)
+        .with_context(|| format!("{}", path.display()))?;
+    Ok(points.into_iter().map(Vector::<D>::from).collect())
 }
 
 /// A JSON array `[x, y]`.

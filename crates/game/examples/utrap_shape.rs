@@ -8,8 +8,8 @@
 use std::sync::Arc;
 use trackability_gadgets::utrap::guaranteed_rate;
 use trackability_gadgets::UTrap;
-use trackability_game::gadget_rows::play_branch;
 use trackability_game::obstacle::{ObstacleSensor, OBSTACLE_TRACKERS};
+use trackability_game::reproduce::gadget_rows::play_branch;
 
 fn main() {
     let lambda = 8.0;

@@ -17,7 +17,6 @@
 pub mod bounds;
 pub mod branch_target;
 pub mod decoy_target;
-pub mod gadget_rows;
 pub mod obstacle;
 pub mod reproduce;
 pub mod sensor;

@@ -6,8 +6,8 @@
 
 use std::sync::Arc;
 use trackability_gadgets::{End, GadgetTree, UTrap};
-use trackability_game::gadget_rows::play_branch;
 use trackability_game::obstacle::{ObstacleSensor, World, OBSTACLE_TRACKERS};
+use trackability_game::reproduce::gadget_rows::play_branch;
 use trackability_geometry::ShortestPathEngine;
 
 #[test]

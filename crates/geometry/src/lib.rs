@@ -34,6 +34,7 @@ pub mod domain;
 pub mod io;
 pub mod overlay;
 pub mod predicates;
+mod rings;
 pub mod seeded;
 pub mod shortest_path;
 pub mod triangulation;

@@ -13,8 +13,8 @@
 //! After construction the triangulation is copied into flat arrays (vertex
 //! ids, neighbours, classes, vertex fans) that the searches read.
 
-use crate::domain::{rings_containing, CleanRing, DomainError, RingId, RingRole};
 use crate::predicates::{collinear_between, orient, Orientation};
+use crate::rings::{rings_containing, CleanRing, DomainError, RingId, RingRole};
 use crate::Point;
 use spade::handles::{FixedDirectedEdgeHandle, FixedVertexHandle};
 use spade::{

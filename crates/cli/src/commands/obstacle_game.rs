@@ -2,9 +2,9 @@
 //! or a fixture (built once, shared by the runs on it), with the targets,
 //! trackers and sensors of the obstacle game.
 
-use super::play::read_script;
 use crate::catalog::{self, Environment, Fixture};
 use crate::format::num;
+use crate::format::read_script;
 use anyhow::{anyhow, bail, Result};
 use std::path::PathBuf;
 use std::sync::Arc;

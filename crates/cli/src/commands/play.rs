@@ -1,10 +1,10 @@
 //! `trackability play`: one game, its trajectory and summary.
 
 use super::obstacle_game::{Ground, ObstacleGame, ObstacleSpec};
-use crate::format::num;
+use crate::format::{num, read_script};
 use crate::output::{outln, RunFolder};
 use crate::Outcome;
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{anyhow, bail, Result};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use trackability_game::sensor::ReportPolicy;
@@ -171,16 +171,6 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         3 => play_dim::<3>(&a, &cfg),
         d => bail!("--dim must be 2 or 3, got {d}"),
     }
-}
-
-/// A waypoint script read by the library's parser
-/// (`io::points::parse_waypoints`), as vectors.
-pub(crate) fn read_script<const D: usize>(path: &PathBuf) -> Result<Vec<Vector<D>>> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("{}: cannot read", path.display()))?;
-    let points = trackability_geometry::io::points::parse_waypoints::<D>(&text)
-        .with_context(|| format!("{}", path.display()))?;
-    Ok(points.into_iter().map(Vector::<D>::from).collect())
 }
 
 /// The target named on the command line, in R^D.

@@ -2,11 +2,11 @@
 //! Euclidean error), T6 against the gadget target, T7 (gadget tree,
 //! geodesic error) and the T6 and T7 slopes.
 
+use super::rows::{Kind, ReproduceError, Row, Run, Scale};
 use crate::bounds;
 use crate::branch_target::BranchTarget;
 use crate::decoy_target::DecoyTarget;
 use crate::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
-use crate::reproduce::{Kind, ReproduceError, Row, Run, Scale};
 use std::sync::Arc;
 use trackability_gadgets::comb::DecoyComb;
 use trackability_gadgets::{phase::JUNCTION_SLACK, BranchTree, GadgetTree, UTrap};

@@ -2,9 +2,14 @@
 //! (PAPER-NOTES.md, "Rows of reproduce"): the plane game (T1, T1-slope,
 //! T2, T2-slope, T1-3d, T2-3d, T3, T4, R) and, among obstacles, T6 in a
 //! pillar room, and T5, T5-spread, T6 (decoy comb, gadget tree), T7 on the
-//! gadgets ([`crate::gadget_rows`]) with the T6 and T7 slopes. Each row is
+//! gadgets ([`gadget_rows`]) with the T6 and T7 slopes. Each row is
 //! measured from the trajectory of its run, which [`Run`] keeps for
 //! writing.
+
+pub mod gadget_rows;
+mod rows;
+
+pub use rows::{Kind, Report, ReproduceError, Row, Run, Scale, ROW_IDS};
 
 use crate::bounds;
 use crate::sensor::{ReportPolicy, Sensor};
@@ -12,156 +17,6 @@ use crate::simulation::{play, GameConfig, Outcome, RuleViolation};
 use crate::target::{Flee, Phase, RandomWalk, Tangent, Target};
 use crate::tracker::{self, Tracker};
 use crate::Vector;
-
-/// The row ids, in table order (PAPER-NOTES.md, "Rows of reproduce", with
-/// the T5 spread as a row of its own).
-pub const ROW_IDS: &[&str] = &[
-    "T1",
-    "T1-slope",
-    "T2",
-    "T2-slope",
-    "T1-3d",
-    "T2-3d",
-    "T3",
-    "T4",
-    "R",
-    "T5",
-    "T5-spread",
-    "T6",
-    "T7",
-    "T6-slope",
-    "T7-slope",
-];
-
-/// How a row's measurement is compared with its bound.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Kind {
-    /// Holds iff measured <= bound + tolerance.
-    Upper,
-    /// Holds iff measured >= bound - tolerance.
-    Lower,
-    /// Holds iff |measured - bound| <= tolerance.
-    Approx,
-}
-
-impl Kind {
-    /// The JSON name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Kind::Upper => "upper",
-            Kind::Lower => "lower",
-            Kind::Approx => "approx",
-        }
-    }
-}
-
-/// One row of the table.
-#[derive(Clone, Debug)]
-pub struct Row {
-    /// Row id (T1, T1-slope, ...).
-    pub id: &'static str,
-    /// The setting in words.
-    pub setting: String,
-    /// Tracker name.
-    pub tracker: String,
-    /// Target name.
-    pub target: String,
-    /// lambda (None for absolute error or a slope over several).
-    pub lambda: Option<f64>,
-    /// Tracker speed.
-    pub sigma: f64,
-    /// The measured value.
-    pub measured: f64,
-    /// The bound.
-    pub bound: f64,
-    /// The tolerance, derived as the row says.
-    pub tolerance: f64,
-    /// How to compare.
-    pub kind: Kind,
-}
-
-impl Row {
-    /// Whether the row holds.
-    pub fn holds(&self) -> bool {
-        match self.kind {
-            Kind::Upper => self.measured <= self.bound + self.tolerance,
-            Kind::Lower => self.measured >= self.bound - self.tolerance,
-            Kind::Approx => (self.measured - self.bound).abs() <= self.tolerance,
-        }
-    }
-
-    /// The row as JSON with the contract's keys.
-    pub fn to_json(&self) -> serde_json::Value {
-        serde_json::json!({
-            "id": self.id,
-            "setting": self.setting,
-            "tracker": self.tracker,
-            "target": self.target,
-            "lambda": self.lambda,
-            "sigma": self.sigma,
-            "measured": self.measured,
-            "bound": self.bound,
-            "tolerance": self.tolerance,
-            "kind": self.kind.name(),
-            "holds": self.holds(),
-        })
-    }
-}
-
-/// A recorded run behind one or more rows (2D or 3D samples flattened).
-#[derive(Clone, Debug)]
-pub struct Run {
-    /// A file-name friendly label.
-    pub label: String,
-    /// Dimension.
-    pub dim: usize,
-    /// Rows of `t, p.., q.., o.., d`.
-    pub rows: Vec<Vec<f64>>,
-    /// Phase ends.
-    pub phase_ends: Vec<(f64, f64)>,
-}
-
-/// Run lengths.
-#[derive(Clone, Copy, Debug)]
-pub struct Scale {
-    /// Horizon of the rate runs (T1, T3).
-    pub rate_horizon: f64,
-    /// Horizon of the phase runs (T2, T4).
-    pub phase_horizon: f64,
-    /// Horizon of Rote's run (R), at least 10^4.
-    pub rote_horizon: f64,
-    /// Time step.
-    pub dt: f64,
-    /// Horizon of the obstacle runs (T6).
-    pub obstacle_horizon: f64,
-    /// Time step of the runs on the gadgets (T5, T7).
-    pub gadget_dt: f64,
-}
-
-impl Scale {
-    /// `reproduce --quick`.
-    pub fn quick() -> Self {
-        Self {
-            rate_horizon: 20.0,
-            phase_horizon: 30.0,
-            rote_horizon: 1e4,
-            dt: 0.01,
-            obstacle_horizon: 15.0,
-            gadget_dt: 4e-3,
-        }
-    }
-    /// The full run.
-    pub fn full() -> Self {
-        Self {
-            rate_horizon: 200.0,
-            phase_horizon: 300.0,
-            rote_horizon: 1e5,
-            dt: 0.005,
-            obstacle_horizon: 40.0,
-            gadget_dt: 1e-3,
-        }
-    }
-}
 
 /// A named target of the plane game in R^D.
 pub fn target_by_name<const D: usize>(
@@ -225,38 +80,18 @@ pub fn greedy_slack_rate(lambda: f64, sigma: f64, dt: f64, d_min: f64) -> f64 {
     sigma * sigma * dt / (2.0 * lambda * lambda * (d_min - sigma * dt).max(sigma * dt))
 }
 
-/// The result of `reproduce`: rows and the runs they were measured on.
-pub struct Report {
-    /// The rows, in table order.
-    pub rows: Vec<Row>,
-    /// The runs.
-    pub runs: Vec<Run>,
+fn tracker<const D: usize>(name: &str) -> Result<Box<dyn Tracker<D>>, ReproduceError> {
+    tracker::by_name::<D>(name).ok_or_else(|| ReproduceError::Unknown {
+        what: "tracker",
+        name: name.into(),
+    })
 }
 
-fn tracker<const D: usize>(name: &str) -> Box<dyn Tracker<D>> {
-    tracker::by_name::<D>(name).unwrap_or_else(|| Box::new(tracker::Greedy))
-}
-
-/// A run of `reproduce` broke a rule (a bug: every strategy keeps them).
-#[derive(Debug, thiserror::Error)]
-pub enum ReproduceError {
-    /// In the plane game.
-    #[error(transparent)]
-    Plane(#[from] RuleViolation),
-    /// Among obstacles.
-    #[error(transparent)]
-    Obstacles(#[from] crate::obstacle::ObstacleViolation),
-    /// A gadget that cannot be built or certified.
-    #[error(transparent)]
-    Gadget(#[from] trackability_gadgets::GadgetError),
-    /// A strategy name that does not exist.
-    #[error("unknown {what} {name:?}")]
-    Unknown {
-        /// What was named.
-        what: &'static str,
-        /// The name.
-        name: String,
-    },
+fn named_target<const D: usize>(name: &str) -> Result<Box<dyn Target<D>>, ReproduceError> {
+    target_by_name::<D>(name, None, 1).ok_or_else(|| ReproduceError::Unknown {
+        what: "target",
+        name: name.into(),
+    })
 }
 
 /// The obstacle field of the T6 rows: a 60 x 60 room with a 4 x 4 grid of
@@ -402,17 +237,15 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
                 let (rate, d_min, run) = if dim == 2 {
                     let o = run_game::<2>(
                         &cfg,
-                        &mut *tracker::<2>("greedy"),
-                        &mut *target_by_name::<2>(target, None, 1)
-                            .unwrap_or_else(|| Box::new(Tangent)),
+                        &mut *tracker::<2>("greedy")?,
+                        &mut *named_target::<2>(target)?,
                     )?;
                     (o.max_rate, o.d_min, record(label.clone(), &o))
                 } else {
                     let o = run_game::<3>(
                         &cfg,
-                        &mut *tracker::<3>("greedy"),
-                        &mut *target_by_name::<3>(target, None, 1)
-                            .unwrap_or_else(|| Box::new(Tangent)),
+                        &mut *tracker::<3>("greedy")?,
+                        &mut *named_target::<3>(target)?,
                     )?;
                     (o.max_rate, o.d_min, record(label.clone(), &o))
                 };
@@ -576,10 +409,10 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
             kind: Kind::Approx,
         });
     }
-    crate::gadget_rows::t5_rows(&scale, &mut rows, &mut runs, &mut progress)?;
+    gadget_rows::t5_rows(&scale, &mut rows, &mut runs, &mut progress)?;
     t6_rows(&scale, &mut rows, &mut runs, &mut progress)?;
-    crate::gadget_rows::t6_decoy_rows(&scale, &mut rows, &mut runs, &mut progress)?;
-    crate::gadget_rows::t7_rows(&scale, &mut rows, &mut runs, &mut progress)?;
+    gadget_rows::t6_decoy_rows(&scale, &mut rows, &mut runs, &mut progress)?;
+    gadget_rows::t7_rows(&scale, &mut rows, &mut runs, &mut progress)?;
     rows.push(slope_row(
         "T6-slope",
         "the T6 rows against the decoy target (the bound's worst case): slope of log(rate) on log(lambda)",
@@ -636,10 +469,10 @@ fn phase_run(
     tr: &str,
     alpha: Option<f64>,
     label: &str,
-) -> Result<(Vec<f64>, f64, Run), RuleViolation> {
+) -> Result<(Vec<f64>, f64, Run), ReproduceError> {
     if dim == 2 {
         let mut target = Phase::<2>::new(alpha);
-        let o = run_game::<2>(cfg, &mut *tracker::<2>(tr), &mut target)?;
+        let o = run_game::<2>(cfg, &mut *tracker::<2>(tr)?, &mut target)?;
         Ok((
             o.phase_rates(cfg.d0),
             Target::<2>::alpha(&target).unwrap_or(0.0),
@@ -647,7 +480,7 @@ fn phase_run(
         ))
     } else {
         let mut target = Phase::<3>::new(alpha);
-        let o = run_game::<3>(cfg, &mut *tracker::<3>(tr), &mut target)?;
+        let o = run_game::<3>(cfg, &mut *tracker::<3>(tr)?, &mut target)?;
         Ok((
             o.phase_rates(cfg.d0),
             Target::<3>::alpha(&target).unwrap_or(0.0),

@@ -1,0 +1,184 @@
+//! The rows of `reproduce` and what they are measured on: row ids, the
+//! comparison kinds, rows, runs, scales, the report and its error.
+
+use crate::simulation::RuleViolation;
+
+/// The row ids, in table order (PAPER-NOTES.md, "Rows of reproduce", with
+/// the T5 spread as a row of its own).
+pub const ROW_IDS: &[&str] = &[
+    "T1",
+    "T1-slope",
+    "T2",
+    "T2-slope",
+    "T1-3d",
+    "T2-3d",
+    "T3",
+    "T4",
+    "R",
+    "T5",
+    "T5-spread",
+    "T6",
+    "T7",
+    "T6-slope",
+    "T7-slope",
+];
+
+/// How a row's measurement is compared with its bound.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Holds iff measured <= bound + tolerance.
+    Upper,
+    /// Holds iff measured >= bound - tolerance.
+    Lower,
+    /// Holds iff |measured - bound| <= tolerance.
+    Approx,
+}
+
+impl Kind {
+    /// The JSON name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Kind::Upper => "upper",
+            Kind::Lower => "lower",
+            Kind::Approx => "approx",
+        }
+    }
+}
+
+/// One row of the table.
+#[derive(Clone, Debug)]
+pub struct Row {
+    /// Row id (T1, T1-slope, ...).
+    pub id: &'static str,
+    /// The setting in words.
+    pub setting: String,
+    /// Tracker name.
+    pub tracker: String,
+    /// Target name.
+    pub target: String,
+    /// lambda (None for absolute error or a slope over several).
+    pub lambda: Option<f64>,
+    /// Tracker speed.
+    pub sigma: f64,
+    /// The measured value.
+    pub measured: f64,
+    /// The bound.
+    pub bound: f64,
+    /// The tolerance, derived as the row says.
+    pub tolerance: f64,
+    /// How to compare.
+    pub kind: Kind,
+}
+
+impl Row {
+    /// Whether the row holds.
+    pub fn holds(&self) -> bool {
+        match self.kind {
+            Kind::Upper => self.measured <= self.bound + self.tolerance,
+            Kind::Lower => self.measured >= self.bound - self.tolerance,
+            Kind::Approx => (self.measured - self.bound).abs() <= self.tolerance,
+        }
+    }
+
+    /// The row as JSON with the contract's keys.
+    pub fn to_json(&self) -> serde_json::Value {
+        serde_json::json!({
+            "id": self.id,
+            "setting": self.setting,
+            "tracker": self.tracker,
+            "target": self.target,
+            "lambda": self.lambda,
+            "sigma": self.sigma,
+            "measured": self.measured,
+            "bound": self.bound,
+            "tolerance": self.tolerance,
+            "kind": self.kind.name(),
+            "holds": self.holds(),
+        })
+    }
+}
+
+/// A recorded run behind one or more rows (2D or 3D samples flattened).
+#[derive(Clone, Debug)]
+pub struct Run {
+    /// A file-name friendly label.
+    pub label: String,
+    /// Dimension.
+    pub dim: usize,
+    /// Rows of `t, p.., q.., o.., d`.
+    pub rows: Vec<Vec<f64>>,
+    /// Phase ends.
+    pub phase_ends: Vec<(f64, f64)>,
+}
+
+/// Run lengths.
+#[derive(Clone, Copy, Debug)]
+pub struct Scale {
+    /// Horizon of the rate runs (T1, T3).
+    pub rate_horizon: f64,
+    /// Horizon of the phase runs (T2, T4).
+    pub phase_horizon: f64,
+    /// Horizon of Rote's run (R), at least 10^4.
+    pub rote_horizon: f64,
+    /// Time step.
+    pub dt: f64,
+    /// Horizon of the obstacle runs (T6).
+    pub obstacle_horizon: f64,
+    /// Time step of the runs on the gadgets (T5, T7).
+    pub gadget_dt: f64,
+}
+
+impl Scale {
+    /// `reproduce --quick`.
+    pub fn quick() -> Self {
+        Self {
+            rate_horizon: 20.0,
+            phase_horizon: 30.0,
+            rote_horizon: 1e4,
+            dt: 0.01,
+            obstacle_horizon: 15.0,
+            gadget_dt: 4e-3,
+        }
+    }
+    /// The full run.
+    pub fn full() -> Self {
+        Self {
+            rate_horizon: 200.0,
+            phase_horizon: 300.0,
+            rote_horizon: 1e5,
+            dt: 0.005,
+            obstacle_horizon: 40.0,
+            gadget_dt: 1e-3,
+        }
+    }
+}
+
+/// The result of `reproduce`: rows and the runs they were measured on.
+pub struct Report {
+    /// The rows, in table order.
+    pub rows: Vec<Row>,
+    /// The runs.
+    pub runs: Vec<Run>,
+}
+
+/// A run of `reproduce` broke a rule (a bug: every strategy keeps them).
+#[derive(Debug, thiserror::Error)]
+pub enum ReproduceError {
+    /// In the plane game.
+    #[error(transparent)]
+    Plane(#[from] RuleViolation),
+    /// Among obstacles.
+    #[error(transparent)]
+    Obstacles(#[from] crate::obstacle::ObstacleViolation),
+    /// A gadget that cannot be built or certified.
+    #[error(transparent)]
+    Gadget(#[from] trackability_gadgets::GadgetError),
+    /// A strategy name that does not exist.
+    #[error("unknown {what} {name:?}")]
+    Unknown {
+        /// What was named.
+        what: &'static str,
+        /// The name.
+        name: String,
+    },
+}
