@@ -24,7 +24,7 @@
 //! relative. Only named points move, never the walls.
 
 use crate::ribbon::{thick, Bend, Frame, Heading, RibbonShape};
-use crate::GadgetError;
+use crate::{GadgetError, Property};
 use std::sync::Arc;
 use trackability_geometry::{
     Domain, MeshEngine, Path, Point, PolygonWithHoles, ShortestPathEngine,
@@ -166,13 +166,9 @@ pub(crate) fn union_domain(pieces: &[Vec<Point>]) -> Result<Domain, GadgetError>
         .iter()
         .map(|p| PolygonWithHoles::new(p.clone(), Vec::new()))
         .collect();
-    let union = trackability_geometry::overlay::union(&pieces)
-        .map_err(|e| GadgetError::Layout(format!("the union of the corridors: {e}")))?;
+    let union = trackability_geometry::overlay::union(&pieces).map_err(GadgetError::Union)?;
     if union.polygons().len() != 1 {
-        return Err(GadgetError::Layout(format!(
-            "the corridors form {} separate regions instead of one",
-            union.polygons().len()
-        )));
+        return Err(GadgetError::Regions(union.polygons().len()));
     }
     Ok(union)
 }
@@ -189,8 +185,8 @@ pub(crate) fn tune_end(
     let measure = |x: Point| -> Result<Path, GadgetError> {
         engine
             .shortest_path(from, x)
-            .map_err(|e| GadgetError::Certificate(format!("tuning an end point: {e}")))?
-            .ok_or_else(|| GadgetError::Certificate("an end point is unreachable".into()))
+            .map_err(GadgetError::query("tuning an end point"))?
+            .ok_or_else(|| GadgetError::unreachable("an end point being tuned"))
     };
     let mut x = guess;
     let mut path = measure(x)?;
@@ -211,10 +207,12 @@ pub(crate) fn tune_end(
         path = next;
     }
     if (path.length - length).abs() > LENGTH_TOLERANCE * length {
-        return Err(GadgetError::Certificate(format!(
-            "an end point could not be tuned: measured {} for {}",
-            path.length, length
-        )));
+        return Err(GadgetError::Certificate {
+            depth: 0,
+            property: Property::Tuning,
+            measured: path.length,
+            limit: length,
+        });
     }
     Ok((x, path))
 }
@@ -318,13 +316,11 @@ fn legs(plan: &TreePlan) -> Result<Vec<f64>, GadgetError> {
         // Siblings' bodies lie sep + turn + leg above and below the parent's.
         let leg = child.leg_for(ext - parent.sep - parent.turn + gap);
         if leg > child.max_leg() {
-            return Err(GadgetError::Layout(format!(
-                "with {k} phases the ribbons at depth {i} need a leg of {leg} before their bend \
-                 to keep their subtrees apart, but they are only {} long (at most {} of it can \
-                 be leg): the tree is too deep for this layout at these parameters",
-                child.length,
-                child.max_leg()
-            )));
+            return Err(GadgetError::Layout {
+                depth: i,
+                leg_needed: leg,
+                leg_available: child.max_leg(),
+            });
         }
         v[i] = leg;
         ext += parent.sep + parent.turn + leg;
@@ -438,20 +434,12 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
                 .iter()
                 .any(|pa| groups[b].iter().any(|pb| overlap(*pa, *pb, gap)));
             if touching {
-                let name = |k: usize| {
-                    if k == 0 {
-                        "the start corridor".to_string()
-                    } else {
-                        format!("the ribbon at depth {}", placed[k - 1].depth)
-                    }
-                };
-                return Err(GadgetError::Layout(format!(
-                    "{} and {} come within {gap} of each other: with {} phases the tree does not \
-                     fit this layout at these parameters",
-                    name(a),
-                    name(b),
-                    plan.phases
-                )));
+                let depth = |k: usize| (k > 0).then(|| placed[k - 1].depth);
+                return Err(GadgetError::Crowded {
+                    a: depth(a),
+                    b: depth(b).unwrap_or(0),
+                    gap,
+                });
             }
         }
     }
@@ -470,16 +458,22 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
         let mut paths: Vec<Path> = Vec::with_capacity(3);
         for k in 0..3 {
             let guess = p.frame.at(local[k].0, local[k].1);
-            let (x, path) = tune_end(&engine, root, guess, dirs[k], length).map_err(|e| {
-                GadgetError::Certificate(format!(
-                    "ribbon at depth {}, end {}: {e} (nominal end ({}, {}), in free space: {})",
-                    p.depth,
-                    ["q_a", "q_b", "q_c"][k],
-                    guess.x,
-                    guess.y,
-                    domain.contains(guess)
-                ))
-            })?;
+            // The tuning's failure carries the ribbon's depth.
+            let (x, path) =
+                tune_end(&engine, root, guess, dirs[k], length).map_err(|e| match e {
+                    GadgetError::Certificate {
+                        property,
+                        measured,
+                        limit,
+                        ..
+                    } => GadgetError::Certificate {
+                        depth: p.depth,
+                        property,
+                        measured,
+                        limit,
+                    },
+                    other => other,
+                })?;
             ends[k] = x;
             paths.push(path);
         }

@@ -8,7 +8,7 @@
 //! geometry crate and bisects the amplitude until the measured length
 //! matches the prescribed one to 1e-9 relative.
 
-use crate::GadgetError;
+use crate::{GadgetError, Property};
 use std::sync::Arc;
 use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
@@ -133,8 +133,8 @@ impl Channel {
         let d = Arc::new(Domain::new(ring, vec![])?);
         let l = MeshEngine::new(d.clone())
             .distance(Point::new(0.0, 0.0), Point::new(self.span, 0.0))
-            .map_err(|e| GadgetError::Certificate(e.to_string()))?
-            .ok_or_else(|| GadgetError::Certificate("the ports are not connected".into()))?;
+            .map_err(GadgetError::query("the channel's length"))?
+            .ok_or_else(|| GadgetError::unreachable("the channel's ports"))?;
         Ok((d, l))
     }
 
@@ -207,17 +207,24 @@ impl Channel {
                 hi = mid;
             }
         }
-        let (domain, length_mesh, amplitude) = best
-            .ok_or_else(|| GadgetError::Certificate("bisection did not reach the length".into()))?;
+        let (domain, length_mesh, amplitude) = best.ok_or(GadgetError::Certificate {
+            depth: 0,
+            property: Property::ChannelLength,
+            measured: f64::NAN,
+            limit: self.length,
+        })?;
         let (a, b) = (Point::new(0.0, 0.0), Point::new(self.span, 0.0));
         let length_visibility = VisibilityEngine::new(domain.clone())
             .distance(a, b)
-            .map_err(|e| GadgetError::Certificate(e.to_string()))?
-            .unwrap_or(f64::NAN);
+            .map_err(GadgetError::query("the channel's length"))?
+            .ok_or_else(|| GadgetError::unreachable("the channel's ports"))?;
         if ((length_visibility - length_mesh) / length_mesh).abs() > LENGTH_TOLERANCE {
-            return Err(GadgetError::Certificate(format!(
-                "the engines disagree: mesh {length_mesh}, visibility {length_visibility}"
-            )));
+            return Err(GadgetError::Certificate {
+                depth: 0,
+                property: Property::EnginesAgree,
+                measured: length_visibility,
+                limit: length_mesh,
+            });
         }
         Ok(ChannelGadget {
             domain,

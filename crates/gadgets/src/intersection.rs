@@ -10,7 +10,7 @@
 
 use crate::branching::union_domain;
 use crate::ribbon::thick;
-use crate::GadgetError;
+use crate::{GadgetError, Property};
 use std::sync::Arc;
 use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
@@ -118,19 +118,20 @@ impl Intersection {
                     pairwise_mesh[k] = m;
                     pairwise_visibility[k] = v;
                 }
-                _ => {
-                    return Err(GadgetError::Certificate(
-                        "two ports are not connected".into(),
-                    ))
+                (Err(e), _) | (_, Err(e)) => {
+                    return Err(GadgetError::query("the ports' distances")(e))
                 }
+                _ => return Err(GadgetError::unreachable("two ports of an intersection")),
             }
         }
         for d in pairwise_mesh.iter().chain(&pairwise_visibility) {
             if (d - 2.0 * delta).abs() > 2.0 * delta * crate::branching::LENGTH_TOLERANCE {
-                return Err(GadgetError::Certificate(format!(
-                    "two ports are {d} apart, not 2 delta = {}",
-                    2.0 * delta
-                )));
+                return Err(GadgetError::Certificate {
+                    depth: 0,
+                    property: Property::PortDistance,
+                    measured: *d,
+                    limit: 2.0 * delta,
+                });
             }
         }
         Ok(IntersectionGadget {

@@ -29,7 +29,7 @@ pub mod utrap;
 
 pub use branching::{Branch, BranchTree, End};
 pub use channel::{Channel, ChannelCertificate, ChannelGadget};
-pub use error::GadgetError;
+pub use error::{GadgetError, Property};
 pub use intersection::{Intersection, IntersectionGadget};
 pub use phase::{GadgetNetwork, GadgetTree, PhaseCertificate, PhaseGadget};
 pub use utrap::{UTrap, UTrapCertificate, UTrapChain};

@@ -26,7 +26,7 @@
 
 use crate::branching::{build_tree, BranchTree, End, TreePlan, LENGTH_TOLERANCE};
 use crate::ribbon::{RibbonShape, Rungs};
-use crate::GadgetError;
+use crate::{GadgetError, Property};
 use trackability_geometry::triangulation::FaceClass;
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
@@ -310,8 +310,8 @@ impl GadgetTree {
     }
 }
 
-fn query(e: impl std::fmt::Display) -> GadgetError {
-    GadgetError::Certificate(format!("a measurement failed: {e}"))
+fn query(e: trackability_geometry::QueryError) -> GadgetError {
+    GadgetError::query("a gadget's distances")(e)
 }
 
 /// Measures P1 to P4 on every gadget of the tree.
@@ -325,13 +325,13 @@ fn certify(
     let dist = |a: Point, b: Point| -> Result<f64, GadgetError> {
         mesh.distance(a, b)
             .map_err(query)?
-            .ok_or_else(|| GadgetError::Certificate("two gadget points are not connected".into()))
+            .ok_or_else(|| GadgetError::unreachable("two points of a gadget"))
     };
     let many = |a: Point, bs: &[Point]| -> Result<Vec<f64>, GadgetError> {
         mesh.distances_from(a, bs)
             .map_err(query)?
             .into_iter()
-            .map(|d| d.ok_or_else(|| GadgetError::Certificate("unreachable sample".into())))
+            .map(|d| d.ok_or_else(|| GadgetError::unreachable("a sample of a gadget")))
             .collect()
     };
     let vertices: Vec<Point> = tree
@@ -350,7 +350,7 @@ fn certify(
             lengths_visibility[k] = vis
                 .distance(b.root, *end)
                 .map_err(query)?
-                .ok_or_else(|| GadgetError::Certificate("an end is unreachable".into()))?;
+                .ok_or_else(|| GadgetError::unreachable("an end of a gadget"))?;
         }
         let lengths_mesh = [b.paths[0].length, b.paths[1].length, b.paths[2].length];
         for (k, (m, v)) in lengths_mesh.iter().zip(&lengths_visibility).enumerate() {
@@ -358,10 +358,17 @@ fn certify(
             if (m - length).abs() > LENGTH_TOLERANCE * length
                 || (v - length).abs() > LENGTH_TOLERANCE * length
             {
-                return Err(GadgetError::Certificate(format!(
-                    "gadget at depth {}: the path to {name} is {m} (mesh), {v} (visibility), not {length}",
-                    b.depth
-                )));
+                let _ = name;
+                return Err(GadgetError::Certificate {
+                    depth: b.depth,
+                    property: Property::BranchLength,
+                    measured: if (m - length).abs() >= (v - length).abs() {
+                        *m
+                    } else {
+                        *v
+                    },
+                    limit: length,
+                });
             }
         }
         // P1: prefixes are shortest paths.
@@ -467,33 +474,29 @@ fn certify(
             samples,
         };
         let tol = MEASURE_TOLERANCE * (length + d_root);
-        let fail = |what: String| {
-            Err(GadgetError::Certificate(format!(
-                "gadget at depth {} (d = {d}): {what}",
-                b.depth
-            )))
+        let fail = |property: Property, measured: f64, limit: f64| {
+            Err(GadgetError::Certificate {
+                depth: b.depth,
+                property,
+                measured,
+                limit,
+            })
         };
         if prefix_error > tol {
-            return fail(format!(
-                "P1 fails: a prefix is {prefix_error} longer than its arc length"
-            ));
+            return fail(Property::P1Prefix, prefix_error, tol);
         }
         if report_ratio > 1.0 {
-            return fail(format!(
-                "P2 fails: a report is {report_ratio} d/lambda away from the target"
-            ));
+            return fail(Property::P2Reports, report_ratio, 1.0);
         }
         if growth_margin < 0.0 {
-            return fail(format!(
-                "P3 fails: a point within d/lambda of Q(t_i) is within {} of both q_a and q_b",
-                goal + growth_margin
-            ));
+            return fail(Property::P3Growth, growth_margin, 0.0);
         }
         if entry_error < -tol - JUNCTION_SLACK * delta {
-            return fail(format!(
-                "P4 fails: the gadget can be entered {} shorter than through Q(t_i)",
-                -entry_error
-            ));
+            return fail(
+                Property::P4Entry,
+                entry_error,
+                -tol - JUNCTION_SLACK * delta,
+            );
         }
         out.push(cert);
     }
@@ -555,12 +558,18 @@ mod tests {
         // along shortest paths (P2 holds) but the tracker gains on both
         // branches at once: P3 fails.
         match PhaseGadget::new(2.0, 1.0).with_rung(0.3).build() {
-            Err(GadgetError::Certificate(why)) => assert!(why.contains("P3 fails"), "{why}"),
+            Err(GadgetError::Certificate {
+                property: Property::P3Growth,
+                ..
+            }) => {}
             other => panic!("{other:?}"),
         }
         // Dear rungs: the reports on c are too far from the target.
         match PhaseGadget::new(2.0, 1.0).with_rung(1.2).build() {
-            Err(GadgetError::Certificate(why)) => assert!(why.contains("P2 fails"), "{why}"),
+            Err(GadgetError::Certificate {
+                property: Property::P2Reports,
+                ..
+            }) => {}
             other => panic!("{other:?}"),
         }
     }
@@ -570,7 +579,13 @@ mod tests {
         // At lambda 2 the subtrees of five phases need legs longer than the
         // first children's ribbons.
         match GadgetTree::new(2.0, 1.0, 5).build() {
-            Err(GadgetError::Layout(why)) => assert!(why.contains("too deep"), "{why}"),
+            Err(GadgetError::Layout {
+                depth,
+                leg_needed,
+                leg_available,
+            }) => {
+                assert!(depth >= 1 && leg_needed > leg_available);
+            }
             other => panic!("{other:?}"),
         }
     }

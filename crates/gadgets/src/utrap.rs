@@ -29,7 +29,7 @@
 use crate::branching::{build_tree, BranchTree, End, TreePlan};
 use crate::phase::{check_lambda, check_positive};
 use crate::ribbon::RibbonShape;
-use crate::GadgetError;
+use crate::{GadgetError, Property};
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine};
 
 /// The rate the default chain (rho = 2) guarantees against every tracker
@@ -175,10 +175,12 @@ impl UTrap {
         let tree = build_tree(&plan)?;
         let certificate = certify(&tree, self.lambda, width, half_width)?;
         if certificate.report_offset >= limit {
-            return Err(GadgetError::Certificate(format!(
-                "a report is {} from the target, not below d0/(2 lambda) = {limit}",
-                certificate.report_offset
-            )));
+            return Err(GadgetError::Certificate {
+                depth: 0,
+                property: Property::ReportOffset,
+                measured: certificate.report_offset,
+                limit,
+            });
         }
         Ok(UTrapChain {
             tree,
@@ -197,9 +199,9 @@ fn certify(
     let mesh = MeshEngine::new(tree.domain.clone());
     let many = |a: Point, bs: &[Point]| -> Result<Vec<f64>, GadgetError> {
         mesh.distances_from(a, bs)
-            .map_err(|e| GadgetError::Certificate(format!("a measurement failed: {e}")))?
+            .map_err(GadgetError::query("the trap's samples"))?
             .into_iter()
-            .map(|d| d.ok_or_else(|| GadgetError::Certificate("unreachable sample".into())))
+            .map(|d| d.ok_or_else(|| GadgetError::unreachable("a sample of a trap")))
             .collect()
     };
     let (mut report_offset, mut prefix_error, mut trap_margin) = (0.0f64, 0.0f64, f64::INFINITY);
@@ -240,15 +242,20 @@ fn certify(
     let last = lengths.last().copied().unwrap_or(0.0);
     let guaranteed_rate = (last + trap_margin.min(0.0) - tree.d0) / total;
     if prefix_error > 1e-9 * total {
-        return Err(GadgetError::Certificate(format!(
-            "a prefix of a trap's path is {prefix_error} longer than its arc length"
-        )));
+        return Err(GadgetError::Certificate {
+            depth: 0,
+            property: Property::TrapPrefix,
+            measured: prefix_error,
+            limit: 1e-9 * total,
+        });
     }
     if trap_margin < -8.0 * half_width {
-        return Err(GadgetError::Certificate(format!(
-            "a point of a trap is {} closer to both ends than the trap's length",
-            -trap_margin
-        )));
+        return Err(GadgetError::Certificate {
+            depth: 0,
+            property: Property::TrapMargin,
+            measured: trap_margin,
+            limit: -8.0 * half_width,
+        });
     }
     Ok(UTrapCertificate {
         lambda,

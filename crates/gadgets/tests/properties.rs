@@ -110,6 +110,6 @@ fn four_phases_fit_the_layout_for_every_lambda_from_2_and_five_do_not_at_2() {
     }
     assert!(matches!(
         GadgetTree::new(2.0, 1.0, 5).build(),
-        Err(GadgetError::Layout(_))
+        Err(GadgetError::Layout { .. })
     ));
 }

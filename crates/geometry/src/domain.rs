@@ -18,7 +18,7 @@ pub(crate) use crate::rings::{
     check_holes_inside_own_outer, clean_ring, clean_ring_keep_orientation, point_in_ring,
     ring_contains_ring, ring_is_ccw, signed_area,
 };
-pub use crate::rings::{DomainError, RingId, RingRole};
+pub use crate::rings::{DomainError, Meeting, RingId, RingRole};
 use crate::triangulation::Triangulation;
 use crate::Point;
 

@@ -43,7 +43,7 @@ pub mod visibility;
 /// The point type of the crate: nalgebra's `Point2<f64>`.
 pub type Point = nalgebra::Point2<f64>;
 
-pub use domain::{Domain, DomainError, PolygonWithHoles, RingId, RingRole};
+pub use domain::{Domain, DomainError, Meeting, PolygonWithHoles, RingId, RingRole};
 pub use shortest_path::{
     Endpoint, MeshEngine, Path, QueryError, ShortestPathEngine, VisibilityEngine,
 };

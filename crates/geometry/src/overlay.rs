@@ -480,7 +480,7 @@ fn free_loops(
     let cdt = Cdt::try_bulk_load_cdt(points.iter().map(|&p| sp(p)).collect(), edges, |e| {
         conflict.get_or_insert(e);
     })
-    .map_err(|e| OverlayError::Result(DomainError::Triangulation(format!("{e:?}"))))?;
+    .map_err(|e| OverlayError::Result(DomainError::Insertion(e)))?;
     let internal = |what: &str| OverlayError::Result(DomainError::Triangulation(what.into()));
     if let Some([a, _]) = conflict {
         let p = points[a];

@@ -75,8 +75,8 @@ pub enum DomainError {
         edge_a: usize,
         /// Index of the second edge.
         edge_b: usize,
-        /// "cross" or "overlap".
-        how: &'static str,
+        /// Whether they cross or overlap.
+        how: Meeting,
         /// A point of the crossing or overlap (approximate).
         x: f64,
         /// A point of the crossing or overlap (approximate).
@@ -130,10 +130,32 @@ pub enum DomainError {
         /// The loop's index in the input.
         index: usize,
     },
+    /// Spade refused a vertex (should not happen after the coordinate
+    /// checks).
+    #[error("the triangulation refused a vertex")]
+    Insertion(#[source] spade::InsertionError),
     /// The triangulation library refused the input (should not happen after
     /// the checks above).
     #[error("triangulation failed: {0}")]
     Triangulation(String),
+}
+
+/// How two edges of one ring meet.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Meeting {
+    /// At a point interior to both.
+    Cross,
+    /// Along a segment.
+    Overlap,
+}
+
+impl fmt::Display for Meeting {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            Self::Cross => "cross",
+            Self::Overlap => "overlap",
+        })
+    }
 }
 
 /// A cleaned ring: coordinates and the input index of each kept vertex.

@@ -14,7 +14,7 @@
 //! ids, neighbours, classes, vertex fans) that the searches read.
 
 use crate::predicates::{collinear_between, orient, Orientation};
-use crate::rings::{rings_containing, CleanRing, DomainError, RingId, RingRole};
+use crate::rings::{rings_containing, CleanRing, DomainError, Meeting, RingId, RingRole};
 use crate::Point;
 use spade::handles::{FixedDirectedEdgeHandle, FixedVertexHandle};
 use spade::{
@@ -207,7 +207,7 @@ impl Triangulation {
         let cdt = Cdt::try_bulk_load_cdt(points.iter().map(|&p| sp(p)).collect(), edges, |e| {
             conflict.get_or_insert(e);
         })
-        .map_err(|e| DomainError::Triangulation(format!("{e:?}")))?;
+        .map_err(DomainError::Insertion)?;
         if let Some([a, b]) = conflict {
             return Err(crossing_error(
                 rings, &ring_vids, &points, a as u32, b as u32,
@@ -248,7 +248,7 @@ impl Triangulation {
                             ring: ring.id,
                             edge_a: ring.input_edge(c.1 as usize),
                             edge_b: ring.input_edge(k),
-                            how: "overlap",
+                            how: Meeting::Overlap,
                             x: 0.5 * (p.x + q.x),
                             y: 0.5 * (p.y + q.y),
                         });
@@ -1046,7 +1046,7 @@ fn crossing_error(
                         ring: rings[ra].id,
                         edge_a: ea.min(eb),
                         edge_b: ea.max(eb),
-                        how: "cross",
+                        how: Meeting::Cross,
                         x: at.x,
                         y: at.y,
                     }

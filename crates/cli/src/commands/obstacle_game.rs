@@ -5,7 +5,7 @@
 use crate::catalog::{self, Environment, Fixture};
 use crate::format::num;
 use crate::format::read_script;
-use anyhow::{anyhow, bail, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use std::path::PathBuf;
 use std::sync::Arc;
 use trackability_game::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
@@ -22,7 +22,7 @@ pub(crate) enum Ground {
 impl Ground {
     /// The fixture `name`, built.
     pub(crate) fn fixture(name: &str) -> Result<Self> {
-        let f = catalog::build(name).map_err(|e| anyhow!("--fixture: {e}"))?;
+        let f = catalog::build(name).context("--fixture")?;
         Ok(Ground::Fixture(name.to_string(), Arc::new(f)))
     }
 }
@@ -208,7 +208,7 @@ fn require_free(domain: &Domain, source: &str, what: &str, p: Point) -> Result<(
     let (x, y) = (num(p.x), num(p.y));
     let location = domain
         .try_locate(p)
-        .map_err(|e| anyhow!("{what} ({x}, {y}): {e}"))?;
+        .with_context(|| format!("{what} ({x}, {y})"))?;
     if !matches!(location, PointLocation::Free | PointLocation::Boundary) {
         bail!(
             "{what} ({x}, {y}) is not in free space of {source}: it is {}",
@@ -257,7 +257,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
     };
     // Every parameter checked before the first step (play_obstacles checks
     // again; here the message needs no step number).
-    cfg.validate().map_err(|e| anyhow!("{e}"))?;
+    cfg.validate()?;
     let mut bar = crate::output::StepProgress::default();
     let outcome = obstacle::play_obstacles_observed(
         &world,
@@ -268,7 +268,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         q0,
         &mut |done, total| bar.update(done, total),
     )
-    .map_err(|e| anyhow!("rule violation: {e}"))?;
+    .context("rule violation")?;
     drop(bar);
     Ok(ObstacleGame {
         outcome,

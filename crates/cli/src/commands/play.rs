@@ -4,7 +4,7 @@ use super::obstacle_game::{Ground, ObstacleGame, ObstacleSpec};
 use crate::format::{num, read_script};
 use crate::output::{outln, RunFolder};
 use crate::Outcome;
-use anyhow::{anyhow, bail, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use trackability_game::sensor::ReportPolicy;
@@ -146,7 +146,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         max_steps: a.max_steps,
         ..GameConfig::default()
     };
-    cfg.validate().map_err(|e| anyhow!("{e}"))?;
+    cfg.validate()?;
     if a.max_samples == 0 {
         bail!("--max-samples must be at least 1");
     }
@@ -243,7 +243,7 @@ pub(crate) fn play_one<const D: usize>(
         q0,
         progress,
     )
-    .map_err(|e| anyhow!("rule violation: {e}"))?;
+    .context("rule violation")?;
     Ok((o, target.alpha()))
 }
 

@@ -195,7 +195,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
                     max_steps: a.max_steps,
                     ..GameConfig::default()
                 };
-                cfg.validate().map_err(|e| anyhow!("{e}"))?;
+                cfg.validate()?;
                 Ok(match s.dim {
                     2 => summarize(play_one::<2>(
                         &s.tracker,

@@ -83,7 +83,13 @@ fn self_intersections_are_found() {
     let bowtie = vec![p(0.0, 0.0), p(2.0, 2.0), p(2.0, 0.0), p(0.0, 2.0)];
     let e = Domain::new(bowtie, vec![]).unwrap_err();
     assert!(
-        matches!(e, DomainError::SelfIntersection { how: "cross", .. }),
+        matches!(
+            e,
+            DomainError::SelfIntersection {
+                how: Meeting::Cross,
+                ..
+            }
+        ),
         "{e}"
     );
     // A spike back along an edge overlaps itself.
@@ -98,7 +104,13 @@ fn self_intersections_are_found() {
     ];
     let e = Domain::new(spike, vec![]).unwrap_err();
     assert!(
-        matches!(e, DomainError::SelfIntersection { how: "overlap", .. }),
+        matches!(
+            e,
+            DomainError::SelfIntersection {
+                how: Meeting::Overlap,
+                ..
+            }
+        ),
         "{e}"
     );
 }
