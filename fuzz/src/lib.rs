@@ -5,7 +5,7 @@
 
 use std::sync::Arc;
 use trackability_geometry::io::{parse_domain_with, Format, ReadLimits};
-use trackability_geometry::triangulation::FaceClass;
+use trackability_geometry::FaceClass;
 use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
 /// The vertex cap of the fuzz targets: keeps each execution fast (the

@@ -5,11 +5,11 @@
 use anyhow::{bail, Context, Result};
 use serde_json::{json, Value};
 use std::sync::Arc;
-use trackability_gadgets::comb::{Comb, DecoyComb};
 use trackability_gadgets::{
     BranchTree, Channel, ChannelGadget, End, GadgetNetwork, Intersection, IntersectionGadget,
     PhaseGadget, UTrap, UTrapChain,
 };
+use trackability_gadgets::{Comb, DecoyComb};
 use trackability_game::reproduce::gadget_rows::PHASES;
 use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine};
 

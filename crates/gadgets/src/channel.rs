@@ -8,12 +8,10 @@
 //! geometry crate and bisects the amplitude until the measured length
 //! matches the prescribed one to 1e-9 relative.
 
+use crate::branching::LENGTH_TOLERANCE;
 use crate::{GadgetError, Property};
 use std::sync::Arc;
 use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
-
-/// Relative accuracy of the tuned length.
-pub const LENGTH_TOLERANCE: f64 = 1e-9;
 
 /// Builder of a [`ChannelGadget`].
 ///

@@ -24,7 +24,7 @@ use trackability_geometry::{Domain, Point};
 ///
 /// ```
 /// # fn main() -> Result<(), trackability_gadgets::GadgetError> {
-/// use trackability_gadgets::comb::DecoyComb;
+/// use trackability_gadgets::DecoyComb;
 /// let c = DecoyComb::new(4.0, 1.0).with_phases(3).build()?;
 /// assert_eq!(c.teeth.len(), 4);
 /// # Ok(()) }

@@ -3,33 +3,39 @@
 //! what it measured, never the idealized values, and fails with a typed
 //! error when a property does not hold.
 //!
-//! - [`channel`]: a corridor between two ports whose shortest path has a
+//! - [`Channel`]: a corridor between two ports whose shortest path has a
 //!   prescribed length (skinny zigzag bends);
-//! - [`ribbon`]: three corridors a, c, b leaving one junction, with or
-//!   without rungs between them;
-//! - [`branching`]: trees of ribbons laid out in one domain, tuned;
-//! - [`phase`]: the phase gadget of the Lemma and the gadget tree, certified
-//!   (P1 to P4);
-//! - [`utrap`]: the U-trap chain of the Euclidean-error lower bound;
-//! - [`intersection`]: three ports at pairwise distance 2 delta;
-//! - [`comb`]: the decoy comb, on which ModifiedGreedy's upper bound is
-//!   attained.
+//! - [`ribbon`]: the building blocks, three corridors a, c, b leaving one
+//!   junction, with or without rungs between them;
+//! - [`BranchTree`]: trees of ribbons laid out in one domain, tuned;
+//! - [`PhaseGadget`] and [`GadgetTree`]: the phase gadget of the Lemma and
+//!   the gadget tree, certified (P1 to P4);
+//! - [`UTrap`]: the U-trap chain of the Euclidean-error lower bound;
+//! - [`Intersection`]: three ports at pairwise distance 2 delta;
+//! - [`DecoyComb`]: the decoy comb, on which ModifiedGreedy's upper bound
+//!   is attained.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
-pub mod branching;
-pub mod channel;
-pub mod comb;
+// One path per public type: the builders' modules are private and their
+// items re-exported here; `ribbon`, the building blocks, stays a module.
+mod branching;
+mod channel;
+mod comb;
 mod error;
-pub mod intersection;
-pub mod phase;
+mod intersection;
+mod phase;
 pub mod ribbon;
-pub mod utrap;
+mod utrap;
 
-pub use branching::{Branch, BranchTree, End};
+pub use branching::{Branch, BranchTree, End, LENGTH_TOLERANCE, MAX_GADGET_VERTICES, MAX_RIBBONS};
 pub use channel::{Channel, ChannelCertificate, ChannelGadget};
+pub use comb::{Comb, DecoyComb, Tooth};
 pub use error::{GadgetError, Property};
-pub use intersection::{Intersection, IntersectionGadget};
-pub use phase::{GadgetNetwork, GadgetTree, PhaseCertificate, PhaseGadget};
-pub use utrap::{UTrap, UTrapCertificate, UTrapChain};
+pub use intersection::{Intersection, IntersectionCertificate, IntersectionGadget};
+pub use phase::{
+    max_delta, max_delta_for, GadgetNetwork, GadgetTree, PhaseCertificate, PhaseGadget,
+    DEFAULT_DELTA_FRACTION, DEFAULT_RUNG, JUNCTION_SLACK, MEASURE_TOLERANCE,
+};
+pub use utrap::{guaranteed_rate, UTrap, UTrapCertificate, UTrapChain, GUARANTEED_RATE};

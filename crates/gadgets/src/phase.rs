@@ -27,7 +27,7 @@
 use crate::branching::{build_tree, BranchTree, End, TreePlan, LENGTH_TOLERANCE};
 use crate::ribbon::{RibbonShape, Rungs};
 use crate::{GadgetError, Property};
-use trackability_geometry::triangulation::FaceClass;
+use trackability_geometry::FaceClass;
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
 /// What the builder measured on one phase gadget.
@@ -146,7 +146,7 @@ impl PhaseGadget {
 /// Builder of the tree of gadgets for (lambda, d0, k): the tracker's start,
 /// then k phases, 2^k - 1 gadgets, d_(i+1) = d_i (1 + 1/(2 lambda)).
 ///
-/// The layout (see [`crate::branching`]) holds k = 4 for lambda 2 and 4
+/// The layout (see [`BranchTree`](crate::BranchTree)) holds k = 4 for lambda 2 and 4
 /// (15 gadgets, 2780 and 4524 vertices, 1 and 3 s) and k = 5 for lambda 8
 /// (31 gadgets, 17,084 vertices, 40 s); deeper, the legs that keep the
 /// subtrees apart outgrow the ribbons and the build fails with

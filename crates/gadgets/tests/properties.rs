@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)]
 
 use proptest::prelude::*;
-use trackability_gadgets::phase::{max_delta, JUNCTION_SLACK};
+use trackability_gadgets::{max_delta, JUNCTION_SLACK};
 use trackability_gadgets::{End, GadgetError, GadgetTree, PhaseGadget, UTrap};
 use trackability_geometry::{MeshEngine, ShortestPathEngine};
 

@@ -6,7 +6,7 @@
 //! `cargo run --release -p trackability-game --example utrap_shape`
 
 use std::sync::Arc;
-use trackability_gadgets::utrap::guaranteed_rate;
+use trackability_gadgets::guaranteed_rate;
 use trackability_gadgets::UTrap;
 use trackability_game::obstacle::{ObstacleSensor, OBSTACLE_TRACKERS};
 use trackability_game::reproduce::gadget_rows::play_branch;

@@ -1,4 +1,4 @@
-//! The decoy target on the comb ([`trackability_gadgets::comb`]): runs along
+//! The decoy target on the comb ([`trackability_gadgets::DecoyComb`]): runs along
 //! the corridor at full speed and reports into the nearest tooth, as deep
 //! as the error bound allows. Against ModifiedGreedy, whose phases start
 //! when the target passes a tooth, this attains the upper bound
@@ -7,7 +7,7 @@
 use crate::obstacle::{ObstacleAction, ObstacleTarget, ObstacleTracker, World};
 use crate::sensor::ADVERSARY_MARGIN;
 use std::sync::Arc;
-use trackability_gadgets::comb::Comb;
+use trackability_gadgets::Comb;
 use trackability_geometry::Point;
 
 /// The decoy target.

@@ -18,7 +18,7 @@ pub(crate) use crate::rings::{
     check_holes_inside_own_outer, clean_ring, clean_ring_keep_orientation, point_in_ring,
     ring_contains_ring, ring_is_ccw, signed_area,
 };
-pub use crate::rings::{DomainError, Meeting, RingId, RingRole};
+use crate::rings::{DomainError, RingId, RingRole};
 use crate::triangulation::Triangulation;
 use crate::Point;
 
@@ -295,7 +295,7 @@ impl Domain {
     }
 }
 
-pub use crate::triangulation::{PinchPoints, PointLocation};
+use crate::triangulation::{PinchPoints, PointLocation};
 
 /// Polygons from boundary loops with free space on their left:
 /// counterclockwise loops bound components, clockwise loops bound holes,

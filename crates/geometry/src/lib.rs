@@ -2,9 +2,10 @@
 //!
 //! A [`Domain`] is a closed polygonal region (outer rings with holes, possibly
 //! several components), validated when it is built. It is triangulated by a
-//! constrained Delaunay triangulation ([`triangulation`]), on which rest an
-//! exact segment-visibility test and a visibility graph ([`visibility`]) and
-//! two independent exact shortest-path engines ([`shortest_path`]):
+//! constrained Delaunay triangulation ([`Triangulation`]), on which rest an
+//! exact segment-visibility test ([`Domain::sight`]) and a visibility graph
+//! ([`VisibilityGraph`]) and two independent exact shortest-path engines
+//! behind [`ShortestPathEngine`]:
 //! [`VisibilityEngine`] (visibility graph plus A*, the reference) and
 //! [`MeshEngine`] (a Polyanya-style interval search over the triangulation,
 //! the fast one).
@@ -30,22 +31,33 @@
 #![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]
 
-pub mod domain;
+// One path per public type: the modules that define types are private and
+// their types are re-exported here; the public modules hold functions (the
+// readers and writers, the overlay, the predicates, the seeded generator).
+mod domain;
 pub mod io;
 pub mod overlay;
 pub mod predicates;
 mod rings;
 pub mod seeded;
-pub mod shortest_path;
-pub mod triangulation;
-pub mod visibility;
+mod shortest_path;
+mod triangulation;
+mod visibility;
 
 /// The point type of the crate: nalgebra's `Point2<f64>`.
 pub type Point = nalgebra::Point2<f64>;
 
-pub use domain::{Domain, DomainError, Meeting, PolygonWithHoles, RingId, RingRole};
+pub use domain::{Domain, PolygonWithHoles};
+pub use rings::{DomainError, Meeting, RingId, RingRole};
 pub use shortest_path::{
-    Endpoint, MeshEngine, Path, QueryError, ShortestPathEngine, VisibilityEngine,
+    polyline_length, Endpoint, MeshEngine, Path, QueryError, ShortestPathEngine, VisibilityEngine,
+    ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
 };
-pub use triangulation::{PinchPoints, PointLocation};
+pub use triangulation::{FaceClass, PinchPoints, PointLocation, Triangulation};
 pub use visibility::{Sight, VisibilityGraph};
+
+/// Test oracles (the `testing` feature): the brute-force visibility graph.
+#[cfg(feature = "testing")]
+pub mod testing {
+    pub use crate::visibility::naive_visibility_edges;
+}

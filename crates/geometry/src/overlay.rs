@@ -19,10 +19,11 @@
 //! point computed on an edge 1e50 long would otherwise carry an error of
 //! 1e34.
 
-use crate::domain::{point_in_ring, polygons_from_loops, DomainError, PolygonWithHoles};
+use crate::domain::{point_in_ring, polygons_from_loops, PolygonWithHoles};
 use crate::predicates::{
     collinear_between, crossing_point, orient_sign, segment_intersection, SegmentIntersection,
 };
+use crate::rings::DomainError;
 use crate::triangulation::{key, sp, walk_constraint, Cdt};
 use crate::{Domain, Point};
 use spade::Triangulation as _;

@@ -523,6 +523,7 @@ pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
         || a == Orientation::Right && b == Orientation::Left)
 }
 
+#[cfg(any(test, feature = "testing"))]
 /// The quadratic oracle: all pairs of turning vertices whose segment lies in
 /// closed free space (by [`Domain::sight`]) and is tangent at both ends, the
 /// edges a visibility graph must connect at no greater length. For tests

@@ -8,7 +8,7 @@
 use petgraph::algo::dijkstra;
 use proptest::prelude::*;
 use std::sync::Arc;
-use trackability_geometry::visibility::naive_visibility_edges;
+use trackability_geometry::testing::naive_visibility_edges;
 use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
 /// Star-shaped or convex holes, one per cell of a grid (so disjoint).

@@ -1,4 +1,6 @@
-//! `trackability demo`: the main job until `reproduce` lands.
+//! `trackability demo`: the two engines on a small embedded room with a
+//! pinch point, their paths and lengths side by side (a first look;
+//! `reproduce` is the main job).
 
 use crate::format::num;
 use crate::output::outln;

@@ -502,7 +502,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         "bounds": {
             "modified_greedy_rate": bounds::modified_greedy_rate(lambda),
             "gadget_rate": bounds::gadget_rate(lambda),
-            "u_trap_rate": trackability_gadgets::utrap::GUARANTEED_RATE,
+            "u_trap_rate": trackability_gadgets::GUARANTEED_RATE,
         },
     });
     run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
@@ -603,7 +603,7 @@ fn distance_plot(
         ),
         "u-trap" => line(
             "D0 + t/2: the U-trap chain's guarantee",
-            trackability_gadgets::utrap::GUARANTEED_RATE,
+            trackability_gadgets::GUARANTEED_RATE,
             RGBColor(42, 122, 42),
         ),
         _ => {}

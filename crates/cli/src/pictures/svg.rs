@@ -1,7 +1,7 @@
 //! Drawings in world coordinates, written as SVG (y up).
 
 use std::fmt::Write as _;
-use trackability_geometry::triangulation::FaceClass;
+use trackability_geometry::FaceClass;
 use trackability_geometry::{Domain, Point, VisibilityGraph};
 
 /// A world-to-picture transform for a bounding box.

@@ -8,14 +8,15 @@ use crate::branch_target::BranchTarget;
 use crate::decoy_target::DecoyTarget;
 use crate::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
 use std::sync::Arc;
-use trackability_gadgets::comb::DecoyComb;
-use trackability_gadgets::{phase::JUNCTION_SLACK, BranchTree, GadgetTree, UTrap};
+use trackability_gadgets::DecoyComb;
+use trackability_gadgets::{BranchTree, GadgetTree, UTrap, JUNCTION_SLACK};
 
 /// The precisions of the T5 rows.
 pub const T5_LAMBDAS: [f64; 3] = [2.0, 8.0, 32.0];
 /// The precisions of the T6 and T7 rows.
 pub const T7_LAMBDAS: [f64; 3] = [2.0, 4.0, 8.0];
-/// The phases of the trees played (the deepest the layout holds).
+/// The phases of the trees reproduce plays (the layout holds 4 at lambda 2
+/// and 4, 5 at lambda 8; deeper trees wait for a faster obstacle game).
 pub const PHASES: usize = 3;
 
 /// Plays `tracker` against the branch target on a tree.
@@ -110,8 +111,8 @@ pub(crate) fn t5_rows(
                 lambda: Some(l),
                 sigma: 1.0,
                 measured: rate,
-                bound: trackability_gadgets::utrap::GUARANTEED_RATE,
-                tolerance: (trackability_gadgets::utrap::GUARANTEED_RATE - realized).max(0.0),
+                bound: trackability_gadgets::GUARANTEED_RATE,
+                tolerance: (trackability_gadgets::GUARANTEED_RATE - realized).max(0.0),
                 kind: Kind::Lower,
             });
         }

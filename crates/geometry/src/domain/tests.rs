@@ -1,5 +1,6 @@
 use super::*;
 use crate::predicates::CoordinateError;
+use crate::Meeting;
 
 fn p(x: f64, y: f64) -> Point {
     Point::new(x, y)

@@ -750,10 +750,11 @@ impl MeshEngine {
     }
 
     /// Like [`ShortestPathEngine::shortest_path`], also returning how many
-    /// search nodes were expanded (for profiling).
+    /// search nodes were expanded (for profiling; not part of the API).
     ///
     /// # Errors
     /// As [`ShortestPathEngine::shortest_path`].
+    #[doc(hidden)]
     pub fn shortest_path_with_stats(
         &self,
         from: Point,
