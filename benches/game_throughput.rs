@@ -61,7 +61,7 @@ fn obstacle_throughput(c: &mut Criterion) {
         (
             "modified_greedy_vs_gadget_k3_lambda4",
             &gadgets,
-            ObstacleSensor::Geodesic { lambda: 4.0 },
+            ObstacleSensor::PathProportional { lambda: 4.0 },
             false,
         ),
         (

@@ -19,7 +19,7 @@
 //! paths (the gadget's property P2), and the distance never drops below
 //! d_i. The simulator checks every report anyway.
 
-use crate::obstacle::{walk, ObstacleAction, ObstacleTarget, ObstacleTracker, World};
+use crate::obstacle::{MoveError, ObstacleAction, ObstacleTarget, ObstacleTracker, World};
 use std::sync::Arc;
 use trackability_gadgets::{BranchTree, End};
 use trackability_geometry::Point;
@@ -89,7 +89,7 @@ impl BranchTarget {
         p: Point,
         dt: f64,
         tracker: &dyn ObstacleTracker,
-    ) -> End {
+    ) -> Result<End, MoveError> {
         let b = &self.tree.branches[node];
         let c = b.path(End::C);
         let mut clone = tracker.box_clone();
@@ -97,18 +97,19 @@ impl BranchTarget {
         for j in 0..Self::steps(b, dt) {
             let report = c.point_at(j as f64 * dt);
             let goal = clone.goal(world, pp, report);
-            pp = walk(world, pp, goal, self.sigma * dt);
+            pp = world.walk(pp, goal, self.sigma * dt)?;
         }
-        let far = |e: End| {
+        let far = |e: End| -> Result<f64, MoveError> {
+            let end = b.ends[e as usize];
             world
-                .distance(pp, b.ends[e as usize])
-                .unwrap_or(f64::INFINITY)
+                .distance(pp, end)?
+                .ok_or(MoveError::Unreachable { x: end.x, y: end.y })
         };
-        if far(End::B) > far(End::A) {
+        Ok(if far(End::B)? > far(End::A)? {
             End::B
         } else {
             End::A
-        }
+        })
     }
 }
 
@@ -129,16 +130,16 @@ impl ObstacleTarget for BranchTarget {
         _d: f64,
         dt: f64,
         tracker: &dyn ObstacleTracker,
-    ) -> ObstacleAction {
+    ) -> Result<ObstacleAction, MoveError> {
         let Some(node) = self.node else {
-            return ObstacleAction {
+            return Ok(ObstacleAction {
                 report: q,
                 next: q,
                 phase_end: false,
-            };
+            });
         };
         if self.step == 0 {
-            self.choice = self.choose(world, node, p, dt, tracker);
+            self.choice = self.choose(world, node, p, dt, tracker)?;
             self.simulated = self
                 .simulated
                 .saturating_add(Self::steps(&self.tree.branches[node], dt));
@@ -155,10 +156,10 @@ impl ObstacleTarget for BranchTarget {
             self.node = b.children[self.choice as usize];
             self.step = 0;
         }
-        ObstacleAction {
+        Ok(ObstacleAction {
             report,
             next,
             phase_end,
-        }
+        })
     }
 }

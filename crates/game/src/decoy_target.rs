@@ -4,7 +4,7 @@
 //! when the target passes a tooth, this attains the upper bound
 //! 2/(lambda + 1) on the per-phase rate.
 
-use crate::obstacle::{ObstacleAction, ObstacleTarget, ObstacleTracker, World};
+use crate::obstacle::{MoveError, ObstacleAction, ObstacleTarget, ObstacleTracker, World};
 use crate::sensor::ADVERSARY_MARGIN;
 use std::sync::Arc;
 use trackability_gadgets::Comb;
@@ -37,7 +37,7 @@ impl ObstacleTarget for DecoyTarget {
         d: f64,
         dt: f64,
         _t: &dyn ObstacleTracker,
-    ) -> ObstacleAction {
+    ) -> Result<ObstacleAction, MoveError> {
         let w = self.comb.half_width;
         // Along the corridor, the geodesic and Euclidean distances from the
         // tooth's base agree; min(d, |p - q|) keeps both sensors' bounds.
@@ -64,10 +64,10 @@ impl ObstacleTarget for DecoyTarget {
         } else {
             q
         };
-        ObstacleAction {
+        Ok(ObstacleAction {
             report,
             next,
             phase_end: false,
-        }
+        })
     }
 }

@@ -19,6 +19,7 @@ pub mod branch_target;
 pub mod decoy_target;
 pub mod obstacle;
 pub mod reproduce;
+pub mod rules;
 pub mod sensor;
 pub mod simulation;
 pub mod target;

@@ -3,35 +3,9 @@
 use crate::Vector;
 use rand::Rng;
 
-/// Relative rounding tolerance of the bound check: a report is accepted if
-/// its error is at most the bound times `1 + REPORT_TOLERANCE`.
-pub const REPORT_TOLERANCE: f64 = 1e-12;
-
 /// Adversaries aim this far inside the bound (report at `1 - margin` of the
 /// allowed error), so that no honest run trips the check.
 pub const ADVERSARY_MARGIN: f64 = 1e-9;
-
-/// A localization error model: how large a report's error may be in a
-/// given true state, and how the error is measured. The plane game's
-/// [`Sensor`] measures Euclidean distances; the obstacle game plugs in the
-/// geometry crate's geodesic distances (path-proportionate error:
-/// `d_g(Q, Q~) <= d_g(P, Q) / lambda`) through the same trait.
-pub trait ErrorModel<const D: usize> {
-    /// The largest allowed error of a report when the tracker is at `p`
-    /// and the target at `q`.
-    fn bound(&self, p: &Vector<D>, q: &Vector<D>) -> f64;
-    /// The error of `report` for a target at `q`.
-    fn error(&self, q: &Vector<D>, report: &Vector<D>) -> f64;
-}
-
-impl<const D: usize> ErrorModel<D> for Sensor {
-    fn bound(&self, p: &Vector<D>, q: &Vector<D>) -> f64 {
-        self.radius((q - p).norm())
-    }
-    fn error(&self, q: &Vector<D>, report: &Vector<D>) -> f64 {
-        (report - q).norm()
-    }
-}
 
 /// The localization model.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,11 +39,6 @@ impl Sensor {
     /// The radius an adversary aims at (inside by [`ADVERSARY_MARGIN`]).
     pub fn aim(&self, distance: f64) -> f64 {
         self.radius(distance) * (1.0 - ADVERSARY_MARGIN)
-    }
-
-    /// Whether a report error is allowed (with the rounding tolerance).
-    pub fn allows(&self, error: f64, distance: f64) -> bool {
-        error <= self.radius(distance) * (1.0 + REPORT_TOLERANCE)
     }
 
     /// The name used on the command line.

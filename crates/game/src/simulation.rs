@@ -7,21 +7,15 @@
 //! moves from `Q_k` (at most `dt`). Nothing is clipped: a violation stops the
 //! run with an error naming the step and the rule.
 
-use crate::sensor::{ErrorModel, Sensor};
+use crate::rules::Tolerances;
+use crate::sensor::Sensor;
 use crate::target::{Context, Target};
 use crate::tracker::Tracker;
 use crate::Vector;
 
-/// Relative tolerance of the speed checks (rounding of a step's length).
-pub const SPEED_TOLERANCE: f64 = 1e-12;
-
-/// Positions are `f64`: a difference of two positions is known only to a
-/// few units in the last place of the coordinates, so every check also
-/// allows this many machine epsilons times the largest coordinate involved.
-pub const COORDINATE_ULPS: f64 = 8.0;
-
-fn rounding<const D: usize>(a: &Vector<D>, b: &Vector<D>) -> f64 {
-    COORDINATE_ULPS * f64::EPSILON * a.amax().max(b.amax())
+/// The largest coordinate of two positions (the scale of their rounding).
+fn scale<const D: usize>(a: &Vector<D>, b: &Vector<D>) -> f64 {
+    a.amax().max(b.amax())
 }
 
 /// The default cap on simulated steps ([`GameConfig::max_steps`]): the
@@ -61,6 +55,8 @@ pub struct GameConfig {
     /// refused before it starts, and one whose target's forward simulations
     /// pass it stops with [`RuleViolation::WorkCap`].
     pub max_steps: u64,
+    /// The tolerances of the rule checks.
+    pub tolerances: Tolerances,
 }
 
 impl Default for GameConfig {
@@ -74,6 +70,7 @@ impl Default for GameConfig {
             capture_radius: 1e-9,
             record_every: 1,
             max_steps: DEFAULT_MAX_STEPS,
+            tolerances: Tolerances::default(),
         }
     }
 }
@@ -307,17 +304,9 @@ impl<const D: usize> Outcome<D> {
     }
 
     /// Per-phase rates `(D(t_{i+1}) - D(t_i)) / (t_{i+1} - t_i)`, starting
-    /// from `(0, d0)`.
+    /// from `(0, d0)` ([`crate::rules::phase_rates`]).
     pub fn phase_rates(&self, d0: f64) -> Vec<f64> {
-        let mut prev = (0.0, d0);
-        self.phase_ends
-            .iter()
-            .map(|&(t, d)| {
-                let r = (d - prev.1) / (t - prev.0);
-                prev = (t, d);
-                r
-            })
-            .collect()
+        crate::rules::phase_rates(Some((0.0, d0)), &self.phase_ends).0
     }
 }
 
@@ -332,36 +321,19 @@ pub fn play<const D: usize>(
     p0: Vector<D>,
     q0: Vector<D>,
 ) -> Result<Outcome<D>, RuleViolation> {
-    play_with(cfg, &cfg.sensor, tracker, target, p0, q0)
-}
-
-/// As [`play`], checking reports against any [`ErrorModel`] (the config's
-/// sensor still tells adversaries the bound they aim at).
-///
-/// # Errors
-/// The first rule broken, naming the step.
-pub fn play_with<const D: usize>(
-    cfg: &GameConfig,
-    model: &dyn ErrorModel<D>,
-    tracker: &mut dyn Tracker<D>,
-    target: &mut dyn Target<D>,
-    p0: Vector<D>,
-    q0: Vector<D>,
-) -> Result<Outcome<D>, RuleViolation> {
-    play_observed(cfg, model, tracker, target, p0, q0, &mut |_, _| {})
+    play_observed(cfg, tracker, target, p0, q0, &mut |_, _| {})
 }
 
 /// How often (in steps) the simulators report progress.
 pub const PROGRESS_EVERY: u64 = 1 << 16;
 
-/// As [`play_with`], calling `progress(steps done, steps in all)` every
+/// As [`play`], calling `progress(steps done, steps in all)` every
 /// [`PROGRESS_EVERY`] steps (for a progress bar).
 ///
 /// # Errors
 /// The first rule broken, naming the step.
 pub fn play_observed<const D: usize>(
     cfg: &GameConfig,
-    model: &dyn ErrorModel<D>,
     tracker: &mut dyn Tracker<D>,
     target: &mut dyn Target<D>,
     p0: Vector<D>,
@@ -401,9 +373,12 @@ pub fn play_observed<const D: usize>(
         };
         let action = target.act(&ctx, &*tracker);
         check_work(k, target.forward_steps(), cfg.max_steps)?;
-        let error = model.error(&q, &action.report);
-        let bound = model.bound(&p, &q);
-        if error - rounding(&action.report, &q) > bound * (1.0 + crate::sensor::REPORT_TOLERANCE) {
+        let error = (action.report - q).norm();
+        let bound = cfg.sensor.radius((q - p).norm());
+        if !cfg
+            .tolerances
+            .report_allowed(error, bound, 0.0, scale(&action.report, &q))
+        {
             return Err(RuleViolation::SensorBound {
                 step: k,
                 t,
@@ -423,7 +398,10 @@ pub fn play_observed<const D: usize>(
         }
         let p_next = tracker.step(&p, &action.report, cfg.dt, cfg.sigma);
         let moved_p = (p_next - p).norm();
-        if moved_p > cfg.sigma * cfg.dt * (1.0 + SPEED_TOLERANCE) + rounding(&p_next, &p) {
+        if !cfg
+            .tolerances
+            .move_allowed(moved_p, cfg.sigma * cfg.dt, 0.0, scale(&p_next, &p))
+        {
             return Err(RuleViolation::TrackerSpeed {
                 step: k,
                 t,
@@ -432,7 +410,10 @@ pub fn play_observed<const D: usize>(
             });
         }
         let moved_q = (action.next - q).norm();
-        if moved_q > cfg.dt * (1.0 + SPEED_TOLERANCE) + rounding(&action.next, &q) {
+        if !cfg
+            .tolerances
+            .move_allowed(moved_q, cfg.dt, 0.0, scale(&action.next, &q))
+        {
             return Err(RuleViolation::TargetSpeed {
                 step: k,
                 t,

@@ -8,7 +8,6 @@ use std::sync::Arc;
 use trackability_gadgets::{End, GadgetTree, UTrap};
 use trackability_game::obstacle::{ObstacleSensor, World, OBSTACLE_TRACKERS};
 use trackability_game::reproduce::gadget_rows::play_branch;
-use trackability_geometry::ShortestPathEngine;
 
 #[test]
 fn the_gadget_target_ends_every_phase_in_the_branch_farther_from_the_tracker() {
@@ -18,7 +17,7 @@ fn the_gadget_target_ends_every_phase_in_the_branch_farther_from_the_tracker() {
     for tracker in OBSTACLE_TRACKERS {
         let (o, target) = play_branch(
             &tree,
-            ObstacleSensor::Geodesic { lambda: 4.0 },
+            ObstacleSensor::PathProportional { lambda: 4.0 },
             tracker,
             false,
             4e-3,
@@ -91,7 +90,7 @@ fn reports_along_c_without_rungs_break_the_geodesic_bound_and_are_caught() {
     let tree = Arc::new(chain.tree);
     let e = play_branch(
         &tree,
-        ObstacleSensor::Geodesic { lambda: 4.0 },
+        ObstacleSensor::PathProportional { lambda: 4.0 },
         "greedy",
         false,
         4e-3,

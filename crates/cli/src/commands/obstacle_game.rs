@@ -90,7 +90,7 @@ struct ObstacleSetup {
 fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
     use trackability_game::branch_target::BranchTarget;
     use trackability_game::decoy_target::DecoyTarget;
-    use trackability_game::obstacle::FleeAhead;
+    use trackability_game::obstacle::GeodesicFlee;
     let (domain, source, fixture) = match ground {
         Ground::File(path, read) => (super::load(path, read)?, path.display().to_string(), None),
         Ground::Fixture(name, f) => (f.domain(), format!("fixture {name}"), Some(f.as_ref())),
@@ -168,11 +168,11 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
             ("scripted", ..) => {
                 let w = script()?;
                 let q0 = w[0];
-                (Box::new(obstacle::Waypoints::new(w)), q0, None)
+                (Box::new(obstacle::GeodesicWaypoints::new(w)), q0, None)
             }
             ("flee", ..) => {
                 let w = script()?;
-                (Box::new(FleeAhead { lambda }), w[0], None)
+                (Box::new(GeodesicFlee { lambda }), w[0], None)
             }
             (other, ..) => bail!(
                 "--target {other:?}: among obstacles the targets are scripted, flee (both start at the --script's first point), u-trap, gadget and decoy"
@@ -227,7 +227,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
     let lambda = setup.lambda;
     let sensor = match a.sensor.as_str() {
         "relative" => ObstacleSensor::Euclidean { lambda },
-        "geodesic" => ObstacleSensor::Geodesic { lambda },
+        "geodesic" => ObstacleSensor::PathProportional { lambda },
         other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
     };
     let mut tracker = obstacle::tracker_by_name(&a.tracker).ok_or_else(|| {
@@ -254,6 +254,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         dt: a.dt,
         capture_radius: 1e-9,
         max_steps: a.max_steps,
+        tolerances: Default::default(),
     };
     // Every parameter checked before the first step (play_obstacles checks
     // again; here the message needs no step number).

@@ -234,16 +234,9 @@ pub(crate) fn play_one<const D: usize>(
     let p0 = Vector::<D>::zeros();
     let mut q0 = Vector::<D>::zeros();
     q0[0] = cfg.d0;
-    let o = trackability_game::simulation::play_observed(
-        cfg,
-        &cfg.sensor,
-        &mut *tr,
-        &mut *target,
-        p0,
-        q0,
-        progress,
-    )
-    .context("rule violation")?;
+    let o =
+        trackability_game::simulation::play_observed(cfg, &mut *tr, &mut *target, p0, q0, progress)
+            .context("rule violation")?;
     Ok((o, target.alpha()))
 }
 

@@ -47,6 +47,7 @@ pub fn play_branch(
         dt,
         capture_radius: 0.0,
         max_steps: crate::simulation::DEFAULT_MAX_STEPS,
+        tolerances: Default::default(),
     };
     let q0 = target.start();
     let o = obstacle::play_obstacles(&world, &cfg, &mut *tr, &mut target, tree.start, q0)?;
@@ -152,14 +153,15 @@ pub(crate) fn t6_decoy_rows(
         let world = World::new(comb.domain.clone());
         let mut target = DecoyTarget::new(comb.clone(), l);
         let cfg = ObstacleConfig {
-            sensor: ObstacleSensor::Geodesic { lambda: l },
+            sensor: ObstacleSensor::PathProportional { lambda: l },
             sigma: 1.0,
             horizon: comb.duration,
             dt,
             capture_radius: 0.0,
             max_steps: crate::simulation::DEFAULT_MAX_STEPS,
+            tolerances: Default::default(),
         };
-        let mut mg = obstacle::ModifiedGreedy::default();
+        let mut mg = obstacle::GeodesicModifiedGreedy::default();
         let o = obstacle::play_obstacles(
             &world,
             &cfg,
@@ -202,7 +204,7 @@ pub(crate) fn t7_rows(
         for tracker in obstacle::OBSTACLE_TRACKERS {
             let (o, _) = play_branch(
                 &tree,
-                ObstacleSensor::Geodesic { lambda: l },
+                ObstacleSensor::PathProportional { lambda: l },
                 tracker,
                 false,
                 dt,

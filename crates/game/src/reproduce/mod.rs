@@ -130,22 +130,25 @@ fn t6_rows(
     runs: &mut Vec<Run>,
     progress: &mut impl FnMut(&str),
 ) -> Result<(), ReproduceError> {
-    use crate::obstacle::{self, FleeAhead, ObstacleConfig, ObstacleSensor, Waypoints, World};
+    use crate::obstacle::{
+        self, GeodesicFlee, GeodesicWaypoints, ObstacleConfig, ObstacleSensor, World,
+    };
     use trackability_geometry::Point;
     let world = World::new(std::sync::Arc::new(pillar_room()));
     let (p0, q0) = (Point::new(3.0, 30.0), Point::new(4.0, 30.0));
     for target in ["flee", "scripted"] {
         for &l in &[2.0, 4.0, 8.0] {
             let cfg = ObstacleConfig {
-                sensor: ObstacleSensor::Geodesic { lambda: l },
+                sensor: ObstacleSensor::PathProportional { lambda: l },
                 sigma: 1.0,
                 horizon: scale.obstacle_horizon,
                 dt: scale.dt.max(0.01),
                 capture_radius: 1e-9,
                 max_steps: crate::simulation::DEFAULT_MAX_STEPS,
+                tolerances: Default::default(),
             };
             let mut tg: Box<dyn obstacle::ObstacleTarget> = if target == "flee" {
-                Box::new(FleeAhead { lambda: l })
+                Box::new(GeodesicFlee { lambda: l })
             } else {
                 let w = [
                     (30.0, 4.0),
@@ -154,14 +157,14 @@ fn t6_rows(
                     (4.0, 56.0),
                     (4.0, 4.0),
                 ];
-                Box::new(Waypoints::new(
+                Box::new(GeodesicWaypoints::new(
                     w.iter().map(|&(x, y)| Point::new(x, y)).collect(),
                 ))
             };
             let o = obstacle::play_obstacles(
                 &world,
                 &cfg,
-                &mut obstacle::ModifiedGreedy::default(),
+                &mut obstacle::GeodesicModifiedGreedy::default(),
                 &mut *tg,
                 p0,
                 q0,
