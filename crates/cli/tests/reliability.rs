@@ -655,3 +655,26 @@ fn geojson_loads_print_a_one_line_summary() {
     // Both polygons are obstacles now: the room covers the start.
     assert_bad_input(&o, &["1 domain polygon, 2 obstacles", "inside an obstacle"]);
 }
+
+/// Tracker parameters reach the tracker, and one it does not take is
+/// refused naming both (they were not options before).
+#[test]
+fn tracker_parameters_are_taken_or_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("o");
+    let out = s(&folder);
+    let o = play(
+        "averaging",
+        "tangent",
+        "relative",
+        &["--window", "3", "--out", out],
+    );
+    assert!(o.status.success(), "{}", stderr(&o));
+    let o = play(
+        "greedy",
+        "tangent",
+        "relative",
+        &["--window", "3", "--out", out],
+    );
+    assert_bad_input(&o, &["--tracker", "window is not a parameter"]);
+}

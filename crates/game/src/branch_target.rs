@@ -19,7 +19,7 @@
 //! paths (the gadget's property P2), and the distance never drops below
 //! d_i. The simulator checks every report anyway.
 
-use crate::obstacle::{MoveError, ObstacleAction, ObstacleTarget, ObstacleTracker, World};
+use crate::obstacle::{MoveError, ObstacleAction, ObstacleTarget, ObstacleTracker, TargetView};
 use std::sync::Arc;
 use trackability_gadgets::{BranchTree, End};
 use trackability_geometry::Point;
@@ -84,19 +84,18 @@ impl BranchTarget {
     /// returns the end it will be farther from.
     fn choose(
         &self,
-        world: &World,
+        view: &TargetView<'_>,
         node: usize,
-        p: Point,
-        dt: f64,
         tracker: &dyn ObstacleTracker,
     ) -> Result<End, MoveError> {
+        let (world, p, dt) = (view.world, view.p, view.dt);
         let b = &self.tree.branches[node];
         let c = b.path(End::C);
         let mut clone = tracker.box_clone();
         let mut pp = p;
         for j in 0..Self::steps(b, dt) {
             let report = c.point_at(j as f64 * dt);
-            let goal = clone.goal(world, pp, report);
+            let goal = clone.goal(&view.tracker_view(j, pp, report));
             pp = world.walk(pp, goal, self.sigma * dt)?;
         }
         let far = |e: End| -> Result<f64, MoveError> {
@@ -124,13 +123,10 @@ impl ObstacleTarget for BranchTarget {
 
     fn act(
         &mut self,
-        world: &World,
-        p: Point,
-        q: Point,
-        _d: f64,
-        dt: f64,
+        view: &TargetView<'_>,
         tracker: &dyn ObstacleTracker,
     ) -> Result<ObstacleAction, MoveError> {
+        let (q, dt) = (view.q, view.dt);
         let Some(node) = self.node else {
             return Ok(ObstacleAction {
                 report: q,
@@ -139,7 +135,7 @@ impl ObstacleTarget for BranchTarget {
             });
         };
         if self.step == 0 {
-            self.choice = self.choose(world, node, p, dt, tracker)?;
+            self.choice = self.choose(view, node, tracker)?;
             self.simulated = self
                 .simulated
                 .saturating_add(Self::steps(&self.tree.branches[node], dt));

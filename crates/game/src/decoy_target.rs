@@ -4,7 +4,7 @@
 //! when the target passes a tooth, this attains the upper bound
 //! 2/(lambda + 1) on the per-phase rate.
 
-use crate::obstacle::{MoveError, ObstacleAction, ObstacleTarget, ObstacleTracker, World};
+use crate::obstacle::{MoveError, ObstacleAction, ObstacleTarget, ObstacleTracker, TargetView};
 use crate::sensor::ADVERSARY_MARGIN;
 use std::sync::Arc;
 use trackability_gadgets::Comb;
@@ -31,13 +31,10 @@ impl ObstacleTarget for DecoyTarget {
 
     fn act(
         &mut self,
-        world: &World,
-        p: Point,
-        q: Point,
-        d: f64,
-        dt: f64,
+        view: &TargetView<'_>,
         _t: &dyn ObstacleTracker,
     ) -> Result<ObstacleAction, MoveError> {
+        let (world, p, q, d, dt) = (view.world, view.p, view.q, view.d, view.dt);
         let w = self.comb.half_width;
         // Along the corridor, the geodesic and Euclidean distances from the
         // tooth's base agree; min(d, |p - q|) keeps both sensors' bounds.

@@ -22,6 +22,7 @@ pub mod reproduce;
 pub mod rules;
 pub mod sensor;
 pub mod simulation;
+pub mod strategy;
 pub mod target;
 pub mod tracker;
 

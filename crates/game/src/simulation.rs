@@ -396,7 +396,14 @@ pub fn play_observed<const D: usize>(
             });
             force = false;
         }
-        let p_next = tracker.step(&p, &action.report, cfg.dt, cfg.sigma);
+        let p_next = tracker.step(&crate::tracker::TrackerView {
+            t,
+            dt: cfg.dt,
+            sigma: cfg.sigma,
+            lambda: cfg.sensor.lambda(),
+            p: &p,
+            observed: &action.report,
+        });
         let moved_p = (p_next - p).norm();
         if !cfg
             .tolerances

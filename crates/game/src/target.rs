@@ -30,13 +30,33 @@ pub struct Context<const D: usize> {
     pub p: Vector<D>,
     /// Target position.
     pub q: Vector<D>,
-    /// The sensor (the target knows the error bound; the tracker does not).
+    /// The sensor (the target knows the error bound).
     pub sensor: Sensor,
     /// Tracker speed.
     pub sigma: f64,
     /// Steps left in the game, this one included: a forward simulation
     /// never plans past them.
     pub steps_left: u64,
+}
+
+impl<const D: usize> Context<D> {
+    /// What the tracker sees `k` steps after this one, at `p`, observing
+    /// `observed` (for forward simulations of a tracker's copy).
+    pub fn view<'a>(
+        &self,
+        k: u64,
+        p: &'a Vector<D>,
+        observed: &'a Vector<D>,
+    ) -> crate::tracker::TrackerView<'a, D> {
+        crate::tracker::TrackerView {
+            t: self.t + k as f64 * self.dt,
+            dt: self.dt,
+            sigma: self.sigma,
+            lambda: self.sensor.lambda(),
+            p,
+            observed,
+        }
+    }
 }
 
 /// An evasion strategy.
@@ -307,7 +327,7 @@ impl<const D: usize> Phase<D> {
         let mut p = ctx.p;
         for k in 0..simulated_steps {
             let report = ctx.q + axis * (k as f64 * ctx.dt * cos);
-            p = clone.step(&p, &report, ctx.dt, ctx.sigma);
+            p = clone.step(&ctx.view(k, &p, &report));
         }
         let lateral = (p - ctx.q) - axis * (p - ctx.q).dot(&axis);
         // Opposite to the tracker's lateral offset; an offset at rounding
@@ -362,7 +382,7 @@ impl<const D: usize> Target<D> for Phase<D> {
             // Look ahead with a clone of the tracker: if the next report
             // would leave the error bound, end the phase now instead.
             self.simulated += 1;
-            let p_next = tracker.box_clone().step(&ctx.p, &report, ctx.dt, ctx.sigma);
+            let p_next = tracker.box_clone().step(&ctx.view(0, &ctx.p, &report));
             let next_report = plan.start + plan.axis * (walked * plan.cos);
             if (next - next_report).norm() > ctx.sensor.aim((next - p_next).norm()) {
                 phase_end = true;

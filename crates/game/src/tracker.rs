@@ -1,17 +1,37 @@
 //! Trackers: deterministic and cloneable, so that an adversary may
-//! forward-simulate a copy, exactly as the proofs assume. A tracker never
-//! sees lambda: only its observations.
+//! forward-simulate a copy, exactly as the proofs assume. Each step a
+//! tracker sees a [`TrackerView`]: its position, the observation, the time,
+//! the step, its speed and lambda (the paper's trackers use only the
+//! observations; a tracker that knows more makes a lower-bound row
+//! stronger).
 
+use crate::strategy::{TrackerError, TrackerParams};
 use crate::Vector;
+
+/// What a tracker sees in one step.
+#[derive(Clone, Copy, Debug)]
+pub struct TrackerView<'a, const D: usize> {
+    /// The time at the start of the step.
+    pub t: f64,
+    /// The time step.
+    pub dt: f64,
+    /// The tracker's speed limit.
+    pub sigma: f64,
+    /// The sensor's lambda, where it has one.
+    pub lambda: Option<f64>,
+    /// The tracker's position.
+    pub p: &'a Vector<D>,
+    /// This step's observation of the target.
+    pub observed: &'a Vector<D>,
+}
 
 /// A pursuit strategy.
 pub trait Tracker<const D: usize>: Send {
     /// The command-line name.
     fn name(&self) -> &'static str;
-    /// The next position, given the current one, this step's observation
-    /// of the target, the time step and the speed limit. Must move at most
-    /// `sigma * dt` (the simulator checks).
-    fn step(&mut self, p: &Vector<D>, observed: &Vector<D>, dt: f64, sigma: f64) -> Vector<D>;
+    /// The next position. Must move at most `sigma * dt` (the simulator
+    /// checks).
+    fn step(&mut self, view: &TrackerView<'_, D>) -> Vector<D>;
     /// A copy in the same state.
     fn box_clone(&self) -> Box<dyn Tracker<D>>;
 }
@@ -19,14 +39,41 @@ pub trait Tracker<const D: usize>: Send {
 /// The names of the built-in trackers.
 pub const TRACKERS: &[&str] = &["greedy", "modified-greedy", "predictive", "averaging"];
 
-/// A built-in tracker by name.
-pub fn by_name<const D: usize>(name: &str) -> Option<Box<dyn Tracker<D>>> {
-    Some(match name {
-        "greedy" => Box::new(Greedy),
-        "modified-greedy" => Box::new(ModifiedGreedy::<D>::default()),
-        "predictive" => Box::new(Predictive::<D>::default()),
-        "averaging" => Box::new(Averaging::<D>::default()),
-        _ => return None,
+/// A built-in tracker by name, with its parameters.
+///
+/// # Errors
+/// An unknown name, or a parameter the tracker does not take.
+pub fn by_name<const D: usize>(
+    name: &str,
+    params: &TrackerParams,
+) -> Result<Box<dyn Tracker<D>>, TrackerError> {
+    Ok(match name {
+        "greedy" => {
+            params.check("greedy", &[])?;
+            Box::new(Greedy)
+        }
+        "modified-greedy" => {
+            params.check("modified-greedy", &[])?;
+            Box::new(ModifiedGreedy::<D>::default())
+        }
+        "predictive" => {
+            params.check("predictive", &["beta"])?;
+            let mut t = Predictive::<D>::default();
+            t.beta = params.beta.unwrap_or(t.beta);
+            Box::new(t)
+        }
+        "averaging" => {
+            params.check("averaging", &["window"])?;
+            let mut t = Averaging::<D>::default();
+            t.k = params.window.unwrap_or(t.k);
+            Box::new(t)
+        }
+        _ => {
+            return Err(TrackerError::Unknown {
+                name: name.into(),
+                known: TRACKERS,
+            })
+        }
     })
 }
 
@@ -48,8 +95,8 @@ impl<const D: usize> Tracker<D> for Greedy {
     fn name(&self) -> &'static str {
         "greedy"
     }
-    fn step(&mut self, p: &Vector<D>, observed: &Vector<D>, dt: f64, sigma: f64) -> Vector<D> {
-        toward(p, observed, sigma * dt)
+    fn step(&mut self, v: &TrackerView<'_, D>) -> Vector<D> {
+        toward(v.p, v.observed, v.sigma * v.dt)
     }
     fn box_clone(&self) -> Box<dyn Tracker<D>> {
         Box::new(*self)
@@ -73,13 +120,13 @@ impl<const D: usize> Tracker<D> for ModifiedGreedy<D> {
     fn name(&self) -> &'static str {
         "modified-greedy"
     }
-    fn step(&mut self, p: &Vector<D>, observed: &Vector<D>, dt: f64, sigma: f64) -> Vector<D> {
+    fn step(&mut self, v: &TrackerView<'_, D>) -> Vector<D> {
         let goal = match self.goal {
-            Some(g) if g != *p => g,
-            _ => *observed,
+            Some(g) if g != *v.p => g,
+            _ => *v.observed,
         };
         self.goal = Some(goal);
-        toward(p, &goal, sigma * dt)
+        toward(v.p, &goal, v.sigma * v.dt)
     }
     fn box_clone(&self) -> Box<dyn Tracker<D>> {
         Box::new(*self)
@@ -111,13 +158,14 @@ impl<const D: usize> Tracker<D> for Predictive<D> {
     fn name(&self) -> &'static str {
         "predictive"
     }
-    fn step(&mut self, p: &Vector<D>, observed: &Vector<D>, dt: f64, sigma: f64) -> Vector<D> {
+    fn step(&mut self, v: &TrackerView<'_, D>) -> Vector<D> {
         if let Some(last) = self.last {
-            self.velocity = self.velocity * (1.0 - self.beta) + (observed - last) / dt * self.beta;
+            self.velocity =
+                self.velocity * (1.0 - self.beta) + (v.observed - last) / v.dt * self.beta;
         }
-        self.last = Some(*observed);
-        let lead = (observed - p).norm() / sigma;
-        toward(p, &(observed + self.velocity * lead), sigma * dt)
+        self.last = Some(*v.observed);
+        let lead = (v.observed - v.p).norm() / v.sigma;
+        toward(v.p, &(v.observed + self.velocity * lead), v.sigma * v.dt)
     }
     fn box_clone(&self) -> Box<dyn Tracker<D>> {
         Box::new(*self)
@@ -145,14 +193,14 @@ impl<const D: usize> Tracker<D> for Averaging<D> {
     fn name(&self) -> &'static str {
         "averaging"
     }
-    fn step(&mut self, p: &Vector<D>, observed: &Vector<D>, dt: f64, sigma: f64) -> Vector<D> {
-        self.window.push_back(*observed);
+    fn step(&mut self, v: &TrackerView<'_, D>) -> Vector<D> {
+        self.window.push_back(*v.observed);
         while self.window.len() > self.k {
             self.window.pop_front();
         }
         let n = self.window.len() as f64;
         let mean = self.window.iter().fold(Vector::<D>::zeros(), |a, w| a + w) / n;
-        toward(p, &mean, sigma * dt)
+        toward(v.p, &mean, v.sigma * v.dt)
     }
     fn box_clone(&self) -> Box<dyn Tracker<D>> {
         Box::new(self.clone())

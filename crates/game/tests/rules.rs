@@ -7,7 +7,7 @@
 use trackability_game::reproduce::{reproduce, run_game, Scale};
 use trackability_game::sensor::ReportPolicy;
 use trackability_game::target::{Context, Flee, Phase, Tangent, Target, TargetAction};
-use trackability_game::tracker::{Greedy, Tracker};
+use trackability_game::tracker::{Greedy, Tracker, TrackerView};
 use trackability_game::{bounds, GameConfig, RuleViolation, Sensor, Vector};
 
 fn cfg(lambda: f64) -> GameConfig {
@@ -62,8 +62,8 @@ impl Tracker<2> for Cheater {
     fn name(&self) -> &'static str {
         "cheater"
     }
-    fn step(&mut self, p: &Vector<2>, o: &Vector<2>, dt: f64, sigma: f64) -> Vector<2> {
-        p + (o - p).normalize() * (1.5 * sigma * dt)
+    fn step(&mut self, v: &TrackerView<'_, 2>) -> Vector<2> {
+        v.p + (v.observed - v.p).normalize() * (1.5 * v.sigma * v.dt)
     }
     fn box_clone(&self) -> Box<dyn Tracker<2>> {
         Box::new(self.clone())
@@ -108,9 +108,9 @@ impl Tracker<2> for Drifter {
     fn name(&self) -> &'static str {
         "drifter"
     }
-    fn step(&mut self, p: &Vector<2>, o: &Vector<2>, dt: f64, sigma: f64) -> Vector<2> {
-        let dir = ((o - p).normalize() + Vector::<2>::new(0.0, 0.5)).normalize();
-        p + dir * (sigma * dt)
+    fn step(&mut self, v: &TrackerView<'_, 2>) -> Vector<2> {
+        let dir = ((v.observed - v.p).normalize() + Vector::<2>::new(0.0, 0.5)).normalize();
+        v.p + dir * (v.sigma * v.dt)
     }
     fn box_clone(&self) -> Box<dyn Tracker<2>> {
         Box::new(self.clone())
@@ -238,7 +238,8 @@ fn t4_phase_target_holds_its_distance_against_faster_trackers() {
                     horizon: 12.0,
                     ..cfg(l)
                 };
-                let mut tr = trackability_game::tracker::by_name::<2>(name).unwrap();
+                let mut tr =
+                    trackability_game::tracker::by_name::<2>(name, &Default::default()).unwrap();
                 let o = run_game::<2>(&c, &mut *tr, &mut Phase::<2>::new(Some(0.68))).unwrap();
                 assert!(!o.phase_ends.is_empty());
                 for &(t, d) in &o.phase_ends {
@@ -282,4 +283,60 @@ fn every_row_of_the_full_reproduce_holds() {
         .map(|r| format!("{:?}", r))
         .collect();
     assert!(failing.is_empty(), "{}", failing.join("\n"));
+}
+
+/// Trackers are built from a name plus parameters; a parameter the tracker
+/// does not take is refused, not ignored.
+#[test]
+fn trackers_take_their_parameters_and_refuse_others() {
+    use trackability_game::strategy::{TrackerError, TrackerParams};
+    let window = TrackerParams {
+        window: Some(3),
+        ..TrackerParams::default()
+    };
+    assert!(trackability_game::tracker::by_name::<2>("averaging", &window).is_ok());
+    assert!(matches!(
+        trackability_game::tracker::by_name::<2>("greedy", &window),
+        Err(TrackerError::Parameter {
+            parameter: "window",
+            ..
+        })
+    ));
+    assert!(matches!(
+        trackability_game::obstacle::tracker_by_name("nope", &TrackerParams::default()),
+        Err(TrackerError::Unknown { .. })
+    ));
+}
+
+/// Each step a tracker sees the time, the step, its speed and lambda.
+#[test]
+fn a_tracker_sees_the_time_and_lambda() {
+    /// (t, lambda) of every step seen.
+    type Seen = std::sync::Arc<std::sync::Mutex<Vec<(f64, Option<f64>)>>>;
+    #[derive(Clone, Default)]
+    struct Recorder(Seen);
+    impl Tracker<2> for Recorder {
+        fn name(&self) -> &'static str {
+            "recorder"
+        }
+        fn step(&mut self, v: &TrackerView<'_, 2>) -> Vector<2> {
+            if let Ok(mut seen) = self.0.lock() {
+                seen.push((v.t, v.lambda));
+            }
+            *v.p
+        }
+        fn box_clone(&self) -> Box<dyn Tracker<2>> {
+            Box::new(self.clone())
+        }
+    }
+    let rec = Recorder::default();
+    let cfg = GameConfig {
+        sensor: Sensor::Relative { lambda: 3.0 },
+        horizon: 0.05,
+        ..GameConfig::default()
+    };
+    run_game::<2>(&cfg, &mut rec.clone(), &mut Tangent).unwrap();
+    let seen = rec.0.lock().unwrap().clone();
+    assert_eq!(seen.len(), 5);
+    assert!((seen[4].0 - 0.04).abs() < 1e-12 && seen[4].1 == Some(3.0));
 }

@@ -25,6 +25,28 @@ pub(crate) enum EngineName {
     Visibility,
 }
 
+/// The trackers' parameters, shared by play and sweep (a parameter the
+/// tracker does not take is refused).
+#[derive(clap::Args, Clone, Copy, Debug, Default)]
+pub(crate) struct TrackerArgs {
+    /// averaging: how many observations are averaged.
+    #[arg(long)]
+    window: Option<usize>,
+    /// predictive: the smoothing weight of the velocity estimate, in (0, 1].
+    #[arg(long)]
+    beta: Option<f64>,
+}
+
+impl TrackerArgs {
+    /// The parameters these arguments set.
+    pub(crate) fn params(&self) -> trackability_game::strategy::TrackerParams {
+        trackability_game::strategy::TrackerParams {
+            window: self.window,
+            beta: self.beta,
+        }
+    }
+}
+
 /// How domain files are read: the options every command that reads one
 /// shares.
 #[derive(clap::Args, Clone, Debug)]

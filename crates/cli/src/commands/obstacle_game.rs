@@ -60,6 +60,7 @@ pub(crate) struct ObstacleSpec {
     pub script: Option<PathBuf>,
     pub tracker_start: Option<String>,
     pub max_steps: u64,
+    pub params: trackability_game::strategy::TrackerParams,
 }
 
 /// A game played.
@@ -83,6 +84,9 @@ struct ObstacleSetup {
     target: Box<dyn trackability_game::obstacle::ObstacleTarget>,
     horizon: f64,
     lambda: f64,
+    /// What the environment tells trackers (a tree fixture's junctions
+    /// and ends).
+    knowledge: Option<trackability_game::obstacle::Knowledge>,
 }
 
 /// The environment, the starts and the target of `--domain` or
@@ -192,6 +196,9 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
         require_free(&domain, &source, what, p)?;
     }
     Ok(ObstacleSetup {
+        knowledge: tree
+            .as_ref()
+            .map(|t| trackability_game::obstacle::Knowledge::of_tree(t)),
         domain,
         source,
         p0,
@@ -230,13 +237,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         "geodesic" => ObstacleSensor::PathProportional { lambda },
         other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
     };
-    let mut tracker = obstacle::tracker_by_name(&a.tracker).ok_or_else(|| {
-        anyhow!(
-            "--tracker {:?}: among obstacles the trackers are {}",
-            a.tracker,
-            obstacle::OBSTACLE_TRACKERS.join(", ")
-        )
-    })?;
+    let mut tracker = obstacle::tracker_by_name(&a.tracker, &a.params).context("--tracker")?;
     let ObstacleSetup {
         domain,
         source,
@@ -244,9 +245,13 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         q0,
         mut target,
         horizon,
+        knowledge,
         ..
     } = setup;
-    let world = World::new(domain.clone());
+    let world = match knowledge {
+        Some(k) => World::new(domain.clone()).with_knowledge(k),
+        None => World::new(domain.clone()),
+    };
     let cfg = ObstacleConfig {
         sensor,
         sigma: a.sigma,

@@ -20,6 +20,8 @@ pub(crate) struct PlayArgs {
     #[arg(long, conflicts_with = "fixture")]
     domain: Option<PathBuf>,
     #[command(flatten)]
+    tracker_args: super::TrackerArgs,
+    #[command(flatten)]
     read: super::ReadArgs,
     /// A generated environment by name (those `trackability fixtures`
     /// writes, built in memory): the tracker starts at its start, the
@@ -130,13 +132,9 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         return play_obstacles(&a);
     }
     let sensor = make_sensor(&a.sensor, a.lambda(), a.eps())?;
-    if !tracker::TRACKERS.contains(&a.tracker.as_str()) {
-        bail!(
-            "--tracker: unknown tracker {:?} (expected one of {})",
-            a.tracker,
-            tracker::TRACKERS.join(", ")
-        );
-    }
+    // The tracker is built (and its name and parameters checked) before
+    // anything runs.
+    tracker::by_name::<2>(&a.tracker, &a.tracker_args.params()).context("--tracker")?;
     let cfg = GameConfig {
         sensor,
         sigma: a.sigma,
@@ -214,23 +212,33 @@ pub(crate) fn make_sensor(name: &str, lambda: f64, eps: f64) -> Result<Sensor> {
     })
 }
 
+/// Who plays a game in the plane: the tracker with its parameters and the
+/// target with its own.
+pub(crate) struct Players<'a> {
+    pub tracker: &'a str,
+    pub params: trackability_game::strategy::TrackerParams,
+    pub target: &'a str,
+    pub alpha: Option<f64>,
+    pub seed: u64,
+    pub script: Option<&'a PathBuf>,
+}
+
 /// Plays one game in R^D: the outcome and the alpha played.
 pub(crate) fn play_one<const D: usize>(
-    tracker_name: &str,
-    target_name: &str,
-    alpha: Option<f64>,
-    seed: u64,
-    script: Option<&PathBuf>,
+    players: &Players<'_>,
     cfg: &GameConfig,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<(trackability_game::Outcome<D>, Option<f64>)> {
+    let Players {
+        tracker: tracker_name,
+        params,
+        target: target_name,
+        alpha,
+        seed,
+        script,
+    } = *players;
     let mut target = make_target::<D>(target_name, alpha, seed, script)?;
-    let mut tr = tracker::by_name::<D>(tracker_name).ok_or_else(|| {
-        anyhow!(
-            "--tracker: unknown tracker {tracker_name:?} (expected one of {})",
-            tracker::TRACKERS.join(", ")
-        )
-    })?;
+    let mut tr = tracker::by_name::<D>(tracker_name, &params).context("--tracker")?;
     let p0 = Vector::<D>::zeros();
     let mut q0 = Vector::<D>::zeros();
     q0[0] = cfg.d0;
@@ -242,15 +250,16 @@ pub(crate) fn play_one<const D: usize>(
 
 fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
     let mut bar = crate::output::StepProgress::default();
-    let (o, alpha_played) = play_one::<D>(
-        &a.tracker,
-        &a.target,
-        a.alpha,
-        a.seed(),
-        a.script.as_ref(),
-        cfg,
-        &mut |done, total| bar.update(done, total),
-    )?;
+    let players = Players {
+        tracker: &a.tracker,
+        params: a.tracker_args.params(),
+        target: &a.target,
+        alpha: a.alpha,
+        seed: a.seed(),
+        script: a.script.as_ref(),
+    };
+    let (o, alpha_played) =
+        play_one::<D>(&players, cfg, &mut |done, total| bar.update(done, total))?;
     drop(bar);
     let run = RunFolder::create(&a.out)?;
     // Trajectory.
@@ -445,6 +454,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         script: a.script.clone(),
         tracker_start: a.tracker_start.clone(),
         max_steps: a.max_steps,
+        params: a.tracker_args.params(),
     };
     let ObstacleGame {
         outcome: o,

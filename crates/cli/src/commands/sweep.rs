@@ -1,11 +1,11 @@
 //! `trackability sweep`: the options of `play` as lists, every combination
 //! run in parallel; one CSV row per run, joined to its parameters by a run id.
 
-use super::play::{make_sensor, play_one};
+use super::play::{make_sensor, play_one, Players};
 use crate::format::num;
 use crate::output::{outln, RunFolder};
 use crate::Outcome;
-use anyhow::{anyhow, bail, Result};
+use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::fmt::Write as _;
@@ -15,6 +15,8 @@ use trackability_game::{tracker, GameConfig};
 /// Arguments of `trackability sweep` (comma-separated lists).
 #[derive(clap::Args, Debug)]
 pub(crate) struct SweepArgs {
+    #[command(flatten)]
+    tracker_args: super::TrackerArgs,
     /// Fixtures (obstacle games on generated environments), e.g.
     /// gadget-tree-k3-lambda2,gadget-tree-k3-lambda4; with them the targets
     /// are u-trap, gadget, decoy and the sensors relative and geodesic.
@@ -107,12 +109,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
     let seeds: Vec<u64> = list(a.seed.as_deref().unwrap_or("0"), "seed")?;
     let dims: Vec<usize> = list(a.dim.as_deref().unwrap_or("2"), "dim")?;
     for t in &trackers {
-        if !tracker::TRACKERS.contains(&t.as_str()) {
-            bail!(
-                "--tracker: unknown tracker {t:?} (expected one of {})",
-                tracker::TRACKERS.join(", ")
-            );
-        }
+        tracker::by_name::<2>(t, &a.tracker_args.params()).context("--tracker")?;
     }
     let mut specs = Vec::new();
     for tr in &trackers {
@@ -196,25 +193,17 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
                     ..GameConfig::default()
                 };
                 cfg.validate()?;
+                let players = Players {
+                    tracker: &s.tracker,
+                    params: a.tracker_args.params(),
+                    target: &s.target,
+                    alpha: None,
+                    seed: s.seed,
+                    script: None,
+                };
                 Ok(match s.dim {
-                    2 => summarize(play_one::<2>(
-                        &s.tracker,
-                        &s.target,
-                        None,
-                        s.seed,
-                        None,
-                        &cfg,
-                        &mut |_, _| {},
-                    )?),
-                    3 => summarize(play_one::<3>(
-                        &s.tracker,
-                        &s.target,
-                        None,
-                        s.seed,
-                        None,
-                        &cfg,
-                        &mut |_, _| {},
-                    )?),
+                    2 => summarize(play_one::<2>(&players, &cfg, &mut |_, _| {})?),
+                    3 => summarize(play_one::<3>(&players, &cfg, &mut |_, _| {})?),
                     d => bail!("--dim must be 2 or 3, got {d}"),
                 })
             })();
@@ -305,6 +294,7 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
                                     script: None,
                                     tracker_start: None,
                                     max_steps: a.max_steps,
+                                    params: a.tracker_args.params(),
                                 },
                             ));
                         }

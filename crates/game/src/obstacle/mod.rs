@@ -23,12 +23,14 @@ pub use play::{
     ObstacleViolation,
 };
 pub use sensor::ObstacleSensor;
-pub use targets::{first_step, GeodesicFlee, GeodesicWaypoints, ObstacleAction, ObstacleTarget};
+pub use targets::{
+    first_step, GeodesicFlee, GeodesicWaypoints, ObstacleAction, ObstacleTarget, TargetView,
+};
 pub use trackers::{
     tracker_by_name, GeodesicAveraging, GeodesicGreedy, GeodesicModifiedGreedy, GeodesicPredictive,
-    ObstacleTracker, OBSTACLE_TRACKERS,
+    ObstacleTracker, ObstacleView, OBSTACLE_TRACKERS,
 };
-pub use world::{MoveError, World};
+pub use world::{Knowledge, MoveError, World};
 
 #[cfg(test)]
 mod tests {
@@ -96,13 +98,10 @@ mod tests {
         }
         fn act(
             &mut self,
-            _w: &World,
-            _p: Point,
-            q: Point,
-            _d: f64,
-            _dt: f64,
+            view: &TargetView<'_>,
             _t: &dyn ObstacleTracker,
         ) -> Result<ObstacleAction, MoveError> {
+            let q = view.q;
             Ok(ObstacleAction {
                 report: self.0,
                 next: q,
@@ -158,13 +157,10 @@ mod tests {
         }
         fn act(
             &mut self,
-            _w: &World,
-            _p: Point,
-            q: Point,
-            _d: f64,
-            dt: f64,
+            view: &TargetView<'_>,
             _t: &dyn ObstacleTracker,
         ) -> Result<ObstacleAction, MoveError> {
+            let (q, dt) = (view.q, view.dt);
             // A short step straight into the hole.
             Ok(ObstacleAction {
                 report: q,
@@ -206,13 +202,10 @@ mod tests {
         }
         fn act(
             &mut self,
-            _w: &World,
-            _p: Point,
-            q: Point,
-            _d: f64,
-            _dt: f64,
+            view: &TargetView<'_>,
             _t: &dyn ObstacleTracker,
         ) -> Result<ObstacleAction, MoveError> {
+            let q = view.q;
             Ok(ObstacleAction {
                 report: q,
                 next: Point::new(q.x, 2.03),
@@ -271,12 +264,21 @@ mod tests {
     fn modified_greedy_commits_to_its_phase_goal() {
         let w = world();
         let mut mg = GeodesicModifiedGreedy::default();
-        let g1 = mg.goal(&w, Point::new(1.0, 1.0), Point::new(8.0, 8.0));
+        let view = |p: Point, observed: Point| ObstacleView {
+            world: &w,
+            t: 0.0,
+            dt: 0.01,
+            sigma: 1.0,
+            lambda: 2.0,
+            p,
+            observed,
+        };
+        let g1 = mg.goal(&view(Point::new(1.0, 1.0), Point::new(8.0, 8.0)));
         assert!(mg.phase_started());
-        let g2 = mg.goal(&w, Point::new(1.5, 1.5), Point::new(2.0, 8.0));
+        let g2 = mg.goal(&view(Point::new(1.5, 1.5), Point::new(2.0, 8.0)));
         assert_eq!(g1, g2);
         assert!(!mg.phase_started());
-        let g3 = mg.goal(&w, Point::new(8.0, 8.0), Point::new(2.0, 8.0));
+        let g3 = mg.goal(&view(Point::new(8.0, 8.0), Point::new(2.0, 8.0)));
         assert_eq!(g3, Point::new(2.0, 8.0));
         assert!(mg.phase_started());
     }

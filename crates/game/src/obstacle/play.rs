@@ -1,6 +1,8 @@
 //! The simulator among obstacles: every rule checked every step.
 
-use super::{MoveError, ObstacleSensor, ObstacleTarget, ObstacleTracker, World};
+use super::{
+    MoveError, ObstacleSensor, ObstacleTarget, ObstacleTracker, ObstacleView, TargetView, World,
+};
 use crate::rules::Tolerances;
 use trackability_geometry::Point;
 
@@ -221,7 +223,19 @@ pub fn play_obstacles_observed(
             break;
         }
         let a = target
-            .act(world, p, q, d, cfg.dt, &*tracker)
+            .act(
+                &TargetView {
+                    world,
+                    t,
+                    dt: cfg.dt,
+                    sigma: cfg.sigma,
+                    lambda,
+                    p,
+                    q,
+                    d,
+                },
+                &*tracker,
+            )
             .map_err(|source| ObstacleViolation::Move {
                 step: k,
                 who: "target",
@@ -267,7 +281,15 @@ pub fn play_obstacles_observed(
             o: a.report,
             d,
         });
-        let goal = tracker.goal(world, p, a.report);
+        let goal = tracker.goal(&ObstacleView {
+            world,
+            t,
+            dt: cfg.dt,
+            sigma: cfg.sigma,
+            lambda,
+            p,
+            observed: a.report,
+        });
         if tracker.phase_started() {
             out.tracker_phase_starts.push((t, d));
         }

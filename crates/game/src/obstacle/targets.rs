@@ -2,8 +2,45 @@
 //! simulator checks both. Twins of the plane game's targets, prefixed
 //! `Geodesic`.
 
-use super::{MoveError, ObstacleTracker, World};
+use super::{MoveError, ObstacleTracker, ObstacleView, World};
 use trackability_geometry::{Path, Point};
+
+/// What a target among obstacles sees in one step.
+#[derive(Clone, Copy)]
+pub struct TargetView<'a> {
+    /// The domain and the engine.
+    pub world: &'a World,
+    /// The time at the start of the step.
+    pub t: f64,
+    /// The time step.
+    pub dt: f64,
+    /// The tracker's speed limit.
+    pub sigma: f64,
+    /// The sensor's lambda (the target knows the bound).
+    pub lambda: f64,
+    /// The tracker's position.
+    pub p: Point,
+    /// The target's position.
+    pub q: Point,
+    /// The current geodesic distance.
+    pub d: f64,
+}
+
+impl<'a> TargetView<'a> {
+    /// What the tracker sees `k` steps after this one, at `p`, observing
+    /// `observed` (for forward simulations of a tracker's copy).
+    pub fn tracker_view(&self, k: u64, p: Point, observed: Point) -> ObstacleView<'a> {
+        ObstacleView {
+            world: self.world,
+            t: self.t + k as f64 * self.dt,
+            dt: self.dt,
+            sigma: self.sigma,
+            lambda: self.lambda,
+            p,
+            observed,
+        }
+    }
+}
 
 /// What a target does in one step among obstacles.
 #[derive(Clone, Copy, Debug)]
@@ -24,11 +61,7 @@ pub trait ObstacleTarget {
     /// One step. `d` is the current geodesic distance.
     fn act(
         &mut self,
-        world: &World,
-        p: Point,
-        q: Point,
-        d: f64,
-        dt: f64,
+        view: &TargetView<'_>,
         tracker: &dyn ObstacleTracker,
     ) -> Result<ObstacleAction, MoveError>;
     /// How many tracker steps this target has forward-simulated so far
@@ -75,13 +108,10 @@ impl ObstacleTarget for GeodesicFlee {
     }
     fn act(
         &mut self,
-        world: &World,
-        p: Point,
-        q: Point,
-        d: f64,
-        dt: f64,
+        view: &TargetView<'_>,
         _t: &dyn ObstacleTracker,
     ) -> Result<ObstacleAction, MoveError> {
+        let (world, p, q, d, dt) = (view.world, view.p, view.q, view.d, view.dt);
         let Some(u) = Self::direction(world, p, q)? else {
             return Ok(ObstacleAction {
                 report: q,
@@ -148,13 +178,10 @@ impl ObstacleTarget for GeodesicWaypoints {
     }
     fn act(
         &mut self,
-        world: &World,
-        _p: Point,
-        q: Point,
-        _d: f64,
-        dt: f64,
+        view: &TargetView<'_>,
         _t: &dyn ObstacleTracker,
     ) -> Result<ObstacleAction, MoveError> {
+        let (world, q, dt) = (view.world, view.q, view.dt);
         while self.next < self.points.len() && self.points[self.next] == q {
             self.next += 1;
         }

@@ -3,15 +3,36 @@
 //! space). Twins of the plane game's trackers, prefixed `Geodesic`.
 
 use super::World;
+use crate::strategy::{TrackerError, TrackerParams};
 use trackability_geometry::Point;
+
+/// What a tracker among obstacles sees in one step.
+#[derive(Clone, Copy)]
+pub struct ObstacleView<'a> {
+    /// The domain, the engine and what the environment tells
+    /// ([`World::knowledge`]).
+    pub world: &'a World,
+    /// The time at the start of the step.
+    pub t: f64,
+    /// The time step.
+    pub dt: f64,
+    /// The tracker's speed limit.
+    pub sigma: f64,
+    /// The sensor's lambda.
+    pub lambda: f64,
+    /// The tracker's position.
+    pub p: Point,
+    /// This step's observation of the target.
+    pub observed: Point,
+}
 
 /// A tracker among obstacles: each step it names a goal; the simulator
 /// walks it toward the goal along the shortest path at speed `sigma`.
 pub trait ObstacleTracker: Send {
     /// The command-line name.
     fn name(&self) -> &'static str;
-    /// The goal for this step, given the position and the observation.
-    fn goal(&mut self, world: &World, p: Point, observed: Point) -> Point;
+    /// The goal for this step.
+    fn goal(&mut self, view: &ObstacleView<'_>) -> Point;
     /// Whether the tracker started a new phase at the last call (for
     /// ModifiedGreedy's per-phase rates).
     fn phase_started(&self) -> bool {
@@ -29,8 +50,8 @@ impl ObstacleTracker for GeodesicGreedy {
     fn name(&self) -> &'static str {
         "greedy"
     }
-    fn goal(&mut self, _w: &World, _p: Point, observed: Point) -> Point {
-        observed
+    fn goal(&mut self, v: &ObstacleView<'_>) -> Point {
+        v.observed
     }
     fn box_clone(&self) -> Box<dyn ObstacleTracker> {
         Box::new(*self)
@@ -50,7 +71,8 @@ impl ObstacleTracker for GeodesicModifiedGreedy {
     fn name(&self) -> &'static str {
         "modified-greedy"
     }
-    fn goal(&mut self, _w: &World, p: Point, observed: Point) -> Point {
+    fn goal(&mut self, v: &ObstacleView<'_>) -> Point {
+        let (p, observed) = (v.p, v.observed);
         self.started = false;
         match self.goal {
             Some(g) if g != p => g,
@@ -72,14 +94,41 @@ impl ObstacleTracker for GeodesicModifiedGreedy {
 /// The names of the trackers among obstacles.
 pub const OBSTACLE_TRACKERS: &[&str] = &["greedy", "modified-greedy", "predictive", "averaging"];
 
-/// A tracker among obstacles by name.
-pub fn tracker_by_name(name: &str) -> Option<Box<dyn ObstacleTracker>> {
-    Some(match name {
-        "greedy" => Box::new(GeodesicGreedy),
-        "modified-greedy" => Box::new(GeodesicModifiedGreedy::default()),
-        "predictive" => Box::new(GeodesicPredictive::default()),
-        "averaging" => Box::new(GeodesicAveraging::default()),
-        _ => return None,
+/// A tracker among obstacles by name, with its parameters.
+///
+/// # Errors
+/// An unknown name, or a parameter the tracker does not take.
+pub fn tracker_by_name(
+    name: &str,
+    params: &TrackerParams,
+) -> Result<Box<dyn ObstacleTracker>, TrackerError> {
+    Ok(match name {
+        "greedy" => {
+            params.check("greedy", &[])?;
+            Box::new(GeodesicGreedy)
+        }
+        "modified-greedy" => {
+            params.check("modified-greedy", &[])?;
+            Box::new(GeodesicModifiedGreedy::default())
+        }
+        "predictive" => {
+            params.check("predictive", &["beta"])?;
+            let mut t = GeodesicPredictive::default();
+            t.beta = params.beta.unwrap_or(t.beta);
+            Box::new(t)
+        }
+        "averaging" => {
+            params.check("averaging", &["window"])?;
+            let mut t = GeodesicAveraging::default();
+            t.k = params.window.unwrap_or(t.k);
+            Box::new(t)
+        }
+        _ => {
+            return Err(TrackerError::Unknown {
+                name: name.into(),
+                known: OBSTACLE_TRACKERS,
+            })
+        }
     })
 }
 
@@ -110,7 +159,8 @@ impl ObstacleTracker for GeodesicPredictive {
     fn name(&self) -> &'static str {
         "predictive"
     }
-    fn goal(&mut self, world: &World, p: Point, observed: Point) -> Point {
+    fn goal(&mut self, v: &ObstacleView<'_>) -> Point {
+        let (world, p, observed) = (v.world, v.p, v.observed);
         if let Some(last) = self.last {
             self.velocity = self.velocity * (1.0 - self.beta) + (observed - last) * self.beta;
         }
@@ -157,7 +207,8 @@ impl ObstacleTracker for GeodesicAveraging {
     fn name(&self) -> &'static str {
         "averaging"
     }
-    fn goal(&mut self, _w: &World, _p: Point, observed: Point) -> Point {
+    fn goal(&mut self, v: &ObstacleView<'_>) -> Point {
+        let observed = v.observed;
         self.window.push_back(observed);
         while self.window.len() > self.k.max(1) {
             self.window.pop_front();

@@ -11,6 +11,29 @@ pub struct World {
     pub domain: Arc<Domain>,
     /// The engine measuring geodesic distances and paths.
     pub engine: Box<dyn ShortestPathEngine + Send + Sync>,
+    /// What the environment tells trackers beyond their observations, if
+    /// anything (a gadget tree's junctions and branch ends).
+    pub knowledge: Option<Knowledge>,
+}
+
+/// What an environment may tell a tracker beyond its observations: trackers
+/// that know more than the paper's make the lower-bound rows stronger.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Knowledge {
+    /// The junctions of a gadget tree (each branch's root).
+    pub junctions: Vec<Point>,
+    /// Each branch's ends q_a, q_b, q_c.
+    pub ends: Vec<[Point; 3]>,
+}
+
+impl Knowledge {
+    /// What a gadget tree tells: its junctions and branch ends.
+    pub fn of_tree(tree: &trackability_gadgets::BranchTree) -> Self {
+        Self {
+            junctions: tree.branches.iter().map(|b| b.root).collect(),
+            ends: tree.branches.iter().map(|b| b.ends).collect(),
+        }
+    }
 }
 
 /// Why a move among obstacles cannot be made.
@@ -41,7 +64,17 @@ impl World {
         domain: Arc<Domain>,
         engine: Box<dyn ShortestPathEngine + Send + Sync>,
     ) -> Self {
-        Self { domain, engine }
+        Self {
+            domain,
+            engine,
+            knowledge: None,
+        }
+    }
+
+    /// The same world, telling trackers `knowledge`.
+    pub fn with_knowledge(mut self, knowledge: Knowledge) -> Self {
+        self.knowledge = Some(knowledge);
+        self
     }
 
     /// The geodesic distance; `None` if the points are in different

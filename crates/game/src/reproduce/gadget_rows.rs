@@ -30,16 +30,13 @@ pub fn play_branch(
     u_trap: bool,
     dt: f64,
 ) -> Result<(ObstacleOutcome, BranchTarget), ReproduceError> {
-    let world = World::new(tree.domain.clone());
+    let world = World::new(tree.domain.clone()).with_knowledge(obstacle::Knowledge::of_tree(tree));
     let mut target = if u_trap {
         BranchTarget::u_trap(tree.clone(), 1.0)
     } else {
         BranchTarget::gadget(tree.clone(), 1.0)
     };
-    let mut tr = obstacle::tracker_by_name(tracker).ok_or_else(|| ReproduceError::Unknown {
-        what: "tracker",
-        name: tracker.to_string(),
-    })?;
+    let mut tr = obstacle::tracker_by_name(tracker, &crate::strategy::TrackerParams::default())?;
     let cfg = ObstacleConfig {
         sensor,
         sigma: 1.0,

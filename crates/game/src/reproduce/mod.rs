@@ -81,10 +81,10 @@ pub fn greedy_slack_rate(lambda: f64, sigma: f64, dt: f64, d_min: f64) -> f64 {
 }
 
 fn tracker<const D: usize>(name: &str) -> Result<Box<dyn Tracker<D>>, ReproduceError> {
-    tracker::by_name::<D>(name).ok_or_else(|| ReproduceError::Unknown {
-        what: "tracker",
-        name: name.into(),
-    })
+    Ok(tracker::by_name::<D>(
+        name,
+        &crate::strategy::TrackerParams::default(),
+    )?)
 }
 
 fn named_target<const D: usize>(name: &str) -> Result<Box<dyn Target<D>>, ReproduceError> {
@@ -332,7 +332,11 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
                 ..base
             };
             let label = format!("T3-{target}-greedy-lambda{l}");
-            let mut tgt = target_by_name::<2>(target, None, 2).unwrap_or_else(|| Box::new(Tangent));
+            let mut tgt =
+                target_by_name::<2>(target, None, 2).ok_or_else(|| ReproduceError::Unknown {
+                    what: "target",
+                    name: target.to_string(),
+                })?;
             let o = run_game::<2>(&cfg, &mut tracker::Greedy, &mut *tgt)?;
             progress(&label);
             runs.push(record(label, &o));

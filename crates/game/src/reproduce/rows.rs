@@ -173,6 +173,9 @@ pub enum ReproduceError {
     /// A gadget that cannot be built or certified.
     #[error(transparent)]
     Gadget(#[from] trackability_gadgets::GadgetError),
+    /// A tracker that cannot be built.
+    #[error(transparent)]
+    Tracker(#[from] crate::strategy::TrackerError),
     /// A strategy name that does not exist.
     #[error("unknown {what} {name:?}")]
     Unknown {
