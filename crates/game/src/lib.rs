@@ -25,6 +25,7 @@ pub mod simulation;
 pub mod strategy;
 pub mod target;
 pub mod tracker;
+pub mod trajectory;
 
 /// A point or vector of R^D.
 pub type Vector<const D: usize> = nalgebra::SVector<f64, D>;

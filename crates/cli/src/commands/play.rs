@@ -3,12 +3,13 @@
 use super::obstacle_game::{Ground, ObstacleGame, ObstacleSpec};
 use crate::format::{num, read_script};
 use crate::output::{outln, RunFolder};
+use crate::pictures::game;
 use crate::Outcome;
 use anyhow::{anyhow, bail, Context, Result};
-use std::fmt::Write as _;
 use std::path::PathBuf;
 use trackability_game::sensor::ReportPolicy;
 use trackability_game::target::{Flee, Phase, RandomWalk, Scripted, Tangent, Target};
+use trackability_game::trajectory::Trajectory;
 use trackability_game::{bounds, tracker, GameConfig, Sensor, Vector};
 
 /// Arguments of `trackability play`.
@@ -262,31 +263,8 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         play_one::<D>(&players, cfg, &mut |done, total| bar.update(done, total))?;
     drop(bar);
     let run = RunFolder::create(&a.out)?;
-    // Trajectory.
-    let mut csv = String::from(if D == 3 {
-        "t,px,py,qx,qy,ox,oy,d,pz,qz,oz\n"
-    } else {
-        "t,px,py,qx,qy,ox,oy,d\n"
-    });
-    for s in &o.samples {
-        let _ = write!(
-            csv,
-            "{},{},{},{},{},{},{},{}",
-            num(s.t),
-            num(s.p[0]),
-            num(s.p[1]),
-            num(s.q[0]),
-            num(s.q[1]),
-            num(s.o[0]),
-            num(s.o[1]),
-            num(s.d)
-        );
-        if D == 3 {
-            let _ = write!(csv, ",{},{},{}", num(s.p[2]), num(s.q[2]), num(s.o[2]));
-        }
-        csv.push('\n');
-    }
-    run.write("trajectory.csv", csv)?;
+    let trajectory = Trajectory::of_plane(&o);
+    run.write("trajectory.csv", game::trajectory_csv(&trajectory))?;
     // Summary.
     let d_end = o.d_end();
     let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
@@ -329,7 +307,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         "bounds": applicable,
     });
     run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
-    write_pictures(&run, a, cfg, &o, alpha_played)?;
+    write_pictures(&run, a, cfg, &trajectory, alpha_played)?;
     run.commit()?;
     if a.json {
         outln!("{summary}")?;
@@ -353,21 +331,13 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
 
 /// game.svg (trajectories, reports, error disks), distance.svg (D(t) with
 /// the bounds that apply) and, with --html, replay.html.
-fn write_pictures<const D: usize>(
+fn write_pictures(
     run: &RunFolder,
     a: &PlayArgs,
     cfg: &GameConfig,
-    o: &trackability_game::Outcome<D>,
+    trajectory: &Trajectory,
     alpha: Option<f64>,
 ) -> Result<()> {
-    use crate::pictures::{html, plots, svg};
-    use trackability_geometry::Point;
-    let pt = |v: &Vector<D>| Point::new(v[0], v[1]);
-    let pic = crate::pictures::thin(&o.samples, crate::pictures::MAX_PICTURE_POINTS);
-    let ps: Vec<Point> = pic.iter().map(|s| pt(&s.p)).collect();
-    let qs: Vec<Point> = pic.iter().map(|s| pt(&s.q)).collect();
-    let os: Vec<Point> = pic.iter().map(|s| pt(&s.o)).collect();
-    let radii: Vec<f64> = pic.iter().map(|s| cfg.sensor.radius(s.d)).collect();
     let title = format!(
         "{} vs {}, {} sensor{}",
         a.tracker,
@@ -377,67 +347,35 @@ fn write_pictures<const D: usize>(
             .lambda()
             .map_or(String::new(), |l| format!(", lambda {l}"))
     );
-    let game = svg::game_svg(&ps, &qs, &os, &radii, &title);
-    run.write("game.svg", game)?;
-    let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
-    let mut series = vec![plots::Series {
-        label: "D(t) measured".into(),
-        points: pic.iter().map(|s| (s.t, s.d)).collect(),
-        color: plotters::style::RGBColor(31, 95, 191),
-        markers: false,
-    }];
+    let radius = |d: f64| cfg.sensor.radius(d);
+    run.write("game.svg", game::game_svg(trajectory, radius, &title))?;
+    let mut lines = Vec::new();
     if let Sensor::Relative { lambda } = cfg.sensor {
-        let up = bounds::greedy_rate(lambda);
-        series.push(plots::Series {
+        lines.push(game::BoundLine {
             label: "D0 + t (1 - sqrt(1 - 1/lambda^2)): GreedyTrack's upper bound".into(),
-            points: vec![(0.0, cfg.d0), (t_end, cfg.d0 + up * t_end)],
-            color: plotters::style::RGBColor(208, 2, 27),
-            markers: false,
+            rate: bounds::greedy_rate(lambda),
+            color: game::UPPER,
         });
         if let Some(al) = alpha.filter(|_| a.target == "phase") {
-            let low = bounds::phase_rate(lambda, al, cfg.sigma);
-            series.push(plots::Series {
+            lines.push(game::BoundLine {
                 label: format!("D0 + t * per-phase lower bound (alpha {al:.3})"),
-                points: vec![(0.0, cfg.d0), (t_end, cfg.d0 + low * t_end)],
-                color: plotters::style::RGBColor(42, 122, 42),
-                markers: false,
+                rate: bounds::phase_rate(lambda, al, cfg.sigma),
+                color: game::LOWER,
             });
         }
     }
-    if !o.phase_ends.is_empty() {
-        series.push(plots::Series {
-            label: "phase ends".into(),
-            points: o.phase_ends.clone(),
-            color: plotters::style::RGBColor(245, 166, 35),
-            markers: true,
-        });
-    }
-    let plot = plots::linear(&format!("D(t): {title}"), "t", "D(t)", &series)
-        .map_err(|e| anyhow!("plot: {e}"))?;
-    run.write("distance.svg", plot)?;
+    run.write(
+        "distance.svg",
+        game::distance_svg(trajectory, "D(t) measured", &lines, &title)?,
+    )?;
     if a.html {
-        let frames: Vec<html::Frame> = pic
-            .iter()
-            .zip(&radii)
-            .map(|(s, &r)| html::Frame {
-                t: s.t,
-                p: [s.p[0], s.p[1]],
-                q: [s.q[0], s.q[1]],
-                o: [s.o[0], s.o[1]],
-                d: s.d,
-                radius: r,
-            })
-            .collect();
-        let page = html::replay(&title, &frames, &[], 5000);
-        run.write("replay.html", page)?;
+        run.write("replay.html", game::replay(trajectory, radius, &title))?;
     }
     Ok(())
 }
 
 /// The game among obstacles: a domain file or a fixture.
 fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
-    use crate::pictures::{html, svg};
-    use trackability_geometry::Point;
     let ground = match (&a.domain, &a.fixture) {
         (Some(path), _) => Ground::File(path.clone(), a.read.clone()),
         (None, Some(name)) => Ground::fixture(name)?,
@@ -467,27 +405,13 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         horizon,
     } = super::obstacle_game::run(&ground, &spec)?;
     let run = RunFolder::create(&a.out)?;
-    let mut csv = String::from("t,px,py,qx,qy,ox,oy,d\n");
-    for s in &o.samples {
-        let _ = writeln!(
-            csv,
-            "{},{},{},{},{},{},{},{}",
-            num(s.t),
-            num(s.p.x),
-            num(s.p.y),
-            num(s.q.x),
-            num(s.q.y),
-            num(s.o.x),
-            num(s.o.y),
-            num(s.d)
-        );
-    }
-    run.write("trajectory.csv", csv)?;
-    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
-    let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
     // Phases: the target's where it has them (u-trap, gadget), else
     // ModifiedGreedy's.
     let (phase_ends, phases_of, phase_rates) = super::obstacle_game::phases(&o);
+    let trajectory = Trajectory::of_obstacles(&o, domain.clone(), phase_ends.to_vec());
+    run.write("trajectory.csv", game::trajectory_csv(&trajectory))?;
+    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
+    let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
     let summary = serde_json::json!({
         "schema": 1,
         "version": env!("CARGO_PKG_VERSION"),
@@ -509,11 +433,6 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         },
     });
     run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
-    let pic = crate::pictures::thin(&o.samples, crate::pictures::MAX_PICTURE_POINTS);
-    let ps: Vec<Point> = pic.iter().map(|s| s.p).collect();
-    let qs: Vec<Point> = pic.iter().map(|s| s.q).collect();
-    let os: Vec<Point> = pic.iter().map(|s| s.o).collect();
-    let radii: Vec<f64> = pic.iter().map(|s| s.d / lambda).collect();
     let title = format!(
         "{} vs {} on {source}, {} sensor, lambda {}",
         a.tracker,
@@ -521,26 +440,35 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         sensor.name(),
         lambda
     );
+    let radius = |d: f64| d / lambda;
+    run.write("game.svg", game::game_svg(&trajectory, radius, &title))?;
+    let mut lines = Vec::new();
+    if a.tracker == "modified-greedy" {
+        lines.push(game::BoundLine {
+            label: "D0 + 2t/(lambda + 1): ModifiedGreedy's upper bound".into(),
+            rate: bounds::modified_greedy_rate(lambda),
+            color: game::UPPER,
+        });
+    }
+    match a.target.as_str() {
+        "gadget" => lines.push(game::BoundLine {
+            label: "D0 + t/(2 + 2 lambda): the gadget target's lower bound".into(),
+            rate: bounds::gadget_rate(lambda),
+            color: game::LOWER,
+        }),
+        "u-trap" => lines.push(game::BoundLine {
+            label: "D0 + t/2: the U-trap chain's guarantee".into(),
+            rate: trackability_gadgets::GUARANTEED_RATE,
+            color: game::LOWER,
+        }),
+        _ => {}
+    }
     run.write(
-        "game.svg",
-        svg::game_svg_in(Some(&domain), &ps, &qs, &os, &radii, &title),
+        "distance.svg",
+        game::distance_svg(&trajectory, "D(t), geodesic", &lines, &title)?,
     )?;
-    distance_plot(&run, a, &o, lambda, phase_ends, &title)?;
     if a.html {
-        let frames: Vec<html::Frame> = pic
-            .iter()
-            .zip(&radii)
-            .map(|(s, &r)| html::Frame {
-                t: s.t,
-                p: [s.p.x, s.p.y],
-                q: [s.q.x, s.q.y],
-                o: [s.o.x, s.o.y],
-                d: s.d,
-                radius: r,
-            })
-            .collect();
-        let rings = html::domain_rings(&domain);
-        run.write("replay.html", html::replay(&title, &frames, &rings, 5000))?;
+        run.write("replay.html", game::replay(&trajectory, radius, &title))?;
     }
     run.commit()?;
     if a.json {
@@ -558,69 +486,4 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         )?;
     }
     Ok(Outcome::Ok)
-}
-
-/// D(t) of an obstacle game with the bounds that apply: ModifiedGreedy's
-/// upper bound, and the lower bound of the gadget or U-trap target.
-fn distance_plot(
-    run: &RunFolder,
-    a: &PlayArgs,
-    o: &trackability_game::obstacle::ObstacleOutcome,
-    lambda: f64,
-    phase_ends: &[(f64, f64)],
-    title: &str,
-) -> Result<()> {
-    use crate::pictures::plots;
-    use plotters::style::RGBColor;
-    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
-    let t_end = o.samples.last().map_or(0.0, |s| s.t);
-    let mut series = vec![plots::Series {
-        label: "D(t), geodesic".into(),
-        points: crate::pictures::thin(&o.samples, crate::pictures::MAX_PICTURE_POINTS)
-            .iter()
-            .map(|s| (s.t, s.d))
-            .collect(),
-        color: RGBColor(31, 95, 191),
-        markers: false,
-    }];
-    let mut line = |label: &str, rate: f64, color: RGBColor| {
-        series.push(plots::Series {
-            label: label.into(),
-            points: vec![(0.0, d0), (t_end, d0 + rate * t_end)],
-            color,
-            markers: false,
-        });
-    };
-    if a.tracker == "modified-greedy" {
-        line(
-            "D0 + 2t/(lambda + 1): ModifiedGreedy's upper bound",
-            bounds::modified_greedy_rate(lambda),
-            RGBColor(208, 2, 27),
-        );
-    }
-    match a.target.as_str() {
-        "gadget" => line(
-            "D0 + t/(2 + 2 lambda): the gadget target's lower bound",
-            bounds::gadget_rate(lambda),
-            RGBColor(42, 122, 42),
-        ),
-        "u-trap" => line(
-            "D0 + t/2: the U-trap chain's guarantee",
-            trackability_gadgets::GUARANTEED_RATE,
-            RGBColor(42, 122, 42),
-        ),
-        _ => {}
-    }
-    if !phase_ends.is_empty() {
-        series.push(plots::Series {
-            label: "phase ends".into(),
-            points: phase_ends.to_vec(),
-            color: RGBColor(245, 166, 35),
-            markers: true,
-        });
-    }
-    let plot = plots::linear(&format!("D(t): {title}"), "t", "D(t)", &series)
-        .map_err(|e| anyhow!("plot: {e}"))?;
-    run.write("distance.svg", plot)?;
-    Ok(())
 }

@@ -5,7 +5,6 @@ use crate::output::{outln, RunFolder};
 use crate::Outcome;
 use anyhow::{Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
-use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use trackability_game::reproduce::{reproduce, Report, Scale};
 
@@ -100,25 +99,12 @@ fn write_out(dest: &Path, report: &Report) -> Result<()> {
     let runs = dir.join("runs");
     std::fs::create_dir_all(&runs).with_context(|| format!("{}: cannot create", runs.display()))?;
     for run in &report.runs {
-        let mut s = String::new();
-        let axes: &[&str] = if run.dim == 3 {
-            &["x", "y", "z"]
-        } else {
-            &["x", "y"]
-        };
-        let mut header = vec!["t".to_string()];
-        for who in ["p", "q", "o"] {
-            header.extend(axes.iter().map(|a| format!("{who}{a}")));
-        }
-        header.push("d".into());
-        s.push_str(&header.join(","));
-        s.push('\n');
-        for row in &run.rows {
-            let cells: Vec<String> = row.iter().map(|&v| num(v)).collect();
-            let _ = writeln!(s, "{}", cells.join(","));
-        }
         let path = runs.join(format!("{}.csv", run.label));
-        std::fs::write(&path, s).with_context(|| format!("{}: cannot write", path.display()))?;
+        std::fs::write(
+            &path,
+            crate::pictures::game::trajectory_csv(&run.trajectory),
+        )
+        .with_context(|| format!("{}: cannot write", path.display()))?;
     }
     write_pictures(dir, report)?;
     let rows: Vec<serde_json::Value> = report.rows.iter().map(|r| r.to_json()).collect();
@@ -134,7 +120,7 @@ fn write_out(dest: &Path, report: &Report) -> Result<()> {
 /// sigma_vs_lambda.svg (sigma* and sigma_low), and the T2 greedy run at
 /// lambda 2 as game.svg and replay.html.
 fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
-    use crate::pictures::{html, plots, svg};
+    use crate::pictures::{game, plots};
     use plotters::style::RGBColor;
     use trackability_game::bounds;
     let pick = |id: &str, tracker: &str, target: &str| -> Vec<(f64, f64)> {
@@ -267,32 +253,25 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         .iter()
         .find(|r| r.label == "T2-phase-greedy-lambda2")
     {
-        let (ps, qs, os, radii) = trajectories(run, 2.0);
+        let title = "T2: phase target vs greedy, lambda 2";
+        let radius = |d: f64| d / 2.0;
         std::fs::write(
             dir.join("game.svg"),
-            svg::game_svg(
-                &ps,
-                &qs,
-                &os,
-                &radii,
-                "T2: phase target vs greedy, lambda 2",
-            ),
+            game::game_svg(&run.trajectory, radius, title),
         )?;
-        let frames = frames(run, 2.0);
         std::fs::write(
             dir.join("replay.html"),
-            html::replay("T2: phase target vs greedy, lambda 2", &frames, &[], 5000),
+            game::replay(&run.trajectory, radius, title),
         )?;
     }
     Ok(())
 }
 
 /// The T7 game at lambda 2 (ModifiedGreedy against the gadget target):
-/// drawn over the gadget tree, its D(t) against the lower bound, and a
-/// replay.
+/// drawn over the gadget tree it was played on, its D(t) against the lower
+/// bound, and a replay.
 fn gadget_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
-    use crate::pictures::{html, plots, svg};
-    use plotters::style::RGBColor;
+    use crate::pictures::game;
     let Some(run) = report
         .runs
         .iter()
@@ -301,93 +280,25 @@ fn gadget_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         return Ok(());
     };
     let lambda = 2.0;
-    let net = trackability_gadgets::GadgetTree::new(lambda, 1.0, 3).build()?;
-    let domain = net.tree.domain.clone();
-    let (ps, qs, os, radii) = trajectories(run, lambda);
+    let radius = |d: f64| d / lambda;
     let title = "T7: gadget target vs ModifiedGreedy on the gadget tree, lambda 2";
     std::fs::write(
         dir.join("gadget_game.svg"),
-        svg::game_svg_in(Some(&domain), &ps, &qs, &os, &radii, title),
+        game::game_svg(&run.trajectory, radius, title),
     )
     .context("cannot write gadget_game.svg")?;
-    let t_end = run.rows.last().map_or(0.0, |r| r[0]);
-    let d0 = run.rows.first().map_or(1.0, |r| r[7]);
-    let series = vec![
-        plots::Series {
-            label: "D(t), geodesic".into(),
-            points: run.rows.iter().map(|r| (r[0], r[7])).collect(),
-            color: RGBColor(31, 95, 191),
-            markers: false,
-        },
-        plots::Series {
-            label: "D0 + t/(2 + 2 lambda): the lower bound at phase ends".into(),
-            points: vec![
-                (0.0, d0),
-                (
-                    t_end,
-                    d0 + t_end * trackability_game::bounds::gadget_rate(lambda),
-                ),
-            ],
-            color: RGBColor(208, 2, 27),
-            markers: false,
-        },
-        plots::Series {
-            label: "phase ends".into(),
-            points: run.phase_ends.clone(),
-            color: RGBColor(245, 166, 35),
-            markers: true,
-        },
-    ];
-    let plot = plots::linear(&format!("D(t): {title}"), "t", "D(t)", &series)
-        .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+    let bound = game::BoundLine {
+        label: "D0 + t/(2 + 2 lambda): the lower bound at phase ends".into(),
+        rate: trackability_game::bounds::gadget_rate(lambda),
+        color: game::LOWER,
+    };
+    let plot = game::distance_svg(&run.trajectory, "D(t), geodesic", &[bound], title)?;
     std::fs::write(dir.join("gadget_distance.svg"), plot)
         .context("cannot write gadget_distance.svg")?;
-    let frames = frames(run, lambda);
-    let rings = html::domain_rings(&domain);
     std::fs::write(
         dir.join("gadget_replay.html"),
-        html::replay(title, &frames, &rings, 5000),
+        game::replay(&run.trajectory, radius, title),
     )
     .context("cannot write gadget_replay.html")?;
     Ok(())
-}
-
-/// A recorded 2D run's P, Q, Q~ and error radii D/lambda (rows
-/// `t, px, py, qx, qy, ox, oy, d`).
-fn trajectories(
-    run: &trackability_game::reproduce::Run,
-    lambda: f64,
-) -> (
-    Vec<trackability_geometry::Point>,
-    Vec<trackability_geometry::Point>,
-    Vec<trackability_geometry::Point>,
-    Vec<f64>,
-) {
-    use trackability_geometry::Point;
-    let at = |k: usize| -> Vec<Point> {
-        run.rows
-            .iter()
-            .map(|r| Point::new(r[k], r[k + 1]))
-            .collect()
-    };
-    let radii = run.rows.iter().map(|r| r[7] / lambda).collect();
-    (at(1), at(3), at(5), radii)
-}
-
-/// The replay frames of a recorded 2D run.
-fn frames(
-    run: &trackability_game::reproduce::Run,
-    lambda: f64,
-) -> Vec<crate::pictures::html::Frame> {
-    run.rows
-        .iter()
-        .map(|r| crate::pictures::html::Frame {
-            t: r[0],
-            p: [r[1], r[2]],
-            q: [r[3], r[4]],
-            o: [r[5], r[6]],
-            d: r[7],
-            radius: r[7] / lambda,
-        })
-        .collect()
 }

@@ -2,6 +2,7 @@
 //! `svg`), plots of D(t) and of rates against lambda (plotters' SVG
 //! backend, `plots`), and the self-contained HTML replay (`html`).
 
+pub(crate) mod game;
 pub(crate) mod html;
 pub(crate) mod plots;
 pub(crate) mod svg;

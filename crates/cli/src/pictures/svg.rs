@@ -230,19 +230,8 @@ pub(crate) fn fixture_svg(
     c.finish(title, legend)
 }
 
-/// A game in the plane (first two coordinates): the tracker's and target's
-/// trajectories, the reports, and the error disk at intervals.
-pub(crate) fn game_svg(
-    ps: &[Point],
-    qs: &[Point],
-    os: &[Point],
-    radii: &[f64],
-    title: &str,
-) -> String {
-    game_svg_in(None, ps, qs, os, radii, title)
-}
-
-/// As [`game_svg`], drawn over a domain.
+/// A game drawn over a domain (or alone): P, Q, the reports and the
+/// error disks.
 pub(crate) fn game_svg_in(
     domain: Option<&Domain>,
     ps: &[Point],

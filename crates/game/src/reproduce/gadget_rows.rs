@@ -51,16 +51,15 @@ pub fn play_branch(
     Ok((o, target))
 }
 
-fn record(label: String, o: &ObstacleOutcome, marks: Vec<(f64, f64)>) -> Run {
+fn record(
+    label: String,
+    o: &ObstacleOutcome,
+    domain: &Arc<trackability_geometry::Domain>,
+    marks: Vec<(f64, f64)>,
+) -> Run {
     Run {
         label,
-        dim: 2,
-        rows: o
-            .samples
-            .iter()
-            .map(|s| vec![s.t, s.p.x, s.p.y, s.q.x, s.q.y, s.o.x, s.o.y, s.d])
-            .collect(),
-        phase_ends: marks,
+        trajectory: crate::trajectory::Trajectory::of_obstacles(o, domain.clone(), marks),
     }
 }
 
@@ -93,7 +92,7 @@ pub(crate) fn t5_rows(
             let c = &chain.certificate;
             let longest = tree.branches.last().map_or(0.0, |b| b.length);
             let realized = (longest + c.trap_margin.min(0.0) - tree.d0) / t_end;
-            runs.push(record(label, &o, o.target_phase_ends.clone()));
+            runs.push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
             measured.push(rate);
             rows.push(Row {
                 id: "T5",
@@ -170,7 +169,12 @@ pub(crate) fn t6_decoy_rows(
         let label = format!("T6-decoy-modified-greedy-lambda{l}");
         progress(&label);
         let (mg_rates, shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
-        runs.push(record(label, &o, o.tracker_phase_starts.clone()));
+        runs.push(record(
+            label,
+            &o,
+            &comb.domain,
+            o.tracker_phase_starts.clone(),
+        ));
         rows.push(Row {
             id: "T6",
             setting: "decoy comb (teeth where ModifiedGreedy's phases start), geodesic error: max over ModifiedGreedy's phases of the per-phase rate (attains the bound)".into(),
@@ -233,7 +237,7 @@ pub(crate) fn t7_rows(
                     kind: Kind::Upper,
                 });
             }
-            runs.push(record(label, &o, o.target_phase_ends.clone()));
+            runs.push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
             rows.push(Row {
                 id: "T7",
                 setting: format!(

@@ -49,23 +49,9 @@ pub fn run_game<const D: usize>(
 }
 
 fn record<const D: usize>(label: String, o: &Outcome<D>) -> Run {
-    let rows = o
-        .samples
-        .iter()
-        .map(|s| {
-            let mut r = vec![s.t];
-            r.extend(s.p.iter());
-            r.extend(s.q.iter());
-            r.extend(s.o.iter());
-            r.push(s.d);
-            r
-        })
-        .collect();
     Run {
         label,
-        dim: D,
-        rows,
-        phase_ends: o.phase_ends.clone(),
+        trajectory: crate::trajectory::Trajectory::of_plane(o),
     }
 }
 
@@ -173,16 +159,13 @@ fn t6_rows(
             progress(&label);
             let starts = &o.tracker_phase_starts;
             let (rates, shortest) = obstacle::phase_rates(None, starts);
-            let rows_run = o
-                .samples
-                .iter()
-                .map(|s| vec![s.t, s.p.x, s.p.y, s.q.x, s.q.y, s.o.x, s.o.y, s.d])
-                .collect();
             runs.push(Run {
                 label,
-                dim: 2,
-                rows: rows_run,
-                phase_ends: starts.clone(),
+                trajectory: crate::trajectory::Trajectory::of_obstacles(
+                    &o,
+                    world.domain.clone(),
+                    starts.clone(),
+                ),
             });
             rows.push(Row {
                 id: "T6",
@@ -367,7 +350,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
             let label = format!("T4-phase-{tr}-lambda{l}");
             let (rates, _, run) = phase_run(2, &cfg, tr, Some(0.68), &label)?;
             progress(&label);
-            let shortest = phase_durations(&run.phase_ends)
+            let shortest = phase_durations(&run.trajectory.phase_ends)
                 .into_iter()
                 .fold(f64::INFINITY, f64::min);
             runs.push(run);

@@ -98,17 +98,13 @@ impl Row {
     }
 }
 
-/// A recorded run behind one or more rows (2D or 3D samples flattened).
+/// A recorded run behind one or more rows.
 #[derive(Clone, Debug)]
 pub struct Run {
     /// A file-name friendly label.
     pub label: String,
-    /// Dimension.
-    pub dim: usize,
-    /// Rows of `t, p.., q.., o.., d`.
-    pub rows: Vec<Vec<f64>>,
-    /// Phase ends.
-    pub phase_ends: Vec<(f64, f64)>,
+    /// The game as played (its phase ends are the row's).
+    pub trajectory: crate::trajectory::Trajectory,
 }
 
 /// Run lengths.
