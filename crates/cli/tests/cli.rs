@@ -313,7 +313,12 @@ fn reproduce_quick_json_has_the_contract_keys_and_every_row_holds() {
     ] {
         assert!(rows.iter().any(|r| r["id"] == id), "{id}");
     }
-    assert!(dir.path().join("rows.json").is_file());
+    // rows.json holds the array --json prints.
+    let file: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("rows.json")).unwrap())
+            .unwrap();
+    assert_eq!(file.as_array().map(Vec::len), Some(rows.len()));
+    assert_eq!(file[0], rows[0]);
     assert!(dir
         .path()
         .join("runs/T1-tangent-greedy-lambda2.csv")

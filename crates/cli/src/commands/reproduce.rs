@@ -44,16 +44,7 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<Outcome> {
     }
     let all = report.rows.iter().all(|r| r.holds());
     if a.json {
-        let rows: Vec<serde_json::Value> = report
-            .rows
-            .iter()
-            .map(|r| {
-                let mut v = r.to_json();
-                v["schema"] = serde_json::json!(1);
-                v
-            })
-            .collect();
-        outln!("{}", serde_json::Value::Array(rows))?;
+        outln!("{}", rows_json(&report))?;
     } else {
         outln!(
             "{:<9} {:<16} {:<12} {:>7} {:>9} {:>14} {:>14} {:>11} {:<7} holds",
@@ -91,6 +82,22 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<Outcome> {
     Ok(if all { Outcome::Ok } else { Outcome::Negative })
 }
 
+/// The rows as `--json` prints them and rows.json holds them (one array,
+/// DESIGN.md's keys, `schema` in each row).
+fn rows_json(report: &Report) -> serde_json::Value {
+    serde_json::Value::Array(
+        report
+            .rows
+            .iter()
+            .map(|r| {
+                let mut v = r.to_json();
+                v["schema"] = serde_json::json!(1);
+                v
+            })
+            .collect(),
+    )
+}
+
 /// Writes the run folder whole (see [`RunFolder`]): the runs' trajectories,
 /// the pictures and rows.json.
 fn write_out(dest: &Path, report: &Report) -> Result<()> {
@@ -107,10 +114,8 @@ fn write_out(dest: &Path, report: &Report) -> Result<()> {
         .with_context(|| format!("{}: cannot write", path.display()))?;
     }
     write_pictures(dir, report)?;
-    let rows: Vec<serde_json::Value> = report.rows.iter().map(|r| r.to_json()).collect();
-    let doc = serde_json::json!({"schema": 1, "rows": rows});
     let path = dir.join("rows.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&doc)?)
+    std::fs::write(&path, serde_json::to_string_pretty(&rows_json(report))?)
         .with_context(|| format!("{}: cannot write", path.display()))?;
     folder.commit()?;
     Ok(())
