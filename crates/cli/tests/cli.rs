@@ -498,10 +498,41 @@ fn sweep_runs_every_combination_with_run_ids() {
     let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 17);
-    assert!(lines[0].starts_with("run,tracker,target,sensor,lambda,"));
-    for (i, l) in lines[1..].iter().enumerate() {
-        assert!(l.starts_with(&format!("{i},")), "{l}");
-    }
+    // One schema for plane and obstacle sweeps.
+    assert!(lines[0].starts_with(
+        "run,fixture,tracker,target,sensor,lambda,eps,sigma,d0,time,dt,seed,dim,status,"
+    ));
+    let ids = |csv: &str| -> std::collections::BTreeSet<String> {
+        csv.lines()
+            .skip(1)
+            .map(|l| l.split(',').next().unwrap().to_string())
+            .collect()
+    };
+    let first = ids(&csv);
+    assert_eq!(first.len(), 16);
+    assert!(first.iter().all(|id| id.len() == 16));
+    // Run ids follow the parameters: the same runs listed in another order
+    // keep their ids.
+    let o = run(&[
+        "sweep",
+        "--tracker",
+        "averaging,greedy",
+        "--target",
+        "flee,phase",
+        "--lambda",
+        "4,2",
+        "--seed",
+        "1,0",
+        "--time",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(
+        ids(&std::fs::read_to_string(out.join("sweep.csv")).unwrap()),
+        first
+    );
     let o = run(&["sweep", "--lambda", "2,0.3", "--out", out.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("lambda must be a finite number >= 1, got 0.3"));
@@ -793,9 +824,10 @@ fn sweep_over_fixtures_builds_each_once_and_writes_a_row_per_run() {
     assert_eq!(lines.len(), 5);
     assert!(lines[0].starts_with("run,fixture,tracker,target,sensor,lambda"));
     assert!(
-        lines[3].starts_with("2,u-trap-lambda8,greedy,u-trap,relative,8.0,"),
-        "{}",
-        lines[3]
+        lines
+            .iter()
+            .any(|l| l.contains(",u-trap-lambda8,greedy,u-trap,relative,8.0,")),
+        "{csv}"
     );
     let o = run(&[
         "sweep",

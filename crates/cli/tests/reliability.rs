@@ -461,10 +461,7 @@ fn a_failed_sweep_run_keeps_its_row_and_the_others() {
         "--out",
         s(&out),
     ]);
-    assert_bad_input(
-        &o,
-        &["1 of 3 runs failed", "run 1 (", "d0 -2.0", "d0 must be"],
-    );
+    assert_bad_input(&o, &["1 of 3 runs failed", "d0 -2.0", "d0 must be"]);
     let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(lines.len(), 4, "{csv}");

@@ -1,0 +1,339 @@
+//! `trackability sweep`: the options of `play` as lists, every combination
+//! run in parallel; one CSV row per run, joined to its parameters by a run id.
+
+mod table;
+
+use super::play::{make_sensor, play_one, Players};
+use crate::output::{outln, RunFolder};
+use crate::Outcome;
+use anyhow::{anyhow, bail, Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use std::path::PathBuf;
+use table::{expand, Finished, Params, Row};
+use trackability_game::{tracker, GameConfig};
+
+/// Arguments of `trackability sweep` (comma-separated lists).
+#[derive(clap::Args, Debug)]
+pub(crate) struct SweepArgs {
+    #[command(flatten)]
+    tracker_args: super::TrackerArgs,
+    /// Fixtures (obstacle games on generated environments), e.g.
+    /// gadget-tree-k3-lambda2,gadget-tree-k3-lambda4; with them the targets
+    /// are u-trap, gadget, decoy and the sensors relative and geodesic.
+    #[arg(long)]
+    fixture: Option<String>,
+    /// Trackers, e.g. greedy,predictive.
+    #[arg(long, default_value = "greedy")]
+    tracker: String,
+    /// Targets, e.g. phase,tangent.
+    #[arg(long, default_value = "phase")]
+    target: String,
+    /// Sensors.
+    #[arg(long, default_value = "relative")]
+    sensor: String,
+    /// lambda values (default 2; on fixtures, each fixture's own).
+    #[arg(long, allow_hyphen_values = true)]
+    lambda: Option<String>,
+    /// eps values (absolute sensor; default 1; not for fixtures).
+    #[arg(long, allow_hyphen_values = true)]
+    eps: Option<String>,
+    /// Tracker speeds.
+    #[arg(long, default_value = "1", allow_hyphen_values = true)]
+    sigma: String,
+    /// Initial distances (default 1; not for fixtures, whose starts set D0).
+    #[arg(long, allow_hyphen_values = true)]
+    d0: Option<String>,
+    /// Horizon (default 100; on fixtures, the branch target's schedule).
+    #[arg(long, allow_hyphen_values = true)]
+    time: Option<f64>,
+    /// Time step.
+    #[arg(long, default_value_t = 0.01, allow_hyphen_values = true)]
+    dt: f64,
+    /// Seeds (default 0; not for fixtures: the obstacle game draws nothing).
+    #[arg(long)]
+    seed: Option<String>,
+    /// Dimensions, 2 or 3 (default 2; not for fixtures).
+    #[arg(long)]
+    dim: Option<String>,
+    /// Output folder for sweep.csv and summary.json.
+    #[arg(long, default_value = "out/sweep")]
+    out: PathBuf,
+    /// Most simulated steps per run, forward simulations included.
+    #[arg(long, default_value_t = trackability_game::simulation::DEFAULT_MAX_STEPS)]
+    max_steps: u64,
+    /// Print only the summary JSON on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+fn list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>> {
+    let v: Vec<T> = s
+        .split(',')
+        .map(|x| {
+            x.trim()
+                .parse::<T>()
+                .map_err(|_| anyhow!("--{what}: {x:?} is not valid"))
+        })
+        .collect::<Result<_>>()?;
+    if v.is_empty() {
+        bail!("--{what}: empty list");
+    }
+    Ok(v)
+}
+
+pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
+    if a.fixture.is_some() {
+        return run_obstacles(&a);
+    }
+    let time = a.time.unwrap_or(100.0);
+    let trackers: Vec<String> = list(&a.tracker, "tracker")?;
+    let targets: Vec<String> = list(&a.target, "target")?;
+    let sensors: Vec<String> = list(&a.sensor, "sensor")?;
+    let lambdas: Vec<f64> = list(a.lambda.as_deref().unwrap_or("2"), "lambda")?;
+    let epss: Vec<f64> = list(a.eps.as_deref().unwrap_or("1"), "eps")?;
+    let sigmas: Vec<f64> = list(&a.sigma, "sigma")?;
+    let d0s: Vec<f64> = list(a.d0.as_deref().unwrap_or("1"), "d0")?;
+    let seeds: Vec<u64> = list(a.seed.as_deref().unwrap_or("0"), "seed")?;
+    let dims: Vec<usize> = list(a.dim.as_deref().unwrap_or("2"), "dim")?;
+    for t in &trackers {
+        tracker::by_name::<2>(t, &a.tracker_args.params()).context("--tracker")?;
+    }
+    let base = Params {
+        time: Some(time),
+        dt: a.dt,
+        ..Params::default()
+    };
+    let mut specs = expand(vec![base], &trackers, |p, v| p.tracker = v.clone());
+    specs = expand(specs, &targets, |p, v| p.target = v.clone());
+    specs = expand(specs, &sensors, |p, v| p.sensor = v.clone());
+    // lambda only matters for the relative sensor, eps for the absolute one.
+    specs = expand(specs, &lambdas, |p, &v| {
+        p.lambda = (p.sensor == "relative").then_some(v)
+    });
+    specs = expand(specs, &epss, |p, &v| {
+        p.eps = (p.sensor == "absolute").then_some(v)
+    });
+    specs = expand(specs, &sigmas, |p, &v| p.sigma = v);
+    specs = expand(specs, &d0s, |p, &v| p.d0 = Some(v));
+    specs = expand(specs, &seeds, |p, &v| p.seed = Some(v));
+    specs = expand(specs, &dims, |p, &v| p.dim = Some(v));
+    let mut seen = std::collections::HashSet::new();
+    specs.retain(|p| seen.insert(p.id()));
+    let bar = progress(specs.len());
+    // Each run is checked and played on its own: a bad combination (an
+    // out-of-range d0, a rule violation) fails its row, not the sweep.
+    let rows: Vec<Row> = specs
+        .into_par_iter()
+        .map(|params| {
+            let result = play_plane(&a, &params);
+            bar.inc(1);
+            Row { params, result }
+        })
+        .collect();
+    bar.finish_and_clear();
+    let parameters = serde_json::json!({
+        "tracker": trackers, "target": targets, "sensor": sensors, "lambda": lambdas, "eps": epss,
+            "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": time, "dt": a.dt,
+    });
+    write_outputs(&a, &rows, parameters)
+}
+
+/// One plane run of the sweep.
+fn play_plane(a: &SweepArgs, p: &Params) -> Result<Finished> {
+    let sensor = make_sensor(&p.sensor, p.lambda.unwrap_or(2.0), p.eps.unwrap_or(1.0))?;
+    let cfg = GameConfig {
+        sensor,
+        sigma: p.sigma,
+        d0: p.d0.unwrap_or(1.0),
+        horizon: p.time.unwrap_or(100.0),
+        dt: p.dt,
+        max_steps: a.max_steps,
+        ..GameConfig::default()
+    };
+    cfg.validate()?;
+    let players = Players {
+        tracker: &p.tracker,
+        params: a.tracker_args.params(),
+        target: &p.target,
+        alpha: None,
+        seed: p.seed.unwrap_or(0),
+        script: None,
+    };
+    Ok(match p.dim.unwrap_or(2) {
+        2 => finished(play_one::<2>(&players, &cfg, &mut |_, _| {})?.0, &cfg),
+        3 => finished(play_one::<3>(&players, &cfg, &mut |_, _| {})?.0, &cfg),
+        d => bail!("--dim must be 2 or 3, got {d}"),
+    })
+}
+
+/// A finished plane run's measurements.
+fn finished<const D: usize>(o: trackability_game::Outcome<D>, cfg: &GameConfig) -> Finished {
+    let d0 = o.samples.first().map_or(cfg.d0, |s| s.d);
+    let d_end = o.d_end();
+    let t_end = o.samples.last().map_or(0.0, |s| s.t);
+    Finished {
+        captured: o.captured,
+        lambda: None,
+        time: cfg.horizon,
+        d0,
+        d_end,
+        t_end,
+        rate: (d_end - d0) / t_end,
+        phase_rates: o.phase_rates(d0),
+        max_rate: Some(o.max_rate),
+        steps_checked: o.steps_checked,
+    }
+}
+
+/// The sweep over fixtures: every fixture built once, the games on it run
+/// in parallel.
+fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
+    use super::obstacle_game::{self, Ground, ObstacleSpec};
+    obstacle_game::refuse_plane_options(|option| match option {
+        "--d0" => a.d0.is_some(),
+        "--seed" => a.seed.is_some(),
+        "--dim" => a.dim.is_some(),
+        "--eps" => a.eps.is_some(),
+        _ => false,
+    })?;
+    let fixtures: Vec<String> = list(a.fixture.as_deref().unwrap_or(""), "fixture")?;
+    let trackers: Vec<String> = list(&a.tracker, "tracker")?;
+    let targets: Vec<String> = list(&a.target, "target")?;
+    let sensors: Vec<String> = list(&a.sensor, "sensor")?;
+    let lambdas: Vec<Option<f64>> = match &a.lambda {
+        Some(l) => list::<f64>(l, "lambda")?.into_iter().map(Some).collect(),
+        None => vec![None],
+    };
+    let sigmas: Vec<f64> = list(&a.sigma, "sigma")?;
+    let grounds: std::collections::HashMap<String, Ground> = fixtures
+        .iter()
+        .map(|f| Ok((f.clone(), Ground::fixture(f)?)))
+        .collect::<Result<_>>()?;
+    let base = Params {
+        time: a.time,
+        dt: a.dt,
+        ..Params::default()
+    };
+    let mut specs = expand(vec![base], &fixtures, |p, v| p.fixture = Some(v.clone()));
+    specs = expand(specs, &trackers, |p, v| p.tracker = v.clone());
+    specs = expand(specs, &targets, |p, v| p.target = v.clone());
+    specs = expand(specs, &sensors, |p, v| p.sensor = v.clone());
+    specs = expand(specs, &lambdas, |p, &v| p.lambda = v);
+    specs = expand(specs, &sigmas, |p, &v| p.sigma = v);
+    let bar = progress(specs.len());
+    let rows: Vec<Row> = specs
+        .into_par_iter()
+        .map(|params| {
+            let spec = ObstacleSpec {
+                tracker: params.tracker.clone(),
+                target: params.target.clone(),
+                sensor: params.sensor.clone(),
+                lambda: params.lambda,
+                sigma: params.sigma,
+                dt: params.dt,
+                time: params.time,
+                script: None,
+                tracker_start: None,
+                max_steps: a.max_steps,
+                params: a.tracker_args.params(),
+            };
+            let ground = params.fixture.as_ref().and_then(|f| grounds.get(f));
+            let result = match ground {
+                Some(g) => obstacle_game::run(g, &spec).map(|game| {
+                    let o = &game.outcome;
+                    let (_, _, phase_rates) = obstacle_game::phases(o);
+                    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
+                    let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
+                    Finished {
+                        captured: o.captured,
+                        lambda: Some(game.lambda),
+                        time: game.horizon,
+                        d0,
+                        d_end,
+                        t_end,
+                        rate: (d_end - d0) / t_end.max(f64::MIN_POSITIVE),
+                        phase_rates,
+                        max_rate: None,
+                        steps_checked: o.steps_checked,
+                    }
+                }),
+                None => Err(anyhow!("no fixture named for the run")),
+            };
+            bar.inc(1);
+            Row { params, result }
+        })
+        .collect();
+    bar.finish_and_clear();
+    let parameters = serde_json::json!({
+        "fixture": fixtures, "tracker": trackers, "target": targets, "sensor": sensors,
+            "lambda": lambdas, "sigma": sigmas, "time": a.time, "dt": a.dt,
+    });
+    write_outputs(a, &rows, parameters)
+}
+
+/// The progress bar of a sweep of `runs` runs.
+fn progress(runs: usize) -> ProgressBar {
+    let bar = ProgressBar::new(runs as u64);
+    bar.set_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} runs (eta {eta})")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    bar
+}
+
+/// Writes sweep.csv and summary.json (with the rates' range over the runs
+/// that finished) and prints the summary or a line; then, if any run
+/// failed, names each on stderr and ends with an error (exit 2).
+fn write_outputs(a: &SweepArgs, rows: &[Row], parameters: serde_json::Value) -> Result<Outcome> {
+    let runs = rows.len();
+    let rates: Vec<f64> = rows
+        .iter()
+        .filter_map(|r| r.result.as_ref().ok().map(|f| f.rate))
+        .collect();
+    let failed: Vec<String> = rows
+        .iter()
+        .filter_map(|r| {
+            r.result
+                .as_ref()
+                .err()
+                .map(|e| format!("{}: {}", r.params.describe(), crate::message(e)))
+        })
+        .collect();
+    let csv = table::csv(rows);
+    let folder = RunFolder::create(&a.out)?;
+    folder.write("sweep.csv", &csv)?;
+    let path = a.out.join("sweep.csv");
+    let finite: Vec<f64> = rates.iter().copied().filter(|r| r.is_finite()).collect();
+    let summary = serde_json::json!({
+        "schema": 1,
+        "version": env!("CARGO_PKG_VERSION"),
+        "runs": runs,
+        "failed": failed.len(),
+        "csv": path.display().to_string(),
+        "parameters": parameters,
+        "rate": {
+            "min": finite.iter().copied().fold(f64::INFINITY, f64::min),
+            "max": finite.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            "mean": finite.iter().sum::<f64>() / finite.len().max(1) as f64,
+        },
+    });
+    folder.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
+    folder.commit()?;
+    if a.json {
+        outln!("{summary}")?;
+    } else {
+        outln!("{runs} runs; wrote {} and summary.json", path.display())?;
+    }
+    for f in &failed {
+        eprintln!("failed: {f}");
+    }
+    if !failed.is_empty() {
+        bail!(
+            "{} of {runs} runs failed (their rows in {} have status error and the message in error)",
+            failed.len(),
+            path.display()
+        );
+    }
+    Ok(Outcome::Ok)
+}
