@@ -13,7 +13,7 @@ use std::hint::black_box;
 use trackability::game::reproduce::run_game;
 use trackability::game::target::{Phase, Tangent};
 use trackability::game::tracker::Greedy;
-use trackability::game::{GameConfig, Sensor};
+use trackability::game::{sensor::Sensor, simulation::GameConfig};
 
 fn throughput(c: &mut Criterion) {
     let steps = 100_000u64;

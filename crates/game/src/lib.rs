@@ -10,6 +10,10 @@
 //! its results.
 //!
 //! The unobstructed game runs in R^D for any `D >= 2` (const generic).
+//!
+//! Each type has one path, in the module that defines it (the modules are
+//! the crate's namespaces: `simulation::GameConfig`, `sensor::Sensor`,
+//! `obstacle::World`, ...); only [`Vector`] lives at the root.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]
@@ -29,11 +33,6 @@ pub mod trajectory;
 
 /// A point or vector of R^D.
 pub type Vector<const D: usize> = nalgebra::SVector<f64, D>;
-
-pub use sensor::Sensor;
-pub use simulation::{play, ConfigError, GameConfig, Outcome, RuleViolation};
-pub use target::{Target, TargetAction};
-pub use tracker::Tracker;
 
 /// A unit vector perpendicular to `u` (deterministic), for `D >= 2`.
 pub(crate) fn perpendicular<const D: usize>(u: &Vector<D>) -> Vector<D> {

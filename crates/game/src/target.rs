@@ -71,7 +71,7 @@ pub trait Target<const D: usize> {
         None
     }
     /// How many tracker steps this target has forward-simulated so far
-    /// (counted against [`crate::GameConfig::max_steps`]).
+    /// (counted against [`crate::simulation::GameConfig::max_steps`]).
     fn forward_steps(&self) -> u64 {
         0
     }

@@ -6,9 +6,11 @@
 
 use trackability_game::reproduce::{reproduce, run_game, Scale};
 use trackability_game::sensor::ReportPolicy;
+use trackability_game::sensor::Sensor;
+use trackability_game::simulation::{GameConfig, RuleViolation};
 use trackability_game::target::{Context, Flee, Phase, Tangent, Target, TargetAction};
 use trackability_game::tracker::{Greedy, Tracker, TrackerView};
-use trackability_game::{bounds, GameConfig, RuleViolation, Sensor, Vector};
+use trackability_game::{bounds, Vector};
 
 fn cfg(lambda: f64) -> GameConfig {
     GameConfig {

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use trackability_game::sensor::ReportPolicy;
 use trackability_game::target::{Flee, Phase, RandomWalk, Scripted, Tangent, Target};
 use trackability_game::trajectory::Trajectory;
-use trackability_game::{bounds, tracker, GameConfig, Sensor, Vector};
+use trackability_game::{bounds, sensor::Sensor, simulation::GameConfig, tracker, Vector};
 
 /// Arguments of `trackability play`.
 #[derive(clap::Args, Debug)]
@@ -229,7 +229,7 @@ pub(crate) fn play_one<const D: usize>(
     players: &Players<'_>,
     cfg: &GameConfig,
     progress: &mut dyn FnMut(u64, u64),
-) -> Result<(trackability_game::Outcome<D>, Option<f64>)> {
+) -> Result<(trackability_game::simulation::Outcome<D>, Option<f64>)> {
     let Players {
         tracker: tracker_name,
         params,

@@ -98,7 +98,7 @@ pub struct ObstacleConfig {
     /// Capture radius (absolute).
     pub capture_radius: f64,
     /// The cap on simulated steps, forward simulations included (as
-    /// [`crate::GameConfig::max_steps`]).
+    /// [`crate::simulation::GameConfig::max_steps`]).
     pub max_steps: u64,
     /// The tolerances of the rule checks.
     pub tolerances: Tolerances,

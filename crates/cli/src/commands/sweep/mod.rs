@@ -11,7 +11,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::path::PathBuf;
 use table::{expand, Finished, Params, Row};
-use trackability_game::{tracker, GameConfig};
+use trackability_game::{simulation::GameConfig, tracker};
 
 /// Arguments of `trackability sweep` (comma-separated lists).
 #[derive(clap::Args, Debug)]
@@ -168,7 +168,10 @@ fn play_plane(a: &SweepArgs, p: &Params) -> Result<Finished> {
 }
 
 /// A finished plane run's measurements.
-fn finished<const D: usize>(o: trackability_game::Outcome<D>, cfg: &GameConfig) -> Finished {
+fn finished<const D: usize>(
+    o: trackability_game::simulation::Outcome<D>,
+    cfg: &GameConfig,
+) -> Finished {
     let d0 = o.samples.first().map_or(cfg.d0, |s| s.d);
     let d_end = o.d_end();
     let t_end = o.samples.last().map_or(0.0, |s| s.t);
