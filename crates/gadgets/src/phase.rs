@@ -131,15 +131,40 @@ impl GadgetNetwork {
 /// # Ok(()) }
 /// ```
 #[derive(Clone, Copy, Debug)]
-pub struct PhaseGadget;
+pub struct PhaseGadget {
+    tree: GadgetTree,
+}
 
 impl PhaseGadget {
-    /// The builder of a gadget for precision `lambda` and distance `d`: a
-    /// [`GadgetTree`] of one phase, so `with_delta`, `with_rung` and `build`
-    /// are the tree's.
-    #[allow(clippy::new_ret_no_self)]
-    pub fn new(lambda: f64, d: f64) -> GadgetTree {
-        GadgetTree::new(lambda, d, 1)
+    /// The builder of a gadget for precision `lambda` and distance `d` (a
+    /// gadget tree of one phase).
+    pub fn new(lambda: f64, d: f64) -> Self {
+        Self {
+            tree: GadgetTree::new(lambda, d, 1),
+        }
+    }
+
+    /// The effective rung as a fraction of d/lambda (as
+    /// [`GadgetTree::with_rung`]).
+    pub fn with_rung(self, fraction: f64) -> Self {
+        Self {
+            tree: self.tree.with_rung(fraction),
+        }
+    }
+
+    /// The corridor half-width (as [`GadgetTree::with_delta`]).
+    pub fn with_delta(self, delta: f64) -> Self {
+        Self {
+            tree: self.tree.with_delta(delta),
+        }
+    }
+
+    /// Builds, measures and certifies the gadget.
+    ///
+    /// # Errors
+    /// As [`GadgetTree::build`].
+    pub fn build(self) -> Result<GadgetNetwork, GadgetError> {
+        self.tree.build()
     }
 }
 
