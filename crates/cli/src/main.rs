@@ -40,7 +40,7 @@ enum Command {
     Render(commands::render::RenderArgs),
     /// Many games: the options of `play` as comma-separated lists, run in
     /// parallel; one CSV row per run.
-    Sweep(commands::sweep::SweepArgs),
+    Sweep(Box<commands::sweep::SweepArgs>),
     /// The main job: the paper's results, measured (rows of PAPER-NOTES.md).
     Reproduce(commands::reproduce::ReproduceArgs),
 }
@@ -61,7 +61,7 @@ fn main() -> ExitCode {
         Command::Demo(a) => commands::demo::run(a),
         Command::Reproduce(a) => commands::reproduce::run(a),
         Command::Play(a) => commands::play::run(*a),
-        Command::Sweep(a) => commands::sweep::run(a),
+        Command::Sweep(a) => commands::sweep::run(*a),
         Command::Render(a) => commands::render::run(a),
         Command::Fixtures(a) => commands::fixtures::run(a),
     };

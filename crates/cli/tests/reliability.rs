@@ -675,3 +675,58 @@ fn tracker_parameters_are_taken_or_refused() {
     );
     assert_bad_input(&o, &["--tracker", "window is not a parameter"]);
 }
+
+/// delayed-greedy takes its wait from a tree or trap fixture; on a domain
+/// file it needs --wait, a typed refusal naming it.
+#[test]
+fn delayed_greedy_needs_a_wait_where_no_fixture_gives_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("o");
+    let out = s(&folder);
+    let o = run(&[
+        "play",
+        "--fixture",
+        "u-trap-lambda2",
+        "--tracker",
+        "delayed-greedy",
+        "--target",
+        "u-trap",
+        "--sensor",
+        "relative",
+        "--out",
+        out,
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let csv = std::fs::read_to_string(folder.join("trajectory.csv")).unwrap();
+    // It stands still through the first phase's duration (1 + 1/2) d0.
+    let still: Vec<&str> = csv
+        .lines()
+        .skip(1)
+        .filter(|l| l.split(',').next().unwrap().parse::<f64>().unwrap() < 1.4)
+        .collect();
+    let start: Vec<&str> = still[0].split(',').collect();
+    assert!(still.iter().all(|l| {
+        let c: Vec<&str> = l.split(',').collect();
+        c[1] == start[1] && c[2] == start[2]
+    }));
+    let domain = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let script = write(dir.path(), "s.csv", "x,y\n5,7\n9,9\n");
+    let o = run(&[
+        "play",
+        "--domain",
+        s(&domain),
+        "--tracker",
+        "delayed-greedy",
+        "--target",
+        "scripted",
+        "--script",
+        s(&script),
+        "--tracker-start",
+        "1,1",
+        "--sensor",
+        "geodesic",
+        "--out",
+        out,
+    ]);
+    assert_bad_input(&o, &["--tracker", "delayed-greedy", "--wait W is needed"]);
+}

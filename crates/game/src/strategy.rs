@@ -11,6 +11,9 @@ pub struct TrackerParams {
     /// Smoothing weight of `predictive`'s velocity estimate, in (0, 1]
     /// (default 0.1).
     pub beta: Option<f64>,
+    /// How long `delayed-greedy` stands still before it chases (default on
+    /// tree and trap fixtures: the first phase's duration (1 + 1/lambda) d0).
+    pub wait: Option<f64>,
 }
 
 /// Why a tracker cannot be built.
@@ -23,6 +26,15 @@ pub enum TrackerError {
         name: String,
         /// The names there are.
         known: &'static [&'static str],
+    },
+    /// A tracker that needs what the environment does not tell (a
+    /// default that only a tree or trap fixture provides).
+    #[error("tracker {tracker}: {what}")]
+    NeedsKnowledge {
+        /// The tracker.
+        tracker: &'static str,
+        /// What it needs, and how to give it.
+        what: &'static str,
     },
     /// A parameter the tracker does not take, or out of its range.
     #[error("tracker {tracker}: {parameter} {why}")]
@@ -46,6 +58,7 @@ impl TrackerParams {
         let given = [
             ("window", self.window.is_some()),
             ("beta", self.beta.is_some()),
+            ("wait", self.wait.is_some()),
         ];
         for (parameter, is_given) in given {
             if is_given && !takes.contains(&parameter) {
@@ -62,6 +75,15 @@ impl TrackerParams {
                 parameter: "window",
                 why: "must be at least 1",
             });
+        }
+        if let Some(w) = self.wait {
+            if !(w.is_finite() && w >= 0.0) {
+                return Err(TrackerError::Parameter {
+                    tracker,
+                    parameter: "wait",
+                    why: "must be a finite time >= 0",
+                });
+            }
         }
         if let Some(b) = self.beta {
             if !(b > 0.0 && b <= 1.0) {
@@ -84,7 +106,7 @@ mod tests {
     fn parameters_a_tracker_does_not_take_are_refused() {
         let p = TrackerParams {
             window: Some(3),
-            beta: None,
+            ..TrackerParams::default()
         };
         assert!(p.check("averaging", &["window"]).is_ok());
         assert!(matches!(

@@ -292,6 +292,10 @@ fn every_row_of_the_full_reproduce_holds() {
 #[test]
 fn trackers_take_their_parameters_and_refuse_others() {
     use trackability_game::strategy::{TrackerError, TrackerParams};
+    let env = trackability_game::obstacle::TrackerEnv {
+        lambda: 2.0,
+        knowledge: None,
+    };
     let window = TrackerParams {
         window: Some(3),
         ..TrackerParams::default()
@@ -305,9 +309,41 @@ fn trackers_take_their_parameters_and_refuse_others() {
         })
     ));
     assert!(matches!(
-        trackability_game::obstacle::tracker_by_name("nope", &TrackerParams::default()),
+        trackability_game::obstacle::tracker_by_name("nope", &TrackerParams::default(), &env),
         Err(TrackerError::Unknown { .. })
     ));
+    // delayed-greedy's default wait comes from a tree or trap fixture:
+    // elsewhere it needs --wait, a typed refusal.
+    assert!(matches!(
+        trackability_game::obstacle::tracker_by_name(
+            "delayed-greedy",
+            &TrackerParams::default(),
+            &env
+        ),
+        Err(TrackerError::NeedsKnowledge {
+            tracker: "delayed-greedy",
+            ..
+        })
+    ));
+    let wait = TrackerParams {
+        wait: Some(1.5),
+        ..TrackerParams::default()
+    };
+    assert!(trackability_game::obstacle::tracker_by_name("delayed-greedy", &wait, &env).is_ok());
+    let knowledge = trackability_game::obstacle::Knowledge {
+        d0: 1.0,
+        ..Default::default()
+    };
+    let told = trackability_game::obstacle::TrackerEnv {
+        lambda: 2.0,
+        knowledge: Some(&knowledge),
+    };
+    assert!(trackability_game::obstacle::tracker_by_name(
+        "delayed-greedy",
+        &TrackerParams::default(),
+        &told
+    )
+    .is_ok());
 }
 
 /// Each step a tracker sees the time, the step, its speed and lambda.

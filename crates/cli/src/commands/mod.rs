@@ -35,6 +35,11 @@ pub(crate) struct TrackerArgs {
     /// predictive: the smoothing weight of the velocity estimate, in (0, 1].
     #[arg(long)]
     beta: Option<f64>,
+    /// delayed-greedy (obstacle games): how long it stands still before it
+    /// chases (default on tree and trap fixtures: the first phase's
+    /// duration (1 + 1/lambda) d0; elsewhere required).
+    #[arg(long)]
+    wait: Option<f64>,
 }
 
 impl TrackerArgs {
@@ -43,6 +48,7 @@ impl TrackerArgs {
         trackability_game::strategy::TrackerParams {
             window: self.window,
             beta: self.beta,
+            wait: self.wait,
         }
     }
 }

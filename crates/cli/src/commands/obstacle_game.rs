@@ -237,7 +237,12 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         "geodesic" => ObstacleSensor::PathProportional { lambda },
         other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
     };
-    let mut tracker = obstacle::tracker_by_name(&a.tracker, &a.params).context("--tracker")?;
+    let env = obstacle::TrackerEnv {
+        lambda,
+        knowledge: setup.knowledge.as_ref(),
+    };
+    let mut tracker =
+        obstacle::tracker_by_name(&a.tracker, &a.params, &env).context("--tracker")?;
     let ObstacleSetup {
         domain,
         source,

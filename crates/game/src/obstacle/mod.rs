@@ -27,8 +27,9 @@ pub use targets::{
     first_step, GeodesicFlee, GeodesicWaypoints, ObstacleAction, ObstacleTarget, TargetView,
 };
 pub use trackers::{
-    tracker_by_name, GeodesicAveraging, GeodesicGreedy, GeodesicModifiedGreedy, GeodesicPredictive,
-    ObstacleTracker, ObstacleView, OBSTACLE_TRACKERS,
+    tracker_by_name, GeodesicAveraging, GeodesicDelayedGreedy, GeodesicGreedy,
+    GeodesicModifiedGreedy, GeodesicPredictive, ObstacleTracker, ObstacleView, TrackerEnv,
+    OBSTACLE_TRACKERS, OBSTACLE_TRACKER_NAMES,
 };
 pub use world::{Knowledge, MoveError, World};
 

@@ -91,18 +91,54 @@ impl ObstacleTracker for GeodesicModifiedGreedy {
     }
 }
 
-/// The names of the trackers among obstacles.
+/// The trackers among obstacles that reproduce plays.
 pub const OBSTACLE_TRACKERS: &[&str] = &["greedy", "modified-greedy", "predictive", "averaging"];
+
+/// Every tracker name among obstacles (`OBSTACLE_TRACKERS`, which
+/// reproduce plays, and the ones that try something different).
+pub const OBSTACLE_TRACKER_NAMES: &[&str] = &[
+    "greedy",
+    "modified-greedy",
+    "predictive",
+    "averaging",
+    "delayed-greedy",
+];
+
+/// What a tracker may be built from besides its parameters.
+#[derive(Clone, Copy, Debug)]
+pub struct TrackerEnv<'a> {
+    /// The sensor's lambda.
+    pub lambda: f64,
+    /// What the environment tells (a tree or trap fixture's).
+    pub knowledge: Option<&'a super::Knowledge>,
+}
 
 /// A tracker among obstacles by name, with its parameters.
 ///
 /// # Errors
-/// An unknown name, or a parameter the tracker does not take.
+/// An unknown name, a parameter the tracker does not take, or a default
+/// the environment cannot give.
 pub fn tracker_by_name(
     name: &str,
     params: &TrackerParams,
+    env: &TrackerEnv<'_>,
 ) -> Result<Box<dyn ObstacleTracker>, TrackerError> {
     Ok(match name {
+        "delayed-greedy" => {
+            params.check("delayed-greedy", &["wait"])?;
+            let wait = match (params.wait, env.knowledge) {
+                (Some(w), _) => w,
+                (None, Some(k)) => (1.0 + 1.0 / env.lambda) * k.d0,
+                (None, None) => {
+                    return Err(TrackerError::NeedsKnowledge {
+                        tracker: "delayed-greedy",
+                        what: "--wait W is needed (its default, the first phase's duration, \
+                               exists only on tree and trap fixtures)",
+                    })
+                }
+            };
+            Box::new(GeodesicDelayedGreedy { wait })
+        }
         "greedy" => {
             params.check("greedy", &[])?;
             Box::new(GeodesicGreedy)
@@ -126,10 +162,35 @@ pub fn tracker_by_name(
         _ => {
             return Err(TrackerError::Unknown {
                 name: name.into(),
-                known: OBSTACLE_TRACKERS,
+                known: OBSTACLE_TRACKER_NAMES,
             })
         }
     })
+}
+
+/// Stands still for `wait`, then chases greedily: a legal tracker that
+/// gives up the first phase (against it a per-phase rate says little; the
+/// cumulative growth is what the theorem bounds).
+#[derive(Clone, Copy, Debug)]
+pub struct GeodesicDelayedGreedy {
+    /// How long it stands still.
+    pub wait: f64,
+}
+
+impl ObstacleTracker for GeodesicDelayedGreedy {
+    fn name(&self) -> &'static str {
+        "delayed-greedy"
+    }
+    fn goal(&mut self, v: &ObstacleView<'_>) -> Point {
+        if v.t < self.wait {
+            v.p
+        } else {
+            v.observed
+        }
+    }
+    fn box_clone(&self) -> Box<dyn ObstacleTracker> {
+        Box::new(*self)
+    }
 }
 
 /// A predictive pursuer among obstacles: estimates the observation's

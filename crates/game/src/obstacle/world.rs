@@ -24,6 +24,8 @@ pub struct Knowledge {
     pub junctions: Vec<Point>,
     /// Each branch's ends q_a, q_b, q_c.
     pub ends: Vec<[Point; 3]>,
+    /// The tree's initial distance d0.
+    pub d0: f64,
 }
 
 impl Knowledge {
@@ -32,6 +34,7 @@ impl Knowledge {
         Self {
             junctions: tree.branches.iter().map(|b| b.root).collect(),
             ends: tree.branches.iter().map(|b| b.ends).collect(),
+            d0: tree.d0,
         }
     }
 }

@@ -36,7 +36,13 @@ pub fn play_branch(
     } else {
         BranchTarget::gadget(tree.clone(), 1.0)
     };
-    let mut tr = obstacle::tracker_by_name(tracker, &crate::strategy::TrackerParams::default())?;
+    let knowledge = obstacle::Knowledge::of_tree(tree);
+    let env = obstacle::TrackerEnv {
+        lambda: sensor.lambda(),
+        knowledge: Some(&knowledge),
+    };
+    let mut tr =
+        obstacle::tracker_by_name(tracker, &crate::strategy::TrackerParams::default(), &env)?;
     let cfg = ObstacleConfig {
         sensor,
         sigma: 1.0,
