@@ -106,3 +106,33 @@ fn reports_along_c_without_rungs_break_the_geodesic_bound_and_are_caught() {
         "{e}"
     );
 }
+
+/// Why T7 is cumulative: delayed-greedy, a legal tracker, gives up the first
+/// phase; the per-phase rate of a later phase then falls far below the
+/// theorem's 1/(2 + 2 lambda), which bounds D after each phase, not each
+/// phase's gain. The cumulative statistic holds.
+#[test]
+fn a_per_phase_rate_fails_against_delayed_greedy_where_the_cumulative_holds() {
+    let lambda = 2.0;
+    let net = GadgetTree::new(lambda, 1.0, 3).build().unwrap();
+    let tree = Arc::new(net.tree.clone());
+    let (o, _) = play_branch(
+        &tree,
+        ObstacleSensor::PathProportional { lambda },
+        "delayed-greedy",
+        false,
+        4e-3,
+    )
+    .unwrap();
+    let bound = trackability_game::bounds::gadget_rate(lambda);
+    let (per_phase, _) =
+        trackability_game::rules::phase_rates(Some((0.0, tree.d0)), &o.target_phase_ends);
+    let worst_phase = per_phase.iter().copied().fold(f64::INFINITY, f64::min);
+    let cumulative = o
+        .target_phase_ends
+        .iter()
+        .map(|&(t, d)| (d - tree.d0) / t)
+        .fold(f64::INFINITY, f64::min);
+    assert!(worst_phase < 0.5 * bound, "per-phase {worst_phase}");
+    assert!(cumulative >= 0.95 * bound, "cumulative {cumulative}");
+}

@@ -91,22 +91,40 @@ pub(crate) fn t5_rows(
             )?;
             let label = format!("T5-u-trap-{tracker}-lambda{l}");
             progress(&label);
-            let (t_end, d_end) = *o.target_phase_ends.last().unwrap_or(&(0.0, tree.d0));
-            let rate = (d_end - tree.d0) / t_end;
-            // The realized guarantee: D(T) >= l_(k-1) + the trap margin
-            // after T, the phases' steps included.
+            // The theorem is cumulative: after each trap end t_k,
+            // (D(t_k) - D(0))/t_k >= c. The realized guarantee there:
+            // D(t_k) >= l_k + the trap margin, t_k the measured end (the
+            // phases' steps included).
             let c = &chain.certificate;
-            let longest = tree.branches.last().map_or(0.0, |b| b.length);
-            let realized = (longest + c.trap_margin.min(0.0) - tree.d0) / t_end;
+            let ends = &o.target_phase_ends;
+            let rate = ends
+                .iter()
+                .map(|&(t, d)| (d - tree.d0) / t)
+                .fold(f64::INFINITY, f64::min);
+            // Trap k's length: the branches at depth k (all of one length).
+            let length = |k: usize| {
+                tree.branches
+                    .iter()
+                    .find(|b| b.depth == k)
+                    .map_or(f64::NAN, |b| b.length)
+            };
+            let shortfall = ends
+                .iter()
+                .enumerate()
+                .map(|(k, &(t, _))| {
+                    let realized = (length(k) + c.trap_margin.min(0.0) - tree.d0) / t;
+                    (trackability_gadgets::GUARANTEED_RATE - realized).max(0.0)
+                })
+                .fold(0.0, f64::max);
             runs.push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
             measured.push(rate);
             rows.push(Row {
                 id: "T5",
                 setting: format!(
                     "U-trap chain ({PHASES} traps of lengths 2, 4, 8 d0; width d0/(8 lambda), report offset {:.3e}), \
-                     Euclidean error, D geodesic: (D(T) - D(0))/T against c = 1/2 \
-                     (D >= l_i after each trap, T = sum of l_i); tolerance = c minus the realized guarantee \
-                     (steps of dt, corner margin {:.1e})",
+                     Euclidean error, D geodesic: min over trap ends t_k of (D(t_k) - D(0))/t_k against c = 1/2 \
+                     (D >= l_k after trap k, t_k = l_1 + ... + l_k); tolerance = the largest shortfall of the \
+                     realized guarantee below c (steps of dt, corner margin {:.1e})",
                     c.report_offset, c.trap_margin
                 ),
                 tracker: (*tracker).into(),
@@ -115,8 +133,9 @@ pub(crate) fn t5_rows(
                 sigma: 1.0,
                 measured: rate,
                 bound: trackability_gadgets::GUARANTEED_RATE,
-                tolerance: (trackability_gadgets::GUARANTEED_RATE - realized).max(0.0),
+                tolerance: shortfall,
                 kind: Kind::Lower,
+                phases: Some(ends.len()),
             });
         }
         let (lo, hi) = measured
@@ -135,6 +154,7 @@ pub(crate) fn t5_rows(
             bound: 1.5,
             tolerance: 0.0,
             kind: Kind::Upper,
+            phases: None,
         });
     }
     Ok(())
@@ -192,9 +212,23 @@ pub(crate) fn t6_decoy_rows(
             bound: bounds::modified_greedy_rate(l),
             tolerance: dt / shortest,
             kind: Kind::Upper,
+            phases: Some(mg_rates.len()),
         });
     }
     Ok(())
+}
+
+/// The cumulative rates (D(t_k) - D(0))/t_k at the phase ends (t_k, D(t_k))
+/// and the tolerance max over k of k `per_phase` / t_k (each phase may lose
+/// `per_phase` of distance).
+fn cumulative_rate(d0: f64, ends: &[(f64, f64)], per_phase: f64) -> (Vec<f64>, f64) {
+    let rates = ends.iter().map(|&(t, d)| (d - d0) / t).collect();
+    let tolerance = ends
+        .iter()
+        .enumerate()
+        .map(|(k, &(t, _))| (k + 1) as f64 * per_phase / t)
+        .fold(0.0, f64::max);
+    (rates, tolerance)
 }
 
 /// T6 against the gadget target, T7, and both slopes.
@@ -218,14 +252,15 @@ pub(crate) fn t7_rows(
             )?;
             let label = format!("T7-gadget-{tracker}-lambda{l}");
             progress(&label);
-            let (target_rates, shortest) =
-                obstacle::phase_rates(Some((0.0, tree.d0)), &o.target_phase_ends);
             let bound = bounds::gadget_rate(l);
             // Finite corridors: a path may enter a gadget JUNCTION_SLACK
             // delta shorter than through Q(t_i) (P4) and the growth margin
-            // (P3) may fall short; a phase rests up to dt at its end.
+            // (P3) may fall short; a phase rests up to dt at its end. After
+            // k phases D may fall short of the theorem's D(0) + t_k bound
+            // by k such slacks.
             let slack = JUNCTION_SLACK * net.delta + (-net.growth_margin()).max(0.0);
-            let tolerance = slack / shortest + bound * dt / shortest;
+            let (cumulative, tolerance) =
+                cumulative_rate(tree.d0, &o.target_phase_ends, slack + bound * dt);
             if *tracker == "modified-greedy" {
                 let (mg_rates, mg_shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
                 rows.push(Row {
@@ -241,6 +276,7 @@ pub(crate) fn t7_rows(
                     bound: bounds::modified_greedy_rate(l),
                     tolerance: dt / mg_shortest,
                     kind: Kind::Upper,
+                    phases: Some(mg_rates.len()),
                 });
             }
             runs.push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
@@ -248,8 +284,8 @@ pub(crate) fn t7_rows(
                 id: "T7",
                 setting: format!(
                     "gadget tree ({PHASES} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e}), \
-                     geodesic error: min over gadget phases of the per-phase rate; tolerance = \
-                     ({JUNCTION_SLACK} delta + P3 shortfall + bound dt) / shortest phase",
+                     geodesic error: min over phase ends t_k of (D(t_k) - D(0))/t_k (the theorem is \
+                     cumulative); tolerance = max over k of k ({JUNCTION_SLACK} delta + P3 shortfall + bound dt) / t_k",
                     2.0 * net.delta,
                     net.report_ratio(),
                     net.growth_margin()
@@ -258,10 +294,11 @@ pub(crate) fn t7_rows(
                 target: "gadget".into(),
                 lambda: Some(l),
                 sigma: 1.0,
-                measured: target_rates.iter().copied().fold(f64::INFINITY, f64::min),
+                measured: cumulative.iter().copied().fold(f64::INFINITY, f64::min),
                 bound,
                 tolerance,
                 kind: Kind::Lower,
+                phases: Some(cumulative.len()),
             });
         }
     }

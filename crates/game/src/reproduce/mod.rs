@@ -178,6 +178,7 @@ fn t6_rows(
                 bound: bounds::modified_greedy_rate(l),
                 tolerance: cfg.dt / shortest,
                 kind: Kind::Upper,
+                phases: Some(rates.len()),
             });
         }
     }
@@ -250,6 +251,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
                     bound: bounds::greedy_rate(l),
                     tolerance: greedy_slack_rate(l, 1.0, dt, d_min),
                     kind: Kind::Upper,
+                    phases: None,
                 });
             }
         }
@@ -291,6 +293,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
                     bound,
                     tolerance: 0.01 * bound,
                     kind: Kind::Lower,
+                    phases: Some(rates.len()),
                 });
             }
         }
@@ -334,6 +337,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
                 bound: 0.0,
                 tolerance: scale.rate_horizon * greedy_slack_rate(l, s, dt, o.d_min),
                 kind: Kind::Upper,
+                phases: None,
             });
         }
     }
@@ -365,6 +369,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
                 bound: 0.0,
                 tolerance: 1e-9 * base.d0 / shortest,
                 kind: Kind::Lower,
+                phases: Some(rates.len()),
             });
         }
     }
@@ -397,6 +402,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
             bound: 1.0 / 3.0,
             tolerance: 0.03,
             kind: Kind::Approx,
+            phases: None,
         });
     }
     gadget_rows::t5_rows(&scale, &mut rows, &mut runs, &mut progress)?;
@@ -439,6 +445,7 @@ fn slope_row(id: &'static str, setting: &str, rows: &[Row], pick: impl Fn(&Row) 
         bound: bounds::log_log_slope(&ls, &bs),
         tolerance: 0.1,
         kind: Kind::Approx,
+        phases: None,
     }
 }
 

@@ -68,11 +68,18 @@ pub struct Row {
     pub tolerance: f64,
     /// How to compare.
     pub kind: Kind,
+    /// For a phase statistic: how many phase ends it used (zero fails the
+    /// row); `None` for rows that are not phase statistics.
+    pub phases: Option<usize>,
 }
 
 impl Row {
-    /// Whether the row holds.
+    /// Whether the row holds: a finite measured value, at least one phase
+    /// for a phase statistic, and the comparison of its kind.
     pub fn holds(&self) -> bool {
+        if !self.measured.is_finite() || self.phases == Some(0) {
+            return false;
+        }
         match self.kind {
             Kind::Upper => self.measured <= self.bound + self.tolerance,
             Kind::Lower => self.measured >= self.bound - self.tolerance,
@@ -82,7 +89,7 @@ impl Row {
 
     /// The row as JSON with the contract's keys.
     pub fn to_json(&self) -> serde_json::Value {
-        serde_json::json!({
+        let mut v = serde_json::json!({
             "id": self.id,
             "setting": self.setting,
             "tracker": self.tracker,
@@ -94,7 +101,11 @@ impl Row {
             "tolerance": self.tolerance,
             "kind": self.kind.name(),
             "holds": self.holds(),
-        })
+        });
+        if let Some(n) = self.phases {
+            v["phases"] = n.into();
+        }
+        v
     }
 }
 
@@ -180,4 +191,35 @@ pub enum ReproduceError {
         /// The name.
         name: String,
     },
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn row(measured: f64, phases: Option<usize>) -> Row {
+        Row {
+            id: "T7",
+            setting: String::new(),
+            tracker: "greedy".into(),
+            target: "gadget".into(),
+            lambda: Some(2.0),
+            sigma: 1.0,
+            measured,
+            bound: 0.1,
+            tolerance: 0.01,
+            kind: Kind::Lower,
+            phases,
+        }
+    }
+
+    #[test]
+    fn a_row_without_phases_or_with_a_non_finite_value_fails() {
+        assert!(row(0.2, Some(3)).holds());
+        assert!(!row(0.2, Some(0)).holds());
+        assert!(!row(f64::NAN, Some(3)).holds());
+        assert!(!row(f64::INFINITY, None).holds());
+        assert_eq!(row(0.2, Some(3)).to_json()["phases"], 3);
+        assert!(row(0.2, None).to_json().get("phases").is_none());
+    }
 }
