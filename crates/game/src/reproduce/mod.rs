@@ -265,10 +265,12 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
             rows.push(slope);
         }
     }
-    // T2 and T2-3d.
-    for (id, dim, lambdas, trackers) in [
-        ("T2", 2, &[2.0, 4.0, 8.0, 16.0][..], tracker::TRACKERS),
-        ("T2-3d", 3, &[2.0, 4.0, 8.0][..], &["greedy"][..]),
+    // T2, T2-0.927 (the paper's alpha, feasible for lambda >= 1.0246) and
+    // T2-3d; alpha None is alpha_max(lambda), computed exactly.
+    for (id, dim, lambdas, trackers, alpha) in [
+        ("T2", 2, &[2.0, 4.0, 8.0, 16.0][..], tracker::TRACKERS, None),
+        ("T2-0.927", 2, &[2.0, 4.0, 8.0][..], &["greedy"][..], Some(0.927)),
+        ("T2-3d", 3, &[2.0, 4.0, 8.0][..], &["greedy"][..], None),
     ] {
         for &tr in trackers {
             for &l in lambdas {
@@ -278,7 +280,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
                     ..base
                 };
                 let label = format!("{id}-phase-{tr}-lambda{l}");
-                let (rates, alpha, run) = phase_run(dim, &cfg, tr, None, &label)?;
+                let (rates, alpha, run) = phase_run(dim, &cfg, tr, alpha, &label)?;
                 progress(&label);
                 runs.push(run);
                 let bound = bounds::phase_rate(l, alpha, 1.0);
@@ -297,7 +299,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
                 });
             }
         }
-        if dim == 2 {
+        if id == "T2" {
             let slope = slope_row(
                 "T2-slope",
                 "slope of log(rate) on log(lambda), T2 greedy rows",

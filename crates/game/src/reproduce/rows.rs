@@ -9,6 +9,7 @@ pub const ROW_IDS: &[&str] = &[
     "T1",
     "T1-slope",
     "T2",
+    "T2-0.927",
     "T2-slope",
     "T1-3d",
     "T2-3d",
