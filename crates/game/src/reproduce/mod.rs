@@ -269,7 +269,13 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
     // T2-3d; alpha None is alpha_max(lambda), computed exactly.
     for (id, dim, lambdas, trackers, alpha) in [
         ("T2", 2, &[2.0, 4.0, 8.0, 16.0][..], tracker::TRACKERS, None),
-        ("T2-0.927", 2, &[2.0, 4.0, 8.0][..], &["greedy"][..], Some(0.927)),
+        (
+            "T2-0.927",
+            2,
+            &[2.0, 4.0, 8.0][..],
+            &["greedy"][..],
+            Some(0.927),
+        ),
         ("T2-3d", 3, &[2.0, 4.0, 8.0][..], &["greedy"][..], None),
     ] {
         for &tr in trackers {
