@@ -272,12 +272,29 @@ fn perpendicular_reports_stay_inside_the_bound() {
     );
 }
 
-/// The full-length reproduce (as `trackability reproduce`): run with
-/// `cargo test --release -- --ignored`.
+/// The full-length reproduce (as `trackability reproduce`): every row
+/// holds, and it prints the same rows as `--quick` (same ids, trackers,
+/// targets and lambdas, in the same order). Run with `cargo test --release
+/// -- --ignored` (.ci/run does).
 #[test]
 #[ignore]
 fn every_row_of_the_full_reproduce_holds() {
     let report = reproduce(Scale::full(), |_| {}).unwrap();
+    let quick = reproduce(Scale::quick(), |_| {}).unwrap();
+    let key = |r: &trackability_game::reproduce::Row| {
+        (
+            r.id,
+            r.tracker.clone(),
+            r.target.clone(),
+            r.lambda.map(f64::to_bits),
+        )
+    };
+    let full_rows: Vec<_> = report.rows.iter().map(key).collect();
+    let quick_rows: Vec<_> = quick.rows.iter().map(key).collect();
+    assert_eq!(
+        full_rows, quick_rows,
+        "--quick and the full run print different rows"
+    );
     let failing: Vec<String> = report
         .rows
         .iter()
