@@ -556,6 +556,7 @@ fn free_loops(
     };
     let mut seen = vec![false; n_dir];
     let mut loops: Vec<Vec<Point>> = Vec::new();
+    let mut walks: Vec<Vec<u32>> = Vec::new();
     for start in cdt.directed_edges() {
         if seen[start.fix().index()] || !boundary(start) {
             continue;
@@ -582,38 +583,50 @@ fn free_loops(
             }
             e = n;
         }
-        for l in split_at_repeats(&walk) {
-            let mut l = drop_straight(l, points);
-            let n = l.len();
-            if n < 3 {
-                continue;
-            }
-            // Each loop starts at its lexicographically smallest vertex.
-            if let Some(first) = (0..n).min_by(|&i, &j| {
-                crate::predicates::lex_cmp(points[l[i] as usize], points[l[j] as usize])
-            }) {
-                l.rotate_left(first);
-            }
-            let at = |i: usize| points[l[i % n] as usize];
-            let mut ring = Vec::with_capacity(n);
-            for (i, &v) in l.iter().enumerate() {
-                let p = points[v as usize];
-                ring.push(if (v as usize) < noded.inputs {
-                    p
-                } else {
-                    round_into_free(regions, at(i + n - 1), p, at(i + 1))?
-                });
-            }
-            loops.push(ring);
+        walks.extend(split_at_repeats(&walk));
+    }
+    // A vertex on several loops (where a hole touches the boundary) stays,
+    // even where one loop runs straight through it.
+    let mut uses = vec![0u32; points.len()];
+    for v in walks.iter().flatten() {
+        uses[*v as usize] += 1;
+    }
+    for l in walks {
+        let mut l = drop_straight(l, points, &uses);
+        let n = l.len();
+        if n < 3 {
+            continue;
         }
+        // Each loop starts at its lexicographically smallest vertex.
+        if let Some(first) = (0..n).min_by(|&i, &j| {
+            crate::predicates::lex_cmp(points[l[i] as usize], points[l[j] as usize])
+        }) {
+            l.rotate_left(first);
+        }
+        let at = |i: usize| points[l[i % n] as usize];
+        let mut ring = Vec::with_capacity(n);
+        for (i, &v) in l.iter().enumerate() {
+            let p = points[v as usize];
+            ring.push(if (v as usize) < noded.inputs {
+                p
+            } else {
+                round_into_free(regions, at(i + n - 1), p, at(i + 1))?
+            });
+        }
+        loops.push(ring);
     }
     Ok(loops)
 }
 
 /// A loop without the vertices where it runs straight on (a corner of one
-/// piece lying on another's edge): the same region, exactly.
-fn drop_straight(ring: Vec<u32>, points: &[Point]) -> Vec<u32> {
+/// piece lying on another's edge): the same region, exactly. A vertex that
+/// `uses` counts on more than one loop is kept (a hole touching the
+/// boundary there).
+fn drop_straight(ring: Vec<u32>, points: &[Point], uses: &[u32]) -> Vec<u32> {
     let straight = |a: u32, b: u32, c: u32| {
+        if uses[b as usize] > 1 {
+            return false;
+        }
         let [a, b, c] = [a, b, c].map(|v| points[v as usize]);
         orient_sign(a, b, c) == 0 && collinear_between(a, c, b) && b != a && b != c
     };

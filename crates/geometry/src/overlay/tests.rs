@@ -254,7 +254,7 @@ fn shape() -> impl Strategy<Value = PolygonWithHoles> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(64))]
+    #![proptest_config(ProptestConfig::with_cases(256))]
 
     /// Free space of the overlay agrees with the definition (in the domain,
     /// in no obstacle) at sample points, and both engines agree on it.
@@ -306,4 +306,28 @@ fn ulp_steps_walk_the_f64_line() {
     assert_eq!(ulp_step(0.0, -1), -f64::from_bits(1));
     assert_eq!(ulp_step(-f64::from_bits(1), 1).to_bits(), 0);
     assert_eq!(ulp_step(-2.0, 1), -2.0 + f64::EPSILON);
+}
+
+/// Guards the lost pinch vertex: an obstacle corner touching the domain's
+/// edge is on both the outer loop and the hole; the outer loop runs
+/// straight through it, and dropping it there made the hole's vertex lie on
+/// the outer edge (an invalid domain). Found by the proptest.
+#[test]
+fn an_obstacle_corner_touching_the_boundary_keeps_its_vertex_on_both_loops() {
+    let room = rect(-6.0, -6.0, 6.0, 6.0);
+    let tilted = PolygonWithHoles::new(
+        vec![
+            p(1.0, -6.0),
+            p(1.3850358702488481, -5.077098391689714),
+            p(0.9235850660937053, -4.88458045656529),
+            p(0.5385491958448572, -5.807482064875576),
+        ],
+        Vec::new(),
+    );
+    let across =
+        PolygonWithHoles::new(vec![p(-1.0, -7.0), p(0.0, -7.0), p(-1.0, -2.0)], Vec::new());
+    let d = free_space(std::slice::from_ref(&room), &[tilted, across]).unwrap();
+    d.triangulation().sanity_check().unwrap();
+    assert!(d.polygons()[0].outer.contains(&p(1.0, -6.0)));
+    assert_eq!(d.locate(p(1.0, -5.9)), PointLocation::Blocked);
 }
