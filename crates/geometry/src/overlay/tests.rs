@@ -331,3 +331,35 @@ fn an_obstacle_corner_touching_the_boundary_keeps_its_vertex_on_both_loops() {
     assert!(d.polygons()[0].outer.contains(&p(1.0, -6.0)));
     assert_eq!(d.locate(p(1.0, -5.9)), PointLocation::Blocked);
 }
+
+/// Known bug (found by the overlay fuzz target after 189,000 runs): three
+/// sheared triangles whose edges are collinear only up to rounding leave a
+/// sliver (a crossing point 1.5e-15 from a vertex) in the merged hole, and
+/// the mesh engine's path around the separate triangle's apex is lost: it
+/// answers 68.5419 where the visibility engine's 68.3789 path is valid and
+/// shorter. The same query on the triangle alone agrees. Left for the
+/// search rewrite of the speed issue; run with `--ignored`.
+#[test]
+#[ignore = "known bug: the mesh engine loses a path next to a sliver"]
+fn engines_agree_next_to_a_sliver_of_the_overlay() {
+    let room = rect(-40.0, -40.0, 40.0, 40.0);
+    let shape = |cx: f64, cy: f64, w: f64, h: f64, tri: bool| {
+        let k = -1.0 / 97.0;
+        let q = |u: f64, v: f64| p(cx + u + k * v, cy + v);
+        let ring = if tri {
+            vec![q(0.0, 0.0), q(w, 0.0), q(0.0, h)]
+        } else {
+            vec![q(0.0, 0.0), q(w, 0.0), q(w, h), q(0.0, h)]
+        };
+        PolygonWithHoles::new(ring, Vec::new())
+    };
+    let obs = [
+        shape(-35.0, 35.0, 35.0, 1.0, false),
+        shape(-1.0, -1.0, 16.0, 16.0, true),
+        shape(-35.0, -35.0, 14.0, 22.0, true),
+        shape(-1.0, -1.0, 16.0, 39.0, true),
+    ];
+    let d = Arc::new(free_space(std::slice::from_ref(&room), &obs).unwrap());
+    let (a, b) = (p(-40.0, -40.0), p(-1.1099656357388323, 9.666666666666666));
+    assert!((length(Arc::try_unwrap(d).unwrap(), a, b) - 68.3788500295246).abs() < 1e-9);
+}
