@@ -337,7 +337,9 @@ fn an_obstacle_corner_touching_the_boundary_keeps_its_vertex_on_both_loops() {
 /// sliver (a crossing point 1.5e-15 from a vertex) in the merged hole, and
 /// the mesh engine's path around the separate triangle's apex is lost: it
 /// answers 68.5419 where the visibility engine's 68.3789 path is valid and
-/// shorter. The same query on the triangle alone agrees. Left for the
+/// shorter. The goal is the centroid of a needle triangle (about 1e-15
+/// wide) of free space at the sliver; goals beside it ((-1.12, 5),
+/// (-1.15, 12), (-2, 9.67)) agree, as does the triangle alone. Left for the
 /// search rewrite of the speed issue; run with `--ignored`.
 #[test]
 #[ignore = "known bug: the mesh engine loses a path next to a sliver"]
