@@ -730,3 +730,43 @@ fn delayed_greedy_needs_a_wait_where_no_fixture_gives_one() {
     ]);
     assert_bad_input(&o, &["--tracker", "delayed-greedy", "--wait W is needed"]);
 }
+
+/// Obstacle games recorded every step whatever their length; they stride
+/// as plane games do (every step still checked).
+#[test]
+fn long_obstacle_games_are_recorded_with_a_stride() {
+    let dir = tempfile::tempdir().unwrap();
+    let folder = dir.path().join("o");
+    let o = run(&[
+        "play",
+        "--fixture",
+        "u-trap-lambda2",
+        "--tracker",
+        "greedy",
+        "--target",
+        "u-trap",
+        "--sensor",
+        "relative",
+        "--max-samples",
+        "50",
+        "--out",
+        s(&folder),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("one row every 28 steps"),
+        "{}",
+        stderr(&o)
+    );
+    let rows = std::fs::read_to_string(folder.join("trajectory.csv"))
+        .unwrap()
+        .lines()
+        .count()
+        - 1;
+    assert!((50..=60).contains(&rows), "{rows} rows");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(folder.join("summary.json")).unwrap())
+            .unwrap();
+    assert_eq!(summary["record_every"], 28);
+    assert_eq!(summary["steps_checked"], 1400);
+}

@@ -61,6 +61,8 @@ pub(crate) struct ObstacleSpec {
     pub tracker_start: Option<String>,
     pub max_steps: u64,
     pub params: trackability_game::strategy::TrackerParams,
+    /// Most recorded samples (`--max-samples`).
+    pub max_samples: u64,
 }
 
 /// A game played.
@@ -265,6 +267,10 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         capture_radius: 1e-9,
         max_steps: a.max_steps,
         tolerances: Default::default(),
+        // Samples capped as in the plane (every step is still checked).
+        record_every: trackability_game::simulation::step_count(horizon, a.dt)
+            .div_ceil(a.max_samples.max(1))
+            .max(1),
     };
     // Every parameter checked before the first step (play_obstacles checks
     // again; here the message needs no step number).

@@ -84,10 +84,9 @@ pub(crate) struct PlayArgs {
     /// game that needs more is refused before it starts, or stopped.
     #[arg(long, default_value_t = trackability_game::simulation::DEFAULT_MAX_STEPS)]
     max_steps: u64,
-    /// Most rows of trajectory.csv (and points of the pictures) of a game
-    /// in the plane: a longer game is recorded every k-th step (phase ends
-    /// and the final state always), k given on stderr and in summary.json
-    /// as `record_every`.
+    /// Most rows of trajectory.csv of a game (plane or obstacles): a longer
+    /// game is recorded every k-th step (phase ends and the final state
+    /// always), k given on stderr and in summary.json as `record_every`.
     #[arg(long, default_value_t = DEFAULT_MAX_SAMPLES)]
     max_samples: u64,
     /// Print only the summary JSON on stdout.
@@ -121,6 +120,9 @@ impl PlayArgs {
 }
 
 pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
+    if a.max_samples == 0 {
+        bail!("--max-samples must be at least 1");
+    }
     if a.fixture.is_some() || a.domain.is_some() {
         super::obstacle_game::refuse_plane_options(|option| match option {
             "--d0" => a.d0.is_some(),
@@ -146,9 +148,6 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         ..GameConfig::default()
     };
     cfg.validate()?;
-    if a.max_samples == 0 {
-        bail!("--max-samples must be at least 1");
-    }
     let steps = trackability_game::simulation::step_count(cfg.horizon, cfg.dt);
     let cfg = GameConfig {
         record_every: usize::try_from(steps.div_ceil(a.max_samples)).unwrap_or(usize::MAX),
@@ -393,6 +392,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         tracker_start: a.tracker_start.clone(),
         max_steps: a.max_steps,
         params: a.tracker_args.params(),
+        max_samples: a.max_samples,
     };
     let ObstacleGame {
         outcome: o,
@@ -404,6 +404,16 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         q0,
         horizon,
     } = super::obstacle_game::run(&ground, &spec)?;
+    // As the simulator strided the samples (obstacle_game::run).
+    let record_every = trackability_game::simulation::step_count(horizon, a.dt)
+        .div_ceil(a.max_samples)
+        .max(1);
+    if record_every > 1 {
+        eprintln!(
+            "trajectory.csv: one row every {record_every} steps (--max-samples {})",
+            a.max_samples
+        );
+    }
     let run = RunFolder::create(&a.out)?;
     // Phases: the target's where it has them (u-trap, gadget), else
     // ModifiedGreedy's.
@@ -426,6 +436,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         "phase_ends": phase_ends.iter().map(|&(t, d)| serde_json::json!({"t": t, "d": d})).collect::<Vec<_>>(),
         "phase_rates": phase_rates,
         "steps_checked": o.steps_checked,
+        "record_every": record_every,
         "bounds": {
             "modified_greedy_rate": bounds::modified_greedy_rate(lambda),
             "gadget_rate": bounds::gadget_rate(lambda),

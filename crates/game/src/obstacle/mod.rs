@@ -62,6 +62,7 @@ mod tests {
             capture_radius: 1e-9,
             max_steps: crate::simulation::DEFAULT_MAX_STEPS,
             tolerances: Default::default(),
+            record_every: 1,
         }
     }
 

@@ -102,6 +102,10 @@ pub struct ObstacleConfig {
     pub max_steps: u64,
     /// The tolerances of the rule checks.
     pub tolerances: Tolerances,
+    /// Keep every n-th step in the recorded samples (the first, the
+    /// phases' starts and ends and the final state always kept); 1 keeps
+    /// all. Every step is checked whatever this says.
+    pub record_every: u64,
 }
 
 impl ObstacleConfig {
@@ -200,6 +204,9 @@ pub fn play_obstacles_observed(
     let (mut p, mut q) = (p0, q0);
     let mut out = ObstacleOutcome::default();
     let lambda = cfg.sensor.lambda();
+    // Record the next step whatever record_every says (the first step, and
+    // the step after a phase mark).
+    let mut force = true;
     for k in 0..steps {
         if k % crate::simulation::PROGRESS_EVERY == 0 {
             progress(k, steps);
@@ -274,13 +281,16 @@ pub fn play_obstacles_observed(
                 bound,
             });
         }
-        out.samples.push(ObstacleSample {
-            t,
-            p,
-            q,
-            o: a.report,
-            d,
-        });
+        if k % cfg.record_every.max(1) == 0 || force {
+            out.samples.push(ObstacleSample {
+                t,
+                p,
+                q,
+                o: a.report,
+                d,
+            });
+            force = false;
+        }
         let goal = tracker.goal(&ObstacleView {
             world,
             t,
@@ -292,6 +302,7 @@ pub fn play_obstacles_observed(
         });
         if tracker.phase_started() {
             out.tracker_phase_starts.push((t, d));
+            force = true;
         }
         let p_next =
             world
@@ -338,6 +349,7 @@ pub fn play_obstacles_observed(
         if a.phase_end {
             let d1 = distance(k, p, q)?;
             out.target_phase_ends.push(((k + 1) as f64 * cfg.dt, d1));
+            force = true;
         }
     }
     if !out.captured {

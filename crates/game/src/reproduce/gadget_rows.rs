@@ -51,6 +51,7 @@ pub fn play_branch(
         capture_radius: 0.0,
         max_steps: crate::simulation::DEFAULT_MAX_STEPS,
         tolerances: Default::default(),
+        record_every: 1,
     };
     let q0 = target.start();
     let o = obstacle::play_obstacles(&world, &cfg, &mut *tr, &mut target, tree.start, q0)?;
@@ -182,6 +183,7 @@ pub(crate) fn t6_decoy_rows(
             capture_radius: 0.0,
             max_steps: crate::simulation::DEFAULT_MAX_STEPS,
             tolerances: Default::default(),
+            record_every: 1,
         };
         let mut mg = obstacle::GeodesicModifiedGreedy::default();
         let o = obstacle::play_obstacles(

@@ -132,6 +132,7 @@ fn t6_rows(
                 capture_radius: 1e-9,
                 max_steps: crate::simulation::DEFAULT_MAX_STEPS,
                 tolerances: Default::default(),
+                record_every: 1,
             };
             let mut tg: Box<dyn obstacle::ObstacleTarget> = if target == "flee" {
                 Box::new(GeodesicFlee { lambda: l })

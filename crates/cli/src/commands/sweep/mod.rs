@@ -240,6 +240,8 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
                 tracker_start: None,
                 max_steps: a.max_steps,
                 params: a.tracker_args.params(),
+                // A sweep keeps no trajectory: a few samples suffice.
+                max_samples: 1000,
             };
             let ground = params.fixture.as_ref().and_then(|f| grounds.get(f));
             let result = match ground {
