@@ -25,6 +25,12 @@ fn scale<const D: usize>(a: &Vector<D>, b: &Vector<D>) -> f64 {
 /// minutes, not days.
 pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
 
+/// The recording stride that keeps at most about `max_samples` of `steps`
+/// (at least 1): the `record_every` of both games' configs.
+pub fn record_stride(steps: u64, max_samples: u64) -> u64 {
+    steps.div_ceil(max_samples.max(1)).max(1)
+}
+
 /// How many steps a game of `horizon` and `dt` plays: the horizon rounded
 /// to whole steps (saturating; [`GameConfig::validate`] refuses counts over
 /// the cap before anything runs).

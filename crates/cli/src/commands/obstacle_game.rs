@@ -75,6 +75,8 @@ pub(crate) struct ObstacleGame {
     pub p0: Point,
     pub q0: Point,
     pub horizon: f64,
+    /// The recording stride the game used.
+    pub record_every: u64,
 }
 
 /// What an obstacle game is played on, and by whom.
@@ -239,12 +241,6 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         "geodesic" => ObstacleSensor::PathProportional { lambda },
         other => bail!("--sensor {other:?}: among obstacles the sensors are relative (Euclidean error) and geodesic"),
     };
-    let env = obstacle::TrackerEnv {
-        lambda,
-        knowledge: setup.knowledge.as_ref(),
-    };
-    let mut tracker =
-        obstacle::tracker_by_name(&a.tracker, &a.params, &env).context("--tracker")?;
     let ObstacleSetup {
         domain,
         source,
@@ -255,10 +251,14 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         knowledge,
         ..
     } = setup;
-    let world = match knowledge {
-        Some(k) => World::new(domain.clone()).with_knowledge(k),
-        None => World::new(domain.clone()),
+    let mut world = World::new(domain.clone());
+    world.knowledge = knowledge;
+    let env = obstacle::TrackerEnv {
+        lambda,
+        knowledge: world.knowledge.as_ref(),
     };
+    let mut tracker =
+        obstacle::tracker_by_name(&a.tracker, &a.params, &env).context("--tracker")?;
     let cfg = ObstacleConfig {
         sensor,
         sigma: a.sigma,
@@ -268,9 +268,10 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         max_steps: a.max_steps,
         tolerances: Default::default(),
         // Samples capped as in the plane (every step is still checked).
-        record_every: trackability_game::simulation::step_count(horizon, a.dt)
-            .div_ceil(a.max_samples.max(1))
-            .max(1),
+        record_every: trackability_game::simulation::record_stride(
+            trackability_game::simulation::step_count(horizon, a.dt),
+            a.max_samples,
+        ),
     };
     // Every parameter checked before the first step (play_obstacles checks
     // again; here the message needs no step number).
@@ -296,6 +297,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         p0,
         q0,
         horizon,
+        record_every: cfg.record_every,
     })
 }
 

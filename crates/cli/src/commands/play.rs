@@ -149,16 +149,12 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     };
     cfg.validate()?;
     let steps = trackability_game::simulation::step_count(cfg.horizon, cfg.dt);
+    let stride = trackability_game::simulation::record_stride(steps, a.max_samples);
     let cfg = GameConfig {
-        record_every: usize::try_from(steps.div_ceil(a.max_samples)).unwrap_or(usize::MAX),
+        record_every: usize::try_from(stride).unwrap_or(usize::MAX),
         ..cfg
     };
-    if cfg.record_every > 1 {
-        eprintln!(
-            "trajectory.csv: one row every {} steps of {steps} (--max-samples {})",
-            cfg.record_every, a.max_samples
-        );
-    }
+    announce_stride(stride, steps, a.max_samples);
     if let Some(al) = a.alpha {
         if !(al.is_finite() && al > 0.0 && al <= 1.0) {
             bail!("--alpha must be in (0, 1], got {al}");
@@ -192,6 +188,15 @@ pub(crate) fn make_target<const D: usize>(
         }
         other => bail!("--target: unknown target {other:?} (expected phase, tangent, flee, random-walk, scripted, u-trap or gadget)"),
     })
+}
+
+/// Says on stderr when trajectory.csv keeps one step in `stride`.
+fn announce_stride(stride: u64, steps: u64, max_samples: u64) {
+    if stride > 1 {
+        eprintln!(
+            "trajectory.csv: one row every {stride} steps of {steps} (--max-samples {max_samples})"
+        );
+    }
 }
 
 /// The default of `--max-samples`: a trajectory.csv of about 150 MB.
@@ -403,17 +408,13 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         p0,
         q0,
         horizon,
+        record_every,
     } = super::obstacle_game::run(&ground, &spec)?;
-    // As the simulator strided the samples (obstacle_game::run).
-    let record_every = trackability_game::simulation::step_count(horizon, a.dt)
-        .div_ceil(a.max_samples)
-        .max(1);
-    if record_every > 1 {
-        eprintln!(
-            "trajectory.csv: one row every {record_every} steps (--max-samples {})",
-            a.max_samples
-        );
-    }
+    announce_stride(
+        record_every,
+        trackability_game::simulation::step_count(horizon, a.dt),
+        a.max_samples,
+    );
     let run = RunFolder::create(&a.out)?;
     // Phases: the target's where it has them (u-trap, gadget), else
     // ModifiedGreedy's.

@@ -36,10 +36,9 @@ pub fn play_branch(
     } else {
         BranchTarget::gadget(tree.clone(), 1.0)
     };
-    let knowledge = obstacle::Knowledge::of_tree(tree);
     let env = obstacle::TrackerEnv {
         lambda: sensor.lambda(),
-        knowledge: Some(&knowledge),
+        knowledge: world.knowledge.as_ref(),
     };
     let mut tr =
         obstacle::tracker_by_name(tracker, &crate::strategy::TrackerParams::default(), &env)?;
