@@ -59,27 +59,44 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<Outcome> {
             "kind"
         )?;
         for r in &report.rows {
-            outln!(
-                "{:<9} {:<16} {:<12} {:>7} {:>9.6} {:>14.6e} {:>14.6e} {:>11.3e} {:<7} {}",
-                r.id,
-                r.tracker,
-                r.target,
-                r.lambda.map_or("-".to_string(), num),
-                r.sigma,
-                r.measured,
-                r.bound,
-                r.tolerance,
-                r.kind.name(),
-                if r.holds() { "yes" } else { "NO" }
-            )?;
+            outln!("{}", table_line(r, if r.holds() { "yes" } else { "NO" }))?;
         }
         outln!(
             "{} rows, {}",
             report.rows.len(),
             if all { "all hold" } else { "SOME FAIL" }
         )?;
+        if !report.information.is_empty() {
+            outln!(
+                "\ninformation, not rows (comparisons that could not fail: the measured value \
+                 far below the bound; see PAPER-NOTES.md)"
+            )?;
+            for r in &report.information {
+                outln!(
+                    "{}",
+                    table_line(r, if r.compares() { "(yes)" } else { "(no)" })
+                )?;
+            }
+        }
     }
     Ok(if all { Outcome::Ok } else { Outcome::Negative })
+}
+
+/// One line of the table (rows and information lines alike).
+fn table_line(r: &trackability_game::reproduce::Row, holds: &str) -> String {
+    format!(
+        "{:<9} {:<16} {:<12} {:>7} {:>9.6} {:>14.6e} {:>14.6e} {:>11.3e} {:<7} {}",
+        r.id,
+        r.tracker,
+        r.target,
+        r.lambda.map_or("-".to_string(), num),
+        r.sigma,
+        r.measured,
+        r.bound,
+        r.tolerance,
+        r.kind.name(),
+        holds
+    )
 }
 
 /// The rows as `--json` prints them and rows.json holds them (one array,

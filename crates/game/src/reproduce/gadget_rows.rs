@@ -2,7 +2,7 @@
 //! Euclidean error), T6 against the gadget target, T7 (gadget tree,
 //! geodesic error) and the T6 and T7 slopes.
 
-use super::rows::{Kind, ReproduceError, Row, Run, Scale};
+use super::rows::{Kind, Report, ReproduceError, Row, Run, Scale};
 use crate::bounds;
 use crate::branch_target::BranchTarget;
 use crate::decoy_target::DecoyTarget;
@@ -72,8 +72,7 @@ fn record(
 /// T5 and its spread row.
 pub(crate) fn t5_rows(
     scale: &Scale,
-    rows: &mut Vec<Row>,
-    runs: &mut Vec<Run>,
+    out: &mut Report,
     progress: &mut impl FnMut(&str),
 ) -> Result<(), ReproduceError> {
     let dt = scale.gadget_dt;
@@ -116,9 +115,10 @@ pub(crate) fn t5_rows(
                     (trackability_gadgets::GUARANTEED_RATE - realized).max(0.0)
                 })
                 .fold(0.0, f64::max);
-            runs.push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
+            out.runs
+                .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
             measured.push(rate);
-            rows.push(Row {
+            out.rows.push(Row {
                 id: "T5",
                 setting: format!(
                     "U-trap chain ({PHASES} traps of lengths 2, 4, 8 d0; width d0/(8 lambda), report offset {:.3e}), \
@@ -136,6 +136,7 @@ pub(crate) fn t5_rows(
                 tolerance: shortfall,
                 kind: Kind::Lower,
                 phases: Some(ends.len()),
+                scale: trackability_gadgets::GUARANTEED_RATE,
             });
         }
         let (lo, hi) = measured
@@ -143,7 +144,7 @@ pub(crate) fn t5_rows(
             .fold((f64::INFINITY, 0.0f64), |(lo, hi), &m| {
                 (lo.min(m), hi.max(m))
             });
-        rows.push(Row {
+        out.rows.push(Row {
             id: "T5-spread",
             setting: "the T5 rows of this tracker: largest over smallest measured rate over lambda 2, 8, 32".into(),
             tracker: (*tracker).into(),
@@ -155,6 +156,7 @@ pub(crate) fn t5_rows(
             tolerance: 0.0,
             kind: Kind::Upper,
             phases: None,
+            scale: 1.5,
         });
     }
     Ok(())
@@ -165,8 +167,7 @@ pub(crate) fn t5_rows(
 /// these rows).
 pub(crate) fn t6_decoy_rows(
     scale: &Scale,
-    rows: &mut Vec<Row>,
-    runs: &mut Vec<Run>,
+    out: &mut Report,
     progress: &mut impl FnMut(&str),
 ) -> Result<(), ReproduceError> {
     let dt = scale.gadget_dt;
@@ -196,13 +197,13 @@ pub(crate) fn t6_decoy_rows(
         let label = format!("T6-decoy-modified-greedy-lambda{l}");
         progress(&label);
         let (mg_rates, shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
-        runs.push(record(
+        out.runs.push(record(
             label,
             &o,
             &comb.domain,
             o.tracker_phase_starts.clone(),
         ));
-        rows.push(Row {
+        out.rows.push(Row {
             id: "T6",
             setting: "decoy comb (teeth where ModifiedGreedy's phases start), geodesic error: max over ModifiedGreedy's phases of the per-phase rate (attains the bound)".into(),
             tracker: "modified-greedy".into(),
@@ -214,6 +215,7 @@ pub(crate) fn t6_decoy_rows(
             tolerance: dt / shortest,
             kind: Kind::Upper,
             phases: Some(mg_rates.len()),
+            scale: bounds::modified_greedy_rate(l),
         });
     }
     Ok(())
@@ -235,8 +237,7 @@ fn cumulative_rate(d0: f64, ends: &[(f64, f64)], per_phase: f64) -> (Vec<f64>, f
 /// T6 against the gadget target, T7, and both slopes.
 pub(crate) fn t7_rows(
     scale: &Scale,
-    rows: &mut Vec<Row>,
-    runs: &mut Vec<Run>,
+    out: &mut Report,
     progress: &mut impl FnMut(&str),
 ) -> Result<(), ReproduceError> {
     let dt = scale.gadget_dt;
@@ -264,7 +265,7 @@ pub(crate) fn t7_rows(
                 cumulative_rate(tree.d0, &o.target_phase_ends, slack + bound * dt);
             if *tracker == "modified-greedy" {
                 let (mg_rates, mg_shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
-                rows.push(Row {
+                out.rows.push(Row {
                     id: "T6",
                     setting: format!(
                         "gadget tree ({PHASES} phases), geodesic error: max over ModifiedGreedy's phases of the per-phase rate"
@@ -278,10 +279,12 @@ pub(crate) fn t7_rows(
                     tolerance: dt / mg_shortest,
                     kind: Kind::Upper,
                     phases: Some(mg_rates.len()),
+                    scale: bounds::modified_greedy_rate(l),
                 });
             }
-            runs.push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
-            rows.push(Row {
+            out.runs
+                .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
+            out.rows.push(Row {
                 id: "T7",
                 setting: format!(
                     "gadget tree ({PHASES} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e}), \
@@ -300,6 +303,7 @@ pub(crate) fn t7_rows(
                 tolerance,
                 kind: Kind::Lower,
                 phases: Some(cumulative.len()),
+                scale: bound,
             });
         }
     }

@@ -72,15 +72,40 @@ pub struct Row {
     /// For a phase statistic: how many phase ends it used (zero fails the
     /// row); `None` for rows that are not phase statistics.
     pub phases: Option<usize>,
+    /// What the tolerance is measured against: |bound|, or where the bound
+    /// is 0 the row's stated scale (T3: d0; T4: the sigma = 1 per-phase
+    /// rate; T7-invariant: the design growth). A tolerance not under
+    /// [`TOLERANCE_SHARE`] of it fails the row (it could not fail
+    /// otherwise). Not a JSON key: the setting states it.
+    pub scale: f64,
 }
 
+/// The largest share of its scale a row's tolerance may take (PAPER-NOTES:
+/// "under 10 % of the bound"); a comparison that cannot meet it is an
+/// information line, not a row.
+pub const TOLERANCE_SHARE: f64 = 0.1;
+
 impl Row {
+    /// Whether the tolerance is under [`TOLERANCE_SHARE`] of the scale.
+    pub fn can_fail(&self) -> bool {
+        self.tolerance.is_finite()
+            && self.tolerance >= 0.0
+            && self.tolerance < TOLERANCE_SHARE * self.scale.abs()
+    }
+
     /// Whether the row holds: a finite measured value, at least one phase
-    /// for a phase statistic, and the comparison of its kind.
+    /// for a phase statistic, a tolerance under [`TOLERANCE_SHARE`] of the
+    /// scale, and the comparison of its kind.
     pub fn holds(&self) -> bool {
-        if !self.measured.is_finite() || self.phases == Some(0) {
+        if !self.measured.is_finite() || self.phases == Some(0) || !self.can_fail() {
             return false;
         }
+        self.compares()
+    }
+
+    /// The comparison of the row's kind alone (what an information line
+    /// reports: it is not held to the tolerance rule).
+    pub fn compares(&self) -> bool {
         match self.kind {
             Kind::Upper => self.measured <= self.bound + self.tolerance,
             Kind::Lower => self.measured >= self.bound - self.tolerance,
@@ -122,8 +147,11 @@ pub struct Run {
 /// Run lengths.
 #[derive(Clone, Copy, Debug)]
 pub struct Scale {
-    /// Horizon of the rate runs (T1, T3).
+    /// Horizon of the rate runs (T1).
     pub rate_horizon: f64,
+    /// Horizon of the T3 runs: GreedyTrack's step slack grows with
+    /// horizon times dt, and T3's tolerance must stay under a tenth of d0.
+    pub gain_horizon: f64,
     /// Horizon of the phase runs (T2, T4).
     pub phase_horizon: f64,
     /// Horizon of Rote's run (R), at least 10^4.
@@ -141,6 +169,7 @@ impl Scale {
     pub fn quick() -> Self {
         Self {
             rate_horizon: 20.0,
+            gain_horizon: 20.0,
             phase_horizon: 30.0,
             rote_horizon: 1e4,
             dt: 0.01,
@@ -152,6 +181,7 @@ impl Scale {
     pub fn full() -> Self {
         Self {
             rate_horizon: 200.0,
+            gain_horizon: 100.0,
             phase_horizon: 300.0,
             rote_horizon: 1e5,
             dt: 0.005,
@@ -165,6 +195,9 @@ impl Scale {
 pub struct Report {
     /// The rows, in table order.
     pub rows: Vec<Row>,
+    /// Information lines: comparisons that cannot meet the tolerance rule
+    /// (PAPER-NOTES names them), printed after the table, not in `--json`.
+    pub information: Vec<Row>,
     /// The runs.
     pub runs: Vec<Run>,
 }
@@ -208,9 +241,10 @@ mod tests {
             sigma: 1.0,
             measured,
             bound: 0.1,
-            tolerance: 0.01,
+            tolerance: 0.005,
             kind: Kind::Lower,
             phases,
+            scale: 0.1,
         }
     }
 
@@ -222,5 +256,15 @@ mod tests {
         assert!(!row(f64::INFINITY, None).holds());
         assert_eq!(row(0.2, Some(3)).to_json()["phases"], 3);
         assert!(row(0.2, None).to_json().get("phases").is_none());
+    }
+
+    #[test]
+    fn a_row_whose_tolerance_is_not_under_a_tenth_of_its_scale_fails() {
+        let mut r = row(0.097, Some(3));
+        assert!(r.holds());
+        r.tolerance = 0.1 * r.scale;
+        assert!(!r.can_fail() && !r.holds() && r.compares());
+        r.tolerance = f64::NAN;
+        assert!(!r.holds());
     }
 }

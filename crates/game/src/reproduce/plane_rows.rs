@@ -1,0 +1,519 @@
+//! The rows of `reproduce` in the unobstructed game: T1, T1-slope, T2,
+//! T2-0.927, T2-slope, T1-3d, T2-3d, T3, T4 and R, each with its derived
+//! tolerance.
+
+use super::rows::{Kind, Report, ReproduceError, Row, Run, Scale};
+use super::slope_row;
+use crate::bounds;
+use crate::rules::Tolerances;
+use crate::sensor::{ReportPolicy, Sensor};
+use crate::simulation::{play, GameConfig, Outcome, RuleViolation};
+use crate::target::{Flee, Phase, RandomWalk, Tangent, Target};
+use crate::tracker::{self, Tracker};
+use crate::Vector;
+
+/// The capture radius of the T3 runs, in units of d0: a run ends when D
+/// falls to it. Below it GreedyTrack's step slack (which grows as 1/D)
+/// would swamp the comparison with 0; a captured run has lost the gain
+/// the row bounds anyway.
+pub const T3_CAPTURE_RADIUS: f64 = 0.1;
+
+/// A named target of the plane game in R^D.
+pub fn target_by_name<const D: usize>(
+    name: &str,
+    alpha: Option<f64>,
+    seed: u64,
+) -> Option<Box<dyn Target<D>>> {
+    Some(match name {
+        "tangent" => Box::new(Tangent),
+        "flee" => Box::new(Flee::new(ReportPolicy::Uniform, seed)),
+        "random-walk" => Box::new(RandomWalk::<D>::new(ReportPolicy::Uniform, seed)),
+        "phase" => Box::new(Phase::<D>::new(alpha)),
+        _ => return None,
+    })
+}
+
+/// Plays one game in R^D from P = 0, Q = (d0, 0, ..).
+///
+/// # Errors
+/// A broken rule.
+pub fn run_game<const D: usize>(
+    cfg: &GameConfig,
+    tracker: &mut dyn Tracker<D>,
+    target: &mut dyn Target<D>,
+) -> Result<Outcome<D>, RuleViolation> {
+    let p0 = Vector::<D>::zeros();
+    let mut q0 = Vector::<D>::zeros();
+    q0[0] = cfg.d0;
+    play(cfg, tracker, target, p0, q0)
+}
+
+fn record<const D: usize>(label: String, o: &Outcome<D>) -> Run {
+    Run {
+        label,
+        trajectory: crate::trajectory::Trajectory::of_plane(o),
+    }
+}
+
+/// GreedyTrack's discretization slack per unit time: a step of length
+/// `sigma dt` toward a report at angle at most arcsin(1/lambda) from the
+/// target shortens the distance by at least `sigma dt sqrt(1 - 1/lambda^2)`
+/// minus `sigma^2 dt^2 / (2 lambda^2 (D - sigma dt))`, so over time t the
+/// continuous bound is exceeded by at most `t sigma^2 dt / (2 lambda^2 (D_min - sigma dt))`.
+/// (Where the distance fell below `2 sigma dt`, `d_min - sigma dt` is
+/// replaced by `sigma dt`: a conservative, finite slack.)
+pub fn greedy_slack_rate(lambda: f64, sigma: f64, dt: f64, d_min: f64) -> f64 {
+    greedy_step_slack(lambda, sigma, dt, d_min) / dt
+}
+
+/// The slack of one GreedyTrack step taken at distance `d` (see
+/// [`greedy_slack_rate`]): `sigma^2 dt^2 / (2 lambda^2 max(d - sigma dt,
+/// sigma dt))`.
+pub fn greedy_step_slack(lambda: f64, sigma: f64, dt: f64, d: f64) -> f64 {
+    let s = sigma * dt;
+    s * s / (2.0 * lambda * lambda * (d - s).max(s))
+}
+
+/// GreedyTrack's slack summed step by step over a run recorded at every
+/// step: `S_k` = the sum of [`greedy_step_slack`] at D of steps 0..k.
+/// Returns (max over k >= 10 of `S_k / t_k`, the T1 tolerance; `S_N`, the
+/// whole run's, the T3 tolerance).
+///
+/// # Panics
+/// Never; a run not recorded at every step is a bug of the caller, caught
+/// by a debug assertion.
+pub fn greedy_run_slack<const D: usize>(
+    o: &Outcome<D>,
+    lambda: f64,
+    sigma: f64,
+    dt: f64,
+) -> (f64, f64) {
+    debug_assert_eq!(o.samples.len() as u64, o.steps_checked + 1);
+    let mut sum = 0.0;
+    let mut rate = 0.0f64;
+    for (k, pair) in o.samples.windows(2).enumerate() {
+        sum += greedy_step_slack(lambda, sigma, dt, pair[0].d);
+        if k + 1 >= 10 {
+            rate = rate.max(sum / pair[1].t);
+        }
+    }
+    (rate, sum)
+}
+
+fn tracker<const D: usize>(name: &str) -> Result<Box<dyn Tracker<D>>, ReproduceError> {
+    Ok(tracker::by_name::<D>(
+        name,
+        &crate::strategy::TrackerParams::default(),
+    )?)
+}
+
+fn named_target<const D: usize>(
+    name: &str,
+    alpha: Option<f64>,
+    seed: u64,
+) -> Result<Box<dyn Target<D>>, ReproduceError> {
+    target_by_name::<D>(name, alpha, seed).ok_or_else(|| ReproduceError::Unknown {
+        what: "target",
+        name: name.into(),
+    })
+}
+
+/// One game in R^2 or R^3 by names, recorded.
+fn named_run(
+    dim: usize,
+    cfg: &GameConfig,
+    tracker_name: &str,
+    target_name: &str,
+    seed: u64,
+    label: String,
+) -> Result<(RunStats, Run), ReproduceError> {
+    fn go<const D: usize>(
+        cfg: &GameConfig,
+        tr: &str,
+        tg: &str,
+        seed: u64,
+        label: String,
+    ) -> Result<(RunStats, Run), ReproduceError> {
+        let o = run_game::<D>(
+            cfg,
+            &mut *tracker::<D>(tr)?,
+            &mut *named_target::<D>(tg, None, seed)?,
+        )?;
+        // GreedyTrack's slack, for the relative error the rate rows play
+        // (an exact sensor deflects nothing: lambda infinite, no slack).
+        let lambda = cfg.sensor.lambda().unwrap_or(f64::INFINITY);
+        let (slack_rate, slack) = greedy_run_slack(&o, lambda, cfg.sigma, cfg.dt);
+        let stats = RunStats {
+            max_rate: o.max_rate,
+            max_gain: o.max_gain,
+            slack_rate,
+            slack,
+            captured: o.captured,
+        };
+        Ok((stats, record(label, &o)))
+    }
+    if dim == 2 {
+        go::<2>(cfg, tracker_name, target_name, seed, label)
+    } else {
+        go::<3>(cfg, tracker_name, target_name, seed, label)
+    }
+}
+
+/// What the rate rows read of a run.
+struct RunStats {
+    max_rate: f64,
+    max_gain: f64,
+    slack_rate: f64,
+    slack: f64,
+    captured: bool,
+}
+
+/// T1, T1-slope and T1-3d; random-walk as information (its rate is
+/// negative: the row could not fail).
+pub(crate) fn t1_rows(
+    scale: &Scale,
+    base: &GameConfig,
+    out: &mut Report,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    for (id, dim, lambdas) in [
+        ("T1", 2, &[1.5, 2.0, 4.0, 8.0, 16.0][..]),
+        ("T1-3d", 3, &[2.0, 4.0, 8.0][..]),
+    ] {
+        let targets: &[&str] = if dim == 2 {
+            &["tangent", "flee", "phase", "random-walk"]
+        } else {
+            &["tangent"]
+        };
+        for &target in targets {
+            for &l in lambdas {
+                let cfg = GameConfig {
+                    sensor: Sensor::Relative { lambda: l },
+                    horizon: scale.rate_horizon,
+                    ..*base
+                };
+                let label = format!("{id}-{target}-greedy-lambda{l}");
+                let (stats, run) = named_run(dim, &cfg, "greedy", target, 1, label.clone())?;
+                progress(&label);
+                out.runs.push(run);
+                let bound = bounds::greedy_rate(l);
+                let row = Row {
+                    id,
+                    setting: format!(
+                        "R^{dim}, relative error, sigma 1: max over t >= 10 dt of (D(t) - D(0))/t; \
+                         tolerance = max over t of GreedyTrack's step slack summed to t, over t{}",
+                        if dim == 3 {
+                            " (greedy in R^3 plays in the plane of P, Q and the report: \
+                             its run equals the 2D one to rounding)"
+                        } else {
+                            ""
+                        }
+                    ),
+                    tracker: "greedy".into(),
+                    target: target.into(),
+                    lambda: Some(l),
+                    sigma: 1.0,
+                    measured: stats.max_rate,
+                    bound,
+                    tolerance: stats.slack_rate,
+                    kind: Kind::Upper,
+                    phases: None,
+                    scale: bound,
+                };
+                if target == "random-walk" {
+                    out.information.push(row);
+                } else {
+                    out.rows.push(row);
+                }
+            }
+        }
+        if dim == 2 {
+            let slope = slope_row(
+                "T1-slope",
+                "slope of log(rate) on log(lambda), T1 tangent rows",
+                &out.rows,
+                |r| r.id == "T1" && r.target == "tangent",
+            );
+            out.rows.push(slope);
+        }
+    }
+    Ok(())
+}
+
+/// The exact per-phase lower bound of a phase as played: started at
+/// distance `d`, lasting `length` (the phase's sides, rounded up to whole
+/// steps), with half-base `h`, against a tracker of speed `sigma` walking
+/// `sigma length` straight toward the base midpoint (the best it can do:
+/// [`bounds::phase_growth_factor`] for `length` = 2 d, `h` = alpha d /
+/// lambda).
+pub fn played_phase_rate(d: f64, length: f64, h: f64, sigma: f64) -> f64 {
+    let (s, a) = (length / d, (h / d).powi(2));
+    let axis = (s * s - a).sqrt() + 1.0 - sigma * s;
+    ((axis * axis + a).sqrt() - 1.0) / s
+}
+
+/// T2's tolerance: how far the bound of the phases as played (rounded to
+/// whole steps, the half-base reduced by the adversary margin) falls below
+/// the ideal one, plus the rounding of each rate (every step's positions
+/// rounded: [`Tolerances::rounding`] per step). Phase ends `(t, D)`,
+/// starting from `(0, d0)`; `dt` the step. GreedyTrack walks the axis the
+/// bound assumes and meets the played bound to rounding.
+pub fn phase_rounding_tolerance(
+    ends: &[(f64, f64)],
+    d0: f64,
+    lambda: f64,
+    alpha: f64,
+    sigma: f64,
+    dt: f64,
+) -> f64 {
+    let ideal = bounds::phase_rate(lambda, alpha, sigma);
+    let mut prev = (0.0, d0);
+    let mut worst = 0.0f64;
+    for &(t, d) in ends {
+        let (t0, d_start) = prev;
+        let length = t - t0;
+        let h = alpha * d_start / lambda * (1.0 - crate::sensor::ADVERSARY_MARGIN);
+        let played = played_phase_rate(d_start, length, h, sigma);
+        let steps = (length / dt).round() + 1.0;
+        let rounding = Tolerances::default().rounding(d.max(d_start)) * steps / length;
+        worst = worst.max((ideal - played).max(0.0) + rounding);
+        prev = (t, d);
+    }
+    worst
+}
+
+/// T2, T2-0.927, T2-slope and T2-3d; alpha None is alpha_max(lambda),
+/// computed exactly.
+pub(crate) fn t2_rows(
+    scale: &Scale,
+    base: &GameConfig,
+    out: &mut Report,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    for (id, dim, lambdas, trackers, alpha) in [
+        ("T2", 2, &[2.0, 4.0, 8.0, 16.0][..], tracker::TRACKERS, None),
+        (
+            "T2-0.927",
+            2,
+            &[2.0, 4.0, 8.0][..],
+            &["greedy"][..],
+            Some(0.927),
+        ),
+        ("T2-3d", 3, &[2.0, 4.0, 8.0][..], &["greedy"][..], None),
+    ] {
+        for &tr in trackers {
+            for &l in lambdas {
+                let cfg = GameConfig {
+                    sensor: Sensor::Relative { lambda: l },
+                    horizon: scale.phase_horizon,
+                    ..*base
+                };
+                let label = format!("{id}-phase-{tr}-lambda{l}");
+                let (rates, alpha, run) = phase_run(dim, &cfg, tr, alpha, &label)?;
+                progress(&label);
+                let tolerance = phase_rounding_tolerance(
+                    &run.trajectory.phase_ends,
+                    cfg.d0,
+                    l,
+                    alpha,
+                    1.0,
+                    cfg.dt,
+                );
+                out.runs.push(run);
+                let bound = bounds::phase_rate(l, alpha, 1.0);
+                out.rows.push(Row {
+                    id,
+                    setting: format!(
+                        "R^{dim}, phase target (alpha {alpha:.6}), sigma 1: min over completed phases of \
+                         the per-phase rate; tolerance = how far the phases as played (sides rounded up to \
+                         whole steps, half-base less the adversary margin) fall below the bound, plus rounding"
+                    ),
+                    tracker: tr.into(),
+                    target: "phase".into(),
+                    lambda: Some(l),
+                    sigma: 1.0,
+                    measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
+                    bound,
+                    tolerance,
+                    kind: Kind::Lower,
+                    phases: Some(rates.len()),
+                    scale: bound,
+                });
+            }
+        }
+        if id == "T2" {
+            let slope = slope_row(
+                "T2-slope",
+                "slope of log(rate) on log(lambda), T2 greedy rows",
+                &out.rows,
+                |r| r.id == "T2" && r.tracker == "greedy",
+            );
+            out.rows.push(slope);
+        }
+    }
+    Ok(())
+}
+
+/// T3: sigma = sigma*(lambda) against every target, up to capture
+/// ([`T3_CAPTURE_RADIUS`]).
+pub(crate) fn t3_rows(
+    scale: &Scale,
+    base: &GameConfig,
+    out: &mut Report,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    for &l in &[2.0, 4.0, 8.0] {
+        let s = bounds::sigma_star(l);
+        for target in ["tangent", "flee", "phase", "random-walk"] {
+            let cfg = GameConfig {
+                sensor: Sensor::Relative { lambda: l },
+                sigma: s,
+                horizon: scale.gain_horizon,
+                capture_radius: T3_CAPTURE_RADIUS,
+                ..*base
+            };
+            let label = format!("T3-{target}-greedy-lambda{l}");
+            let (stats, run) = named_run(2, &cfg, "greedy", target, 2, label.clone())?;
+            progress(&label);
+            out.runs.push(run);
+            out.rows.push(Row {
+                id: "T3",
+                setting: format!(
+                    "plane, sigma = sigma*(lambda): max over t of D(t) - D(0), up to capture \
+                     (D <= {T3_CAPTURE_RADIUS} d0 ends the run{}); tolerance = GreedyTrack's step \
+                     slack summed over the run; scale d0",
+                    if stats.captured { ": captured" } else { "" }
+                ),
+                tracker: "greedy".into(),
+                target: target.into(),
+                lambda: Some(l),
+                sigma: s,
+                measured: stats.max_gain,
+                bound: 0.0,
+                tolerance: stats.slack,
+                kind: Kind::Upper,
+                phases: None,
+                scale: cfg.d0,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// T4: sigma = sigma_low(lambda), alpha 0.68, every tracker. The scale is
+/// the sigma = 1 per-phase rate at the same alpha.
+pub(crate) fn t4_rows(
+    scale: &Scale,
+    base: &GameConfig,
+    out: &mut Report,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    let alpha = 0.68;
+    for &l in &[2.0, 4.0, 8.0] {
+        let s = bounds::sigma_low(l, alpha);
+        for &tr in tracker::TRACKERS {
+            let cfg = GameConfig {
+                sensor: Sensor::Relative { lambda: l },
+                sigma: s,
+                horizon: scale.phase_horizon,
+                ..*base
+            };
+            let label = format!("T4-phase-{tr}-lambda{l}");
+            let (rates, _, run) = phase_run(2, &cfg, tr, Some(alpha), &label)?;
+            progress(&label);
+            let shortest = super::phase_durations(&run.trajectory.phase_ends)
+                .into_iter()
+                .fold(f64::INFINITY, f64::min);
+            out.runs.push(run);
+            out.rows.push(Row {
+                id: "T4",
+                setting: format!(
+                    "plane, phase target alpha {alpha}, sigma = sigma_low(lambda): min over completed \
+                     phases of the per-phase rate; tolerance 1e-9 d0 per phase; scale: the sigma = 1 \
+                     per-phase rate at alpha {alpha}"
+                ),
+                tracker: tr.into(),
+                target: "phase".into(),
+                lambda: Some(l),
+                sigma: s,
+                measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
+                bound: 0.0,
+                tolerance: 1e-9 * base.d0 / shortest,
+                kind: Kind::Lower,
+                phases: Some(rates.len()),
+                scale: bounds::phase_rate(l, alpha, 1.0),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// R: Rote's absolute error, phase target against greedy.
+pub(crate) fn rote_row(
+    scale: &Scale,
+    base: &GameConfig,
+    out: &mut Report,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    let cfg = GameConfig {
+        sensor: Sensor::Absolute { eps: 1.0 },
+        horizon: scale.rote_horizon,
+        record_every: 100,
+        ..*base
+    };
+    let label = "R-phase-greedy-eps1".to_string();
+    let o = run_game::<2>(&cfg, &mut tracker::Greedy, &mut Phase::<2>::new(None))?;
+    progress(&label);
+    let (ts, ds): (Vec<f64>, Vec<f64>) = o
+        .phase_ends
+        .iter()
+        .filter(|(t, _)| *t >= scale.rote_horizon / 100.0)
+        .copied()
+        .unzip();
+    out.runs.push(record(label, &o));
+    out.rows.push(Row {
+        id: "R",
+        setting: format!(
+            "plane, absolute error eps = d0 = 1, T = {}: slope of log D on log t over phase ends \
+             with t >= T/100",
+            scale.rote_horizon
+        ),
+        tracker: "greedy".into(),
+        target: "phase".into(),
+        lambda: None,
+        sigma: 1.0,
+        measured: bounds::log_log_slope(&ts, &ds),
+        bound: 1.0 / 3.0,
+        tolerance: 0.03,
+        kind: Kind::Approx,
+        phases: None,
+        scale: 1.0 / 3.0,
+    });
+    Ok(())
+}
+
+pub(crate) fn phase_run(
+    dim: usize,
+    cfg: &GameConfig,
+    tr: &str,
+    alpha: Option<f64>,
+    label: &str,
+) -> Result<(Vec<f64>, f64, Run), ReproduceError> {
+    if dim == 2 {
+        let mut target = Phase::<2>::new(alpha);
+        let o = run_game::<2>(cfg, &mut *tracker::<2>(tr)?, &mut target)?;
+        Ok((
+            o.phase_rates(cfg.d0),
+            Target::<2>::alpha(&target).unwrap_or(0.0),
+            record(label.into(), &o),
+        ))
+    } else {
+        let mut target = Phase::<3>::new(alpha);
+        let o = run_game::<3>(cfg, &mut *tracker::<3>(tr)?, &mut target)?;
+        Ok((
+            o.phase_rates(cfg.d0),
+            Target::<3>::alpha(&target).unwrap_or(0.0),
+            record(label.into(), &o),
+        ))
+    }
+}
