@@ -119,6 +119,54 @@ impl BranchTree {
         }
         steps.iter().sum::<f64>() * dt
     }
+
+    /// The points near ribbon `branch`'s junction at which a tracker may
+    /// end its phase, as P3 samples them: 49 points along each measured
+    /// path up to arc length `reach`, 9 along each rung within `2 reach`
+    /// of the junction, the domain's vertices within `reach`, and the
+    /// centroid and edge midpoints of every free triangle with a corner
+    /// within `reach`; only points in free space, in that order (the
+    /// certificate and the best-response tracker read the same set).
+    ///
+    /// # Panics
+    /// If `branch` is not an index of [`BranchTree::branches`].
+    pub fn near_root_samples(&self, branch: usize, reach: f64) -> Vec<Point> {
+        use trackability_geometry::FaceClass;
+        let b = &self.branches[branch];
+        let mut near: Vec<Point> = Vec::new();
+        for path in &b.paths {
+            for j in 0..=48 {
+                near.push(path.point_at(reach * j as f64 / 48.0));
+            }
+        }
+        for (c_end, side_end) in b.shape.rung_segments(&b.frame) {
+            if (c_end - b.root).norm() > 2.0 * reach {
+                continue;
+            }
+            for j in 0..=8 {
+                let t = j as f64 / 8.0;
+                near.push(c_end + (side_end - c_end) * t);
+            }
+        }
+        near.extend(
+            self.domain
+                .polygons()
+                .iter()
+                .flat_map(|p| p.outer.iter().chain(p.holes.iter().flatten()).copied())
+                .filter(|v| (*v - b.root).norm() <= reach),
+        );
+        for (t, class) in self.domain.triangulation().triangles() {
+            if class != FaceClass::Free || t.iter().all(|v| (*v - b.root).norm() > reach) {
+                continue;
+            }
+            near.push(Point::from((t[0].coords + t[1].coords + t[2].coords) / 3.0));
+            for k in 0..3 {
+                near.push(Point::from((t[k].coords + t[(k + 1) % 3].coords) / 2.0));
+            }
+        }
+        near.retain(|p| self.domain.contains(*p));
+        near
+    }
 }
 
 /// What the tree builder needs to know of each ribbon.

@@ -27,7 +27,6 @@
 use crate::branching::{build_tree, BranchTree, End, TreePlan, LENGTH_TOLERANCE};
 use crate::ribbon::{RibbonShape, Rungs};
 use crate::{GadgetError, Property};
-use trackability_geometry::FaceClass;
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
 /// What the builder measured on one phase gadget.
@@ -359,15 +358,9 @@ fn certify(
             .map(|d| d.ok_or_else(|| GadgetError::unreachable("a sample of a gadget")))
             .collect()
     };
-    let vertices: Vec<Point> = tree
-        .domain
-        .polygons()
-        .iter()
-        .flat_map(|p| p.outer.iter().chain(p.holes.iter().flatten()).copied())
-        .collect();
     let d_start_root0 = tree.d0;
     let mut out = Vec::new();
-    for b in &tree.branches {
+    for (index, b) in tree.branches.iter().enumerate() {
         let (d, length) = (b.d, b.length);
         let reach = d / lambda;
         let mut lengths_visibility = [0.0; 3];
@@ -425,39 +418,7 @@ fn certify(
         }
         let report_ratio = worst / reach;
         // P3: wherever the tracker can be at the phase's end.
-        let mut near: Vec<Point> = Vec::new();
-        for path in &b.paths {
-            for j in 0..=48 {
-                near.push(path.point_at(reach * j as f64 / 48.0));
-            }
-        }
-        for (c_end, side_end) in b.shape.rung_segments(&b.frame) {
-            if (c_end - b.root).norm() > 2.0 * reach {
-                continue;
-            }
-            for j in 0..=8 {
-                let t = j as f64 / 8.0;
-                near.push(c_end + (side_end - c_end) * t);
-            }
-        }
-        near.extend(
-            vertices
-                .iter()
-                .filter(|v| (*v - b.root).norm() <= reach)
-                .copied(),
-        );
-        // And the interior: the centroid and edge midpoints of every free
-        // triangle near Q(t_i).
-        for (t, class) in tree.domain.triangulation().triangles() {
-            if class != FaceClass::Free || t.iter().all(|v| (*v - b.root).norm() > reach) {
-                continue;
-            }
-            near.push(Point::from((t[0].coords + t[1].coords + t[2].coords) / 3.0));
-            for k in 0..3 {
-                near.push(Point::from((t[k].coords + t[(k + 1) % 3].coords) / 2.0));
-            }
-        }
-        near.retain(|p| tree.domain.contains(*p));
+        let near = tree.near_root_samples(index, reach);
         let dr = many(b.root, &near)?;
         let da = many(b.ends[0], &near)?;
         let db = many(b.ends[1], &near)?;

@@ -75,8 +75,9 @@ pub struct UTrapCertificate {
     /// The largest |d(junction, x(s)) - s| over sampled prefixes.
     pub prefix_error: f64,
     /// The smallest max(d(p, q_a), d(p, q_b)) - l_i over sampled points p
-    /// of trap i (0 for ideal corridors; the corridors' width lets the
-    /// tracker cut corners).
+    /// of trap i: along its paths and around its junction
+    /// ([`BranchTree::near_root_samples`] within l_i - d_i). 0 for ideal
+    /// corridors; the corridors' width lets the tracker cut corners.
     pub trap_margin: f64,
     /// The guaranteed rate for the measured lengths and margin.
     pub guaranteed_rate: f64,
@@ -205,7 +206,7 @@ fn certify(
             .collect()
     };
     let (mut report_offset, mut prefix_error, mut trap_margin) = (0.0f64, 0.0f64, f64::INFINITY);
-    for b in &tree.branches {
+    for (index, b) in tree.branches.iter().enumerate() {
         let n = 256;
         let mut pts = Vec::new();
         let mut arcs = Vec::new();
@@ -223,6 +224,11 @@ fn certify(
         for (d, s) in dr.iter().zip(&arcs) {
             prefix_error = prefix_error.max((d - s).abs());
         }
+        // The margin also over the junction's surroundings, where a
+        // tracker may stand at the trap's end closer to both ends than
+        // along either path (the points the best-response tracker picks
+        // from: within l_i - d_i of the junction).
+        pts.extend(tree.near_root_samples(index, b.length - b.d));
         let da = many(b.ends[0], &pts)?;
         let db = many(b.ends[1], &pts)?;
         for k in 0..pts.len() {

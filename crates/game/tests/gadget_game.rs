@@ -136,3 +136,77 @@ fn a_per_phase_rate_fails_against_delayed_greedy_where_the_cumulative_holds() {
     assert!(worst_phase < 0.5 * bound, "per-phase {worst_phase}");
     assert!(cumulative >= 0.95 * bound, "cumulative {cumulative}");
 }
+
+/// Junction-wait is the U-trap's best response: it stands at each
+/// junction through the trap, ends every trap exactly the branch's length
+/// from the target, and makes the rate the trap's c = 1/2 (T5-tight).
+#[test]
+fn junction_wait_ends_each_trap_a_branch_length_away() {
+    let chain = UTrap::new(1.0, 8.0).build().unwrap();
+    let tree = Arc::new(chain.tree.clone());
+    let (o, _) = play_branch(
+        &tree,
+        ObstacleSensor::Euclidean { lambda: 8.0 },
+        "junction-wait",
+        true,
+        4e-3,
+    )
+    .unwrap();
+    for (k, &(t, d)) in o.target_phase_ends.iter().enumerate() {
+        let length = tree.branches.iter().find(|b| b.depth == k).unwrap().length;
+        assert!(
+            (d - length).abs() <= 1e-8 * length,
+            "trap {k}: D = {d}, l = {length}"
+        );
+        let rate = (d - 1.0) / t;
+        assert!((rate - 0.5).abs() < 1e-6, "trap {k}: rate {rate}");
+    }
+}
+
+/// Best-response ends the first phase at the certificate's P3 minimum: no
+/// sampled point within reach is closer to both ends, so D(t_1) is the
+/// design distance plus P3's sampled margin, less what the tracker gains
+/// while the target rests at the phase's end (the phase rounded up to
+/// whole steps: it walks that much beyond P3's reach).
+#[test]
+fn best_response_ends_the_first_phase_at_the_certified_minimum() {
+    let lambda = 4.0;
+    let net = GadgetTree::new(lambda, 1.0, 2).build().unwrap();
+    let tree = Arc::new(net.tree.clone());
+    let (o, _) = play_branch(
+        &tree,
+        ObstacleSensor::PathProportional { lambda },
+        "best-response",
+        false,
+        4e-3,
+    )
+    .unwrap();
+    let (_, d1) = o.target_phase_ends[0];
+    let b = &tree.branches[0];
+    let dt = 4e-3;
+    let rest = (b.phase_length() / dt).ceil() * dt - b.paths[0].length.min(b.paths[1].length);
+    let certified = 1.0 + 1.0 / (2.0 * lambda) + net.certificates[0].growth_margin - rest;
+    assert!(d1 >= certified - 1e-9, "{d1} < {certified}");
+    assert!(
+        d1 - certified < 1e-3,
+        "best-response ended far from the minimax point: {d1} vs {certified}"
+    );
+}
+
+/// The trackers that read a tree's junctions refuse, with a typed error, a
+/// world that does not tell them.
+#[test]
+fn informed_trackers_refuse_a_domain_without_a_tree() {
+    use trackability_game::obstacle::{tracker_by_name, TrackerEnv};
+    use trackability_game::strategy::{TrackerError, TrackerParams};
+    let env = TrackerEnv {
+        lambda: 2.0,
+        knowledge: None,
+    };
+    for name in ["junction-wait", "best-response"] {
+        assert!(matches!(
+            tracker_by_name(name, &TrackerParams::default(), &env),
+            Err(TrackerError::NeedsKnowledge { tracker, .. }) if tracker == name
+        ));
+    }
+}

@@ -34,7 +34,11 @@ pub(crate) struct PlayArgs {
     /// The tracker's start `X,Y` in an obstacle game (--domain).
     #[arg(long, allow_hyphen_values = true)]
     tracker_start: Option<String>,
-    /// Tracker: greedy, modified-greedy, predictive, averaging.
+    /// Tracker: greedy, modified-greedy, predictive, averaging; among
+    /// obstacles also delayed-greedy (--wait W; on tree and trap fixtures
+    /// the first phase's duration by default), junction-wait and
+    /// best-response (tree and trap fixtures only: they read the junctions
+    /// and branches).
     #[arg(long)]
     tracker: String,
     /// Target: phase, tangent, flee, random-walk, scripted (with --script);

@@ -11,6 +11,7 @@
 //! most `dt` from `Q_k` along a shortest path, so that it may round a
 //! corner within a step). Every rule is checked every step.
 
+mod informed;
 mod play;
 mod sensor;
 mod targets;
@@ -18,6 +19,7 @@ mod trackers;
 mod world;
 
 pub use crate::rules::phase_rates;
+pub use informed::{BestResponse, JunctionWait};
 pub use play::{
     play_obstacles, play_obstacles_observed, ObstacleConfig, ObstacleOutcome, ObstacleSample,
     ObstacleViolation,
@@ -31,7 +33,7 @@ pub use trackers::{
     GeodesicModifiedGreedy, GeodesicPredictive, ObstacleTracker, ObstacleView, TrackerEnv,
     OBSTACLE_TRACKERS, OBSTACLE_TRACKER_NAMES,
 };
-pub use world::{Knowledge, MoveError, World};
+pub use world::{Knowledge, KnownBranch, MoveError, World, MAX_BRANCH_SAMPLES};
 
 #[cfg(test)]
 mod tests {

@@ -91,17 +91,22 @@ impl ObstacleTracker for GeodesicModifiedGreedy {
     }
 }
 
-/// The trackers among obstacles that reproduce plays.
+/// The trackers among obstacles that need nothing but their observations
+/// (they play on any domain).
 pub const OBSTACLE_TRACKERS: &[&str] = &["greedy", "modified-greedy", "predictive", "averaging"];
 
-/// Every tracker name among obstacles (`OBSTACLE_TRACKERS`, which
-/// reproduce plays, and the ones that try something different).
+/// Every tracker name among obstacles: [`OBSTACLE_TRACKERS`] and the ones
+/// that try something different, which need a tree or trap fixture's
+/// [`super::Knowledge`] (delayed-greedy only for its default wait).
+/// Reproduce plays them all on the trees.
 pub const OBSTACLE_TRACKER_NAMES: &[&str] = &[
     "greedy",
     "modified-greedy",
     "predictive",
     "averaging",
     "delayed-greedy",
+    "junction-wait",
+    "best-response",
 ];
 
 /// What a tracker may be built from besides its parameters.
@@ -138,6 +143,26 @@ pub fn tracker_by_name(
                 }
             };
             Box::new(GeodesicDelayedGreedy { wait })
+        }
+        "junction-wait" | "best-response" => {
+            let name = if name == "junction-wait" {
+                "junction-wait"
+            } else {
+                "best-response"
+            };
+            params.check(name, &[])?;
+            let Some(k) = env.knowledge else {
+                return Err(TrackerError::NeedsKnowledge {
+                    tracker: name,
+                    what: "needs the junctions and branches that only a tree or trap fixture provides (--fixture with a gadget-tree or u-trap name)",
+                });
+            };
+            let k = std::sync::Arc::new(k.clone());
+            if name == "junction-wait" {
+                Box::new(super::informed::JunctionWait::new(k))
+            } else {
+                Box::new(super::informed::BestResponse::new(k))
+            }
         }
         "greedy" => {
             params.check("greedy", &[])?;

@@ -20,22 +20,112 @@ pub struct World {
 /// that know more than the paper's make the lower-bound rows stronger.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Knowledge {
-    /// The junctions of a gadget tree (each branch's root).
-    pub junctions: Vec<Point>,
-    /// Each branch's ends q_a, q_b, q_c.
-    pub ends: Vec<[Point; 3]>,
     /// The tree's initial distance d0.
     pub d0: f64,
+    /// The tree's ribbons, parents before children (index 0 is the first
+    /// phase's).
+    pub branches: Vec<KnownBranch>,
 }
 
+/// What a tracker is told of one ribbon of a tree or trap chain.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct KnownBranch {
+    /// Its depth: the phase played in it.
+    pub depth: usize,
+    /// The junction where its phase starts.
+    pub root: Point,
+    /// Its ends q_a, q_b, q_c.
+    pub ends: [Point; 3],
+    /// The shortest paths from the junction to q_a and to q_b, as
+    /// polylines.
+    pub paths: [Vec<Point>; 2],
+    /// The ribbons that start at q_a and at q_b.
+    pub children: [Option<usize>; 2],
+    /// The longer of the paths to q_a and q_b: the time a target needs for
+    /// the phase.
+    pub phase_length: f64,
+    /// Points near the junction at which a tracker may end the phase
+    /// (the gadget certificate's P3 sample set within `length - d` of the
+    /// junction, which is d/lambda on a gadget tree), at most
+    /// [`MAX_BRANCH_SAMPLES`], thinned evenly.
+    pub samples: Vec<Point>,
+}
+
+/// The most sample points a [`KnownBranch`] keeps (so that a tracker
+/// reading them costs a bounded number of queries per phase).
+pub const MAX_BRANCH_SAMPLES: usize = 96;
+
 impl Knowledge {
-    /// What a gadget tree tells: its junctions and branch ends.
+    /// What a gadget tree or U-trap chain tells: its ribbons (junctions,
+    /// ends, paths, children, phase lengths and P3's sample points).
     pub fn of_tree(tree: &trackability_gadgets::BranchTree) -> Self {
+        let branches = tree
+            .branches
+            .iter()
+            .enumerate()
+            .map(|(i, b)| {
+                let samples = tree.near_root_samples(i, b.length - b.d);
+                let stride = samples.len().div_ceil(MAX_BRANCH_SAMPLES).max(1);
+                KnownBranch {
+                    depth: b.depth,
+                    root: b.root,
+                    ends: b.ends,
+                    paths: [b.paths[0].points.clone(), b.paths[1].points.clone()],
+                    children: b.children,
+                    phase_length: b.phase_length(),
+                    samples: samples.into_iter().step_by(stride).collect(),
+                }
+            })
+            .collect();
         Self {
-            junctions: tree.branches.iter().map(|b| b.root).collect(),
-            ends: tree.branches.iter().map(|b| b.ends).collect(),
             d0: tree.d0,
+            branches,
         }
+    }
+
+    /// The steps after which each phase ends, for steps of `dt`: phase k
+    /// lasts the longest phase length at depth k, rounded up to whole steps
+    /// (as the branch targets walk it and `BranchTree::horizon` counts it).
+    pub fn phase_end_steps(&self, dt: f64) -> Vec<u64> {
+        let depth = self.branches.iter().map(|b| b.depth + 1).max().unwrap_or(0);
+        let mut steps = vec![0u64; depth];
+        for b in &self.branches {
+            steps[b.depth] = steps[b.depth].max((b.phase_length / dt).ceil() as u64);
+        }
+        let mut total = 0;
+        steps
+            .into_iter()
+            .map(|s| {
+                total += s;
+                total
+            })
+            .collect()
+    }
+
+    /// The ribbon of depth `depth` whose junction is nearest to `point`
+    /// along shortest paths (the first of equals); `None` if there is none
+    /// or none can be reached.
+    ///
+    /// # Errors
+    /// `point` not in free space.
+    pub fn nearest_branch(
+        &self,
+        world: &World,
+        depth: usize,
+        point: Point,
+    ) -> Result<Option<usize>, QueryError> {
+        let mut best: Option<(usize, f64)> = None;
+        for (i, b) in self.branches.iter().enumerate() {
+            if b.depth != depth {
+                continue;
+            }
+            if let Some(d) = world.distance(point, b.root)? {
+                if best.is_none_or(|(_, bd)| d < bd) {
+                    best = Some((i, d));
+                }
+            }
+        }
+        Ok(best.map(|(i, _)| i))
     }
 }
 

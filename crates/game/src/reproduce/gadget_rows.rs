@@ -9,7 +9,7 @@ use crate::decoy_target::DecoyTarget;
 use crate::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
 use std::sync::Arc;
 use trackability_gadgets::DecoyComb;
-use trackability_gadgets::{BranchTree, GadgetTree, UTrap, JUNCTION_SLACK};
+use trackability_gadgets::{BranchTree, GadgetTree, UTrap};
 
 /// The precisions of the T5 rows.
 pub const T5_LAMBDAS: [f64; 3] = [2.0, 8.0, 32.0];
@@ -76,7 +76,7 @@ pub(crate) fn t5_rows(
     progress: &mut impl FnMut(&str),
 ) -> Result<(), ReproduceError> {
     let dt = scale.gadget_dt;
-    for tracker in obstacle::OBSTACLE_TRACKERS {
+    for tracker in obstacle::OBSTACLE_TRACKER_NAMES {
         let mut measured = Vec::new();
         for &l in &T5_LAMBDAS {
             let chain = UTrap::new(1.0, l).with_traps(PHASES).build()?;
@@ -118,6 +118,9 @@ pub(crate) fn t5_rows(
             out.runs
                 .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
             measured.push(rate);
+            if *tracker == "junction-wait" {
+                out.rows.push(t5_tight_row(&tree, ends, rate, l));
+            }
             out.rows.push(Row {
                 id: "T5",
                 setting: format!(
@@ -160,6 +163,56 @@ pub(crate) fn t5_rows(
         });
     }
     Ok(())
+}
+
+/// T5-tight: junction-wait waits at each junction, so at trap k's end it
+/// is exactly the branch's length l_k from the target, and its rate is
+/// c up to the phases' rounding to whole steps and the length tuning:
+/// (l_k - d0)/t_k with t_k at most k steps longer than l_0 + ... + l_k and
+/// l_k tuned to [`trackability_gadgets::LENGTH_TOLERANCE`].
+fn t5_tight_row(
+    tree: &trackability_gadgets::BranchTree,
+    ends: &[(f64, f64)],
+    rate: f64,
+    l: f64,
+) -> Row {
+    let c = trackability_gadgets::GUARANTEED_RATE;
+    let length = |k: usize| {
+        tree.branches
+            .iter()
+            .find(|b| b.depth == k)
+            .map_or(f64::NAN, |b| b.length)
+    };
+    let mut prescribed = 0.0;
+    let tolerance = ends
+        .iter()
+        .enumerate()
+        .map(|(k, &(t, _))| {
+            prescribed += length(k);
+            let rounding = c * (t - prescribed).abs();
+            let tuning = trackability_gadgets::LENGTH_TOLERANCE * (length(k) + tree.d0);
+            (rounding + tuning) / t
+        })
+        .fold(0.0, f64::max);
+    Row {
+        id: "T5-tight",
+        setting: format!(
+            "junction-wait's T5 run: min over trap ends t_k of (D(t_k) - D(0))/t_k against c = 1/2 \
+             (the trap's best response attains it); tolerance = max over k of (c (t_k - l_0 - ... - l_k) \
+             + {:e} (l_k + d0))/t_k: phases rounded up to whole steps, lengths tuned",
+            trackability_gadgets::LENGTH_TOLERANCE
+        ),
+        tracker: "junction-wait".into(),
+        target: "u-trap".into(),
+        lambda: Some(l),
+        sigma: 1.0,
+        measured: rate,
+        bound: c,
+        tolerance,
+        kind: Kind::Approx,
+        phases: Some(ends.len()),
+        scale: c,
+    }
 }
 
 /// T6 against the decoy target on the comb: the case in which
@@ -221,17 +274,44 @@ pub(crate) fn t6_decoy_rows(
     Ok(())
 }
 
-/// The cumulative rates (D(t_k) - D(0))/t_k at the phase ends (t_k, D(t_k))
-/// and the tolerance max over k of k `per_phase` / t_k (each phase may lose
-/// `per_phase` of distance).
-fn cumulative_rate(d0: f64, ends: &[(f64, f64)], per_phase: f64) -> (Vec<f64>, f64) {
-    let rates = ends.iter().map(|&(t, d)| (d - d0) / t).collect();
-    let tolerance = ends
-        .iter()
-        .enumerate()
-        .map(|(k, &(t, _))| (k + 1) as f64 * per_phase / t)
-        .fold(0.0, f64::max);
-    (rates, tolerance)
+/// What the gadget tree's certificate guarantees at each phase end: the
+/// design distance d_(k+1) = d0 (1 + 1/(2 lambda))^(k+1) less a deficit
+/// carried from phase to phase. A phase loses at most its measured entry
+/// slack (P4: a path may enter a gadget shorter than through Q(t_i)) and
+/// the target's rest at its end (it walks its path, then stands until the
+/// step is over while the tracker walks `sigma rest`); a tracker that starts
+/// a phase that much nearer reaches that much beyond P3's region, and
+/// max(d_a, d_b) is 1-Lipschitz, so the phase ends at least at d_(k+1) +
+/// P3 margin - deficit - loss. Returns (d_(k+1), deficit_(k+1)) per phase.
+fn t7_guarantee(net: &trackability_gadgets::GadgetNetwork, dt: f64) -> Vec<(f64, f64)> {
+    let tree = &net.tree;
+    let growth = 1.0 + 0.5 / net.lambda;
+    let mut out = Vec::new();
+    let (mut design, mut deficit) = (tree.d0, 0.0f64);
+    for depth in 0..tree.phases() {
+        let at = || {
+            tree.branches
+                .iter()
+                .zip(&net.certificates)
+                .filter(move |(b, _)| b.depth == depth)
+        };
+        let steps = at()
+            .map(|(b, _)| (b.phase_length() / dt).ceil())
+            .fold(0.0, f64::max);
+        let rest = at()
+            .map(|(b, _)| steps * dt - b.paths[0].length.min(b.paths[1].length))
+            .fold(0.0, f64::max);
+        let entry = at()
+            .map(|(_, c)| (-c.entry_error).max(0.0))
+            .fold(0.0, f64::max);
+        let margin = at()
+            .map(|(_, c)| c.growth_margin)
+            .fold(f64::INFINITY, f64::min);
+        deficit = (deficit + entry + rest - margin).max(0.0);
+        design *= growth;
+        out.push((design, deficit));
+    }
+    out
 }
 
 /// T6 against the gadget target, T7, and both slopes.
@@ -244,7 +324,7 @@ pub(crate) fn t7_rows(
     for &l in &T7_LAMBDAS {
         let net = GadgetTree::new(l, 1.0, PHASES).build()?;
         let tree = Arc::new(net.tree.clone());
-        for tracker in obstacle::OBSTACLE_TRACKERS {
+        for tracker in obstacle::OBSTACLE_TRACKER_NAMES {
             let (o, _) = play_branch(
                 &tree,
                 ObstacleSensor::PathProportional { lambda: l },
@@ -255,14 +335,26 @@ pub(crate) fn t7_rows(
             let label = format!("T7-gadget-{tracker}-lambda{l}");
             progress(&label);
             let bound = bounds::gadget_rate(l);
-            // Finite corridors: a path may enter a gadget JUNCTION_SLACK
-            // delta shorter than through Q(t_i) (P4) and the growth margin
-            // (P3) may fall short; a phase rests up to dt at its end. After
-            // k phases D may fall short of the theorem's D(0) + t_k bound
-            // by k such slacks.
-            let slack = JUNCTION_SLACK * net.delta + (-net.growth_margin()).max(0.0);
-            let (cumulative, tolerance) =
-                cumulative_rate(tree.d0, &o.target_phase_ends, slack + bound * dt);
+            let ends = &o.target_phase_ends;
+            let guarantee = t7_guarantee(&net, dt);
+            // Cumulative: (D(t_k) - D(0))/t_k against 1/(2 + 2 lambda); the
+            // certificate guarantees (d_(k+1) - deficit - d0)/t_k with t_k
+            // as played (rounded up to whole steps: below the bound by
+            // the tolerance).
+            let cumulative: Vec<f64> = ends.iter().map(|&(t, d)| (d - tree.d0) / t).collect();
+            let tolerance = ends
+                .iter()
+                .zip(&guarantee)
+                .map(|(&(t, _), &(design, deficit))| {
+                    (bound - (design - deficit - tree.d0) / t).max(0.0)
+                })
+                .fold(0.0, f64::max);
+            let invariant = ends
+                .iter()
+                .zip(&guarantee)
+                .map(|(&(_, d), &(design, _))| d - design)
+                .fold(f64::INFINITY, f64::min);
+            let invariant_tolerance = guarantee.iter().map(|g| g.1).fold(0.0, f64::max);
             if *tracker == "modified-greedy" {
                 let (mg_rates, mg_shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
                 out.rows.push(Row {
@@ -282,14 +374,34 @@ pub(crate) fn t7_rows(
                     scale: bounds::modified_greedy_rate(l),
                 });
             }
+            let phases = ends.len();
             out.runs
                 .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
+            out.rows.push(Row {
+                id: "T7-invariant",
+                setting: "the T7 run: min over phase ends k of D(t_k) - d_k, d_k = d0 (1 + 1/(2 lambda))^k the \
+                     design distances (the proof's induction); tolerance = the largest deficit the \
+                     certificate allows (measured P4 entry slack and the target's rest at each phase \
+                     end, less the P3 margin, carried over); scale d0/(2 lambda), the first phase's \
+                     design growth".into(),
+                tracker: (*tracker).into(),
+                target: "gadget".into(),
+                lambda: Some(l),
+                sigma: 1.0,
+                measured: invariant,
+                bound: 0.0,
+                tolerance: invariant_tolerance,
+                kind: Kind::Lower,
+                phases: Some(phases),
+                scale: tree.d0 / (2.0 * l),
+            });
             out.rows.push(Row {
                 id: "T7",
                 setting: format!(
                     "gadget tree ({PHASES} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e}), \
                      geodesic error: min over phase ends t_k of (D(t_k) - D(0))/t_k (the theorem is \
-                     cumulative); tolerance = max over k of k ({JUNCTION_SLACK} delta + P3 shortfall + bound dt) / t_k",
+                     cumulative); tolerance = max over k of the bound less the certificate's guarantee \
+                     (d_k - deficit_k - d0)/t_k at the phase ends as played",
                     2.0 * net.delta,
                     net.report_ratio(),
                     net.growth_margin()

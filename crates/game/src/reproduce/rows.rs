@@ -17,9 +17,11 @@ pub const ROW_IDS: &[&str] = &[
     "T4",
     "R",
     "T5",
+    "T5-tight",
     "T5-spread",
     "T6",
     "T7",
+    "T7-invariant",
     "T6-slope",
     "T7-slope",
 ];
