@@ -92,6 +92,50 @@ pub fn sigma_low(lambda: f64, alpha: f64) -> f64 {
     2.0 * qc / (-qb + disc.sqrt())
 }
 
+/// The largest tracker speed in `[1, sigma*(lambda)]` against which the
+/// phase target, with alpha = [`alpha_max`]`(lambda, sigma)` chosen per
+/// speed from the exact condition, still forces growth: the root of
+/// `phase_growth_factor(lambda, alpha_max(lambda, s), s) = 1` (bisection to
+/// rounding). `growth(s)` generalises the factor (T8 passes the phases as
+/// played); `None` uses [`phase_growth_factor`].
+pub fn speed_threshold(lambda: f64, growth: Option<&dyn Fn(f64, f64) -> f64>) -> f64 {
+    let g = |s: f64| {
+        let a = alpha_max(lambda, s);
+        match growth {
+            Some(f) => f(a, s),
+            None => phase_growth_factor(lambda, a, s),
+        }
+    };
+    let (mut lo, mut hi) = (1.0, sigma_star(lambda));
+    if g(lo) <= 1.0 {
+        return lo;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > 1.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
+/// The speed bound's improvement factor: how much of sigma*'s margin over
+/// 1 the phase target still defeats, `(sigma* - 1)/(sigma_m - 1)` with
+/// `sigma_m` = [`speed_threshold`] (the paper's omitted remark says 5.32
+/// for lambda >= 2; computed exactly it is 5.2535 at lambda 2).
+///
+/// ```
+/// let f = trackability_game::bounds::speed_factor(2.0);
+/// assert!((f - 5.2535).abs() < 1e-4);
+/// let s = trackability_game::bounds::speed_threshold(2.0, None);
+/// assert!((s - 1.029447).abs() < 1e-6);
+/// ```
+pub fn speed_factor(lambda: f64) -> f64 {
+    (sigma_star(lambda) - 1.0) / (speed_threshold(lambda, None) - 1.0)
+}
+
 /// ModifiedGreedy's per-phase rate bound among obstacles with geodesic
 /// error: `2 / (lambda + 1)` (erratum 3 concerns only its proof).
 pub fn modified_greedy_rate(lambda: f64) -> f64 {

@@ -1,6 +1,7 @@
 //! The paper's results, measured: the rows of `trackability reproduce`
 //! (PAPER-NOTES.md, "Rows of reproduce"): the plane game ([`plane_rows`]:
-//! T1, T1-slope, T2, T2-0.927, T2-slope, T1-3d, T2-3d, T3, T4, R) and,
+//! T1, T1-slope, T2, T2-0.927, T2-slope, T1-3d, T2-3d, T3, T4, R;
+//! [`speed_rows`]: T8, T8-paper) and,
 //! among obstacles, T6 in a pillar room, and T5, T5-spread, T6 (decoy
 //! comb, gadget tree), T7 on the gadgets ([`gadget_rows`]) with the T6 and
 //! T7 slopes. Each row is measured from the trajectory of its run, which
@@ -10,6 +11,7 @@
 pub mod gadget_rows;
 pub mod plane_rows;
 mod rows;
+pub mod speed_rows;
 
 pub use plane_rows::{
     greedy_run_slack, greedy_slack_rate, greedy_step_slack, run_game, target_by_name,
@@ -151,6 +153,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
     plane_rows::t2_rows(&scale, &base, &mut out, &mut progress)?;
     plane_rows::t3_rows(&scale, &base, &mut out, &mut progress)?;
     plane_rows::t4_rows(&scale, &base, &mut out, &mut progress)?;
+    speed_rows::t8_rows(&mut out, &mut progress)?;
     plane_rows::rote_row(&scale, &base, &mut out, &mut progress)?;
     gadget_rows::t5_rows(&scale, &mut out, &mut progress)?;
     t6_rows(&scale, &mut out, &mut progress)?;

@@ -15,6 +15,8 @@ pub const ROW_IDS: &[&str] = &[
     "T2-3d",
     "T3",
     "T4",
+    "T8",
+    "T8-paper",
     "R",
     "T5",
     "T5-tight",
