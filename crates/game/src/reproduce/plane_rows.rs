@@ -274,8 +274,11 @@ pub fn phase_rounding_tolerance(
         let length = t - t0;
         let h = alpha * d_start / lambda * (1.0 - crate::sensor::ADVERSARY_MARGIN);
         let played = played_phase_rate(d_start, length, h, sigma);
+        // Coordinates, not distances, are rounded: the target walks at
+        // speed 1 from distance d0, so |Q(t)| <= d0 + t and |P| <= |Q| + D.
         let steps = (length / dt).round() + 1.0;
-        let rounding = Tolerances::default().rounding(d.max(d_start)) * steps / length;
+        let magnitude = d0 + t + d.max(d_start);
+        let rounding = Tolerances::default().rounding(magnitude) * steps / length;
         worst = worst.max((ideal - played).max(0.0) + rounding);
         prev = (t, d);
     }
