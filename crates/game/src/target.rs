@@ -115,15 +115,59 @@ impl<const D: usize> Target<D> for Tangent {
                 phase_end: false,
             };
         };
-        let d = (ctx.q - ctx.p).norm();
-        let r = ctx.sensor.aim(d).min(d);
-        let w = perpendicular(&u);
-        let report = ctx.q + (-u * (r * r / d) + w * (r * (d * d - r * r).max(0.0).sqrt() / d));
-        TargetAction {
-            report,
-            next: ctx.q + u * ctx.dt,
-            phase_end: false,
-        }
+        flee_reporting_tangent(ctx, u, perpendicular(&u))
+    }
+}
+
+/// Flees along `u` (the unit vector from the tracker) and reports the
+/// tangent point of the error ball seen from the tracker in the direction
+/// `w` (a unit vector perpendicular to `u`).
+fn flee_reporting_tangent<const D: usize>(
+    ctx: &Context<D>,
+    u: Vector<D>,
+    w: Vector<D>,
+) -> TargetAction<D> {
+    let d = (ctx.q - ctx.p).norm();
+    let r = ctx.sensor.aim(d).min(d);
+    let report = ctx.q + (-u * (r * r / d) + w * (r * (d * d - r * r).max(0.0).sqrt() / d));
+    TargetAction {
+        report,
+        next: ctx.q + u * ctx.dt,
+        phase_end: false,
+    }
+}
+
+/// The unit vector perpendicular to `u` at `angle` about `u` from
+/// [`perpendicular`]`(u)`, in R^3: `cos(angle) w1 + sin(angle) (u x w1)`.
+fn turned(u: &Vector<3>, angle: f64) -> Vector<3> {
+    let w1 = perpendicular(u);
+    let w2 = u.cross(&w1);
+    w1 * angle.cos() + w2 * angle.sin()
+}
+
+/// The tangent target in R^3 whose tangent point turns about the line PQ
+/// at `rate` radians per unit time (the plain tangent target keeps it in
+/// one plane, where GreedyTrack's run is the plane's): a deflection that
+/// turns drives the tracker out of any one plane.
+#[derive(Clone, Copy, Debug)]
+pub struct TurningTangent {
+    /// Radians per unit time.
+    pub rate: f64,
+}
+
+impl Target<3> for TurningTangent {
+    fn name(&self) -> &'static str {
+        "tangent"
+    }
+    fn act(&mut self, ctx: &Context<3>, _tracker: &dyn Tracker<3>) -> TargetAction<3> {
+        let Some(u) = unit(&ctx.p, &ctx.q) else {
+            return TargetAction {
+                report: ctx.q,
+                next: ctx.q,
+                phase_end: false,
+            };
+        };
+        flee_reporting_tangent(ctx, u, turned(&u, self.rate * ctx.t))
     }
 }
 
@@ -269,6 +313,11 @@ impl<const D: usize> Target<D> for Scripted<D> {
 pub struct Phase<const D: usize> {
     alpha: Option<f64>,
     alpha_played: f64,
+    /// In R^3: the base of phase i lies along the direction turned by i
+    /// times this angle about the axis (see [`Phase::turning`]).
+    turn: Option<(f64, fn(&Vector<D>, f64) -> Vector<D>)>,
+    /// Phases planned so far.
+    planned: u64,
     plan: Option<PhasePlan<D>>,
     /// Tracker steps forward-simulated so far (plans and look-aheads).
     simulated: u64,
@@ -294,6 +343,8 @@ impl<const D: usize> Phase<D> {
         Self {
             alpha,
             alpha_played: alpha.unwrap_or(0.0),
+            turn: None,
+            planned: 0,
             plan: None,
             simulated: 0,
         }
@@ -332,12 +383,26 @@ impl<const D: usize> Phase<D> {
         let lateral = (p - ctx.q) - axis * (p - ctx.q).dot(&axis);
         // Opposite to the tracker's lateral offset; an offset at rounding
         // level (the tracker on the axis) has no direction: take a fixed one.
-        let side = if lateral.norm() > 1e-9 * d {
-            let s = -lateral - axis * (-lateral).dot(&axis);
-            s / s.norm()
-        } else {
-            perpendicular(&axis)
+        let side = match self.turn {
+            // The base along the turned direction b, its end on the side
+            // away from the tracker: |p - q_c|^2 + h^2 - 2 h (p - q_c).(+-b)
+            // is at least |p - q_c|^2 + h^2, so the phase's bound holds.
+            Some((angle, turn)) => {
+                let b = turn(&axis, angle * self.planned as f64);
+                // An offset at rounding level has no side: keep +b.
+                if lateral.dot(&b) > 1e-9 * d {
+                    -b
+                } else {
+                    b
+                }
+            }
+            None if lateral.norm() > 1e-9 * d => {
+                let s = -lateral - axis * (-lateral).dot(&axis);
+                s / s.norm()
+            }
+            None => perpendicular(&axis),
         };
+        self.planned += 1;
         let end = ctx.q + axis * (length * cos) + side * h;
         let dir = (end - ctx.q) / (end - ctx.q).norm();
         Some(PhasePlan {
@@ -349,6 +414,18 @@ impl<const D: usize> Phase<D> {
             done: 0,
             step: ctx.dt,
         })
+    }
+}
+
+impl Phase<3> {
+    /// A phase target in R^3 that turns its base by `angle` about the axis
+    /// each phase (choosing the base's end away from the tracker as
+    /// before), so that the game leaves every plane.
+    pub fn turning(alpha: Option<f64>, angle: f64) -> Self {
+        Self {
+            turn: Some((angle, turned)),
+            ..Self::new(alpha)
+        }
     }
 }
 

@@ -68,8 +68,9 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<Outcome> {
         )?;
         if !report.information.is_empty() {
             outln!(
-                "\ninformation, not rows (comparisons that could not fail: the measured value \
-                 far below the bound; see PAPER-NOTES.md)"
+                "\ninformation, not rows (comparisons with no theorem to fail: the measured value \
+                 far below the bound, or a bound that is another tracker's; see PAPER-NOTES.md \
+                 and the README)"
             )?;
             for r in &report.information {
                 outln!(

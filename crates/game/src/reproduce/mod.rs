@@ -151,6 +151,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
     };
     plane_rows::t1_rows(&scale, &base, &mut out, &mut progress)?;
     plane_rows::t2_rows(&scale, &base, &mut out, &mut progress)?;
+    plane_rows::off_plane_rows(&scale, &base, &mut out, &mut progress)?;
     plane_rows::t3_rows(&scale, &base, &mut out, &mut progress)?;
     plane_rows::t4_rows(&scale, &base, &mut out, &mut progress)?;
     speed_rows::t8_rows(&mut out, &mut progress)?;

@@ -520,3 +520,179 @@ pub(crate) fn phase_run(
         ))
     }
 }
+
+/// The golden angle, pi (3 - sqrt 5): the T2-3d-off phase target turns its
+/// base by it each phase (no two phases' bases align).
+pub const GOLDEN_ANGLE: f64 = 2.399_963_229_728_653;
+
+/// Radians per unit time at which the T1-3d-off tangent target turns its
+/// tangent point about the line PQ.
+pub const TANGENT_TURN_RATE: f64 = 0.5;
+
+/// The trackers of the off-plane rows: GreedyTrack and the two with
+/// memory.
+pub const OFF_PLANE_TRACKERS: [&str; 3] = ["greedy", "predictive", "averaging"];
+
+/// The RMS distance of `points` from their best-fit plane (through their
+/// mean, normal to the covariance's least eigenvector).
+pub fn plane_spread(points: &[Vector<3>]) -> f64 {
+    if points.is_empty() {
+        return f64::NAN;
+    }
+    let n = points.len() as f64;
+    let mean = points.iter().fold(Vector::<3>::zeros(), |s, p| s + p) / n;
+    let cov = points.iter().fold(nalgebra::Matrix3::zeros(), |c, p| {
+        let d = p - mean;
+        c + d * d.transpose()
+    }) / n;
+    let eig = nalgebra::SymmetricEigen::new(cov);
+    eig.eigenvalues
+        .iter()
+        .copied()
+        .fold(f64::INFINITY, f64::min)
+        .max(0.0)
+        .sqrt()
+}
+
+/// T1-3d-off, T2-3d-off and T3d-spread: in R^3 against targets that turn
+/// (the tangent point about PQ, the phase base about the axis), GreedyTrack
+/// and the trackers with memory.
+///
+/// Two kinds of comparison are information lines, not rows: T1-3d-off for
+/// the trackers with memory (T1's bound is GreedyTrack's theorem; the
+/// turning tangent target drives predictive to about 5 times it and
+/// averaging a few per cent over it), and T3d-spread of predictive's runs
+/// (against it the phase target's drifts cancel and Q stays within 2-7 %
+/// of D(T) of a plane; its tangent runs belong to information lines).
+pub(crate) fn off_plane_rows(
+    scale: &Scale,
+    base: &GameConfig,
+    out: &mut Report,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    for &tr in &OFF_PLANE_TRACKERS {
+        for &l in &[2.0, 4.0, 8.0] {
+            // T1-3d-off.
+            let cfg = GameConfig {
+                sensor: Sensor::Relative { lambda: l },
+                horizon: scale.rate_horizon,
+                ..*base
+            };
+            let label = format!("T1-3d-off-tangent-{tr}-lambda{l}");
+            let o = run_game::<3>(
+                &cfg,
+                &mut *tracker::<3>(tr)?,
+                &mut crate::target::TurningTangent {
+                    rate: TANGENT_TURN_RATE,
+                },
+            )?;
+            progress(&label);
+            let (slack_rate, _) = greedy_run_slack(&o, l, 1.0, cfg.dt);
+            let bound = bounds::greedy_rate(l);
+            let (rows, spreads) = if tr == "greedy" {
+                (&mut out.rows, true)
+            } else {
+                (&mut out.information, tr != "predictive")
+            };
+            rows.push(Row {
+                id: "T1-3d-off",
+                setting: format!(
+                    "R^3, relative error, sigma 1, the tangent target turning its tangent point about PQ at \
+                     {TANGENT_TURN_RATE} rad per unit time: max over t >= 10 dt of (D(t) - D(0))/t; \
+                     tolerance as T1 (GreedyTrack's step slack summed)"
+                ),
+                tracker: tr.into(),
+                target: "tangent".into(),
+                lambda: Some(l),
+                sigma: 1.0,
+                measured: o.max_rate,
+                bound,
+                tolerance: slack_rate,
+                kind: Kind::Upper,
+                phases: None,
+                scale: bound,
+            });
+            let spread = spread_row(&o, tr, "tangent", l, &label);
+            if spreads {
+                out.rows.push(spread);
+            } else {
+                out.information.push(spread);
+            }
+            out.runs.push(record(label, &o));
+            // T2-3d-off.
+            let cfg = GameConfig {
+                horizon: scale.phase_horizon,
+                ..cfg
+            };
+            let label = format!("T2-3d-off-phase-{tr}-lambda{l}");
+            let mut target = Phase::<3>::turning(None, GOLDEN_ANGLE);
+            let o = run_game::<3>(&cfg, &mut *tracker::<3>(tr)?, &mut target)?;
+            progress(&label);
+            let alpha = Target::<3>::alpha(&target).unwrap_or(0.0);
+            let rates = o.phase_rates(cfg.d0);
+            let bound = bounds::phase_rate(l, alpha, 1.0);
+            out.rows.push(Row {
+                id: "T2-3d-off",
+                setting: format!(
+                    "R^3, phase target (alpha {alpha:.6}) turning its base by the golden angle about the \
+                     axis each phase, sigma 1: min over completed phases of the per-phase rate; tolerance \
+                     as T2 (the phases as played)"
+                ),
+                tracker: tr.into(),
+                target: "phase".into(),
+                lambda: Some(l),
+                sigma: 1.0,
+                measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
+                bound,
+                tolerance: phase_rounding_tolerance(&o.phase_ends, cfg.d0, l, alpha, 1.0, cfg.dt),
+                kind: Kind::Lower,
+                phases: Some(rates.len()),
+                scale: bound,
+            });
+            let spread = spread_row(&o, tr, "phase", l, &label);
+            if tr == "predictive" {
+                out.information.push(spread);
+            } else {
+                out.rows.push(spread);
+            }
+            out.runs.push(record(label, &o));
+        }
+    }
+    Ok(())
+}
+
+/// The smallest spread a T3d-spread row accepts, in units of D(T).
+pub const MIN_SPREAD: f64 = 0.05;
+
+/// T3d-spread of one off-plane run: the RMS distance of Q's trajectory
+/// from its best-fit plane over D(T).
+fn spread_row<const D: usize>(
+    o: &Outcome<D>,
+    tracker: &str,
+    target: &str,
+    lambda: f64,
+    label: &str,
+) -> Row {
+    let qs: Vec<Vector<3>> = o
+        .samples
+        .iter()
+        .map(|s| Vector::<3>::from_fn(|i, _| if i < D { s.q[i] } else { 0.0 }))
+        .collect();
+    Row {
+        id: "T3d-spread",
+        setting: format!(
+            "{label}: RMS distance of Q's trajectory from its best-fit plane, over D(T) (the run really \
+             leaves the plane)"
+        ),
+        tracker: tracker.into(),
+        target: target.into(),
+        lambda: Some(lambda),
+        sigma: 1.0,
+        measured: plane_spread(&qs) / o.d_end(),
+        bound: MIN_SPREAD,
+        tolerance: 0.0,
+        kind: Kind::Lower,
+        phases: None,
+        scale: MIN_SPREAD,
+    }
+}

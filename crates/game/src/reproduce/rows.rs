@@ -13,6 +13,9 @@ pub const ROW_IDS: &[&str] = &[
     "T2-slope",
     "T1-3d",
     "T2-3d",
+    "T1-3d-off",
+    "T2-3d-off",
+    "T3d-spread",
     "T3",
     "T4",
     "T8",
@@ -199,8 +202,10 @@ impl Scale {
 pub struct Report {
     /// The rows, in table order.
     pub rows: Vec<Row>,
-    /// Information lines: comparisons that cannot meet the tolerance rule
-    /// (PAPER-NOTES names them), printed after the table, not in `--json`.
+    /// Information lines: comparisons with no theorem to fail (PAPER-NOTES
+    /// names them: the measured value far below the bound; and T1's bound
+    /// against trackers it is not about), printed after the table, not in
+    /// `--json`.
     pub information: Vec<Row>,
     /// The runs.
     pub runs: Vec<Run>,
