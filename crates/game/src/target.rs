@@ -315,7 +315,7 @@ pub struct Phase<const D: usize> {
     alpha_played: f64,
     /// In R^3: the base of phase i lies along the direction turned by i
     /// times this angle about the axis (see [`Phase::turning`]).
-    turn: Option<(f64, fn(&Vector<D>, f64) -> Vector<D>)>,
+    turn: Option<(f64, Turn<D>)>,
     /// Phases planned so far.
     planned: u64,
     plan: Option<PhasePlan<D>>,
@@ -416,6 +416,10 @@ impl<const D: usize> Phase<D> {
         })
     }
 }
+
+/// How a phase target turns its base: the unit vector perpendicular to
+/// the axis at an angle about it.
+type Turn<const D: usize> = fn(&Vector<D>, f64) -> Vector<D>;
 
 impl Phase<3> {
     /// A phase target in R^3 that turns its base by `angle` about the axis
