@@ -395,3 +395,26 @@ fn a_tracker_sees_the_time_and_lambda() {
     assert_eq!(seen.len(), 5);
     assert!((seen[4].0 - 0.04).abs() < 1e-12 && seen[4].1 == Some(3.0));
 }
+
+/// T1-3d and T2-3d are GreedyTrack's consistency rows: in R^3 it plays in
+/// the plane of P, Q and the report, so its runs equal the 2D ones to
+/// rounding (1e-12 relative).
+#[test]
+fn greedy_in_three_dimensions_equals_its_planar_run() {
+    let c = GameConfig {
+        sensor: Sensor::Relative { lambda: 2.0 },
+        horizon: 8.0,
+        ..GameConfig::default()
+    };
+    let a = run_game::<2>(&c, &mut Greedy, &mut Tangent).unwrap();
+    let b = run_game::<3>(&c, &mut Greedy, &mut Tangent).unwrap();
+    assert!((a.max_rate - b.max_rate).abs() <= 1e-12 * a.max_rate.abs());
+    let a = run_game::<2>(&c, &mut Greedy, &mut Phase::<2>::new(None)).unwrap();
+    let b = run_game::<3>(&c, &mut Greedy, &mut Phase::<3>::new(None)).unwrap();
+    let (ra, rb) = (a.phase_rates(1.0), b.phase_rates(1.0));
+    assert_eq!(ra.len(), rb.len());
+    assert!(!ra.is_empty());
+    for (x, y) in ra.iter().zip(&rb) {
+        assert!((x - y).abs() <= 1e-12 * x.abs(), "{x} vs {y}");
+    }
+}

@@ -30,11 +30,28 @@ pub fn play_branch(
     u_trap: bool,
     dt: f64,
 ) -> Result<(ObstacleOutcome, BranchTarget), ReproduceError> {
+    play_branch_at(tree, sensor, tracker, u_trap, dt, 1.0)
+}
+
+/// [`play_branch`] with a tracker of speed `sigma` (the target
+/// forward-simulates it at that speed): the lower bounds are for sigma 1,
+/// so a faster tracker is their broken variant.
+///
+/// # Errors
+/// As [`play_branch`].
+pub fn play_branch_at(
+    tree: &Arc<BranchTree>,
+    sensor: ObstacleSensor,
+    tracker: &str,
+    u_trap: bool,
+    dt: f64,
+    sigma: f64,
+) -> Result<(ObstacleOutcome, BranchTarget), ReproduceError> {
     let world = World::new(tree.domain.clone()).with_knowledge(obstacle::Knowledge::of_tree(tree));
     let mut target = if u_trap {
-        BranchTarget::u_trap(tree.clone(), 1.0)
+        BranchTarget::u_trap(tree.clone(), sigma)
     } else {
-        BranchTarget::gadget(tree.clone(), 1.0)
+        BranchTarget::gadget(tree.clone(), sigma)
     };
     let env = obstacle::TrackerEnv {
         lambda: sensor.lambda(),
@@ -44,7 +61,7 @@ pub fn play_branch(
         obstacle::tracker_by_name(tracker, &crate::strategy::TrackerParams::default(), &env)?;
     let cfg = ObstacleConfig {
         sensor,
-        sigma: 1.0,
+        sigma,
         horizon: tree.horizon(dt),
         dt,
         capture_radius: 0.0,
@@ -80,7 +97,7 @@ pub(crate) fn t5_rows(
         let mut measured = Vec::new();
         for &l in &T5_LAMBDAS {
             let chain = UTrap::new(1.0, l).with_traps(PHASES).build()?;
-            let tree = Arc::new(chain.tree);
+            let tree = Arc::new(chain.tree.clone());
             let (o, _) = play_branch(
                 &tree,
                 ObstacleSensor::Euclidean { lambda: l },
@@ -90,57 +107,15 @@ pub(crate) fn t5_rows(
             )?;
             let label = format!("T5-u-trap-{tracker}-lambda{l}");
             progress(&label);
-            // The theorem is cumulative: after each trap end t_k,
-            // (D(t_k) - D(0))/t_k >= c. The realized guarantee there:
-            // D(t_k) >= l_k + the trap margin, t_k the measured end (the
-            // phases' steps included).
-            let c = &chain.certificate;
-            let ends = &o.target_phase_ends;
-            let rate = ends
-                .iter()
-                .map(|&(t, d)| (d - tree.d0) / t)
-                .fold(f64::INFINITY, f64::min);
-            // Trap k's length: the branches at depth k (all of one length).
-            let length = |k: usize| {
-                tree.branches
-                    .iter()
-                    .find(|b| b.depth == k)
-                    .map_or(f64::NAN, |b| b.length)
-            };
-            let shortfall = ends
-                .iter()
-                .enumerate()
-                .map(|(k, &(t, _))| {
-                    let realized = (length(k) + c.trap_margin.min(0.0) - tree.d0) / t;
-                    (trackability_gadgets::GUARANTEED_RATE - realized).max(0.0)
-                })
-                .fold(0.0, f64::max);
+            let row = t5_row(&chain, &o, tracker, l);
             out.runs
                 .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
-            measured.push(rate);
+            measured.push(row.measured);
             if *tracker == "junction-wait" {
-                out.rows.push(t5_tight_row(&tree, ends, rate, l));
+                out.rows
+                    .push(t5_tight_row(&tree, &o.target_phase_ends, row.measured, l));
             }
-            out.rows.push(Row {
-                id: "T5",
-                setting: format!(
-                    "U-trap chain ({PHASES} traps of lengths 2, 4, 8 d0; width d0/(8 lambda), report offset {:.3e}), \
-                     Euclidean error, D geodesic: min over trap ends t_k of (D(t_k) - D(0))/t_k against c = 1/2 \
-                     (D >= l_k after trap k, t_k = l_1 + ... + l_k); tolerance = the largest shortfall of the \
-                     realized guarantee below c (steps of dt, corner margin {:.1e})",
-                    c.report_offset, c.trap_margin
-                ),
-                tracker: (*tracker).into(),
-                target: "u-trap".into(),
-                lambda: Some(l),
-                sigma: 1.0,
-                measured: rate,
-                bound: trackability_gadgets::GUARANTEED_RATE,
-                tolerance: shortfall,
-                kind: Kind::Lower,
-                phases: Some(ends.len()),
-                scale: trackability_gadgets::GUARANTEED_RATE,
-            });
+            out.rows.push(row);
         }
         let (lo, hi) = measured
             .iter()
@@ -163,6 +138,65 @@ pub(crate) fn t5_rows(
         });
     }
     Ok(())
+}
+
+/// A T5 row: the cumulative rate after each trap end against c = 1/2. The
+/// theorem is cumulative: after each trap end t_k, (D(t_k) - D(0))/t_k >=
+/// c. The realized guarantee there: D(t_k) >= l_k + the trap margin, t_k
+/// the measured end (the phases' steps included); the tolerance is its
+/// largest shortfall below c.
+pub(crate) fn t5_row(
+    chain: &trackability_gadgets::UTrapChain,
+    o: &ObstacleOutcome,
+    tracker: &str,
+    l: f64,
+) -> Row {
+    let tree = &chain.tree;
+    let c = &chain.certificate;
+    let ends = &o.target_phase_ends;
+    let rate = ends
+        .iter()
+        .map(|&(t, d)| (d - tree.d0) / t)
+        .fold(f64::INFINITY, f64::min);
+    // Trap k's length: the branches at depth k (all of one length).
+    let length = |k: usize| {
+        tree.branches
+            .iter()
+            .find(|b| b.depth == k)
+            .map_or(f64::NAN, |b| b.length)
+    };
+    let shortfall = ends
+        .iter()
+        .enumerate()
+        .map(|(k, &(t, _))| {
+            let realized = (length(k) + c.trap_margin.min(0.0) - tree.d0) / t;
+            (trackability_gadgets::GUARANTEED_RATE - realized).max(0.0)
+        })
+        .fold(0.0, f64::max);
+    Row {
+        id: "T5",
+        setting: format!(
+            "U-trap chain ({} traps of lengths 2, 4, 8 d0; width {:.3e}, report offset {:.3e}), \
+             Euclidean error, D geodesic: min over trap ends t_k of (D(t_k) - D(0))/t_k against c = 1/2 \
+             (D >= l_k after trap k, t_k = l_1 + ... + l_k); tolerance = the largest shortfall of the \
+             realized guarantee below c (steps of dt, the measured margin {:.1e} of the trap's \
+             paths and junction)",
+            tree.phases(),
+            c.width,
+            c.report_offset,
+            c.trap_margin
+        ),
+        tracker: tracker.into(),
+        target: "u-trap".into(),
+        lambda: Some(l),
+        sigma: 1.0,
+        measured: rate,
+        bound: trackability_gadgets::GUARANTEED_RATE,
+        tolerance: shortfall,
+        kind: Kind::Lower,
+        phases: Some(ends.len()),
+        scale: trackability_gadgets::GUARANTEED_RATE,
+    }
 }
 
 /// T5-tight: junction-wait waits at each junction, so at trap k's end it
@@ -314,6 +348,81 @@ fn t7_guarantee(net: &trackability_gadgets::GadgetNetwork, dt: f64) -> Vec<(f64,
     out
 }
 
+/// The T7 and T7-invariant rows of one run on a gadget tree.
+pub(crate) fn t7_rows_of(
+    net: &trackability_gadgets::GadgetNetwork,
+    o: &ObstacleOutcome,
+    tracker: &str,
+    l: f64,
+    dt: f64,
+) -> [Row; 2] {
+    let tree = &net.tree;
+    let bound = bounds::gadget_rate(l);
+    let ends = &o.target_phase_ends;
+    let guarantee = t7_guarantee(net, dt);
+    // Cumulative: (D(t_k) - D(0))/t_k against 1/(2 + 2 lambda); the
+    // certificate guarantees (d_(k+1) - deficit - d0)/t_k with t_k
+    // as played (rounded up to whole steps: below the bound by
+    // the tolerance).
+    let cumulative: Vec<f64> = ends.iter().map(|&(t, d)| (d - tree.d0) / t).collect();
+    let tolerance = ends
+        .iter()
+        .zip(&guarantee)
+        .map(|(&(t, _), &(design, deficit))| (bound - (design - deficit - tree.d0) / t).max(0.0))
+        .fold(0.0, f64::max);
+    let invariant = ends
+        .iter()
+        .zip(&guarantee)
+        .map(|(&(_, d), &(design, _))| d - design)
+        .fold(f64::INFINITY, f64::min);
+    let invariant_tolerance = guarantee.iter().map(|g| g.1).fold(0.0, f64::max);
+    let phases = ends.len();
+    let invariant_row = Row {
+        id: "T7-invariant",
+        setting:
+            "the T7 run: min over phase ends k of D(t_k) - d_k, d_k = d0 (1 + 1/(2 lambda))^k the \
+             design distances (the proof's induction); tolerance = the largest deficit the \
+             certificate allows (measured P4 entry slack and the target's rest at each phase \
+             end, less the P3 margin, carried over); scale d0/(2 lambda), the first phase's \
+             design growth"
+                .into(),
+        tracker: tracker.into(),
+        target: "gadget".into(),
+        lambda: Some(l),
+        sigma: 1.0,
+        measured: invariant,
+        bound: 0.0,
+        tolerance: invariant_tolerance,
+        kind: Kind::Lower,
+        phases: Some(phases),
+        scale: tree.d0 / (2.0 * l),
+    };
+    let t7_row = Row {
+        id: "T7",
+        setting: format!(
+            "gadget tree ({} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e}), \
+             geodesic error: min over phase ends t_k of (D(t_k) - D(0))/t_k (the theorem is \
+             cumulative); tolerance = max over k of the bound less the certificate's guarantee \
+             (d_k - deficit_k - d0)/t_k at the phase ends as played",
+            tree.phases(),
+            2.0 * net.delta,
+            net.report_ratio(),
+            net.growth_margin()
+        ),
+        tracker: tracker.into(),
+        target: "gadget".into(),
+        lambda: Some(l),
+        sigma: 1.0,
+        measured: cumulative.iter().copied().fold(f64::INFINITY, f64::min),
+        bound,
+        tolerance,
+        kind: Kind::Lower,
+        phases: Some(cumulative.len()),
+        scale: bound,
+    };
+    [invariant_row, t7_row]
+}
+
 /// T6 against the gadget target, T7, and both slopes.
 pub(crate) fn t7_rows(
     scale: &Scale,
@@ -334,27 +443,6 @@ pub(crate) fn t7_rows(
             )?;
             let label = format!("T7-gadget-{tracker}-lambda{l}");
             progress(&label);
-            let bound = bounds::gadget_rate(l);
-            let ends = &o.target_phase_ends;
-            let guarantee = t7_guarantee(&net, dt);
-            // Cumulative: (D(t_k) - D(0))/t_k against 1/(2 + 2 lambda); the
-            // certificate guarantees (d_(k+1) - deficit - d0)/t_k with t_k
-            // as played (rounded up to whole steps: below the bound by
-            // the tolerance).
-            let cumulative: Vec<f64> = ends.iter().map(|&(t, d)| (d - tree.d0) / t).collect();
-            let tolerance = ends
-                .iter()
-                .zip(&guarantee)
-                .map(|(&(t, _), &(design, deficit))| {
-                    (bound - (design - deficit - tree.d0) / t).max(0.0)
-                })
-                .fold(0.0, f64::max);
-            let invariant = ends
-                .iter()
-                .zip(&guarantee)
-                .map(|(&(_, d), &(design, _))| d - design)
-                .fold(f64::INFINITY, f64::min);
-            let invariant_tolerance = guarantee.iter().map(|g| g.1).fold(0.0, f64::max);
             if *tracker == "modified-greedy" {
                 let (mg_rates, mg_shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
                 out.rows.push(Row {
@@ -374,49 +462,9 @@ pub(crate) fn t7_rows(
                     scale: bounds::modified_greedy_rate(l),
                 });
             }
-            let phases = ends.len();
             out.runs
                 .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
-            out.rows.push(Row {
-                id: "T7-invariant",
-                setting: "the T7 run: min over phase ends k of D(t_k) - d_k, d_k = d0 (1 + 1/(2 lambda))^k the \
-                     design distances (the proof's induction); tolerance = the largest deficit the \
-                     certificate allows (measured P4 entry slack and the target's rest at each phase \
-                     end, less the P3 margin, carried over); scale d0/(2 lambda), the first phase's \
-                     design growth".into(),
-                tracker: (*tracker).into(),
-                target: "gadget".into(),
-                lambda: Some(l),
-                sigma: 1.0,
-                measured: invariant,
-                bound: 0.0,
-                tolerance: invariant_tolerance,
-                kind: Kind::Lower,
-                phases: Some(phases),
-                scale: tree.d0 / (2.0 * l),
-            });
-            out.rows.push(Row {
-                id: "T7",
-                setting: format!(
-                    "gadget tree ({PHASES} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e}), \
-                     geodesic error: min over phase ends t_k of (D(t_k) - D(0))/t_k (the theorem is \
-                     cumulative); tolerance = max over k of the bound less the certificate's guarantee \
-                     (d_k - deficit_k - d0)/t_k at the phase ends as played",
-                    2.0 * net.delta,
-                    net.report_ratio(),
-                    net.growth_margin()
-                ),
-                tracker: (*tracker).into(),
-                target: "gadget".into(),
-                lambda: Some(l),
-                sigma: 1.0,
-                measured: cumulative.iter().copied().fold(f64::INFINITY, f64::min),
-                bound,
-                tolerance,
-                kind: Kind::Lower,
-                phases: Some(cumulative.len()),
-                scale: bound,
-            });
+            out.rows.extend(t7_rows_of(&net, &o, tracker, l, dt));
         }
     }
     Ok(())

@@ -8,6 +8,8 @@
 //! [`Run`] keeps for writing; comparisons that cannot meet the tolerance
 //! rule are [`Report::information`] lines.
 
+#[cfg(test)]
+mod broken;
 pub mod gadget_rows;
 pub mod plane_rows;
 mod rows;

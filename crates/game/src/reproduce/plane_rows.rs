@@ -142,15 +142,10 @@ fn named_run(
         // GreedyTrack's slack, for the relative error the rate rows play
         // (an exact sensor deflects nothing: lambda infinite, no slack).
         let lambda = cfg.sensor.lambda().unwrap_or(f64::INFINITY);
-        let (slack_rate, slack) = greedy_run_slack(&o, lambda, cfg.sigma, cfg.dt);
-        let stats = RunStats {
-            max_rate: o.max_rate,
-            max_gain: o.max_gain,
-            slack_rate,
-            slack,
-            captured: o.captured,
-        };
-        Ok((stats, record(label, &o)))
+        Ok((
+            RunStats::of(&o, lambda, cfg.sigma, cfg.dt),
+            record(label, &o),
+        ))
     }
     if dim == 2 {
         go::<2>(cfg, tracker_name, target_name, seed, label)
@@ -160,12 +155,134 @@ fn named_run(
 }
 
 /// What the rate rows read of a run.
-struct RunStats {
+pub(crate) struct RunStats {
     max_rate: f64,
     max_gain: f64,
     slack_rate: f64,
     slack: f64,
     captured: bool,
+}
+
+impl RunStats {
+    /// A run's statistics, GreedyTrack's slack for the row's `lambda` and
+    /// `sigma`.
+    pub(crate) fn of<const D: usize>(o: &Outcome<D>, lambda: f64, sigma: f64, dt: f64) -> Self {
+        let (slack_rate, slack) = greedy_run_slack(o, lambda, sigma, dt);
+        Self {
+            max_rate: o.max_rate,
+            max_gain: o.max_gain,
+            slack_rate,
+            slack,
+            captured: o.captured,
+        }
+    }
+}
+
+/// A T1 row (GreedyTrack's rate against its upper bound at `lambda`).
+pub(crate) fn t1_row(
+    id: &'static str,
+    dim: usize,
+    target: &str,
+    lambda: f64,
+    stats: &RunStats,
+) -> Row {
+    let bound = bounds::greedy_rate(lambda);
+    Row {
+        id,
+        setting: format!(
+            "R^{dim}, relative error, sigma 1: max over t >= 10 dt of (D(t) - D(0))/t; \
+             tolerance = max over t of GreedyTrack's step slack summed to t, over t{}",
+            if dim == 3 {
+                " (greedy in R^3 plays in the plane of P, Q and the report: \
+                 its run equals the 2D one to rounding)"
+            } else {
+                ""
+            }
+        ),
+        tracker: "greedy".into(),
+        target: target.into(),
+        lambda: Some(lambda),
+        sigma: 1.0,
+        measured: stats.max_rate,
+        bound,
+        tolerance: stats.slack_rate,
+        kind: Kind::Upper,
+        phases: None,
+        scale: bound,
+    }
+}
+
+/// A T3 row (GreedyTrack at `sigma` = sigma*(lambda) never lets D grow).
+pub(crate) fn t3_row(target: &str, lambda: f64, sigma: f64, d0: f64, stats: &RunStats) -> Row {
+    Row {
+        id: "T3",
+        setting: format!(
+            "plane, sigma = sigma*(lambda): max over t of D(t) - D(0), up to capture \
+             (D <= {T3_CAPTURE_RADIUS} d0 ends the run{}); tolerance = GreedyTrack's step \
+             slack summed over the run; scale d0",
+            if stats.captured { ": captured" } else { "" }
+        ),
+        tracker: "greedy".into(),
+        target: target.into(),
+        lambda: Some(lambda),
+        sigma,
+        measured: stats.max_gain,
+        bound: 0.0,
+        tolerance: stats.slack,
+        kind: Kind::Upper,
+        phases: None,
+        scale: d0,
+    }
+}
+
+/// What a T2-kind row claims of its run: the game it says was played.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PhaseClaim {
+    /// lambda.
+    pub lambda: f64,
+    /// The alpha played.
+    pub alpha: f64,
+    /// d0.
+    pub d0: f64,
+    /// The time step.
+    pub dt: f64,
+}
+
+/// A T2-kind row: the smallest per-phase rate of a phase run against the
+/// exact bound at `alpha` and sigma 1, with the phase-rounding tolerance.
+pub(crate) fn t2_row(
+    id: &'static str,
+    dim: usize,
+    tracker: &str,
+    claim: PhaseClaim,
+    phase_ends: &[(f64, f64)],
+) -> Row {
+    let PhaseClaim {
+        lambda,
+        alpha,
+        d0,
+        dt,
+    } = claim;
+    let rates = crate::rules::phase_rates(Some((0.0, d0)), phase_ends).0;
+    let bound = bounds::phase_rate(lambda, alpha, 1.0);
+    Row {
+        id,
+        setting: format!(
+            "R^{dim}, phase target (alpha {alpha:.6}), sigma 1: min over completed phases of \
+             the per-phase rate; tolerance = how far the phases as played (sides rounded up to \
+             whole steps, half-base less the adversary margin) fall below the bound, plus rounding"
+        ),
+        tracker: tracker.into(),
+        target: "phase".into(),
+        lambda: Some(lambda),
+        sigma: 1.0,
+        measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
+        bound,
+        tolerance: phase_rounding_tolerance(phase_ends, d0, lambda, alpha, 1.0, dt),
+        kind: Kind::Lower,
+        phases: Some(rates.len()),
+        scale: bound,
+    }
 }
 
 /// T1, T1-slope and T1-3d; random-walk as information (its rate is
@@ -196,30 +313,7 @@ pub(crate) fn t1_rows(
                 let (stats, run) = named_run(dim, &cfg, "greedy", target, 1, label.clone())?;
                 progress(&label);
                 out.runs.push(run);
-                let bound = bounds::greedy_rate(l);
-                let row = Row {
-                    id,
-                    setting: format!(
-                        "R^{dim}, relative error, sigma 1: max over t >= 10 dt of (D(t) - D(0))/t; \
-                         tolerance = max over t of GreedyTrack's step slack summed to t, over t{}",
-                        if dim == 3 {
-                            " (greedy in R^3 plays in the plane of P, Q and the report: \
-                             its run equals the 2D one to rounding)"
-                        } else {
-                            ""
-                        }
-                    ),
-                    tracker: "greedy".into(),
-                    target: target.into(),
-                    lambda: Some(l),
-                    sigma: 1.0,
-                    measured: stats.max_rate,
-                    bound,
-                    tolerance: stats.slack_rate,
-                    kind: Kind::Upper,
-                    phases: None,
-                    scale: bound,
-                };
+                let row = t1_row(id, dim, target, l, &stats);
                 if target == "random-walk" {
                     out.information.push(row);
                 } else {
@@ -312,36 +406,17 @@ pub(crate) fn t2_rows(
                     ..*base
                 };
                 let label = format!("{id}-phase-{tr}-lambda{l}");
-                let (rates, alpha, run) = phase_run(dim, &cfg, tr, alpha, &label)?;
+                let (_, alpha, run) = phase_run(dim, &cfg, tr, alpha, &label)?;
                 progress(&label);
-                let tolerance = phase_rounding_tolerance(
-                    &run.trajectory.phase_ends,
-                    cfg.d0,
-                    l,
+                let claim = PhaseClaim {
+                    lambda: l,
                     alpha,
-                    1.0,
-                    cfg.dt,
-                );
+                    d0: cfg.d0,
+                    dt: cfg.dt,
+                };
+                let row = t2_row(id, dim, tr, claim, &run.trajectory.phase_ends);
                 out.runs.push(run);
-                let bound = bounds::phase_rate(l, alpha, 1.0);
-                out.rows.push(Row {
-                    id,
-                    setting: format!(
-                        "R^{dim}, phase target (alpha {alpha:.6}), sigma 1: min over completed phases of \
-                         the per-phase rate; tolerance = how far the phases as played (sides rounded up to \
-                         whole steps, half-base less the adversary margin) fall below the bound, plus rounding"
-                    ),
-                    tracker: tr.into(),
-                    target: "phase".into(),
-                    lambda: Some(l),
-                    sigma: 1.0,
-                    measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
-                    bound,
-                    tolerance,
-                    kind: Kind::Lower,
-                    phases: Some(rates.len()),
-                    scale: bound,
-                });
+                out.rows.push(row);
             }
         }
         if id == "T2" {
@@ -379,25 +454,7 @@ pub(crate) fn t3_rows(
             let (stats, run) = named_run(2, &cfg, "greedy", target, 2, label.clone())?;
             progress(&label);
             out.runs.push(run);
-            out.rows.push(Row {
-                id: "T3",
-                setting: format!(
-                    "plane, sigma = sigma*(lambda): max over t of D(t) - D(0), up to capture \
-                     (D <= {T3_CAPTURE_RADIUS} d0 ends the run{}); tolerance = GreedyTrack's step \
-                     slack summed over the run; scale d0",
-                    if stats.captured { ": captured" } else { "" }
-                ),
-                tracker: "greedy".into(),
-                target: target.into(),
-                lambda: Some(l),
-                sigma: s,
-                measured: stats.max_gain,
-                bound: 0.0,
-                tolerance: stats.slack,
-                kind: Kind::Upper,
-                phases: None,
-                scale: cfg.d0,
-            });
+            out.rows.push(t3_row(target, l, s, cfg.d0, &stats));
         }
     }
     Ok(())
@@ -629,25 +686,24 @@ pub(crate) fn off_plane_rows(
             let o = run_game::<3>(&cfg, &mut *tracker::<3>(tr)?, &mut target)?;
             progress(&label);
             let alpha = Target::<3>::alpha(&target).unwrap_or(0.0);
-            let rates = o.phase_rates(cfg.d0);
-            let bound = bounds::phase_rate(l, alpha, 1.0);
             out.rows.push(Row {
-                id: "T2-3d-off",
                 setting: format!(
                     "R^3, phase target (alpha {alpha:.6}) turning its base by the golden angle about the \
                      axis each phase, sigma 1: min over completed phases of the per-phase rate; tolerance \
                      as T2 (the phases as played)"
                 ),
-                tracker: tr.into(),
-                target: "phase".into(),
-                lambda: Some(l),
-                sigma: 1.0,
-                measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
-                bound,
-                tolerance: phase_rounding_tolerance(&o.phase_ends, cfg.d0, l, alpha, 1.0, cfg.dt),
-                kind: Kind::Lower,
-                phases: Some(rates.len()),
-                scale: bound,
+                ..t2_row(
+                    "T2-3d-off",
+                    3,
+                    tr,
+                    PhaseClaim {
+                        lambda: l,
+                        alpha,
+                        d0: cfg.d0,
+                        dt: cfg.dt,
+                    },
+                    &o.phase_ends,
+                )
             });
             let spread = spread_row(&o, tr, "phase", l, &label);
             if tr == "predictive" {
@@ -666,7 +722,7 @@ pub const MIN_SPREAD: f64 = 0.05;
 
 /// T3d-spread of one off-plane run: the RMS distance of Q's trajectory
 /// from its best-fit plane over D(T).
-fn spread_row<const D: usize>(
+pub(crate) fn spread_row<const D: usize>(
     o: &Outcome<D>,
     tracker: &str,
     target: &str,

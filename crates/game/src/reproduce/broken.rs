@@ -1,0 +1,166 @@
+//! Every row kind able to fail: each test plays a deliberately broken
+//! variant that reaches the row's own builder (a sensor looser than the
+//! row's lambda, a tracker faster or slower than the row's sigma, a trap
+//! chain that does not guarantee the bound the row states, a run that
+//! stays in a plane, a perturbed slope) and checks that the row fails.
+// Test helpers unwrap: a failure there is a failed test.
+#![allow(clippy::unwrap_used)]
+
+use super::gadget_rows::{play_branch_at, t5_row, t7_rows_of};
+use super::plane_rows::{run_game, spread_row, t1_row, t2_row, t3_row, PhaseClaim, RunStats};
+use super::slope_row;
+use crate::bounds;
+use crate::obstacle::ObstacleSensor;
+use crate::sensor::Sensor;
+use crate::simulation::GameConfig;
+use crate::target::{Phase, Tangent, Target};
+use crate::tracker::Greedy;
+use std::sync::Arc;
+
+fn cfg(lambda: f64, sigma: f64, horizon: f64) -> GameConfig {
+    GameConfig {
+        sensor: Sensor::Relative { lambda },
+        sigma,
+        horizon,
+        dt: 0.01,
+        ..GameConfig::default()
+    }
+}
+
+#[test]
+fn t1_fails_when_the_sensor_errs_more_than_its_lambda() {
+    let o = run_game::<2>(&cfg(1.5, 1.0, 10.0), &mut Greedy, &mut Tangent).unwrap();
+    // The same run, honestly labelled, holds.
+    assert!(t1_row("T1", 2, "tangent", 1.5, &RunStats::of(&o, 1.5, 1.0, 0.01)).holds());
+    let row = t1_row("T1", 2, "tangent", 4.0, &RunStats::of(&o, 4.0, 1.0, 0.01));
+    assert!(!row.holds(), "{row:?}");
+}
+
+#[test]
+fn t2_fails_against_a_tracker_faster_than_sigma_one() {
+    let (lambda, alpha) = (2.0, bounds::alpha_max(2.0, 1.0));
+    let claim = PhaseClaim {
+        lambda,
+        alpha,
+        d0: 1.0,
+        dt: 0.01,
+    };
+    let mut honest = Phase::<2>::new(Some(alpha));
+    let o = run_game::<2>(&cfg(lambda, 1.0, 12.0), &mut Greedy, &mut honest).unwrap();
+    assert!(t2_row("T2", 2, "greedy", claim, &o.phase_ends).holds());
+    let mut target = Phase::<2>::new(Some(alpha));
+    let o = run_game::<2>(&cfg(lambda, 1.2, 12.0), &mut Greedy, &mut target).unwrap();
+    assert_eq!(Target::<2>::alpha(&target), Some(alpha));
+    let row = t2_row("T2", 2, "greedy", claim, &o.phase_ends);
+    assert!(!row.holds(), "{row:?}");
+}
+
+#[test]
+fn t3_fails_against_a_tracker_slower_than_sigma_star() {
+    let lambda = 2.0;
+    let star = bounds::sigma_star(lambda);
+    let o = run_game::<2>(&cfg(lambda, 1.0, 10.0), &mut Greedy, &mut Tangent).unwrap();
+    let row = t3_row(
+        "tangent",
+        lambda,
+        star,
+        1.0,
+        &RunStats::of(&o, lambda, star, 0.01),
+    );
+    assert!(!row.holds(), "{row:?}");
+}
+
+#[test]
+fn t3d_spread_fails_for_a_run_that_stays_in_a_plane() {
+    let o = run_game::<3>(&cfg(2.0, 1.0, 10.0), &mut Greedy, &mut Tangent).unwrap();
+    let row = spread_row(&o, "greedy", "tangent", 2.0, "planar");
+    assert!(!row.holds(), "{row:?}");
+}
+
+#[test]
+fn a_slope_row_fails_when_the_rates_do_not_follow_the_bound() {
+    let rows: Vec<super::Row> = [2.0f64, 4.0, 8.0]
+        .iter()
+        .map(|&l| {
+            let bound = bounds::greedy_rate(l);
+            let stats_row = super::Row {
+                measured: bound * l.powf(0.3),
+                ..t1_row(
+                    "T1",
+                    2,
+                    "tangent",
+                    l,
+                    &RunStats::of(&empty_run(), l, 1.0, 0.01),
+                )
+            };
+            super::Row { bound, ..stats_row }
+        })
+        .collect();
+    let honest: Vec<super::Row> = rows
+        .iter()
+        .map(|r| super::Row {
+            measured: r.bound,
+            ..r.clone()
+        })
+        .collect();
+    assert!(slope_row("T1-slope", "test", &honest, |_| true).holds());
+    let row = slope_row("T1-slope", "test", &rows, |_| true);
+    assert!(!row.holds(), "{row:?}");
+}
+
+/// A game of no steps (for rows whose measurement a test sets).
+fn empty_run() -> crate::simulation::Outcome<2> {
+    run_game::<2>(&cfg(2.0, 1.0, 0.01), &mut Greedy, &mut Tangent).unwrap()
+}
+
+#[test]
+fn t5_fails_on_a_chain_that_does_not_guarantee_its_rate() {
+    // Traps growing by 1.5 guarantee 1/3, not the 1/2 the row states.
+    let chain = trackability_gadgets::UTrap::new(1.0, 2.0)
+        .with_traps(3)
+        .with_growth(1.5)
+        .build()
+        .unwrap();
+    let tree = Arc::new(chain.tree.clone());
+    let (o, _) = play_branch_at(
+        &tree,
+        ObstacleSensor::Euclidean { lambda: 2.0 },
+        "junction-wait",
+        true,
+        4e-3,
+        1.0,
+    )
+    .unwrap();
+    let row = t5_row(&chain, &o, "junction-wait", 2.0);
+    assert!(!row.holds(), "{row:?}");
+}
+
+/// A faster tracker cannot reach the T7 rows: the gadget target's reports
+/// assume D >= d_i, and the simulator refuses the first report that
+/// breaks the bound. The broken variant is a certificate that lies: a
+/// lambda 8 tree (growth 1/16 per phase) claimed as a lambda 2 one.
+#[test]
+fn t7_and_its_invariant_fail_on_a_tree_claimed_for_another_lambda() {
+    let lambda = 8.0;
+    let net = trackability_gadgets::GadgetTree::new(lambda, 1.0, 2)
+        .build()
+        .unwrap();
+    let tree = Arc::new(net.tree.clone());
+    let sensor = ObstacleSensor::PathProportional { lambda };
+    let (o, _) = play_branch_at(&tree, sensor, "greedy", false, 4e-3, 1.0).unwrap();
+    assert!(t7_rows_of(&net, &o, "greedy", lambda, 4e-3)
+        .iter()
+        .all(|r| r.holds()));
+    let mut lie = net.clone();
+    lie.lambda = 2.0;
+    for row in t7_rows_of(&lie, &o, "greedy", 2.0, 4e-3) {
+        assert!(!row.holds(), "{row:?}");
+    }
+    let faster = play_branch_at(&tree, sensor, "greedy", false, 4e-3, 1.5);
+    assert!(matches!(
+        faster,
+        Err(super::ReproduceError::Obstacles(
+            crate::obstacle::ObstacleViolation::SensorBound { .. }
+        ))
+    ));
+}
