@@ -6,9 +6,12 @@
 // Test helpers unwrap: a failure there is a failed test.
 #![allow(clippy::unwrap_used)]
 
-use super::gadget_rows::{play_branch_at, t5_row, t7_rows_of};
-use super::plane_rows::{run_game, spread_row, t1_row, t2_row, t3_row, PhaseClaim, RunStats};
+use super::gadget_rows::{play_branch_at, play_decoy, t5_row, t6_row, t7_rows_of};
+use super::plane_rows::{
+    rote_row_of, run_game, spread_row, t1_row, t2_row, t3_row, t4_row, PhaseClaim, RunStats,
+};
 use super::slope_row;
+use super::speed_rows::t8_rows_of;
 use crate::bounds;
 use crate::obstacle::ObstacleSensor;
 use crate::sensor::Sensor;
@@ -163,4 +166,63 @@ fn t7_and_its_invariant_fail_on_a_tree_claimed_for_another_lambda() {
             crate::obstacle::ObstacleViolation::SensorBound { .. }
         ))
     ));
+}
+
+#[test]
+fn t4_fails_against_a_tracker_faster_than_sigma_low() {
+    let (lambda, alpha) = (2.0, 0.68);
+    let low = bounds::sigma_low(lambda, alpha);
+    let play = |sigma: f64| {
+        let mut target = Phase::<2>::new(Some(alpha));
+        run_game::<2>(&cfg(lambda, sigma, 12.0), &mut Greedy, &mut target).unwrap()
+    };
+    assert!(t4_row("greedy", lambda, low, alpha, &play(low).phase_ends, 1.0).holds());
+    let row = t4_row(
+        "greedy",
+        lambda,
+        low,
+        alpha,
+        &play(1.1 * low).phase_ends,
+        1.0,
+    );
+    assert!(!row.holds(), "{row:?}");
+}
+
+#[test]
+fn rote_fails_against_a_faster_tracker() {
+    let c = GameConfig {
+        sensor: Sensor::Absolute { eps: 1.0 },
+        horizon: 2000.0,
+        ..cfg(2.0, 1.0, 2000.0)
+    };
+    let o = run_game::<2>(&c, &mut Greedy, &mut Phase::<2>::new(None)).unwrap();
+    assert!(rote_row_of(&o.phase_ends, 2000.0).holds());
+    let faster = GameConfig { sigma: 1.5, ..c };
+    let o = run_game::<2>(&faster, &mut Greedy, &mut Phase::<2>::new(None)).unwrap();
+    let row = rote_row_of(&o.phase_ends, 2000.0);
+    assert!(!row.holds(), "{row:?}");
+}
+
+#[test]
+fn t6_fails_when_the_sensor_errs_more_than_its_lambda() {
+    let (o, _) = play_decoy(2.0, 3, 4e-3).unwrap();
+    assert!(t6_row("comb", "decoy", 2.0, &o.tracker_phase_starts, 4e-3).holds());
+    let row = t6_row("comb", "decoy", 8.0, &o.tracker_phase_starts, 4e-3);
+    assert!(!row.holds(), "{row:?}");
+}
+
+#[test]
+fn t8_fails_on_a_threshold_claimed_for_another_lambda() {
+    let s = bounds::speed_threshold(2.0, None);
+    let bracket = (s - 1e-7, s + 1e-7);
+    assert!(t8_rows_of(2.0, bracket, true, 3).iter().all(|r| r.holds()));
+    // lambda 2's threshold claimed as lambda 4's: the factor measured with
+    // lambda 4's sigma* is about 1.1, far from its exact 4.26 (T8 fails;
+    // T8-paper's upper bound 5.32 still holds).
+    let [t8, _] = t8_rows_of(4.0, bracket, true, 3);
+    assert!(!t8.holds(), "{t8:?}");
+    // A bisection whose bracket never saw growth fails both.
+    for row in t8_rows_of(2.0, bracket, false, 3) {
+        assert!(!row.holds(), "{row:?}");
+    }
 }

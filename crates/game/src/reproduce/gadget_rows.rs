@@ -140,6 +140,32 @@ pub(crate) fn t5_rows(
     Ok(())
 }
 
+/// A T6 row: ModifiedGreedy's worst per-phase rate over its own phases
+/// (its phase starts `(t, D)`) against 2/(lambda + 1). Tolerance: a phase's
+/// end is seen at step resolution, which adds at most one step of the
+/// target's motion: dt over the shortest phase.
+pub(crate) fn t6_row(where_: &str, target: &str, l: f64, starts: &[(f64, f64)], dt: f64) -> Row {
+    let (rates, shortest) = obstacle::phase_rates(None, starts);
+    let bound = bounds::modified_greedy_rate(l);
+    Row {
+        id: "T6",
+        setting: format!(
+            "{where_}, geodesic error: max over ModifiedGreedy's phases of the per-phase rate; \
+             tolerance = dt over the shortest phase"
+        ),
+        tracker: "modified-greedy".into(),
+        target: target.into(),
+        lambda: Some(l),
+        sigma: 1.0,
+        measured: rates.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        bound,
+        tolerance: dt / shortest,
+        kind: Kind::Upper,
+        phases: Some(rates.len()),
+        scale: bound,
+    }
+}
+
 /// A T5 row: the cumulative rate after each trap end against c = 1/2. The
 /// theorem is cumulative: after each trap end t_k, (D(t_k) - D(0))/t_k >=
 /// c. The realized guarantee there: D(t_k) >= l_k + the trap margin, t_k
@@ -252,6 +278,40 @@ fn t5_tight_row(
 /// T6 against the decoy target on the comb: the case in which
 /// ModifiedGreedy's bound is attained (the T6-slope row is taken over
 /// these rows).
+/// ModifiedGreedy against the decoy target on a comb of `phases` teeth.
+///
+/// # Errors
+/// A comb that cannot be built, a broken rule.
+pub(crate) fn play_decoy(
+    l: f64,
+    phases: usize,
+    dt: f64,
+) -> Result<(ObstacleOutcome, Arc<trackability_gadgets::Comb>), ReproduceError> {
+    let comb = Arc::new(DecoyComb::new(l, 1.0).with_phases(phases).build()?);
+    let world = World::new(comb.domain.clone());
+    let mut target = DecoyTarget::new(comb.clone(), l);
+    let cfg = ObstacleConfig {
+        sensor: ObstacleSensor::PathProportional { lambda: l },
+        sigma: 1.0,
+        horizon: comb.duration,
+        dt,
+        capture_radius: 0.0,
+        max_steps: crate::simulation::DEFAULT_MAX_STEPS,
+        tolerances: Default::default(),
+        record_every: 1,
+    };
+    let mut mg = obstacle::GeodesicModifiedGreedy::default();
+    let o = obstacle::play_obstacles(
+        &world,
+        &cfg,
+        &mut mg,
+        &mut target,
+        comb.start,
+        comb.target_start,
+    )?;
+    Ok((o, comb))
+}
+
 pub(crate) fn t6_decoy_rows(
     scale: &Scale,
     out: &mut Report,
@@ -259,51 +319,23 @@ pub(crate) fn t6_decoy_rows(
 ) -> Result<(), ReproduceError> {
     let dt = scale.gadget_dt;
     for &l in &T7_LAMBDAS {
-        let comb = Arc::new(DecoyComb::new(l, 1.0).with_phases(5).build()?);
-        let world = World::new(comb.domain.clone());
-        let mut target = DecoyTarget::new(comb.clone(), l);
-        let cfg = ObstacleConfig {
-            sensor: ObstacleSensor::PathProportional { lambda: l },
-            sigma: 1.0,
-            horizon: comb.duration,
-            dt,
-            capture_radius: 0.0,
-            max_steps: crate::simulation::DEFAULT_MAX_STEPS,
-            tolerances: Default::default(),
-            record_every: 1,
-        };
-        let mut mg = obstacle::GeodesicModifiedGreedy::default();
-        let o = obstacle::play_obstacles(
-            &world,
-            &cfg,
-            &mut mg,
-            &mut target,
-            comb.start,
-            comb.target_start,
-        )?;
+        let (o, comb) = play_decoy(l, 5, dt)?;
         let label = format!("T6-decoy-modified-greedy-lambda{l}");
         progress(&label);
-        let (mg_rates, shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
+        let row = t6_row(
+            "decoy comb (teeth where ModifiedGreedy's phases start; attains the bound)",
+            "decoy",
+            l,
+            &o.tracker_phase_starts,
+            dt,
+        );
         out.runs.push(record(
             label,
             &o,
             &comb.domain,
             o.tracker_phase_starts.clone(),
         ));
-        out.rows.push(Row {
-            id: "T6",
-            setting: "decoy comb (teeth where ModifiedGreedy's phases start), geodesic error: max over ModifiedGreedy's phases of the per-phase rate (attains the bound)".into(),
-            tracker: "modified-greedy".into(),
-            target: "decoy".into(),
-            lambda: Some(l),
-            sigma: 1.0,
-            measured: mg_rates.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-            bound: bounds::modified_greedy_rate(l),
-            tolerance: dt / shortest,
-            kind: Kind::Upper,
-            phases: Some(mg_rates.len()),
-            scale: bounds::modified_greedy_rate(l),
-        });
+        out.rows.push(row);
     }
     Ok(())
 }
@@ -444,23 +476,9 @@ pub(crate) fn t7_rows(
             let label = format!("T7-gadget-{tracker}-lambda{l}");
             progress(&label);
             if *tracker == "modified-greedy" {
-                let (mg_rates, mg_shortest) = obstacle::phase_rates(None, &o.tracker_phase_starts);
-                out.rows.push(Row {
-                    id: "T6",
-                    setting: format!(
-                        "gadget tree ({PHASES} phases), geodesic error: max over ModifiedGreedy's phases of the per-phase rate"
-                    ),
-                    tracker: "modified-greedy".into(),
-                    target: "gadget".into(),
-                    lambda: Some(l),
-                    sigma: 1.0,
-                    measured: mg_rates.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-                    bound: bounds::modified_greedy_rate(l),
-                    tolerance: dt / mg_shortest,
-                    kind: Kind::Upper,
-                    phases: Some(mg_rates.len()),
-                    scale: bounds::modified_greedy_rate(l),
-                });
+                let where_ = format!("gadget tree ({} phases)", tree.phases());
+                out.rows
+                    .push(t6_row(&where_, "gadget", l, &o.tracker_phase_starts, dt));
             }
             out.runs
                 .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));

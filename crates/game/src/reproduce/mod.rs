@@ -105,7 +105,6 @@ fn t6_rows(
             let label = format!("T6-{target}-modified-greedy-lambda{l}");
             progress(&label);
             let starts = &o.tracker_phase_starts;
-            let (rates, shortest) = obstacle::phase_rates(None, starts);
             out.runs.push(Run {
                 label,
                 trajectory: crate::trajectory::Trajectory::of_obstacles(
@@ -114,21 +113,13 @@ fn t6_rows(
                     starts.clone(),
                 ),
             });
-            let bound = bounds::modified_greedy_rate(l);
-            out.information.push(Row {
-                id: "T6",
-                setting: "pillar room, geodesic error: max over ModifiedGreedy's phases of the per-phase rate; tolerance = dt over the shortest phase".into(),
-                tracker: "modified-greedy".into(),
-                target: target.into(),
-                lambda: Some(l),
-                sigma: 1.0,
-                measured: rates.iter().copied().fold(f64::NEG_INFINITY, f64::max),
-                bound,
-                tolerance: cfg.dt / shortest,
-                kind: Kind::Upper,
-                phases: Some(rates.len()),
-                scale: bound,
-            });
+            out.information.push(gadget_rows::t6_row(
+                "pillar room",
+                target,
+                l,
+                starts,
+                cfg.dt,
+            ));
         }
     }
     Ok(())

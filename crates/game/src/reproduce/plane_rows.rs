@@ -479,33 +479,48 @@ pub(crate) fn t4_rows(
                 ..*base
             };
             let label = format!("T4-phase-{tr}-lambda{l}");
-            let (rates, _, run) = phase_run(2, &cfg, tr, Some(alpha), &label)?;
+            let (_, _, run) = phase_run(2, &cfg, tr, Some(alpha), &label)?;
             progress(&label);
-            let shortest = super::phase_durations(&run.trajectory.phase_ends)
-                .into_iter()
-                .fold(f64::INFINITY, f64::min);
+            let row = t4_row(tr, l, s, alpha, &run.trajectory.phase_ends, base.d0);
             out.runs.push(run);
-            out.rows.push(Row {
-                id: "T4",
-                setting: format!(
-                    "plane, phase target alpha {alpha}, sigma = sigma_low(lambda): min over completed \
-                     phases of the per-phase rate; tolerance 1e-9 d0 per phase; scale: the sigma = 1 \
-                     per-phase rate at alpha {alpha}"
-                ),
-                tracker: tr.into(),
-                target: "phase".into(),
-                lambda: Some(l),
-                sigma: s,
-                measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
-                bound: 0.0,
-                tolerance: 1e-9 * base.d0 / shortest,
-                kind: Kind::Lower,
-                phases: Some(rates.len()),
-                scale: bounds::phase_rate(l, alpha, 1.0),
-            });
+            out.rows.push(row);
         }
     }
     Ok(())
+}
+
+/// A T4 row: at sigma = sigma_low(lambda, alpha) (the row's `sigma`) the
+/// phase target still keeps every phase from shrinking D.
+pub(crate) fn t4_row(
+    tracker: &str,
+    lambda: f64,
+    sigma: f64,
+    alpha: f64,
+    phase_ends: &[(f64, f64)],
+    d0: f64,
+) -> Row {
+    let rates = crate::rules::phase_rates(Some((0.0, d0)), phase_ends).0;
+    let shortest = super::phase_durations(phase_ends)
+        .into_iter()
+        .fold(f64::INFINITY, f64::min);
+    Row {
+        id: "T4",
+        setting: format!(
+            "plane, phase target alpha {alpha}, sigma = sigma_low(lambda): min over completed \
+             phases of the per-phase rate; tolerance 1e-9 d0 per phase; scale: the sigma = 1 \
+             per-phase rate at alpha {alpha}"
+        ),
+        tracker: tracker.into(),
+        target: "phase".into(),
+        lambda: Some(lambda),
+        sigma,
+        measured: rates.iter().copied().fold(f64::INFINITY, f64::min),
+        bound: 0.0,
+        tolerance: 1e-9 * d0 / shortest,
+        kind: Kind::Lower,
+        phases: Some(rates.len()),
+        scale: bounds::phase_rate(lambda, alpha, 1.0),
+    }
 }
 
 /// R: Rote's absolute error, phase target against greedy.
@@ -524,19 +539,25 @@ pub(crate) fn rote_row(
     let label = "R-phase-greedy-eps1".to_string();
     let o = run_game::<2>(&cfg, &mut tracker::Greedy, &mut Phase::<2>::new(None))?;
     progress(&label);
-    let (ts, ds): (Vec<f64>, Vec<f64>) = o
-        .phase_ends
+    let row = rote_row_of(&o.phase_ends, scale.rote_horizon);
+    out.runs.push(record(label, &o));
+    out.rows.push(row);
+    Ok(())
+}
+
+/// The R row of a run of horizon `horizon` with these phase ends: the
+/// slope of log D on log t over the phase ends with t >= T/100.
+pub(crate) fn rote_row_of(phase_ends: &[(f64, f64)], horizon: f64) -> Row {
+    let (ts, ds): (Vec<f64>, Vec<f64>) = phase_ends
         .iter()
-        .filter(|(t, _)| *t >= scale.rote_horizon / 100.0)
+        .filter(|(t, _)| *t >= horizon / 100.0)
         .copied()
         .unzip();
-    out.runs.push(record(label, &o));
-    out.rows.push(Row {
+    Row {
         id: "R",
         setting: format!(
-            "plane, absolute error eps = d0 = 1, T = {}: slope of log D on log t over phase ends \
-             with t >= T/100",
-            scale.rote_horizon
+            "plane, absolute error eps = d0 = 1, T = {horizon}: slope of log D on log t over phase ends \
+             with t >= T/100"
         ),
         tracker: "greedy".into(),
         target: "phase".into(),
@@ -548,8 +569,7 @@ pub(crate) fn rote_row(
         kind: Kind::Approx,
         phases: None,
         scale: 1.0 / 3.0,
-    });
-    Ok(())
+    }
 }
 
 pub(crate) fn phase_run(
@@ -632,7 +652,7 @@ pub(crate) fn off_plane_rows(
             // T1-3d-off.
             let cfg = GameConfig {
                 sensor: Sensor::Relative { lambda: l },
-                horizon: scale.rate_horizon,
+                horizon: scale.off_plane_horizon,
                 ..*base
             };
             let label = format!("T1-3d-off-tangent-{tr}-lambda{l}");
@@ -676,11 +696,8 @@ pub(crate) fn off_plane_rows(
                 out.information.push(spread);
             }
             out.runs.push(record(label, &o));
-            // T2-3d-off.
-            let cfg = GameConfig {
-                horizon: scale.phase_horizon,
-                ..cfg
-            };
+
+            // T2-3d-off, over the same horizon.
             let label = format!("T2-3d-off-phase-{tr}-lambda{l}");
             let mut target = Phase::<3>::turning(None, GOLDEN_ANGLE);
             let o = run_game::<3>(&cfg, &mut *tracker::<3>(tr)?, &mut target)?;

@@ -161,6 +161,10 @@ pub struct Scale {
     pub gain_horizon: f64,
     /// Horizon of the phase runs (T2, T4).
     pub phase_horizon: f64,
+    /// Horizon of the off-plane runs (T1-3d-off, T2-3d-off, T3d-spread),
+    /// the same in both runs: the spread out of a plane saturates while
+    /// D(T) grows, so a longer run would only shrink their ratio.
+    pub off_plane_horizon: f64,
     /// Horizon of Rote's run (R), at least 10^4.
     pub rote_horizon: f64,
     /// Time step.
@@ -178,6 +182,7 @@ impl Scale {
             rate_horizon: 20.0,
             gain_horizon: 20.0,
             phase_horizon: 30.0,
+            off_plane_horizon: 20.0,
             rote_horizon: 1e4,
             dt: 0.01,
             obstacle_horizon: 15.0,
@@ -190,6 +195,7 @@ impl Scale {
             rate_horizon: 200.0,
             gain_horizon: 100.0,
             phase_horizon: 300.0,
+            off_plane_horizon: 20.0,
             rote_horizon: 1e5,
             dt: 0.005,
             obstacle_horizon: 40.0,

@@ -62,7 +62,6 @@ pub(crate) fn t8_rows(
 ) -> Result<(), ReproduceError> {
     for &l in &T8_LAMBDAS {
         let star = bounds::sigma_star(l);
-        let factor = |s: f64| (star - 1.0) / (s - 1.0);
         let (mut lo, mut hi) = (1.0, star);
         for _ in 0..T8_HALVINGS {
             let mid = 0.5 * (lo + hi);
@@ -79,61 +78,71 @@ pub(crate) fn t8_rows(
             label,
             trajectory: crate::trajectory::Trajectory::of_plane(&o),
         });
-        // The exact threshold, and the one of the phases as played: sides
-        // up to dt longer than 2 d (d >= d0 near the threshold only to
-        // rounding, so dt/d0 bounds the excess), half-base less the
-        // adversary margin. The measured threshold lies between them to
-        // the bisection's width.
-        let exact = bounds::speed_threshold(l, None);
-        let side = 2.0 + T8_STEP;
-        let played = bounds::speed_threshold(
-            l,
-            Some(&|a: f64, s: f64| {
-                let h = a / l * (1.0 - crate::sensor::ADVERSARY_MARGIN);
-                1.0 + played_phase_rate(1.0, side, h, s) * side
-            }),
-        );
-        let resolution = factor(lo) - factor(hi);
-        let discretization = (factor(exact) - factor(played)).abs();
-        let tolerance = resolution + discretization;
-        let measured = if held { factor(lo) } else { f64::NAN };
-        let setting = format!(
-            "plane, GreedyTrack of speed sigma against the phase target with alpha = alpha_max(lambda, sigma) \
-             from the exact condition: (sigma* - 1)/(sigma_m - 1), sigma_m (the row's sigma) the largest \
-             sigma at which every completed phase grows, by {T8_HALVINGS} halvings over games of dt = \
-             {T8_STEP} d0; tolerance = the bisection's width plus how far phases rounded up to whole \
-             steps move the threshold"
-        );
-        out.rows.push(Row {
-            id: "T8",
-            setting: format!("{setting}; bound: the exact factor from the formulas"),
-            tracker: "greedy".into(),
-            target: "phase".into(),
-            lambda: Some(l),
-            sigma: lo,
-            measured,
-            bound: bounds::speed_factor(l),
-            tolerance,
-            kind: Kind::Approx,
-            phases: Some(phases),
-            scale: bounds::speed_factor(l),
-        });
-        out.rows.push(Row {
-            id: "T8-paper",
-            setting: format!(
-                "{setting}; bound: the paper's factor {PAPER_SPEED_FACTOR} for lambda >= 2"
-            ),
-            tracker: "greedy".into(),
-            target: "phase".into(),
-            lambda: Some(l),
-            sigma: lo,
-            measured,
-            bound: PAPER_SPEED_FACTOR,
-            tolerance,
-            kind: Kind::Upper,
-            phases: Some(phases),
-            scale: PAPER_SPEED_FACTOR,
-        });
+        out.rows.extend(t8_rows_of(l, (lo, hi), held, phases));
     }
     Ok(())
+}
+
+/// T8 and T8-paper at `lambda` from the bisection's last bracket `(lo,
+/// hi)` (`held`: whether the game at `lo` grew in every one of its
+/// `phases` completed phases).
+pub(crate) fn t8_rows_of(l: f64, (lo, hi): (f64, f64), held: bool, phases: usize) -> [Row; 2] {
+    let star = bounds::sigma_star(l);
+    let factor = |s: f64| (star - 1.0) / (s - 1.0);
+    // The exact threshold, and the one of the phases as played: sides
+    // up to dt longer than 2 d (d >= d0 near the threshold only to
+    // rounding, so dt/d0 bounds the excess), half-base less the
+    // adversary margin. The measured threshold lies between them to
+    // the bisection's width.
+    let exact = bounds::speed_threshold(l, None);
+    let side = 2.0 + T8_STEP;
+    let played = bounds::speed_threshold(
+        l,
+        Some(&|a: f64, s: f64| {
+            let h = a / l * (1.0 - crate::sensor::ADVERSARY_MARGIN);
+            1.0 + played_phase_rate(1.0, side, h, s) * side
+        }),
+    );
+    let resolution = factor(lo) - factor(hi);
+    let discretization = (factor(exact) - factor(played)).abs();
+    let tolerance = resolution + discretization;
+    let measured = if held { factor(lo) } else { f64::NAN };
+    let setting = format!(
+        "plane, GreedyTrack of speed sigma against the phase target with alpha = alpha_max(lambda, sigma) \
+         from the exact condition: (sigma* - 1)/(sigma_m - 1), sigma_m (the row's sigma) the largest \
+         sigma at which every completed phase grows, by {T8_HALVINGS} halvings over games of dt = \
+         {T8_STEP} d0; tolerance = the bisection's width plus how far phases rounded up to whole \
+         steps move the threshold"
+    );
+    let t8 = Row {
+        id: "T8",
+        setting: format!("{setting}; bound: the exact factor from the formulas"),
+        tracker: "greedy".into(),
+        target: "phase".into(),
+        lambda: Some(l),
+        sigma: lo,
+        measured,
+        bound: bounds::speed_factor(l),
+        tolerance,
+        kind: Kind::Approx,
+        phases: Some(phases),
+        scale: bounds::speed_factor(l),
+    };
+    let paper = Row {
+        id: "T8-paper",
+        setting: format!(
+            "{setting}; bound: the paper's factor {PAPER_SPEED_FACTOR} for lambda >= 2"
+        ),
+        tracker: "greedy".into(),
+        target: "phase".into(),
+        lambda: Some(l),
+        sigma: lo,
+        measured,
+        bound: PAPER_SPEED_FACTOR,
+        tolerance,
+        kind: Kind::Upper,
+        phases: Some(phases),
+        scale: PAPER_SPEED_FACTOR,
+    };
+    [t8, paper]
 }
