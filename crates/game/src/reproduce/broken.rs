@@ -6,7 +6,9 @@
 // Test helpers unwrap: a failure there is a failed test.
 #![allow(clippy::unwrap_used)]
 
-use super::gadget_rows::{play_branch_at, play_decoy, t5_row, t6_row, t7_rows_of};
+use super::gadget_rows::{
+    play_branch_at, play_decoy, t5_row, t5_spread_row, t5_tight_row, t6_row, t7_rows_of,
+};
 use super::plane_rows::{
     rote_row_of, run_game, spread_row, t1_row, t2_row, t3_row, t4_row, PhaseClaim, RunStats,
 };
@@ -135,6 +137,16 @@ fn t5_fails_on_a_chain_that_does_not_guarantee_its_rate() {
     )
     .unwrap();
     let row = t5_row(&chain, &o, "junction-wait", 2.0);
+    assert!(!row.holds(), "{row:?}");
+    // Junction-wait attains the chain's own 1/3, not the row's 1/2.
+    let row = t5_tight_row(&tree, &o.target_phase_ends, row.measured, 2.0);
+    assert!(!row.holds(), "{row:?}");
+}
+
+#[test]
+fn t5_spread_fails_when_the_rate_depends_on_lambda() {
+    assert!(t5_spread_row("greedy", &[0.5, 0.55, 0.6]).holds());
+    let row = t5_spread_row("greedy", &[0.5, 0.6, 0.9]);
     assert!(!row.holds(), "{row:?}");
 }
 

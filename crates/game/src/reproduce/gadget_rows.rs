@@ -117,27 +117,33 @@ pub(crate) fn t5_rows(
             }
             out.rows.push(row);
         }
-        let (lo, hi) = measured
-            .iter()
-            .fold((f64::INFINITY, 0.0f64), |(lo, hi), &m| {
-                (lo.min(m), hi.max(m))
-            });
-        out.rows.push(Row {
-            id: "T5-spread",
-            setting: "the T5 rows of this tracker: largest over smallest measured rate over lambda 2, 8, 32".into(),
-            tracker: (*tracker).into(),
-            target: "u-trap".into(),
-            lambda: None,
-            sigma: 1.0,
-            measured: hi / lo,
-            bound: 1.5,
-            tolerance: 0.0,
-            kind: Kind::Upper,
-            phases: None,
-            scale: 1.5,
-        });
+        out.rows.push(t5_spread_row(tracker, &measured));
     }
     Ok(())
+}
+
+/// The T5-spread row of one tracker: the largest over the smallest of its
+/// T5 rates over the lambdas (the trap's rate does not depend on lambda).
+pub(crate) fn t5_spread_row(tracker: &str, rates: &[f64]) -> Row {
+    let (lo, hi) = rates.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &m| {
+        (lo.min(m), hi.max(m))
+    });
+    Row {
+        id: "T5-spread",
+        setting:
+            "the T5 rows of this tracker: largest over smallest measured rate over lambda 2, 8, 32"
+                .into(),
+        tracker: tracker.into(),
+        target: "u-trap".into(),
+        lambda: None,
+        sigma: 1.0,
+        measured: hi / lo,
+        bound: 1.5,
+        tolerance: 0.0,
+        kind: Kind::Upper,
+        phases: None,
+        scale: 1.5,
+    }
 }
 
 /// A T6 row: ModifiedGreedy's worst per-phase rate over its own phases
@@ -230,7 +236,7 @@ pub(crate) fn t5_row(
 /// c up to the phases' rounding to whole steps and the length tuning:
 /// (l_k - d0)/t_k with t_k at most k steps longer than l_0 + ... + l_k and
 /// l_k tuned to [`trackability_gadgets::LENGTH_TOLERANCE`].
-fn t5_tight_row(
+pub(crate) fn t5_tight_row(
     tree: &trackability_gadgets::BranchTree,
     ends: &[(f64, f64)],
     rate: f64,
