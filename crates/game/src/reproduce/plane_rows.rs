@@ -664,30 +664,20 @@ pub(crate) fn off_plane_rows(
                 },
             )?;
             progress(&label);
-            let (slack_rate, _) = greedy_run_slack(&o, l, 1.0, cfg.dt);
-            let bound = bounds::greedy_rate(l);
+            let stats = RunStats::of(&o, l, 1.0, cfg.dt);
             let (rows, spreads) = if tr == "greedy" {
                 (&mut out.rows, true)
             } else {
                 (&mut out.information, tr != "predictive")
             };
             rows.push(Row {
-                id: "T1-3d-off",
                 setting: format!(
                     "R^3, relative error, sigma 1, the tangent target turning its tangent point about PQ at \
                      {TANGENT_TURN_RATE} rad per unit time: max over t >= 10 dt of (D(t) - D(0))/t; \
                      tolerance as T1 (GreedyTrack's step slack summed)"
                 ),
                 tracker: tr.into(),
-                target: "tangent".into(),
-                lambda: Some(l),
-                sigma: 1.0,
-                measured: o.max_rate,
-                bound,
-                tolerance: slack_rate,
-                kind: Kind::Upper,
-                phases: None,
-                scale: bound,
+                ..t1_row("T1-3d-off", 3, "tangent", l, &stats)
             });
             let spread = spread_row(&o, tr, "tangent", l, &label);
             if spreads {
@@ -696,7 +686,6 @@ pub(crate) fn off_plane_rows(
                 out.information.push(spread);
             }
             out.runs.push(record(label, &o));
-
             // T2-3d-off, over the same horizon.
             let label = format!("T2-3d-off-phase-{tr}-lambda{l}");
             let mut target = Phase::<3>::turning(None, GOLDEN_ANGLE);
