@@ -12,7 +12,8 @@ pub struct TrackerParams {
     /// (default 0.1).
     pub beta: Option<f64>,
     /// How long `delayed-greedy` stands still before it chases (default on
-    /// tree and trap fixtures: the first phase's duration (1 + 1/lambda) d0).
+    /// tree and trap fixtures: the first phase's duration, (1 + 1/lambda) d0
+    /// on a gadget tree and 2 d0 on a trap chain).
     pub wait: Option<f64>,
 }
 

@@ -210,3 +210,18 @@ fn informed_trackers_refuse_a_domain_without_a_tree() {
         ));
     }
 }
+
+/// delayed-greedy's default wait is the first phase's duration: 2 d0 on a
+/// trap chain, (1 + 1/lambda) d0 on a gadget tree.
+#[test]
+fn the_first_phase_lasts_as_long_as_its_longest_branch() {
+    use trackability_game::obstacle::Knowledge;
+    let chain = UTrap::new(1.0, 8.0).with_traps(2).build().unwrap();
+    let k = Knowledge::of_tree(&chain.tree);
+    assert!((k.first_phase_length(8.0) - 2.0).abs() < 1e-8);
+    let net = GadgetTree::new(4.0, 1.0, 2).build().unwrap();
+    let k = Knowledge::of_tree(&net.tree);
+    assert!((k.first_phase_length(4.0) - 1.25).abs() < 1e-8);
+    // Phases of 1.25 and 1.40625, in steps of 0.3: 5 and 5.
+    assert_eq!(k.phase_end_steps(0.3), vec![5, 10]);
+}

@@ -37,7 +37,8 @@ pub(crate) struct TrackerArgs {
     beta: Option<f64>,
     /// delayed-greedy (obstacle games): how long it stands still before it
     /// chases (default on tree and trap fixtures: the first phase's
-    /// duration (1 + 1/lambda) d0; elsewhere required).
+    /// duration: (1 + 1/lambda) d0 on a gadget tree, 2 d0 on a trap chain;
+    /// elsewhere required).
     #[arg(long)]
     wait: Option<f64>,
 }

@@ -133,7 +133,7 @@ pub fn tracker_by_name(
             params.check("delayed-greedy", &["wait"])?;
             let wait = match (params.wait, env.knowledge) {
                 (Some(w), _) => w,
-                (None, Some(k)) => (1.0 + 1.0 / env.lambda) * k.d0,
+                (None, Some(k)) => k.first_phase_length(env.lambda),
                 (None, None) => {
                     return Err(TrackerError::NeedsKnowledge {
                         tracker: "delayed-greedy",

@@ -83,6 +83,18 @@ impl Knowledge {
         }
     }
 
+    /// How long the first phase lasts: the longest phase length at depth 0
+    /// (on a gadget tree (1 + 1/lambda) d0, on a trap chain 2 d0); told no
+    /// ribbons, the gadget tree's (1 + 1/lambda) d0.
+    pub fn first_phase_length(&self, lambda: f64) -> f64 {
+        self.branches
+            .iter()
+            .filter(|b| b.depth == 0)
+            .map(|b| b.phase_length)
+            .reduce(f64::max)
+            .unwrap_or((1.0 + 1.0 / lambda) * self.d0)
+    }
+
     /// The steps after which each phase ends, for steps of `dt`: phase k
     /// lasts the longest phase length at depth k, rounded up to whole steps
     /// (as the branch targets walk it and `BranchTree::horizon` counts it).
