@@ -841,3 +841,29 @@ fn sweep_over_fixtures_builds_each_once_and_writes_a_row_per_run() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("unknown fixture"), "{}", stderr(&o));
 }
+
+/// DESIGN: an optional `id` column of a query CSV is kept in the output
+/// (it was refused as a bad header).
+#[test]
+fn distances_keep_the_query_ids() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let q = write(
+        dir.path(),
+        "q.csv",
+        "sx,sy,tx,ty,id\n1,5,9,5,east\n5,5,1,1,inside-the-hole\n",
+    );
+    let o = run(&[
+        "distances",
+        "--domain",
+        f.to_str().unwrap(),
+        "--queries",
+        q.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let l = 2.0 * 10f64.sqrt() + 2.0;
+    assert_eq!(
+        stdout(&o),
+        format!("id,sx,sy,tx,ty,length,status\neast,1.0,5.0,9.0,5.0,{l:?},ok\ninside-the-hole,5.0,5.0,1.0,1.0,,blocked\n")
+    );
+}

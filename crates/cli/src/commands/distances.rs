@@ -19,7 +19,8 @@ pub(crate) struct DistancesArgs {
     domain: PathBuf,
     #[command(flatten)]
     read: super::ReadArgs,
-    /// Query CSV with the header `sx,sy,tx,ty`.
+    /// Query CSV with the columns `sx,sy,tx,ty` and optionally `id` (kept
+    /// as the output's first column).
     #[arg(long, conflicts_with = "scen", required_unless_present = "scen")]
     queries: Option<PathBuf>,
     /// Moving AI / Polyanya scenario file.
@@ -60,7 +61,12 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
         ProgressStyle::with_template("{bar:40} {pos}/{len} queries ({per_sec}, eta {eta})")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let mut rows = String::from("sx,sy,tx,ty,length,status\n");
+    let ids = queries.iter().any(|q| q.id.is_some());
+    let mut rows = String::from(if ids {
+        "id,sx,sy,tx,ty,length,status\n"
+    } else {
+        "sx,sy,tx,ty,length,status\n"
+    });
     let t1 = Instant::now();
     for q in &queries {
         let (length, status) = match e.distance(q.from, q.to) {
@@ -76,6 +82,10 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
                 (String::new(), "outside")
             }
         };
+        if let Some(id) = &q.id {
+            rows.push_str(id);
+            rows.push(',');
+        }
         rows.push_str(&format!(
             "{},{},{},{},{length},{status}\n",
             num(q.from.x),
