@@ -14,7 +14,7 @@ use trackability_geometry::{PointLocation, QueryError};
 /// Arguments of `trackability distances`.
 #[derive(clap::Args, Debug)]
 pub(crate) struct DistancesArgs {
-    /// Domain file (.geojson, .json, .wkt, .poly, .mesh).
+    /// Domain file (.geojson, .json, .wkt, .poly, .mesh, .map).
     #[arg(long)]
     domain: PathBuf,
     #[command(flatten)]

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 /// Arguments of `trackability path`.
 #[derive(clap::Args, Debug)]
 pub(crate) struct PathArgs {
-    /// Domain file (.geojson, .json, .wkt, .poly, .mesh).
+    /// Domain file (.geojson, .json, .wkt, .poly, .mesh, .map).
     #[arg(long)]
     domain: PathBuf,
     #[command(flatten)]

@@ -6,11 +6,13 @@
 //! | `.wkt` | `POLYGON` or `MULTIPOLYGON` ([`wkt_format`]) |
 //! | `.poly` | outer boundary plus holes ([`poly`]) |
 //! | `.mesh` | Polyanya navigation mesh, versions 2 and 3 ([`mesh`]) |
+//! | `.map` | Moving AI grid map ([`grid_map`]) |
 //!
 //! Scenario files (`.scen`, Moving AI and Polyanya) are read by [`scenario`].
 //! Every error names the place: a line, a feature, a ring or a vertex.
 
 pub mod geojson_format;
+pub mod grid_map;
 pub mod mesh;
 pub mod points;
 pub mod poly;
@@ -32,6 +34,8 @@ pub enum Format {
     Poly,
     /// A Polyanya `.mesh` file.
     Mesh,
+    /// A Moving AI grid map.
+    GridMap,
 }
 
 impl Format {
@@ -43,6 +47,7 @@ impl Format {
             "wkt" => Some(Self::Wkt),
             "poly" => Some(Self::Poly),
             "mesh" => Some(Self::Mesh),
+            "map" => Some(Self::GridMap),
             _ => None,
         }
     }
@@ -197,6 +202,7 @@ pub fn parse_domain_with(
         Format::Wkt => wkt_format::parse_with(text, limits),
         Format::Poly => poly::parse_with(text, limits),
         Format::Mesh => mesh::parse_with(text, limits),
+        Format::GridMap => grid_map::parse_with(text, limits),
     }
 }
 
