@@ -770,3 +770,20 @@ fn long_obstacle_games_are_recorded_with_a_stride() {
     assert_eq!(summary["record_every"], 28);
     assert_eq!(summary["steps_checked"], 1400);
 }
+
+/// An endpoint outside the domain names the domain's extent (a user with
+/// coordinates in another frame sees it at once).
+#[test]
+fn an_endpoint_outside_the_domain_names_its_extent() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let o = run(&["path", "--domain", s(&f), "--from", "-5,1", "--to", "1,1"]);
+    assert_bad_input(
+        &o,
+        &[
+            "start point (-5.0, 1.0)",
+            "outside the domain",
+            "spans x 0.0 to 10.0 and y 0.0 to 10.0",
+        ],
+    );
+}

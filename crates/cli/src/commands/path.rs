@@ -29,12 +29,40 @@ pub(crate) struct PathArgs {
     json: bool,
 }
 
+/// A query error, with the domain's extent when an endpoint lies outside
+/// it (so that a user sees at once which coordinates the file uses).
+fn explain_outside(
+    err: trackability_geometry::QueryError,
+    domain: &trackability_geometry::Domain,
+) -> anyhow::Error {
+    use trackability_geometry::{PointLocation, QueryError};
+    match err {
+        QueryError::NotInFreeSpace {
+            location: PointLocation::Outside,
+            ..
+        } => {
+            let (lo, hi) = domain.bounding_box();
+            anyhow::anyhow!(
+                "{err}, which spans x {} to {} and y {} to {}",
+                num(lo.x),
+                num(hi.x),
+                num(lo.y),
+                num(hi.y)
+            )
+        }
+        other => other.into(),
+    }
+}
+
 pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
     let from = parse_point(&a.from, "--from")?;
     let to = parse_point(&a.to, "--to")?;
     let domain = load(&a.domain, &a.read)?;
     let e = engine(domain, a.engine);
-    match e.shortest_path(from, to)? {
+    let found = e
+        .shortest_path(from, to)
+        .map_err(|err| explain_outside(err, e.domain()))?;
+    match found {
         Some(p) => {
             if a.json {
                 let doc = serde_json::json!({
