@@ -787,3 +787,49 @@ fn an_endpoint_outside_the_domain_names_its_extent() {
         ],
     );
 }
+
+/// `--pinch-points closed` keeps a path from crossing where two obstacles
+/// touch at a corner; the default for WKT lets it through.
+#[test]
+fn pinch_points_can_be_closed_from_the_command_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(
+        dir.path(),
+        "d.wkt",
+        "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (2 2, 2 5, 5 5, 5 2, 2 2), (5 5, 5 8, 8 8, 8 5, 5 5))",
+    );
+    let length = |extra: &[&str]| -> f64 {
+        let mut args = vec![
+            "path",
+            "--domain",
+            s(&f),
+            "--from",
+            "4,6",
+            "--to",
+            "6,4",
+            "--json",
+        ];
+        args.extend_from_slice(extra);
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+        v["length"].as_f64().unwrap()
+    };
+    let through = length(&[]);
+    assert!((through - 8f64.sqrt()).abs() < 1e-12, "{through}");
+    assert_eq!(length(&["--pinch-points", "passable"]), through);
+    let around = length(&["--pinch-points", "closed"]);
+    assert!(around > through + 1.0, "{around}");
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "4,6",
+        "--to",
+        "6,4",
+        "--pinch-points",
+        "open",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}

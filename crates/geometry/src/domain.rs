@@ -283,6 +283,19 @@ impl Domain {
         out
     }
 
+    /// The same polygons with pinch points passable or closed (the domain
+    /// itself if it already is; else triangulated anew).
+    ///
+    /// # Errors
+    /// A [`DomainError`] (none for a domain that was valid, the polygons
+    /// being the same).
+    pub fn with_pinch_points(self, pinch_points: PinchPoints) -> Result<Self, DomainError> {
+        if self.triangulation.pinch_points() == pinch_points {
+            return Ok(self);
+        }
+        Self::from_polygons_with(self.polygons, pinch_points)
+    }
+
     /// Axis-aligned bounding box `(min, max)` of the domain.
     pub fn bounding_box(&self) -> (Point, Point) {
         let mut lo = Point::new(f64::INFINITY, f64::INFINITY);

@@ -70,6 +70,20 @@ pub(crate) struct ReadArgs {
     /// is read.
     #[arg(long, default_value_t = io::DEFAULT_MAX_VERTICES)]
     max_vertices: usize,
+    /// Whether paths may pass through a pinch point (a vertex where two
+    /// obstacles touch): default the format's own, passable for GeoJSON,
+    /// WKT and .poly, closed for .mesh and .map.
+    #[arg(long, value_enum)]
+    pinch_points: Option<PinchPointsArg>,
+}
+
+/// `--pinch-points`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum PinchPointsArg {
+    /// A path may cross from one sector to the other at the point.
+    Passable,
+    /// Sectors connect only through edges.
+    Closed,
 }
 
 impl ReadArgs {
@@ -82,6 +96,10 @@ impl ReadArgs {
             geojson: io::geojson_format::GeoJsonOptions {
                 obstacles_only: self.obstacles_only.then_some(self.margin),
             },
+            pinch_points: self.pinch_points.map(|p| match p {
+                PinchPointsArg::Passable => trackability_geometry::PinchPoints::Passable,
+                PinchPointsArg::Closed => trackability_geometry::PinchPoints::Closed,
+            }),
         }
     }
 }

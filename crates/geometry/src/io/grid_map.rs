@@ -325,6 +325,15 @@ mod tests {
                 .unwrap(),
             None
         );
+        // Opened on request, the corner joins them.
+        let open = parse(&text2)
+            .unwrap()
+            .with_pinch_points(crate::PinchPoints::Passable)
+            .unwrap();
+        let through = VisibilityEngine::new(std::sync::Arc::new(open))
+            .distance(Point::new(0.5, 0.5), Point::new(1.5, 1.5))
+            .unwrap();
+        assert_eq!(through, Some(2f64.sqrt()));
         // Joined around: the path does not cut the corner at (2, 2).
         let d = std::sync::Arc::new(parse(&text).unwrap());
         let (a, b) = (Point::new(1.5, 2.5), Point::new(2.5, 1.5));

@@ -214,13 +214,18 @@ pub fn load_domain(path: impl AsRef<Path>) -> Result<Domain, LoadError> {
     load_domain_with(path, &ReadOptions::default()).map(|l| l.domain)
 }
 
-/// How domain files are read: the work caps, and the options of GeoJSON.
+/// How domain files are read: the work caps, the options of GeoJSON and
+/// the pinch points.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct ReadOptions {
     /// Work caps.
     pub limits: ReadLimits,
     /// How GeoJSON files are read (other formats ignore it).
     pub geojson: geojson_format::GeoJsonOptions,
+    /// Whether paths may pass pinch points; `None` keeps the format's own
+    /// choice (passable for GeoJSON, WKT and `.poly`; closed for `.mesh`
+    /// and `.map`, whose cells connect only through sides).
+    pub pinch_points: Option<crate::PinchPoints>,
 }
 
 /// A domain read from a file, with what a GeoJSON file held.
@@ -261,6 +266,14 @@ pub fn load_domain_with(
             domain,
             summary: None,
         })
+    };
+    let loaded = match (loaded, options.pinch_points) {
+        (Ok(l), Some(choice)) => l
+            .domain
+            .with_pinch_points(choice)
+            .map(|domain| Loaded { domain, ..l })
+            .map_err(FormatError::from),
+        (other, _) => other,
     };
     loaded.map_err(|source| LoadError::Format {
         path: path.to_path_buf(),
