@@ -28,7 +28,39 @@ fn step_of(v: &ObstacleView<'_>) -> u64 {
     (v.t / v.dt).round() as u64
 }
 
+/// A step's place in the tree's schedule.
+struct Place {
+    /// The ribbon taken for this phase (`None` if no junction of its depth
+    /// can be reached from the report).
+    node: Option<usize>,
+    /// Whether the phase starts at this step.
+    new: bool,
+    /// The steps left in the phase, this one included.
+    steps_left: u64,
+}
+
 impl Schedule {
+    /// Where this step is (`None` after the last phase). At a phase's first
+    /// step the ribbon is chosen: the one of that depth whose junction is
+    /// nearest the report. (The simulator checks reports before trackers
+    /// see them, so the report is in free space; a failed query leaves no
+    /// ribbon, and the tracker chases the report.)
+    fn place(&mut self, knowledge: &Knowledge, v: &ObstacleView<'_>) -> Option<Place> {
+        let (phase, new) = self.phase(knowledge, v);
+        let (depth, steps_left) = phase?;
+        if new {
+            let node = knowledge
+                .nearest_branch(v.world, depth, v.observed)
+                .unwrap_or(None);
+            self.current = Some((depth, node));
+        }
+        Some(Place {
+            node: self.current.and_then(|(_, n)| n),
+            new,
+            steps_left,
+        })
+    }
+
     /// The phase of this step and the steps left in it (`None` after the
     /// last phase), and whether the phase starts here.
     fn phase(
@@ -110,21 +142,13 @@ impl ObstacleTracker for JunctionWait {
     }
 
     fn goal(&mut self, v: &ObstacleView<'_>) -> Point {
-        let (phase, new) = self.schedule.phase(&self.knowledge, v);
-        let Some((depth, _)) = phase else {
+        let Some(place) = self.schedule.place(&self.knowledge, v) else {
             return v.observed;
         };
-        if new {
-            // A report outside free space cannot happen (the simulator
-            // checks reports first); an unreachable junction leaves none.
-            let node = self
-                .knowledge
-                .nearest_branch(v.world, depth, v.observed)
-                .unwrap_or(None);
-            self.schedule.current = Some((depth, node));
+        if place.new {
             self.follow = None;
         }
-        let Some((_, Some(node))) = self.schedule.current else {
+        let Some(node) = place.node else {
             return v.observed;
         };
         let b = &self.knowledge.branches[node];
@@ -242,18 +266,12 @@ impl ObstacleTracker for BestResponse {
     }
 
     fn goal(&mut self, v: &ObstacleView<'_>) -> Point {
-        let (phase, new) = self.schedule.phase(&self.knowledge, v);
-        let Some((depth, left)) = phase else {
+        let Some(place) = self.schedule.place(&self.knowledge, v) else {
             return v.observed;
         };
-        if new {
-            let node = self
-                .knowledge
-                .nearest_branch(v.world, depth, v.observed)
-                .unwrap_or(None);
-            self.schedule.current = Some((depth, node));
-            let walk = v.sigma * v.dt * left as f64;
-            let goal = node.and_then(|n| self.remembered_minimax(v, n, walk));
+        if place.new {
+            let walk = v.sigma * v.dt * place.steps_left as f64;
+            let goal = place.node.and_then(|n| self.remembered_minimax(v, n, walk));
             self.route = goal
                 .and_then(|g| v.world.path(v.p, g).ok().flatten())
                 .map(|path| (path, 0.0));
