@@ -1,6 +1,7 @@
-//! The rows of `reproduce` played on the gadgets: T5 (U-trap chain,
-//! Euclidean error), T6 against the gadget target, T7 (gadget tree,
-//! geodesic error) and the T6 and T7 slopes.
+//! The rows of `reproduce` played on the gadgets: T5, T5-tight and
+//! T5-spread (U-trap chain, Euclidean error), T6 against the decoy and the
+//! gadget target, T7 and T7-invariant (gadget tree, geodesic error), every
+//! obstacle tracker on every tree.
 
 use super::rows::{Kind, Report, ReproduceError, Row, Run, Scale};
 use crate::bounds;

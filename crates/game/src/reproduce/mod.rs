@@ -1,12 +1,13 @@
 //! The paper's results, measured: the rows of `trackability reproduce`
 //! (PAPER-NOTES.md, "Rows of reproduce"): the plane game ([`plane_rows`]:
-//! T1, T1-slope, T2, T2-0.927, T2-slope, T1-3d, T2-3d, T3, T4, R;
-//! [`speed_rows`]: T8, T8-paper) and,
-//! among obstacles, T6 in a pillar room, and T5, T5-spread, T6 (decoy
-//! comb, gadget tree), T7 on the gadgets ([`gadget_rows`]) with the T6 and
-//! T7 slopes. Each row is measured from the trajectory of its run, which
-//! [`Run`] keeps for writing; comparisons that cannot meet the tolerance
-//! rule are [`Report::information`] lines.
+//! T1, T1-slope, T2, T2-0.927, T2-slope, T1-3d, T2-3d, T1-3d-off,
+//! T2-3d-off, T3d-spread, T3, T4, R; [`speed_rows`]: T8, T8-paper) and,
+//! among obstacles, T6 in a pillar room (information), and T5, T5-tight,
+//! T5-spread, T6 (decoy comb, gadget tree), T7 and T7-invariant on the
+//! gadgets ([`gadget_rows`]) with the T6 and T7 slopes. Each row is
+//! measured from the trajectory of its run, which [`Run`] keeps for
+//! writing; comparisons with no theorem to fail are
+//! [`Report::information`] lines.
 
 #[cfg(test)]
 mod broken;

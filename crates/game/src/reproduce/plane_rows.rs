@@ -1,6 +1,6 @@
 //! The rows of `reproduce` in the unobstructed game: T1, T1-slope, T2,
-//! T2-0.927, T2-slope, T1-3d, T2-3d, T3, T4 and R, each with its derived
-//! tolerance.
+//! T2-0.927, T2-slope, T1-3d, T2-3d, T1-3d-off, T2-3d-off, T3d-spread, T3,
+//! T4 and R, each from a row builder with its derived tolerance.
 
 use super::rows::{Kind, Report, ReproduceError, Row, Run, Scale};
 use super::slope_row;
@@ -77,18 +77,17 @@ pub fn greedy_step_slack(lambda: f64, sigma: f64, dt: f64, d: f64) -> f64 {
 /// GreedyTrack's slack summed step by step over a run recorded at every
 /// step: `S_k` = the sum of [`greedy_step_slack`] at D of steps 0..k.
 /// Returns (max over k >= 10 of `S_k / t_k`, the T1 tolerance; `S_N`, the
-/// whole run's, the T3 tolerance).
-///
-/// # Panics
-/// Never; a run not recorded at every step is a bug of the caller, caught
-/// by a debug assertion.
+/// whole run's, the T3 tolerance). A run not recorded at every step
+/// (`record_every` above 1) gives NaN: the rows built on it fail.
 pub fn greedy_run_slack<const D: usize>(
     o: &Outcome<D>,
     lambda: f64,
     sigma: f64,
     dt: f64,
 ) -> (f64, f64) {
-    debug_assert_eq!(o.samples.len() as u64, o.steps_checked + 1);
+    if o.samples.len() as u64 != o.steps_checked + 1 {
+        return (f64::NAN, f64::NAN);
+    }
     let mut sum = 0.0;
     let mut rate = 0.0f64;
     for (k, pair) in o.samples.windows(2).enumerate() {
