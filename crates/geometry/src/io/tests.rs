@@ -78,7 +78,11 @@ fn syntax_errors_name_the_line() {
         "{e}"
     );
     let e = scenario::parse_queries_csv("a,b\n").unwrap_err();
-    assert!(e.to_string().contains("expected the header sx,sy,tx,ty"));
+    assert!(
+        e.to_string()
+            .contains("line 1: unknown column \"a\" in the header"),
+        "{e}"
+    );
 }
 
 fn collection(features: &[(&str, &str)]) -> String {
