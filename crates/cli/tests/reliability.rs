@@ -833,3 +833,37 @@ fn pinch_points_can_be_closed_from_the_command_line() {
     ]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+/// An endpoint inside an obstacle names the obstacle and the nearest free
+/// point; `--snap` moves it there and says how far (JSON `snapped`).
+#[test]
+fn an_endpoint_in_an_obstacle_names_it_and_snaps_on_request() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let o = run(&["path", "--domain", s(&f), "--from", "4.5,5", "--to", "1,1"]);
+    assert_bad_input(
+        &o,
+        &[
+            "inside an obstacle (hole 0 of polygon 0)",
+            "nearest free point is (4.0, 5.0), 0.5 away",
+            "--snap",
+        ],
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "4.5,5",
+        "--to",
+        "1,1",
+        "--snap",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stderr(&o).contains("snapped the start point (4.5, 5.0) to (4.0, 5.0), 0.5 away"));
+    let v: serde_json::Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+    assert_eq!(v["snapped"]["start"], 0.5);
+    assert_eq!(v["snapped"]["goal"], 0.0);
+    assert_eq!(v["points"][0], serde_json::json!([4.0, 5.0]));
+}

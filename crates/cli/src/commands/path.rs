@@ -27,31 +27,76 @@ pub(crate) struct PathArgs {
     /// Print only JSON on stdout.
     #[arg(long)]
     json: bool,
+    /// Move an endpoint inside an obstacle or outside the domain to the
+    /// nearest free point (stderr says where and how far; JSON key
+    /// `snapped`: the distances moved).
+    #[arg(long)]
+    snap: bool,
 }
 
-/// A query error, with the domain's extent when an endpoint lies outside
-/// it (so that a user sees at once which coordinates the file uses).
-fn explain_outside(
+/// A query error, said so that a user knows where to go: the obstacle that
+/// holds the endpoint (hole h of polygon p) or the domain's extent, and the
+/// nearest free point.
+fn explain(
     err: trackability_geometry::QueryError,
     domain: &trackability_geometry::Domain,
 ) -> anyhow::Error {
     use trackability_geometry::{PointLocation, QueryError};
-    match err {
-        QueryError::NotInFreeSpace {
-            location: PointLocation::Outside,
-            ..
-        } => {
+    let QueryError::NotInFreeSpace {
+        point, location, ..
+    } = err
+    else {
+        return err.into();
+    };
+    let place = match (location, domain.obstacle_at(point)) {
+        (PointLocation::Blocked, Some(o)) => {
+            format!(" (hole {} of polygon {})", o.hole, o.polygon)
+        }
+        (PointLocation::Outside, _) => {
             let (lo, hi) = domain.bounding_box();
-            anyhow::anyhow!(
-                "{err}, which spans x {} to {} and y {} to {}",
+            format!(
+                ", which spans x {} to {} and y {} to {}",
                 num(lo.x),
                 num(hi.x),
                 num(lo.y),
                 num(hi.y)
             )
         }
-        other => other.into(),
+        _ => String::new(),
+    };
+    let nearest = match domain.nearest_free_point(point) {
+        Ok(s) => format!(
+            "; the nearest free point is ({}, {}), {} away (--snap moves it there)",
+            num(s.point.x),
+            num(s.point.y),
+            num(s.distance)
+        ),
+        Err(e) => format!("; {e}"),
+    };
+    anyhow::anyhow!("{err}{place}{nearest}")
+}
+
+/// With `--snap`: the endpoint moved to the nearest free point (said on
+/// stderr), and how far.
+fn snapped(
+    domain: &trackability_geometry::Domain,
+    p: trackability_geometry::Point,
+    which: &str,
+) -> Result<(trackability_geometry::Point, f64)> {
+    let s = domain
+        .nearest_free_point(p)
+        .map_err(|e| anyhow::anyhow!("{which}: {e}"))?;
+    if s.distance > 0.0 {
+        eprintln!(
+            "snapped the {which} point ({}, {}) to ({}, {}), {} away",
+            num(p.x),
+            num(p.y),
+            num(s.point.x),
+            num(s.point.y),
+            num(s.distance)
+        );
     }
+    Ok((s.point, s.distance))
 }
 
 pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
@@ -59,18 +104,29 @@ pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
     let to = parse_point(&a.to, "--to")?;
     let domain = load(&a.domain, &a.read)?;
     let e = engine(domain, a.engine);
+    let (from, to, moved) = if a.snap {
+        let (from, df) = snapped(e.domain(), from, "start")?;
+        let (to, dt) = snapped(e.domain(), to, "goal")?;
+        (from, to, Some((df, dt)))
+    } else {
+        (from, to, None)
+    };
     let found = e
         .shortest_path(from, to)
-        .map_err(|err| explain_outside(err, e.domain()))?;
+        .map_err(|err| explain(err, e.domain()))?;
+    let snap_json = moved.map(|(df, dt)| serde_json::json!({"start": df, "goal": dt}));
     match found {
         Some(p) => {
             if a.json {
-                let doc = serde_json::json!({
+                let mut doc = serde_json::json!({
                     "schema": 1,
                     "status": "ok",
                     "length": p.length,
                     "points": p.points.iter().map(|&q| point_json(q)).collect::<Vec<_>>(),
                 });
+                if let Some(s) = &snap_json {
+                    doc["snapped"] = s.clone();
+                }
                 outln!("{doc}")?;
             } else {
                 outln!("length {}", num(p.length))?;
@@ -82,10 +138,11 @@ pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
         }
         None => {
             if a.json {
-                outln!(
-                    "{}",
-                    serde_json::json!({"schema": 1, "status": "unreachable"})
-                )?;
+                let mut doc = serde_json::json!({"schema": 1, "status": "unreachable"});
+                if let Some(s) = &snap_json {
+                    doc["snapped"] = s.clone();
+                }
+                outln!("{doc}")?;
             } else {
                 outln!("unreachable")?;
             }
