@@ -14,10 +14,19 @@ mod pictures;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
+/// The version `--version` prints: the crate's and the git commit it was
+/// built from (build.rs).
+const VERSION: &str = concat!(
+    env!("CARGO_PKG_VERSION"),
+    " (commit ",
+    env!("TRACKABILITY_COMMIT"),
+    ")"
+);
+
 /// Exact geodesic geometry in polygonal domains and the tracking game under
 /// imprecise localization.
 #[derive(Parser, Debug)]
-#[command(name = "trackability", version, about, long_about = None)]
+#[command(name = "trackability", version = VERSION, about, long_about = None)]
 struct Cli {
     #[command(subcommand)]
     command: Command,

@@ -867,3 +867,28 @@ fn distances_keep_the_query_ids() {
         format!("id,sx,sy,tx,ty,length,status\neast,1.0,5.0,9.0,5.0,{l:?},ok\ninside-the-hole,5.0,5.0,1.0,1.0,,blocked\n")
     );
 }
+
+/// `--version` names the crate's version and the git commit it was built
+/// from (or says that it was not built from a checkout).
+#[test]
+fn version_names_the_commit() {
+    let o = run(&["--version"]);
+    assert_eq!(o.status.code(), Some(0));
+    let v = stdout(&o);
+    assert!(
+        v.starts_with(&format!(
+            "trackability {} (commit ",
+            env!("CARGO_PKG_VERSION")
+        )),
+        "{v}"
+    );
+    if let Ok(git) = std::process::Command::new("git")
+        .args(["rev-parse", "--short=12", "HEAD"])
+        .output()
+    {
+        if git.status.success() {
+            let head = String::from_utf8_lossy(&git.stdout).trim().to_string();
+            assert!(v.contains(&head), "{v} does not name {head}");
+        }
+    }
+}
