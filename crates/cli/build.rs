@@ -9,17 +9,10 @@ fn main() {
         .and_then(|o| String::from_utf8(o.stdout).ok())
         .map(|s| s.trim().to_string())
         .filter(|s| !s.is_empty());
-    let dirty = std::process::Command::new("git")
-        .args(["status", "--porcelain", "--untracked-files=no"])
-        .output()
-        .ok()
-        .filter(|o| o.status.success())
-        .is_some_and(|o| !o.stdout.is_empty());
-    let commit = match commit {
-        Some(c) if dirty => format!("{c}, with uncommitted changes"),
-        Some(c) => c,
-        None => "unknown (not built from a git checkout)".into(),
-    };
+    // Only the commit: whether the working tree had changes cannot be
+    // watched cheaply (an edited file does not make cargo rerun this), so
+    // it is not claimed either way.
+    let commit = commit.unwrap_or_else(|| "unknown (not built from a git checkout)".into());
     println!("cargo:rustc-env=TRACKABILITY_COMMIT={commit}");
     // Rebuild when HEAD moves: a checkout changes HEAD, a commit the
     // branch it names; the index changes with the working tree's state.
