@@ -15,11 +15,8 @@ fn main() {
     let commit = commit.unwrap_or_else(|| "unknown (not built from a git checkout)".into());
     println!("cargo:rustc-env=TRACKABILITY_COMMIT={commit}");
     // Rebuild when HEAD moves: a checkout changes HEAD, a commit the
-    // branch it names; the index changes with the working tree's state.
-    let mut watch = vec![
-        "../../.git/HEAD".to_string(),
-        "../../.git/index".to_string(),
-    ];
+    // branch it names.
+    let mut watch = vec!["../../.git/HEAD".to_string()];
     if let Ok(head) = std::fs::read_to_string("../../.git/HEAD") {
         if let Some(branch) = head.trim().strip_prefix("ref: ") {
             watch.push(format!("../../.git/{branch}"));
