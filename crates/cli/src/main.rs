@@ -8,6 +8,7 @@
 mod catalog;
 mod commands;
 mod format;
+mod geojson_out;
 mod output;
 mod pictures;
 

@@ -892,3 +892,78 @@ fn version_names_the_commit() {
         }
     }
 }
+
+/// `--format geojson` on path and distances: the paths as LineStrings with
+/// length, status and the query's id, parsed back; the input's `crs`
+/// member carried through.
+#[test]
+fn geojson_output_carries_the_paths_and_the_crs() {
+    let dir = tempfile::tempdir().unwrap();
+    let crs =
+        serde_json::json!({"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32633"}});
+    let doc = serde_json::json!({
+        "type": "FeatureCollection",
+        "crs": crs,
+        "features": [
+            {"type": "Feature", "properties": {"role": "domain"},
+             "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]]]}},
+            {"type": "Feature", "properties": {"role": "obstacle"},
+             "geometry": {"type": "Polygon", "coordinates": [[[4, 4], [6, 4], [6, 6], [4, 6], [4, 4]]]}}
+        ]
+    });
+    let f = write(dir.path(), "d.geojson", &doc.to_string());
+    let o = run(&[
+        "path",
+        "--domain",
+        f.to_str().unwrap(),
+        "--from",
+        "1,5",
+        "--to",
+        "9,5",
+        "--format",
+        "geojson",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_str(stdout(&o).trim()).unwrap();
+    assert_eq!(v["type"], "FeatureCollection");
+    assert_eq!(v["crs"], crs);
+    let feature = &v["features"][0];
+    assert_eq!(feature["geometry"]["type"], "LineString");
+    assert_eq!(
+        feature["geometry"]["coordinates"][0],
+        serde_json::json!([1.0, 5.0])
+    );
+    assert_eq!(feature["properties"]["status"], "ok");
+    let l = 2.0 * 10f64.sqrt() + 2.0;
+    assert!((feature["properties"]["length"].as_f64().unwrap() - l).abs() < 1e-12);
+    let q = write(
+        dir.path(),
+        "q.csv",
+        "id,sx,sy,tx,ty\nacross,1,5,9,5\nin-the-hole,5,5,1,1\n",
+    );
+    let out = dir.path().join("paths.geojson");
+    let o = run(&[
+        "distances",
+        "--domain",
+        f.to_str().unwrap(),
+        "--queries",
+        q.to_str().unwrap(),
+        "--format",
+        "geojson",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&out).unwrap()).unwrap();
+    assert_eq!(v["crs"], crs);
+    let fs = v["features"].as_array().unwrap();
+    assert_eq!(fs.len(), 2);
+    assert_eq!(fs[0]["properties"]["id"], "across");
+    assert_eq!(fs[0]["geometry"]["type"], "LineString");
+    assert_eq!(fs[1]["properties"]["id"], "in-the-hole");
+    assert_eq!(fs[1]["properties"]["status"], "blocked");
+    assert!(fs[1]["geometry"].is_null() && fs[1]["properties"]["length"].is_null());
+    // The output reads back as GeoJSON.
+    assert!(geojson::GeoJson::from_json_value(v).is_ok());
+}

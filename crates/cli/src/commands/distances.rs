@@ -1,7 +1,8 @@
 //! `trackability distances`: many queries from a file.
 
-use super::{engine, load, EngineName};
+use super::{engine, EngineName};
 use crate::format::num;
+use crate::geojson_out;
 use crate::output::{stdout_bytes, write_file};
 use crate::Outcome;
 use anyhow::{bail, Context, Result};
@@ -29,9 +30,38 @@ pub(crate) struct DistancesArgs {
     /// Shortest-path engine.
     #[arg(long, value_enum, default_value_t = EngineName::Mesh)]
     engine: EngineName,
-    /// Output CSV (default: stdout).
+    /// Output file (default: stdout).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Output: csv (`sx,sy,tx,ty,length,status`, `id` first if the queries
+    /// have ids) or geojson (a FeatureCollection of the paths as
+    /// LineStrings, `length`, `status` and `id` in properties, none for a
+    /// query without a path, and a GeoJSON input's `crs`).
+    #[arg(long, value_enum, default_value_t = DistancesFormat::Csv)]
+    format: DistancesFormat,
+}
+
+/// What `distances` writes.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum DistancesFormat {
+    /// One CSV row per query.
+    Csv,
+    /// A GeoJSON FeatureCollection, one feature per query (each with its
+    /// path: slower than csv, which measures lengths only).
+    Geojson,
+}
+
+/// A query's status word and its error, if any.
+fn status_of(e: &QueryError) -> &'static str {
+    match e {
+        QueryError::NotInFreeSpace {
+            location: PointLocation::Blocked,
+            ..
+        } => "blocked",
+        // Outside every outer ring, or beyond the coordinate range that
+        // any domain can reach.
+        QueryError::NotInFreeSpace { .. } | QueryError::BadCoordinate { .. } => "outside",
+    }
 }
 
 fn read_queries(a: &DistancesArgs) -> Result<Vec<Query>> {
@@ -52,7 +82,7 @@ fn read_queries(a: &DistancesArgs) -> Result<Vec<Query>> {
 
 pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
     let queries = read_queries(&a)?;
-    let domain = load(&a.domain, &a.read)?;
+    let (domain, crs) = super::load_with_crs(&a.domain, &a.read)?;
     let t0 = Instant::now();
     let e = engine(domain, a.engine);
     let build = t0.elapsed();
@@ -62,6 +92,7 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
     let ids = queries.iter().any(|q| q.id.is_some());
+    let mut features = Vec::new();
     let mut rows = String::from(if ids {
         "id,sx,sy,tx,ty,length,status\n"
     } else {
@@ -69,18 +100,30 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
     });
     let t1 = Instant::now();
     for q in &queries {
+        if a.format == DistancesFormat::Geojson {
+            let feature = match e.shortest_path(q.from, q.to) {
+                Ok(Some(p)) => geojson_out::path_feature(
+                    Some(&p.points),
+                    Some(p.length),
+                    "ok",
+                    q.id.as_deref(),
+                    &[],
+                ),
+                Ok(None) => {
+                    geojson_out::path_feature(None, None, "unreachable", q.id.as_deref(), &[])
+                }
+                Err(err) => {
+                    geojson_out::path_feature(None, None, status_of(&err), q.id.as_deref(), &[])
+                }
+            };
+            features.push(feature);
+            bar.inc(1);
+            continue;
+        }
         let (length, status) = match e.distance(q.from, q.to) {
             Ok(Some(l)) => (num(l), "ok"),
             Ok(None) => (String::new(), "unreachable"),
-            Err(QueryError::NotInFreeSpace {
-                location: PointLocation::Blocked,
-                ..
-            }) => (String::new(), "blocked"),
-            // Outside every outer ring, or beyond the coordinate range that
-            // any domain can reach.
-            Err(QueryError::NotInFreeSpace { .. } | QueryError::BadCoordinate { .. }) => {
-                (String::new(), "outside")
-            }
+            Err(err) => (String::new(), status_of(&err)),
         };
         if let Some(id) = &q.id {
             rows.push_str(id);
@@ -104,6 +147,9 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
         queries.len() as f64 / secs.max(1e-9),
         build.as_secs_f64()
     );
+    if a.format == DistancesFormat::Geojson {
+        rows = format!("{}\n", geojson_out::collection(features, crs.as_ref()));
+    }
     match &a.out {
         Some(p) => write_file(p, rows)?,
         None => stdout_bytes(rows.as_bytes())?,

@@ -107,6 +107,14 @@ impl ReadArgs {
 /// Loads a domain file (format by extension). GeoJSON files print a
 /// one-line summary of what they held on stderr.
 pub(crate) fn load(path: &Path, read: &ReadArgs) -> Result<Arc<Domain>> {
+    load_with_crs(path, read).map(|(d, _)| d)
+}
+
+/// As [`load`], with a GeoJSON file's `crs` member (for GeoJSON output).
+pub(crate) fn load_with_crs(
+    path: &Path,
+    read: &ReadArgs,
+) -> Result<(Arc<Domain>, Option<serde_json::Value>)> {
     if read.obstacles_only && io::Format::from_path(path) != Some(io::Format::GeoJson) {
         anyhow::bail!(
             "--obstacles-only reads GeoJSON files; {} is not one",
@@ -114,10 +122,11 @@ pub(crate) fn load(path: &Path, read: &ReadArgs) -> Result<Arc<Domain>> {
         );
     }
     let loaded = io::load_domain_with(path, &read.options())?;
-    if let Some(summary) = loaded.summary {
+    let crs = loaded.summary.as_ref().and_then(|s| s.crs.clone());
+    if let Some(summary) = &loaded.summary {
         eprintln!("{}: {summary}", path.display());
     }
-    Ok(Arc::new(loaded.domain))
+    Ok((Arc::new(loaded.domain), crs))
 }
 
 /// Builds the chosen engine over the domain.

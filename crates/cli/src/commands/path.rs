@@ -1,6 +1,6 @@
 //! `trackability path`: one shortest path.
 
-use super::{engine, load, EngineName};
+use super::{engine, EngineName};
 use crate::format::{num, parse_point, point_json};
 use crate::output::outln;
 use crate::Outcome;
@@ -24,14 +24,30 @@ pub(crate) struct PathArgs {
     /// Shortest-path engine.
     #[arg(long, value_enum, default_value_t = EngineName::Mesh)]
     engine: EngineName,
-    /// Print only JSON on stdout.
-    #[arg(long)]
+    /// Print only JSON on stdout (the same as `--format json`).
+    #[arg(long, conflicts_with = "format")]
     json: bool,
+    /// Output: text (length, then the waypoints), json, or geojson (a
+    /// FeatureCollection with the path as a LineString, `length` and
+    /// `status` in its properties, and a GeoJSON input's `crs`).
+    #[arg(long, value_enum, default_value_t = PathFormat::Text)]
+    format: PathFormat,
     /// Move an endpoint inside an obstacle or outside the domain to the
     /// nearest free point (stderr says where and how far; JSON key
     /// `snapped`: the distances moved).
     #[arg(long)]
     snap: bool,
+}
+
+/// What `path` prints.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum PathFormat {
+    /// The length, then one waypoint per line.
+    Text,
+    /// One JSON object.
+    Json,
+    /// A GeoJSON FeatureCollection.
+    Geojson,
 }
 
 /// A query error, said so that a user knows where to go: the obstacle that
@@ -102,7 +118,8 @@ fn snapped(
 pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
     let from = parse_point(&a.from, "--from")?;
     let to = parse_point(&a.to, "--to")?;
-    let domain = load(&a.domain, &a.read)?;
+    let (domain, crs) = super::load_with_crs(&a.domain, &a.read)?;
+    let format = if a.json { PathFormat::Json } else { a.format };
     let e = engine(domain, a.engine);
     let (from, to, moved) = if a.snap {
         let (from, df) = snapped(e.domain(), from, "start")?;
@@ -115,9 +132,34 @@ pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
         .shortest_path(from, to)
         .map_err(|err| explain(err, e.domain()))?;
     let snap_json = moved.map(|(df, dt)| serde_json::json!({"start": df, "goal": dt}));
+    if format == PathFormat::Geojson {
+        let extra: Vec<(&str, serde_json::Value)> =
+            snap_json.iter().map(|s| ("snapped", s.clone())).collect();
+        let (feature, outcome) = match &found {
+            Some(p) => (
+                crate::geojson_out::path_feature(
+                    Some(&p.points),
+                    Some(p.length),
+                    "ok",
+                    None,
+                    &extra,
+                ),
+                Outcome::Ok,
+            ),
+            None => (
+                crate::geojson_out::path_feature(None, None, "unreachable", None, &extra),
+                Outcome::Negative,
+            ),
+        };
+        outln!(
+            "{}",
+            crate::geojson_out::collection(vec![feature], crs.as_ref())
+        )?;
+        return Ok(outcome);
+    }
     match found {
         Some(p) => {
-            if a.json {
+            if format == PathFormat::Json {
                 let mut doc = serde_json::json!({
                     "schema": 1,
                     "status": "ok",
@@ -137,7 +179,7 @@ pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
             Ok(Outcome::Ok)
         }
         None => {
-            if a.json {
+            if format == PathFormat::Json {
                 let mut doc = serde_json::json!({"schema": 1, "status": "unreachable"});
                 if let Some(s) = &snap_json {
                     doc["snapped"] = s.clone();

@@ -38,9 +38,14 @@ pub struct GeoJsonOptions {
     pub obstacles_only: Option<Option<f64>>,
 }
 
-/// What a GeoJSON file held, for the loader's one-line summary.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// What a GeoJSON file held, for the loader's one-line summary, and its
+/// coordinate reference system.
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Summary {
+    /// The document's `crs` member as written (the 2008 GeoJSON spec's;
+    /// RFC 7946 dropped it, but GIS tools still write it), kept so that
+    /// GeoJSON output can carry it through.
+    pub crs: Option<serde_json::Value>,
     /// Polygons read as the domain.
     pub domain_polygons: usize,
     /// Polygons read as obstacles.
@@ -176,11 +181,15 @@ pub fn read(
         line: e.line(),
         message: format!("column {}: malformed JSON: {}", e.column(), json_reason(&e)),
     })?;
+    let crs = value.get("crs").cloned();
     let gj = GeoJson::from_json_value(value).map_err(|e| FormatError::Content {
         place: "document".into(),
         message: format!("not GeoJSON: {}", super::cut(&e.to_string())),
     })?;
-    let mut summary = Summary::default();
+    let mut summary = Summary {
+        crs,
+        ..Summary::default()
+    };
     let mut domain: Vec<(String, PolygonWithHoles)> = Vec::new();
     let mut obstacles: Vec<(String, PolygonWithHoles)> = Vec::new();
     let all_obstacles = options.obstacles_only.is_some();

@@ -1,0 +1,44 @@
+//! GeoJSON output (`--format geojson`): paths as LineString features with
+//! their `length`, `status` and the query's `id` in properties, in one
+//! FeatureCollection that carries the input's `crs` member through.
+
+use serde_json::{json, Value};
+use trackability_geometry::Point;
+
+/// A FeatureCollection of `features`, with `crs` if the input had one.
+pub(crate) fn collection(features: Vec<Value>, crs: Option<&Value>) -> Value {
+    let mut doc = json!({"type": "FeatureCollection", "features": features});
+    if let Some(crs) = crs {
+        doc["crs"] = crs.clone();
+    }
+    doc
+}
+
+/// A path's feature: a LineString through `points` (no geometry when
+/// there is no path), `status`, `length` (null unless `ok`) and `id` if
+/// the query had one, plus `extra` properties.
+pub(crate) fn path_feature(
+    points: Option<&[Point]>,
+    length: Option<f64>,
+    status: &str,
+    id: Option<&str>,
+    extra: &[(&str, Value)],
+) -> Value {
+    let geometry = points.map_or(Value::Null, |ps| {
+        // A LineString needs two positions: a path from a point to itself
+        // repeats it.
+        let mut coordinates: Vec<Value> = ps.iter().map(|p| json!([p.x, p.y])).collect();
+        if coordinates.len() == 1 {
+            coordinates.push(coordinates[0].clone());
+        }
+        json!({"type": "LineString", "coordinates": coordinates})
+    });
+    let mut properties = json!({"status": status, "length": length});
+    if let Some(id) = id {
+        properties["id"] = json!(id);
+    }
+    for (k, v) in extra {
+        properties[*k] = v.clone();
+    }
+    json!({"type": "Feature", "geometry": geometry, "properties": properties})
+}
