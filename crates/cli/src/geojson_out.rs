@@ -3,6 +3,7 @@
 //! FeatureCollection that carries the input's `crs` member through.
 
 use serde_json::{json, Value};
+use trackability_game::trajectory::Trajectory;
 use trackability_geometry::Point;
 
 /// A FeatureCollection of `features`, with `crs` if the input had one.
@@ -41,4 +42,36 @@ pub(crate) fn path_feature(
         properties[*k] = v.clone();
     }
     json!({"type": "Feature", "geometry": geometry, "properties": properties})
+}
+
+/// A played game's features: the tracker's and the target's paths as
+/// LineStrings (`player` in properties) and the reports as a MultiPoint,
+/// with z in three dimensions.
+pub(crate) fn game_features(trajectory: &Trajectory) -> Vec<Value> {
+    let position = |v: &[f64; 3]| {
+        if trajectory.dim == 3 {
+            json!([v[0], v[1], v[2]])
+        } else {
+            json!([v[0], v[1]])
+        }
+    };
+    let line = |pick: fn(&trackability_game::trajectory::Step) -> &[f64; 3]| {
+        let mut c: Vec<Value> = trajectory.steps.iter().map(|s| position(pick(s))).collect();
+        if c.len() == 1 {
+            c.push(c[0].clone());
+        }
+        json!({"type": "LineString", "coordinates": c})
+    };
+    let feature = |geometry: Value, player: &str| json!({"type": "Feature", "geometry": geometry, "properties": {"player": player}});
+    vec![
+        feature(line(|s| &s.p), "tracker"),
+        feature(line(|s| &s.q), "target"),
+        feature(
+            json!({
+                "type": "MultiPoint",
+                "coordinates": trajectory.steps.iter().map(|s| position(&s.o)).collect::<Vec<_>>(),
+            }),
+            "reports",
+        ),
+    ]
 }

@@ -967,3 +967,54 @@ fn geojson_output_carries_the_paths_and_the_crs() {
     // The output reads back as GeoJSON.
     assert!(geojson::GeoJson::from_json_value(v).is_ok());
 }
+
+/// `play --format geojson` writes game.geojson beside trajectory.csv: the
+/// players' paths as LineStrings and the reports as a MultiPoint, one
+/// position per recorded step (z in three dimensions).
+#[test]
+fn play_writes_the_game_as_geojson() {
+    let dir = tempfile::tempdir().unwrap();
+    for dim in ["2", "3"] {
+        let out = dir.path().join(format!("game{dim}"));
+        let o = run(&[
+            "play",
+            "--tracker",
+            "greedy",
+            "--target",
+            "phase",
+            "--sensor",
+            "relative",
+            "--lambda",
+            "2",
+            "--time",
+            "2",
+            "--dim",
+            dim,
+            "--format",
+            "geojson",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let rows = std::fs::read_to_string(out.join("trajectory.csv"))
+            .unwrap()
+            .lines()
+            .count()
+            - 1;
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("game.geojson")).unwrap())
+                .unwrap();
+        let fs = v["features"].as_array().unwrap();
+        assert_eq!(fs.len(), 3);
+        assert_eq!(fs[0]["properties"]["player"], "tracker");
+        assert_eq!(fs[0]["geometry"]["type"], "LineString");
+        assert_eq!(fs[2]["geometry"]["type"], "MultiPoint");
+        let coords = fs[1]["geometry"]["coordinates"].as_array().unwrap();
+        assert_eq!(coords.len(), rows);
+        assert_eq!(
+            coords[0].as_array().unwrap().len(),
+            dim.parse::<usize>().unwrap()
+        );
+        assert!(geojson::GeoJson::from_json_value(v.clone()).is_ok());
+    }
+}

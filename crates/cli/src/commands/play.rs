@@ -96,6 +96,12 @@ pub(crate) struct PlayArgs {
     /// Print only the summary JSON on stdout.
     #[arg(long)]
     json: bool,
+    /// What to write beside summary.json: csv (trajectory.csv) or geojson
+    /// (trajectory.csv and game.geojson: the tracker's and the target's
+    /// paths as LineStrings and the reports as a MultiPoint, `player` in
+    /// their properties, z in three dimensions).
+    #[arg(long, value_enum, default_value_t = GameFormat::Csv)]
+    format: GameFormat,
     /// Also write replay.html: a self-contained replay of the game.
     #[arg(long)]
     html: bool,
@@ -257,6 +263,26 @@ pub(crate) fn play_one<const D: usize>(
     Ok((o, target.alpha()))
 }
 
+/// What `play` writes beside summary.json.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum GameFormat {
+    /// trajectory.csv.
+    Csv,
+    /// trajectory.csv and game.geojson.
+    Geojson,
+}
+
+/// Writes trajectory.csv, and game.geojson with `--format geojson`.
+fn write_trajectory(run: &RunFolder, trajectory: &Trajectory, format: GameFormat) -> Result<()> {
+    run.write("trajectory.csv", game::trajectory_csv(trajectory))?;
+    if format == GameFormat::Geojson {
+        let doc =
+            crate::geojson_out::collection(crate::geojson_out::game_features(trajectory), None);
+        run.write("game.geojson", format!("{doc}\n"))?;
+    }
+    Ok(())
+}
+
 fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
     let mut bar = crate::output::StepProgress::default();
     let players = Players {
@@ -272,7 +298,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
     drop(bar);
     let run = RunFolder::create(&a.out)?;
     let trajectory = Trajectory::of_plane(&o);
-    run.write("trajectory.csv", game::trajectory_csv(&trajectory))?;
+    write_trajectory(&run, &trajectory, a.format)?;
     // Summary.
     let d_end = o.d_end();
     let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
@@ -424,7 +450,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
     // ModifiedGreedy's.
     let (phase_ends, phases_of, phase_rates) = super::obstacle_game::phases(&o);
     let trajectory = Trajectory::of_obstacles(&o, domain.clone(), phase_ends.to_vec());
-    run.write("trajectory.csv", game::trajectory_csv(&trajectory))?;
+    write_trajectory(&run, &trajectory, a.format)?;
     let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
     let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
     let summary = serde_json::json!({
