@@ -286,6 +286,14 @@ fn reproduce_quick_json_has_the_contract_keys_and_every_row_holds() {
         dir.path().to_str().unwrap(),
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    // Not a terminal: a progress line per finished run, with the total.
+    let total = "142";
+    assert!(
+        stderr(&o).contains(&format!("reproduce: run 1/{total} done: T1-"))
+            && stderr(&o).contains(&format!("reproduce: run {total}/{total} done")),
+        "{}",
+        stderr(&o)
+    );
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).expect("only JSON on stdout");
     let rows = v.as_array().unwrap();
     let keys = [

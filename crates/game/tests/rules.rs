@@ -279,8 +279,16 @@ fn perpendicular_reports_stay_inside_the_bound() {
 #[test]
 #[ignore]
 fn every_row_of_the_full_reproduce_holds() {
-    let report = reproduce(Scale::full(), |_| {}).unwrap();
-    let quick = reproduce(Scale::quick(), |_| {}).unwrap();
+    let (mut full_calls, mut quick_calls) = (0, 0);
+    let report = reproduce(Scale::full(), |_| full_calls += 1).unwrap();
+    let quick = reproduce(Scale::quick(), |_| quick_calls += 1).unwrap();
+    // Progress bars count on the plan.
+    use trackability_game::reproduce::PLANNED_RUNS;
+    assert_eq!((full_calls, quick_calls), (PLANNED_RUNS, PLANNED_RUNS));
+    assert_eq!(
+        (report.runs.len(), quick.runs.len()),
+        (PLANNED_RUNS, PLANNED_RUNS)
+    );
     let key = |r: &trackability_game::reproduce::Row| {
         (
             r.id,

@@ -28,14 +28,24 @@ pub(crate) fn run(a: ReproduceArgs) -> Result<Outcome> {
     } else {
         Scale::full()
     };
-    let bar = ProgressBar::new_spinner();
+    // On a terminal a bar with the total and an ETA; otherwise (a log, CI)
+    // one line per finished run on stderr.
+    let total = trackability_game::reproduce::PLANNED_RUNS;
+    let terminal = std::io::IsTerminal::is_terminal(&std::io::stderr());
+    let bar = ProgressBar::new(total as u64);
     bar.set_style(
-        ProgressStyle::with_template("{spinner} {pos} runs, last: {msg}")
-            .unwrap_or_else(|_| ProgressStyle::default_spinner()),
+        ProgressStyle::with_template("{bar:30} {pos}/{len} runs, {eta} left; last: {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
+    let mut done = 0usize;
     let report = reproduce(scale, |label| {
-        bar.inc(1);
-        bar.set_message(label.to_string());
+        done += 1;
+        if terminal {
+            bar.inc(1);
+            bar.set_message(label.to_string());
+        } else {
+            eprintln!("reproduce: run {done}/{total} done: {label}");
+        }
     })
     .context("a rule of the game was broken")?;
     bar.finish_and_clear();

@@ -126,7 +126,13 @@ fn t6_rows(
     Ok(())
 }
 
-/// Measures every row. `progress` is called after each run with its label.
+/// How many runs [`reproduce`] plays (and calls `progress` for), in the
+/// quick and the full run alike: for progress bars with a total. A test
+/// checks it against both runs.
+pub const PLANNED_RUNS: usize = 142;
+
+/// Measures every row. `progress` is called after each run with its label
+/// ([`PLANNED_RUNS`] times).
 ///
 /// # Errors
 /// A broken rule in any run (which would be a bug: every strategy here
