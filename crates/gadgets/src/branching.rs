@@ -37,6 +37,13 @@ pub const LENGTH_TOLERANCE: f64 = 1e-9;
 /// 150 vertices each).
 pub const MAX_RIBBONS: usize = 4095;
 
+/// Steps of `dt` a phase of `length` lasts: rounded up to whole steps (one
+/// rule for the branch targets, the trees' horizons and the trackers told
+/// the schedule).
+pub fn phase_steps(length: f64, dt: f64) -> u64 {
+    (length / dt).ceil() as u64
+}
+
 /// Which end of a ribbon.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum End {
@@ -80,6 +87,13 @@ impl Branch {
         self.paths[0].length.max(self.paths[1].length)
     }
 
+    /// Steps of `dt` a target needs for this phase: the phase length
+    /// rounded up to whole steps (it rests at the end until the step is
+    /// over).
+    pub fn steps(&self, dt: f64) -> u64 {
+        phase_steps(self.phase_length(), dt)
+    }
+
     /// The measured path to an end.
     pub fn path(&self, end: End) -> &Path {
         &self.paths[end as usize]
@@ -110,14 +124,20 @@ impl BranchTree {
         self.domain.num_vertices()
     }
 
+    /// Steps of `dt` each phase lasts: at depth k the most
+    /// [`Branch::steps`] of its ribbons.
+    pub fn phase_steps(&self, dt: f64) -> Vec<u64> {
+        let mut steps = vec![0u64; self.phases()];
+        for b in &self.branches {
+            steps[b.depth] = steps[b.depth].max(b.steps(dt));
+        }
+        steps
+    }
+
     /// The time a target needs to walk every phase when it moves in whole
     /// steps of `dt` and rests until the step ends at each phase's end.
     pub fn horizon(&self, dt: f64) -> f64 {
-        let mut steps = vec![0.0f64; self.phases()];
-        for b in &self.branches {
-            steps[b.depth] = steps[b.depth].max((b.phase_length() / dt).ceil());
-        }
-        steps.iter().sum::<f64>() * dt
+        self.phase_steps(dt).iter().sum::<u64>() as f64 * dt
     }
 
     /// The points near ribbon `branch`'s junction at which a tracker may

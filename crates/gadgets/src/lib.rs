@@ -29,7 +29,9 @@ mod phase;
 pub mod ribbon;
 mod utrap;
 
-pub use branching::{Branch, BranchTree, End, LENGTH_TOLERANCE, MAX_GADGET_VERTICES, MAX_RIBBONS};
+pub use branching::{
+    phase_steps, Branch, BranchTree, End, LENGTH_TOLERANCE, MAX_GADGET_VERTICES, MAX_RIBBONS,
+};
 pub use channel::{Channel, ChannelCertificate, ChannelGadget};
 pub use comb::{Comb, DecoyComb, Tooth};
 pub use error::{GadgetError, Property};

@@ -73,13 +73,6 @@ impl BranchTarget {
         &self.choices
     }
 
-    /// Steps of the phase in ribbon `b`: enough to walk the longer of the
-    /// measured paths to q_a and q_b (they agree with the prescribed length
-    /// to 1e-9, not exactly).
-    fn steps(b: &trackability_gadgets::Branch, dt: f64) -> u64 {
-        (b.phase_length() / dt).ceil() as u64
-    }
-
     /// Runs a copy of the tracker through the phase of ribbon `node` and
     /// returns the end it will be farther from.
     fn choose(
@@ -93,7 +86,7 @@ impl BranchTarget {
         let c = b.path(End::C);
         let mut clone = tracker.box_clone();
         let mut pp = p;
-        for j in 0..Self::steps(b, dt) {
+        for j in 0..b.steps(dt) {
             let report = c.point_at(j as f64 * dt);
             let goal = clone.goal(&view.tracker_view(j, pp, report));
             pp = world.walk(pp, goal, self.sigma * dt)?;
@@ -138,7 +131,7 @@ impl ObstacleTarget for BranchTarget {
             self.choice = self.choose(view, node, tracker)?;
             self.simulated = self
                 .simulated
-                .saturating_add(Self::steps(&self.tree.branches[node], dt));
+                .saturating_add(self.tree.branches[node].steps(dt));
             self.choices.push((node, self.choice));
         }
         let b = &self.tree.branches[node];
@@ -146,7 +139,7 @@ impl ObstacleTarget for BranchTarget {
         let report = b.path(End::C).point_at(self.step as f64 * dt);
         self.step += 1;
         let walked = self.step as f64 * dt;
-        let phase_end = self.step >= Self::steps(b, dt);
+        let phase_end = self.step >= b.steps(dt);
         let next = path.point_at(walked);
         if phase_end {
             self.node = b.children[self.choice as usize];

@@ -54,7 +54,7 @@ pub use shortest_path::{
     polyline_length, Endpoint, MeshEngine, Path, QueryError, ShortestPathEngine, VisibilityEngine,
     ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
 };
-pub use snap::{Obstacle, Snap, SnapError, SNAP_NUDGE_ULPS};
+pub use snap::{nearest_on_segment, Obstacle, Snap, SnapError, SNAP_NUDGE_ULPS};
 pub use triangulation::{FaceClass, PinchPoints, PointLocation, Triangulation};
 pub use visibility::{Sight, VisibilityGraph};
 

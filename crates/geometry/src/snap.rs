@@ -58,8 +58,9 @@ pub enum SnapError {
     Coordinate(#[from] crate::predicates::CoordinateError),
 }
 
-/// The point of segment `ab` nearest to `p`.
-fn nearest_on_segment(a: Point, b: Point, p: Point) -> Point {
+/// The point of segment `ab` nearest to `p` (floating point: a distance,
+/// not a topological decision).
+pub fn nearest_on_segment(a: Point, b: Point, p: Point) -> Point {
     let ab = b - a;
     let len2 = ab.norm_squared();
     if len2 == 0.0 {

@@ -89,17 +89,7 @@ fn distance_to_polyline(x: Point, path: &[Point]) -> f64 {
         return (x - path[0]).norm();
     }
     path.windows(2)
-        .map(|w| {
-            let (a, b) = (w[0], w[1]);
-            let ab = b - a;
-            let len2 = ab.norm_squared();
-            let t = if len2 > 0.0 {
-                ((x - a).dot(&ab) / len2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            (x - (a + ab * t)).norm()
-        })
+        .map(|w| (trackability_geometry::nearest_on_segment(w[0], w[1], x) - x).norm())
         .fold(f64::INFINITY, f64::min)
 }
 

@@ -102,7 +102,8 @@ impl Knowledge {
         let depth = self.branches.iter().map(|b| b.depth + 1).max().unwrap_or(0);
         let mut steps = vec![0u64; depth];
         for b in &self.branches {
-            steps[b.depth] = steps[b.depth].max((b.phase_length / dt).ceil() as u64);
+            steps[b.depth] =
+                steps[b.depth].max(trackability_gadgets::phase_steps(b.phase_length, dt));
         }
         let mut total = 0;
         steps

@@ -173,6 +173,15 @@ pub(crate) fn t6_row(where_: &str, target: &str, l: f64, starts: &[(f64, f64)], 
     }
 }
 
+/// Trap k's prescribed length: the branches at depth k (all of one
+/// length); NaN past the chain's end.
+fn trap_length(tree: &trackability_gadgets::BranchTree, k: usize) -> f64 {
+    tree.branches
+        .iter()
+        .find(|b| b.depth == k)
+        .map_or(f64::NAN, |b| b.length)
+}
+
 /// A T5 row: the cumulative rate after each trap end against c = 1/2. The
 /// theorem is cumulative: after each trap end t_k, (D(t_k) - D(0))/t_k >=
 /// c. The realized guarantee there: D(t_k) >= l_k + the trap margin, t_k
@@ -191,18 +200,11 @@ pub(crate) fn t5_row(
         .iter()
         .map(|&(t, d)| (d - tree.d0) / t)
         .fold(f64::INFINITY, f64::min);
-    // Trap k's length: the branches at depth k (all of one length).
-    let length = |k: usize| {
-        tree.branches
-            .iter()
-            .find(|b| b.depth == k)
-            .map_or(f64::NAN, |b| b.length)
-    };
     let shortfall = ends
         .iter()
         .enumerate()
         .map(|(k, &(t, _))| {
-            let realized = (length(k) + c.trap_margin.min(0.0) - tree.d0) / t;
+            let realized = (trap_length(tree, k) + c.trap_margin.min(0.0) - tree.d0) / t;
             (trackability_gadgets::GUARANTEED_RATE - realized).max(0.0)
         })
         .fold(0.0, f64::max);
@@ -244,20 +246,14 @@ pub(crate) fn t5_tight_row(
     l: f64,
 ) -> Row {
     let c = trackability_gadgets::GUARANTEED_RATE;
-    let length = |k: usize| {
-        tree.branches
-            .iter()
-            .find(|b| b.depth == k)
-            .map_or(f64::NAN, |b| b.length)
-    };
     let mut prescribed = 0.0;
     let tolerance = ends
         .iter()
         .enumerate()
         .map(|(k, &(t, _))| {
-            prescribed += length(k);
+            prescribed += trap_length(tree, k);
             let rounding = c * (t - prescribed).abs();
-            let tuning = trackability_gadgets::LENGTH_TOLERANCE * (length(k) + tree.d0);
+            let tuning = trackability_gadgets::LENGTH_TOLERANCE * (trap_length(tree, k) + tree.d0);
             (rounding + tuning) / t
         })
         .fold(0.0, f64::max);
@@ -361,18 +357,15 @@ fn t7_guarantee(net: &trackability_gadgets::GadgetNetwork, dt: f64) -> Vec<(f64,
     let growth = 1.0 + 0.5 / net.lambda;
     let mut out = Vec::new();
     let (mut design, mut deficit) = (tree.d0, 0.0f64);
-    for depth in 0..tree.phases() {
+    for (depth, steps) in tree.phase_steps(dt).into_iter().enumerate() {
         let at = || {
             tree.branches
                 .iter()
                 .zip(&net.certificates)
                 .filter(move |(b, _)| b.depth == depth)
         };
-        let steps = at()
-            .map(|(b, _)| (b.phase_length() / dt).ceil())
-            .fold(0.0, f64::max);
         let rest = at()
-            .map(|(b, _)| steps * dt - b.paths[0].length.min(b.paths[1].length))
+            .map(|(b, _)| steps as f64 * dt - b.paths[0].length.min(b.paths[1].length))
             .fold(0.0, f64::max);
         let entry = at()
             .map(|(_, c)| (-c.entry_error).max(0.0))

@@ -727,18 +727,14 @@ pub const MIN_SPREAD: f64 = 0.05;
 
 /// T3d-spread of one off-plane run: the RMS distance of Q's trajectory
 /// from its best-fit plane over D(T).
-pub(crate) fn spread_row<const D: usize>(
-    o: &Outcome<D>,
+pub(crate) fn spread_row(
+    o: &Outcome<3>,
     tracker: &str,
     target: &str,
     lambda: f64,
     label: &str,
 ) -> Row {
-    let qs: Vec<Vector<3>> = o
-        .samples
-        .iter()
-        .map(|s| Vector::<3>::from_fn(|i, _| if i < D { s.q[i] } else { 0.0 }))
-        .collect();
+    let qs: Vec<Vector<3>> = o.samples.iter().map(|s| s.q).collect();
     Row {
         id: "T3d-spread",
         setting: format!(
