@@ -974,6 +974,34 @@ fn geojson_output_carries_the_paths_and_the_crs() {
     assert!(fs[1]["geometry"].is_null() && fs[1]["properties"]["length"].is_null());
     // The output reads back as GeoJSON.
     assert!(geojson::GeoJson::from_json_value(v).is_ok());
+    // A game on the domain: game.geojson carries the crs too.
+    let game = dir.path().join("game");
+    let script = write(dir.path(), "flee.csv", "x,y\n9,9\n");
+    let o = run(&[
+        "play",
+        "--domain",
+        f.to_str().unwrap(),
+        "--tracker",
+        "greedy",
+        "--target",
+        "flee",
+        "--script",
+        script.to_str().unwrap(),
+        "--sensor",
+        "relative",
+        "--tracker-start",
+        "1,1",
+        "--time",
+        "0.5",
+        "--format",
+        "geojson",
+        "--out",
+        game.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(game.join("game.geojson")).unwrap()).unwrap();
+    assert_eq!(v["crs"], crs);
 }
 
 /// `play --format geojson` writes game.geojson beside trajectory.csv: the

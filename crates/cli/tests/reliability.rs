@@ -867,3 +867,79 @@ fn an_endpoint_in_an_obstacle_names_it_and_snaps_on_request() {
     assert_eq!(v["snapped"]["goal"], 0.0);
     assert_eq!(v["points"][0], serde_json::json!([4.0, 5.0]));
 }
+
+/// The obstacle that holds an endpoint is named as the input gave it, not
+/// as the union merged it: a GeoJSON feature by index and id (both
+/// features where two overlapping ones hold the point), a grid map's cell
+/// by column and row.
+#[test]
+fn an_endpoint_in_an_obstacle_names_its_feature_or_cell() {
+    let dir = tempfile::tempdir().unwrap();
+    let doc = serde_json::json!({
+        "type": "FeatureCollection",
+        "features": [
+            {"type": "Feature", "properties": {"role": "domain"},
+             "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]]]}},
+            {"type": "Feature", "id": "B12", "properties": {"role": "obstacle"},
+             "geometry": {"type": "Polygon", "coordinates": [[[2, 2], [5, 2], [5, 5], [2, 5], [2, 2]]]}},
+            {"type": "Feature", "properties": {"role": "obstacle", "id": 7},
+             "geometry": {"type": "Polygon", "coordinates": [[[4, 4], [7, 4], [7, 7], [4, 7], [4, 4]]]}}
+        ]
+    });
+    let f = write(dir.path(), "d.geojson", &doc.to_string());
+    let o = run(&["path", "--domain", s(&f), "--from", "3,3", "--to", "9,1"]);
+    assert_bad_input(&o, &["inside an obstacle (feature 1 (id \"B12\"))"]);
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "4.5,4.5",
+        "--to",
+        "9,1",
+    ]);
+    assert_bad_input(
+        &o,
+        &[
+            "(feature 1 (id \"B12\") and feature 2 (id \"7\"))",
+            "--snap",
+        ],
+    );
+    let map = write(
+        dir.path(),
+        "m.map",
+        "type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n",
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&map),
+        "--from",
+        "2.5,1.5",
+        "--to",
+        "0.5,0.5",
+    ]);
+    assert_bad_input(&o, &["(cell (2, 1))", "nearest free point"]);
+}
+
+/// `distances --snap` answers queries with endpoints in obstacles from the
+/// nearest free points and records how far each endpoint moved.
+#[test]
+fn distances_snap_moves_endpoints_and_records_how_far() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let q = write(dir.path(), "q.csv", "sx,sy,tx,ty\n4.5,5,1,1\n1,1,9,9\n");
+    let o = run(&["distances", "--domain", s(&f), "--queries", s(&q), "--snap"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let out = stdout(&o);
+    let rows: Vec<&str> = out.lines().collect();
+    assert_eq!(
+        rows[0],
+        "sx,sy,tx,ty,length,status,snapped_start,snapped_goal"
+    );
+    assert!(rows[1].ends_with(",ok,0.5,0.0"), "{}", rows[1]);
+    assert!(rows[2].ends_with(",ok,0.0,0.0"), "{}", rows[2]);
+    // Without --snap the first query is blocked.
+    let o = run(&["distances", "--domain", s(&f), "--queries", s(&q)]);
+    assert!(stdout(&o).lines().nth(1).unwrap().ends_with(",,blocked"));
+}

@@ -13,6 +13,7 @@
 //! overlapping components) are found from the winding number of every
 //! triangle, computed by a flood fill across the constraint edges.
 
+use crate::clearance::BoundaryIndex;
 use crate::predicates::{self, CoordinateError};
 pub(crate) use crate::rings::{
     check_holes_inside_own_outer, clean_ring, clean_ring_keep_orientation, point_in_ring,
@@ -47,6 +48,9 @@ impl PolygonWithHoles {
 pub struct Domain {
     polygons: Vec<PolygonWithHoles>,
     triangulation: Triangulation,
+    /// The boundary's edges in a BVH, for distance questions (built on
+    /// first use).
+    boundary: std::sync::OnceLock<BoundaryIndex>,
 }
 
 impl Domain {
@@ -126,6 +130,7 @@ impl Domain {
         Ok(Self {
             polygons: out,
             triangulation,
+            boundary: std::sync::OnceLock::new(),
         })
     }
 
@@ -204,6 +209,7 @@ impl Domain {
         Ok(Self {
             polygons: polys,
             triangulation,
+            boundary: std::sync::OnceLock::new(),
         })
     }
 
@@ -294,6 +300,11 @@ impl Domain {
             return Ok(self);
         }
         Self::from_polygons_with(self.polygons, pinch_points)
+    }
+
+    /// The boundary's BVH, built on first use.
+    pub(crate) fn boundary_index(&self) -> &BoundaryIndex {
+        self.boundary.get_or_init(|| BoundaryIndex::new(self))
     }
 
     /// Axis-aligned bounding box `(min, max)` of the domain.

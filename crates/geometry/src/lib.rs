@@ -34,6 +34,7 @@
 // One path per public type: the modules that define types are private and
 // their types are re-exported here; the public modules hold functions (the
 // readers and writers, the overlay, the predicates, the seeded generator).
+mod clearance;
 mod domain;
 pub mod io;
 pub mod overlay;
@@ -48,6 +49,7 @@ mod visibility;
 /// The point type of the crate: nalgebra's `Point2<f64>`.
 pub type Point = nalgebra::Point2<f64>;
 
+pub use clearance::BoundaryPoint;
 pub use domain::{Domain, PolygonWithHoles};
 pub use rings::{DomainError, Meeting, RingId, RingRole};
 pub use shortest_path::{

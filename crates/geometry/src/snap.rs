@@ -2,7 +2,7 @@
 //! free point (for `--snap` and for messages that say where to go).
 //!
 //! These are distances, not topological decisions: the nearest point of
-//! the boundary is found in floating point; the exact predicates then
+//! the boundary is found in floating point (through the boundary's BVH); the exact predicates then
 //! decide whether it is free, and a point that rounding left just inside
 //! an obstacle is nudged outward, at most [`SNAP_NUDGE_ULPS`] ulps.
 
@@ -83,8 +83,9 @@ impl Domain {
 
     /// The free point nearest to `p`: `p` itself if it is free, else the
     /// nearest point of the domain's boundary (nudged outward when rounding
-    /// left it outside free space, at most [`SNAP_NUDGE_ULPS`] ulps). Costs
-    /// one pass over the boundary's edges.
+    /// left it outside free space, at most [`SNAP_NUDGE_ULPS`] ulps). The
+    /// nearest boundary point comes from the boundary's BVH
+    /// ([`Domain::nearest_boundary_point`]).
     ///
     /// # Errors
     /// A coordinate the predicates cannot handle; [`SnapError::NoFreePoint`]
@@ -99,20 +100,11 @@ impl Domain {
                 obstacle: None,
             });
         }
-        let mut best: Option<(f64, Point)> = None;
-        for poly in self.polygons() {
-            for ring in std::iter::once(&poly.outer).chain(&poly.holes) {
-                for k in 0..ring.len() {
-                    let q = nearest_on_segment(ring[k], ring[(k + 1) % ring.len()], p);
-                    let d = (q - p).norm();
-                    if best.is_none_or(|(bd, _)| d < bd) {
-                        best = Some((d, q));
-                    }
-                }
-            }
-        }
         let none = SnapError::NoFreePoint { x: p.x, y: p.y };
-        let (_, q) = best.ok_or(none)?;
+        let q = self.nearest_boundary_point(p).point;
+        if q == p {
+            return Err(none);
+        }
         let outward = (q - p) / (q - p).norm();
         let ulp = q.x.abs().max(q.y.abs()).max(f64::MIN_POSITIVE) * f64::EPSILON;
         let mut step = 0.0;

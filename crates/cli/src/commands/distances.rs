@@ -1,5 +1,6 @@
 //! `trackability distances`: many queries from a file.
 
+use super::endpoints::snap_quietly;
 use super::{engine, EngineName};
 use crate::format::num;
 use crate::geojson_out;
@@ -10,7 +11,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::time::Instant;
 use trackability_geometry::io::scenario::{self, Query};
-use trackability_geometry::{PointLocation, QueryError};
+use trackability_geometry::{Path, PointLocation, QueryError, ShortestPathEngine};
 
 /// Arguments of `trackability distances`.
 #[derive(clap::Args, Debug)]
@@ -39,6 +40,13 @@ pub(crate) struct DistancesArgs {
     /// query without a path, and a GeoJSON input's `crs`).
     #[arg(long, value_enum, default_value_t = DistancesFormat::Csv)]
     format: DistancesFormat,
+    /// Move endpoints inside an obstacle or outside the domain to the
+    /// nearest free point; the distances moved are the CSV's last columns
+    /// `snapped_start,snapped_goal` (GeoJSON: the property `snapped`;
+    /// empty where no free point is near, and the query is answered as
+    /// given).
+    #[arg(long)]
+    snap: bool,
 }
 
 /// What `distances` writes.
@@ -80,64 +88,71 @@ fn read_queries(a: &DistancesArgs) -> Result<Vec<Query>> {
     parsed.with_context(|| format!("{}", path.display()))
 }
 
+/// One query answered: its path or length, its status and, with `--snap`,
+/// how far each endpoint moved.
+struct Answer {
+    path: Option<Path>,
+    length: Option<f64>,
+    status: &'static str,
+    snapped: Option<(f64, f64)>,
+}
+
+/// Answers one query: a path for GeoJSON (whose features draw it), a
+/// length otherwise.
+fn answer(e: &dyn ShortestPathEngine, q: &Query, snap: bool, paths: bool) -> Answer {
+    let (from, to, snapped) = if snap {
+        match (
+            snap_quietly(e.domain(), q.from),
+            snap_quietly(e.domain(), q.to),
+        ) {
+            (Ok((from, df)), Ok((to, dt))) => (from, to, Some((df, dt))),
+            // No free point near an endpoint (a coordinate beyond the
+            // predicates' range): the query as given, which says why.
+            _ => (q.from, q.to, None),
+        }
+    } else {
+        (q.from, q.to, None)
+    };
+    let found = if paths {
+        e.shortest_path(from, to)
+            .map(|p| p.map(|p| (Some(p.length), Some(p))))
+    } else {
+        e.distance(from, to).map(|l| l.map(|l| (Some(l), None)))
+    };
+    let (length, path, status) = match found {
+        Ok(Some((length, path))) => (length, path, "ok"),
+        Ok(None) => (None, None, "unreachable"),
+        Err(err) => (None, None, status_of(&err)),
+    };
+    Answer {
+        path,
+        length,
+        status,
+        snapped,
+    }
+}
+
 pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
     let queries = read_queries(&a)?;
-    let (domain, crs) = super::load_with_crs(&a.domain, &a.read)?;
+    let input = super::load_input(&a.domain, &a.read)?;
     let t0 = Instant::now();
-    let e = engine(domain, a.engine);
+    let e = engine(input.domain, a.engine);
     let build = t0.elapsed();
     let bar = ProgressBar::new(queries.len() as u64);
     bar.set_style(
         ProgressStyle::with_template("{bar:40} {pos}/{len} queries ({per_sec}, eta {eta})")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    let ids = queries.iter().any(|q| q.id.is_some());
-    let mut features = Vec::new();
-    let mut rows = String::from(if ids {
-        "id,sx,sy,tx,ty,length,status\n"
-    } else {
-        "sx,sy,tx,ty,length,status\n"
-    });
+    let geojson = a.format == DistancesFormat::Geojson;
     let t1 = Instant::now();
-    for q in &queries {
-        if a.format == DistancesFormat::Geojson {
-            let feature = match e.shortest_path(q.from, q.to) {
-                Ok(Some(p)) => geojson_out::path_feature(
-                    Some(&p.points),
-                    Some(p.length),
-                    "ok",
-                    q.id.as_deref(),
-                    &[],
-                ),
-                Ok(None) => {
-                    geojson_out::path_feature(None, None, "unreachable", q.id.as_deref(), &[])
-                }
-                Err(err) => {
-                    geojson_out::path_feature(None, None, status_of(&err), q.id.as_deref(), &[])
-                }
-            };
-            features.push(feature);
+    let answers: Vec<Answer> = queries
+        .iter()
+        .map(|q| {
+            let out = answer(e.as_ref(), q, a.snap, geojson);
             bar.inc(1);
-            continue;
-        }
-        let (length, status) = match e.distance(q.from, q.to) {
-            Ok(Some(l)) => (num(l), "ok"),
-            Ok(None) => (String::new(), "unreachable"),
-            Err(err) => (String::new(), status_of(&err)),
-        };
-        if let Some(id) = &q.id {
-            rows.push_str(id);
-            rows.push(',');
-        }
-        rows.push_str(&format!(
-            "{},{},{},{},{length},{status}\n",
-            num(q.from.x),
-            num(q.from.y),
-            num(q.to.x),
-            num(q.to.y)
-        ));
-        bar.inc(1);
-    }
+            out
+        })
+        .collect();
     bar.finish_and_clear();
     let secs = t1.elapsed().as_secs_f64();
     eprintln!(
@@ -147,12 +162,73 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
         queries.len() as f64 / secs.max(1e-9),
         build.as_secs_f64()
     );
-    if a.format == DistancesFormat::Geojson {
-        rows = format!("{}\n", geojson_out::collection(features, crs.as_ref()));
-    }
+    let rows = if geojson {
+        let features = queries
+            .iter()
+            .zip(&answers)
+            .map(|(q, r)| {
+                let extra: Vec<(&str, serde_json::Value)> = r
+                    .snapped
+                    .iter()
+                    .map(|(df, dt)| ("snapped", serde_json::json!({"start": df, "goal": dt})))
+                    .collect();
+                geojson_out::path_feature(
+                    r.path.as_ref().map(|p| p.points.as_slice()),
+                    r.length,
+                    r.status,
+                    q.id.as_deref(),
+                    &extra,
+                )
+            })
+            .collect();
+        format!(
+            "{}\n",
+            geojson_out::collection(features, input.crs.as_ref())
+        )
+    } else {
+        csv_rows(&queries, &answers, a.snap)
+    };
     match &a.out {
         Some(p) => write_file(p, rows)?,
         None => stdout_bytes(rows.as_bytes())?,
     }
     Ok(Outcome::Ok)
+}
+
+/// The CSV: `id` first if the queries have ids, `snapped_start` and
+/// `snapped_goal` last with `--snap` (empty where no free point was found).
+fn csv_rows(queries: &[Query], answers: &[Answer], snap: bool) -> String {
+    let ids = queries.iter().any(|q| q.id.is_some());
+    let mut rows = String::new();
+    if ids {
+        rows.push_str("id,");
+    }
+    rows.push_str("sx,sy,tx,ty,length,status");
+    if snap {
+        rows.push_str(",snapped_start,snapped_goal");
+    }
+    rows.push('\n');
+    for (q, r) in queries.iter().zip(answers) {
+        if ids {
+            rows.push_str(q.id.as_deref().unwrap_or(""));
+            rows.push(',');
+        }
+        rows.push_str(&format!(
+            "{},{},{},{},{},{}",
+            num(q.from.x),
+            num(q.from.y),
+            num(q.to.x),
+            num(q.to.y),
+            r.length.map(num).unwrap_or_default(),
+            r.status
+        ));
+        if snap {
+            match r.snapped {
+                Some((df, dt)) => rows.push_str(&format!(",{},{}", num(df), num(dt))),
+                None => rows.push_str(",,"),
+            }
+        }
+        rows.push('\n');
+    }
+    rows
 }

@@ -2,6 +2,7 @@
 
 pub(crate) mod demo;
 pub(crate) mod distances;
+mod endpoints;
 pub(crate) mod fixtures;
 pub(crate) mod obstacle_game;
 pub(crate) mod path;
@@ -107,14 +108,22 @@ impl ReadArgs {
 /// Loads a domain file (format by extension). GeoJSON files print a
 /// one-line summary of what they held on stderr.
 pub(crate) fn load(path: &Path, read: &ReadArgs) -> Result<Arc<Domain>> {
-    load_with_crs(path, read).map(|(d, _)| d)
+    load_input(path, read).map(|input| input.domain)
 }
 
-/// As [`load`], with a GeoJSON file's `crs` member (for GeoJSON output).
-pub(crate) fn load_with_crs(
-    path: &Path,
-    read: &ReadArgs,
-) -> Result<(Arc<Domain>, Option<serde_json::Value>)> {
+/// A domain file as read: the domain, a GeoJSON file's `crs` member (for
+/// GeoJSON output) and where its obstacles came from (for messages).
+pub(crate) struct Input {
+    /// The domain.
+    pub domain: Arc<Domain>,
+    /// A GeoJSON input's `crs` member.
+    pub crs: Option<serde_json::Value>,
+    /// The input's obstacles: features or grid cells.
+    pub origins: io::Origins,
+}
+
+/// As [`load`], with the `crs` member and the obstacles' origins.
+pub(crate) fn load_input(path: &Path, read: &ReadArgs) -> Result<Input> {
     if read.obstacles_only && io::Format::from_path(path) != Some(io::Format::GeoJson) {
         anyhow::bail!(
             "--obstacles-only reads GeoJSON files; {} is not one",
@@ -126,7 +135,11 @@ pub(crate) fn load_with_crs(
     if let Some(summary) = &loaded.summary {
         eprintln!("{}: {summary}", path.display());
     }
-    Ok((Arc::new(loaded.domain), crs))
+    Ok(Input {
+        domain: Arc::new(loaded.domain),
+        crs,
+        origins: loaded.origins,
+    })
 }
 
 /// Builds the chosen engine over the domain.

@@ -70,6 +70,8 @@ pub(crate) struct ObstacleGame {
     pub outcome: ObstacleOutcome,
     pub domain: Arc<Domain>,
     pub source: String,
+    /// A GeoJSON domain file's `crs` member.
+    pub crs: Option<serde_json::Value>,
     pub lambda: f64,
     pub sensor: ObstacleSensor,
     pub p0: Point,
@@ -83,6 +85,8 @@ pub(crate) struct ObstacleGame {
 struct ObstacleSetup {
     domain: Arc<Domain>,
     source: String,
+    /// A GeoJSON domain file's `crs` member, for game.geojson.
+    crs: Option<serde_json::Value>,
     p0: Point,
     q0: Point,
     target: Box<dyn trackability_game::obstacle::ObstacleTarget>,
@@ -99,9 +103,17 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
     use trackability_game::branch_target::BranchTarget;
     use trackability_game::decoy_target::DecoyTarget;
     use trackability_game::obstacle::GeodesicFlee;
-    let (domain, source, fixture) = match ground {
-        Ground::File(path, read) => (super::load(path, read)?, path.display().to_string(), None),
-        Ground::Fixture(name, f) => (f.domain(), format!("fixture {name}"), Some(f.as_ref())),
+    let (domain, source, crs, fixture) = match ground {
+        Ground::File(path, read) => {
+            let input = super::load_input(path, read)?;
+            (input.domain, path.display().to_string(), input.crs, None)
+        }
+        Ground::Fixture(name, f) => (
+            f.domain(),
+            format!("fixture {name}"),
+            None,
+            Some(f.as_ref()),
+        ),
     };
     let lambda = a
         .lambda
@@ -205,6 +217,7 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleSetup> {
             .map(|t| trackability_game::obstacle::Knowledge::of_tree(t)),
         domain,
         source,
+        crs,
         p0,
         q0,
         target,
@@ -244,6 +257,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
     let ObstacleSetup {
         domain,
         source,
+        crs,
         p0,
         q0,
         mut target,
@@ -292,6 +306,7 @@ pub(crate) fn run(ground: &Ground, a: &ObstacleSpec) -> Result<ObstacleGame> {
         outcome,
         domain,
         source,
+        crs,
         lambda,
         sensor,
         p0,

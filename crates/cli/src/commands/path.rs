@@ -1,5 +1,6 @@
 //! `trackability path`: one shortest path.
 
+use super::endpoints::{explain, snapped};
 use super::{engine, EngineName};
 use crate::format::{num, parse_point, point_json};
 use crate::output::outln;
@@ -50,77 +51,13 @@ pub(crate) enum PathFormat {
     Geojson,
 }
 
-/// A query error, said so that a user knows where to go: the obstacle that
-/// holds the endpoint (hole h of polygon p) or the domain's extent, and the
-/// nearest free point.
-fn explain(
-    err: trackability_geometry::QueryError,
-    domain: &trackability_geometry::Domain,
-) -> anyhow::Error {
-    use trackability_geometry::{PointLocation, QueryError};
-    let QueryError::NotInFreeSpace {
-        point, location, ..
-    } = err
-    else {
-        return err.into();
-    };
-    let place = match (location, domain.obstacle_at(point)) {
-        (PointLocation::Blocked, Some(o)) => {
-            format!(" (hole {} of polygon {})", o.hole, o.polygon)
-        }
-        (PointLocation::Outside, _) => {
-            let (lo, hi) = domain.bounding_box();
-            format!(
-                ", which spans x {} to {} and y {} to {}",
-                num(lo.x),
-                num(hi.x),
-                num(lo.y),
-                num(hi.y)
-            )
-        }
-        _ => String::new(),
-    };
-    let nearest = match domain.nearest_free_point(point) {
-        Ok(s) => format!(
-            "; the nearest free point is ({}, {}), {} away (--snap moves it there)",
-            num(s.point.x),
-            num(s.point.y),
-            num(s.distance)
-        ),
-        Err(e) => format!("; {e}"),
-    };
-    anyhow::anyhow!("{err}{place}{nearest}")
-}
-
-/// With `--snap`: the endpoint moved to the nearest free point (said on
-/// stderr), and how far.
-fn snapped(
-    domain: &trackability_geometry::Domain,
-    p: trackability_geometry::Point,
-    which: &str,
-) -> Result<(trackability_geometry::Point, f64)> {
-    let s = domain
-        .nearest_free_point(p)
-        .map_err(|e| anyhow::anyhow!("{which}: {e}"))?;
-    if s.distance > 0.0 {
-        eprintln!(
-            "snapped the {which} point ({}, {}) to ({}, {}), {} away",
-            num(p.x),
-            num(p.y),
-            num(s.point.x),
-            num(s.point.y),
-            num(s.distance)
-        );
-    }
-    Ok((s.point, s.distance))
-}
-
 pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
     let from = parse_point(&a.from, "--from")?;
     let to = parse_point(&a.to, "--to")?;
-    let (domain, crs) = super::load_with_crs(&a.domain, &a.read)?;
+    let input = super::load_input(&a.domain, &a.read)?;
+    let crs = input.crs;
     let format = if a.json { PathFormat::Json } else { a.format };
-    let e = engine(domain, a.engine);
+    let e = engine(input.domain, a.engine);
     let (from, to, moved) = if a.snap {
         let (from, df) = snapped(e.domain(), from, "start")?;
         let (to, dt) = snapped(e.domain(), to, "goal")?;
@@ -130,7 +67,7 @@ pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
     };
     let found = e
         .shortest_path(from, to)
-        .map_err(|err| explain(err, e.domain()))?;
+        .map_err(|err| explain(err, e.domain(), &input.origins))?;
     let snap_json = moved.map(|(df, dt)| serde_json::json!({"start": df, "goal": dt}));
     if format == PathFormat::Geojson {
         let extra: Vec<(&str, serde_json::Value)> =

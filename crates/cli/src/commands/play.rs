@@ -273,11 +273,17 @@ pub(crate) enum GameFormat {
 }
 
 /// Writes trajectory.csv, and game.geojson with `--format geojson`.
-fn write_trajectory(run: &RunFolder, trajectory: &Trajectory, format: GameFormat) -> Result<()> {
+/// game.geojson carries a GeoJSON domain file's `crs` member.
+pub(crate) fn write_trajectory(
+    run: &RunFolder,
+    trajectory: &Trajectory,
+    format: GameFormat,
+    crs: Option<&serde_json::Value>,
+) -> Result<()> {
     run.write("trajectory.csv", game::trajectory_csv(trajectory))?;
     if format == GameFormat::Geojson {
         let doc =
-            crate::geojson_out::collection(crate::geojson_out::game_features(trajectory), None);
+            crate::geojson_out::collection(crate::geojson_out::game_features(trajectory), crs);
         run.write("game.geojson", format!("{doc}\n"))?;
     }
     Ok(())
@@ -298,7 +304,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
     drop(bar);
     let run = RunFolder::create(&a.out)?;
     let trajectory = Trajectory::of_plane(&o);
-    write_trajectory(&run, &trajectory, a.format)?;
+    write_trajectory(&run, &trajectory, a.format, None)?;
     // Summary.
     let d_end = o.d_end();
     let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
@@ -433,6 +439,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         outcome: o,
         domain,
         source,
+        crs,
         lambda,
         sensor,
         p0,
@@ -450,7 +457,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
     // ModifiedGreedy's.
     let (phase_ends, phases_of, phase_rates) = super::obstacle_game::phases(&o);
     let trajectory = Trajectory::of_obstacles(&o, domain.clone(), phase_ends.to_vec());
-    write_trajectory(&run, &trajectory, a.format)?;
+    write_trajectory(&run, &trajectory, a.format, crs.as_ref())?;
     let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
     let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
     let summary = serde_json::json!({

@@ -53,6 +53,9 @@ pub struct Summary {
     /// Features ignored (fixture points, paths, certificates, geometries
     /// that are not polygons, features without geometry).
     pub ignored: usize,
+    /// The obstacle polygons as read, with their features, before the
+    /// union merged any (for messages naming the obstacle at a point).
+    pub obstacle_sources: Vec<super::origins::ObstacleSource>,
 }
 
 impl std::fmt::Display for Summary {
@@ -118,6 +121,21 @@ fn polygons(g: &Geometry, place: &str) -> Result<Option<Vec<PolygonWithHoles>>, 
         ),
         _ => None,
     })
+}
+
+/// A feature's id: the `id` member, else an `id` property (a string or a
+/// number, as written).
+fn feature_id(f: &Feature) -> Option<String> {
+    use geojson::feature::Id;
+    match &f.id {
+        Some(Id::String(s)) => Some(s.clone()),
+        Some(Id::Number(n)) => Some(n.to_string()),
+        None => match f.properties.as_ref().and_then(|p| p.get("id")) {
+            Some(serde_json::Value::String(s)) => Some(s.clone()),
+            Some(serde_json::Value::Number(n)) => Some(n.to_string()),
+            _ => None,
+        },
+    }
 }
 
 /// A feature's role, lower-cased: `Ok(None)` without one, an error for a
@@ -192,9 +210,13 @@ pub fn read(
     };
     let mut domain: Vec<(String, PolygonWithHoles)> = Vec::new();
     let mut obstacles: Vec<(String, PolygonWithHoles)> = Vec::new();
+    let mut ids: Vec<(String, String)> = Vec::new();
     let all_obstacles = options.obstacles_only.is_some();
     let mut take = |f: &Feature, place: String| -> Result<(), FormatError> {
         let role = role(f, &place)?;
+        if let Some(id) = feature_id(f) {
+            ids.push((place.clone(), id));
+        }
         let Some(ps) = f
             .geometry
             .as_ref()
@@ -267,6 +289,17 @@ pub fn read(
     }
     summary.domain_polygons = domain.len();
     summary.obstacles = obstacles.len();
+    summary.obstacle_sources = obstacles
+        .iter()
+        .map(|(place, polygon)| super::origins::ObstacleSource {
+            place: place.clone(),
+            id: ids
+                .iter()
+                .find(|(p, _)| p == place)
+                .map(|(_, id)| id.clone()),
+            polygon: polygon.clone(),
+        })
+        .collect();
     if domain.is_empty() {
         return Err(FormatError::Content {
             place: "document".into(),

@@ -248,6 +248,15 @@ fn split_at_repeats(ring: Vec<(i64, i64)>, out: &mut Vec<Vec<(i64, i64)>>) {
 /// not a cell); [`FormatError::TooLarge`] past the vertex cap; a map
 /// without free cells is [`FormatError::Content`].
 pub fn parse_with(text: &str, limits: &ReadLimits) -> Result<Domain, FormatError> {
+    read(text, limits).map(|(domain, _)| domain)
+}
+
+/// As [`parse_with`], with where the obstacles came from: the map's cells,
+/// row index = y.
+///
+/// # Errors
+/// As [`parse_with`].
+pub fn read(text: &str, limits: &ReadLimits) -> Result<(Domain, super::Origins), FormatError> {
     let grid = read_grid(text)?;
     if !grid.cells.iter().any(|&c| c) {
         return Err(FormatError::Content {
@@ -268,7 +277,13 @@ pub fn parse_with(text: &str, limits: &ReadLimits) -> Result<Domain, FormatError
                 .collect()
         })
         .collect();
-    Ok(Domain::from_boundary_loops(loops)?)
+    let origins = super::Origins::Cells {
+        origin: Point::origin(),
+        resolution: 1.0,
+        rows: grid.height,
+        rows_from_top: false,
+    };
+    Ok((Domain::from_boundary_loops(loops)?, origins))
 }
 
 /// Parses a `.map` file into a domain (default caps).

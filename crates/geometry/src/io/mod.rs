@@ -14,11 +14,14 @@
 pub mod geojson_format;
 pub mod grid_map;
 pub mod mesh;
+mod origins;
 pub mod points;
 pub mod poly;
 pub mod scenario;
 mod tokens;
 pub mod wkt_format;
+
+pub use origins::{ObstacleSource, Origins};
 
 use crate::{Domain, DomainError};
 use std::path::{Path, PathBuf};
@@ -236,6 +239,8 @@ pub struct Loaded {
     /// For GeoJSON files, the polygons and features read (for the loader's
     /// one-line summary); `None` for the other formats.
     pub summary: Option<geojson_format::Summary>,
+    /// Where the obstacles came from (features, grid cells).
+    pub origins: Origins,
 }
 
 /// As [`load_domain`], with options, and the GeoJSON summary.
@@ -258,13 +263,21 @@ pub fn load_domain_with(
         geojson_format::read(&text, &options.limits, &options.geojson).map(|(domain, summary)| {
             Loaded {
                 domain,
+                origins: Origins::Features(summary.obstacle_sources.clone()),
                 summary: Some(summary),
             }
+        })
+    } else if format == Format::GridMap {
+        grid_map::read(&text, &options.limits).map(|(domain, origins)| Loaded {
+            domain,
+            summary: None,
+            origins,
         })
     } else {
         parse_domain_with(&text, format, &options.limits).map(|domain| Loaded {
             domain,
             summary: None,
+            origins: Origins::Rings,
         })
     };
     let loaded = match (loaded, options.pinch_points) {
