@@ -943,3 +943,69 @@ fn distances_snap_moves_endpoints_and_records_how_far() {
     let o = run(&["distances", "--domain", s(&f), "--queries", s(&q)]);
     assert!(stdout(&o).lines().nth(1).unwrap().ends_with(",,blocked"));
 }
+
+/// `--radius R`: the path keeps clearance R (it bends further round the
+/// obstacle and is longer), a passage narrower than 2R closes (exit 1),
+/// and a bad radius is bad input naming the option.
+#[test]
+fn a_robot_radius_keeps_its_clearance_and_closes_narrow_passages() {
+    let dir = tempfile::tempdir().unwrap();
+    // Two walls 1.5 apart across a room.
+    let f = write(
+        dir.path(),
+        "gap.wkt",
+        "POLYGON((0 0,20 0,20 20,0 20,0 0),(5 0,6 0,6 9.25,5 9.25,5 0),(5 10.75,6 10.75,6 20,5 20,5 10.75))",
+    );
+    let path = |radius: &str| {
+        run(&[
+            "path",
+            "--domain",
+            s(&f),
+            "--from",
+            "2,3",
+            "--to",
+            "9,3",
+            "--json",
+            "--radius",
+            radius,
+        ])
+    };
+    let point = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "2,3",
+        "--to",
+        "9,3",
+        "--json",
+    ]);
+    let thin = path("0.7");
+    assert_eq!(thin.status.code(), Some(0), "{}", stderr(&thin));
+    let length = |o: &Output| {
+        serde_json::from_str::<serde_json::Value>(stdout(o).trim()).unwrap()["length"]
+            .as_f64()
+            .unwrap()
+    };
+    assert!(length(&thin) > length(&point) + 0.5);
+    let v: serde_json::Value = serde_json::from_str(stdout(&thin).trim()).unwrap();
+    for q in v["points"].as_array().unwrap() {
+        let (x, y) = (q[0].as_f64().unwrap(), q[1].as_f64().unwrap());
+        // Every waypoint at least 0.7 from the walls' corners and sides.
+        let to_wall = |x0: f64, x1: f64, y0: f64, y1: f64| {
+            let dx = (x0 - x).max(0.0).max(x - x1);
+            let dy = (y0 - y).max(0.0).max(y - y1);
+            (dx * dx + dy * dy).sqrt()
+        };
+        assert!(to_wall(5.0, 6.0, 0.0, 9.25) >= 0.7 - 1e-9, "{q}");
+        assert!(to_wall(5.0, 6.0, 10.75, 20.0) >= 0.7 - 1e-9, "{q}");
+    }
+    let fat = path("0.8");
+    assert_eq!(fat.status.code(), Some(1), "{}", stderr(&fat));
+    assert_eq!(
+        serde_json::from_str::<serde_json::Value>(stdout(&fat).trim()).unwrap()["status"],
+        "unreachable"
+    );
+    assert_bad_input(&path("-1"), &["--radius -1", "finite number >= 0"]);
+    assert_bad_input(&path("30"), &["fits nowhere"]);
+}

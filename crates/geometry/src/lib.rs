@@ -36,6 +36,7 @@
 // readers and writers, the overlay, the predicates, the seeded generator).
 mod clearance;
 mod domain;
+mod inflate;
 pub mod io;
 pub mod overlay;
 pub mod predicates;
@@ -51,6 +52,10 @@ pub type Point = nalgebra::Point2<f64>;
 
 pub use clearance::BoundaryPoint;
 pub use domain::{Domain, PolygonWithHoles};
+pub use inflate::{
+    inflate_margin, InflateError, BAND_SHORTENING, CORNER_GROWTH, INFLATE_MARGIN_ULPS,
+    INFLATE_SIDES,
+};
 pub use rings::{DomainError, Meeting, RingId, RingRole};
 pub use shortest_path::{
     polyline_length, Endpoint, MeshEngine, Path, QueryError, ShortestPathEngine, VisibilityEngine,

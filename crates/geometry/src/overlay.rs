@@ -26,6 +26,7 @@ use crate::predicates::{
 use crate::rings::DomainError;
 use crate::triangulation::{key, sp, walk_constraint, Cdt};
 use crate::{Domain, Point};
+use box_grid::BoxGrid;
 use spade::Triangulation as _;
 use std::collections::HashMap;
 
@@ -178,9 +179,9 @@ fn bounds(ring: &[Point]) -> (Point, Point) {
 
 /// Whether `p` lies in closed free space: in the closure of an added
 /// region and in the interior of no subtracted one.
-fn in_closed_free(regions: &[Region], p: Point) -> bool {
+fn in_closed_free(regions: &[Region], grid: &BoxGrid, p: Point) -> bool {
     let mut covered = false;
-    for r in regions {
+    for r in grid.near(p).map(|i| &regions[i]) {
         match (r.add, r.locate(p)) {
             (true, Some(false)) | (false, Some(false)) | (false, None) => {}
             (true, _) => covered = true,
@@ -236,7 +237,8 @@ fn overlay(
         regions.push(r);
     }
     let noded = node(&regions);
-    let loops = free_loops(&noded, adds_may_overlap, &regions, adds)?;
+    let grid = BoxGrid::new(regions.iter().map(|r| (r.lo, r.hi)).collect());
+    let loops = free_loops(&noded, adds_may_overlap, &regions, &grid, adds)?;
     if loops.is_empty() {
         return Err(OverlayError::Empty);
     }
@@ -397,44 +399,37 @@ fn node(regions: &[Region]) -> Noded {
         }
     }
     let inputs = points.len();
-    // x-sweep over the segments' boxes.
-    let mut order: Vec<usize> = (0..segs.len()).collect();
-    let min_x = |s: &Seg| s.a.x.min(s.b.x);
-    order.sort_by(|&i, &j| min_x(&segs[i]).total_cmp(&min_x(&segs[j])));
-    let mut active: Vec<usize> = Vec::new();
+    // Candidate pairs from a grid of the segments' boxes.
+    let grid = BoxGrid::new(
+        segs.iter()
+            .map(|s| {
+                (
+                    Point::new(s.a.x.min(s.b.x), s.a.y.min(s.b.y)),
+                    Point::new(s.a.x.max(s.b.x), s.a.y.max(s.b.y)),
+                )
+            })
+            .collect(),
+    );
     let mut found: Vec<(usize, Point)> = Vec::new();
-    for &i in &order {
+    for (i, j) in grid.overlapping_pairs() {
         let (a, b) = (segs[i].a, segs[i].b);
-        let x0 = a.x.min(b.x);
-        active.retain(|&j| segs[j].a.x.max(segs[j].b.x) >= x0);
-        let (y0, y1) = (a.y.min(b.y), a.y.max(b.y));
-        for &j in &active {
-            let (c, d) = (segs[j].a, segs[j].b);
-            if c.y.max(d.y) < y0 || c.y.min(d.y) > y1 {
-                continue;
+        let (c, d) = (segs[j].a, segs[j].b);
+        match segment_intersection(a, b, c, d) {
+            SegmentIntersection::None => {}
+            SegmentIntersection::Proper => {
+                let p = crossing_point(a, b, c, d);
+                found.push((i, p));
+                found.push((j, p));
             }
-            match segment_intersection(a, b, c, d) {
-                SegmentIntersection::None => {}
-                SegmentIntersection::Proper => {
-                    let p = crossing_point(a, b, c, d);
-                    found.push((i, p));
-                    found.push((j, p));
-                }
-                SegmentIntersection::Touching | SegmentIntersection::Overlap => {
-                    for (s, p) in [(j, a), (j, b), (i, c), (i, d)] {
-                        let (u, v) = (segs[s].a, segs[s].b);
-                        if p != u
-                            && p != v
-                            && orient_sign(u, v, p) == 0
-                            && collinear_between(u, v, p)
-                        {
-                            found.push((s, p));
-                        }
+            SegmentIntersection::Touching | SegmentIntersection::Overlap => {
+                for (s, p) in [(j, a), (j, b), (i, c), (i, d)] {
+                    let (u, v) = (segs[s].a, segs[s].b);
+                    if p != u && p != v && orient_sign(u, v, p) == 0 && collinear_between(u, v, p) {
+                        found.push((s, p));
                     }
                 }
             }
         }
-        active.push(i);
     }
     for (s, p) in found {
         segs[s].cuts.push(p);
@@ -467,6 +462,7 @@ fn free_loops(
     noded: &Noded,
     adds_may_overlap: bool,
     regions: &[Region],
+    grid: &BoxGrid,
     adds: &[PolygonWithHoles],
 ) -> Result<Vec<Vec<Point>>, OverlayError> {
     let points = &noded.points;
@@ -610,7 +606,7 @@ fn free_loops(
             ring.push(if (v as usize) < noded.inputs {
                 p
             } else {
-                round_into_free(regions, at(i + n - 1), p, at(i + 1))?
+                round_into_free(regions, grid, at(i + n - 1), p, at(i + 1))?
             });
         }
         loops.push(ring);
@@ -682,11 +678,12 @@ fn split_at_repeats(walk: &[u32]) -> Vec<Vec<u32>> {
 /// each rounded to f64 with its eight neighbours.
 fn round_into_free(
     regions: &[Region],
+    grid: &BoxGrid,
     prev: Point,
     p: Point,
     next: Point,
 ) -> Result<Point, OverlayError> {
-    if in_closed_free(regions, p) {
+    if in_closed_free(regions, grid, p) {
         return Ok(p);
     }
     let m = p.x.abs().max(p.y.abs());
@@ -696,7 +693,7 @@ fn round_into_free(
         for j in -2..=2 {
             let q = Point::new(p.x + f64::from(i) * u + 0.0, p.y + f64::from(j) * u + 0.0);
             let d = i * i + j * j;
-            if best.is_none_or(|(b, _)| d < b) && in_closed_free(regions, q) {
+            if best.is_none_or(|(b, _)| d < b) && in_closed_free(regions, grid, q) {
                 best = Some((d, q));
             }
         }
@@ -715,7 +712,7 @@ fn round_into_free(
                 for j in -1..=1 {
                     let q = Point::new(ulp_step(c.x, i), ulp_step(c.y, j));
                     if (q - p).abs().max() <= f64::from(CROSSING_ROUNDING_ULPS) * u
-                        && in_closed_free(regions, q)
+                        && in_closed_free(regions, grid, q)
                     {
                         return Ok(q);
                     }
@@ -727,5 +724,6 @@ fn round_into_free(
     Err(OverlayError::Rounding { x: p.x, y: p.y })
 }
 
+mod box_grid;
 #[cfg(test)]
 mod tests;

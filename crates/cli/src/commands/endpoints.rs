@@ -10,7 +10,12 @@ use trackability_geometry::{Domain, Point, PointLocation, QueryError};
 /// obstacle that holds the endpoint (its feature and id, or its grid cell;
 /// the domain's hole where the format keeps no origin), or the domain's
 /// extent, and the nearest free point.
-pub(crate) fn explain(err: QueryError, domain: &Domain, origins: &Origins) -> anyhow::Error {
+pub(crate) fn explain(
+    err: QueryError,
+    domain: &Domain,
+    origins: &Origins,
+    radius: Option<f64>,
+) -> anyhow::Error {
     let QueryError::NotInFreeSpace {
         point, location, ..
     } = err
@@ -18,10 +23,13 @@ pub(crate) fn explain(err: QueryError, domain: &Domain, origins: &Origins) -> an
         return err.into();
     };
     let place = match location {
-        PointLocation::Blocked => match (origins.obstacle_at(point), domain.obstacle_at(point)) {
+        PointLocation::Blocked => match (origins.obstacle_at(point), radius) {
             (Some(named), _) => format!(" ({named})"),
-            (None, Some(o)) => format!(" (hole {} of polygon {})", o.hole, o.polygon),
-            (None, None) => String::new(),
+            (None, Some(r)) => format!(" (one grown by the robot radius {}: --radius)", num(r)),
+            (None, None) => match domain.obstacle_at(point) {
+                Some(o) => format!(" (hole {} of polygon {})", o.hole, o.polygon),
+                None => String::new(),
+            },
         },
         PointLocation::Outside => {
             let (lo, hi) = domain.bounding_box();

@@ -11,7 +11,7 @@ pub(crate) mod render;
 pub(crate) mod reproduce;
 pub(crate) mod sweep;
 
-use anyhow::Result;
+use anyhow::{Context, Result};
 use std::path::Path;
 use std::sync::Arc;
 use trackability_geometry::{io, Domain, MeshEngine, ShortestPathEngine, VisibilityEngine};
@@ -76,6 +76,12 @@ pub(crate) struct ReadArgs {
     /// WKT and .poly, closed for .mesh and .map.
     #[arg(long, value_enum)]
     pinch_points: Option<PinchPointsArg>,
+    /// Robot radius: every obstacle grown and every outer boundary shrunk
+    /// by R (circumscribed corners, so every path keeps clearance >= R;
+    /// conservative: a passage a disk could just pass may close). Pinch
+    /// points of the grown obstacles are closed.
+    #[arg(long, allow_hyphen_values = true)]
+    radius: Option<f64>,
 }
 
 /// `--pinch-points`.
@@ -120,6 +126,8 @@ pub(crate) struct Input {
     pub crs: Option<serde_json::Value>,
     /// The input's obstacles: features or grid cells.
     pub origins: io::Origins,
+    /// The robot radius the domain was grown by (`--radius`).
+    pub radius: Option<f64>,
 }
 
 /// As [`load`], with the `crs` member and the obstacles' origins.
@@ -135,10 +143,18 @@ pub(crate) fn load_input(path: &Path, read: &ReadArgs) -> Result<Input> {
     if let Some(summary) = &loaded.summary {
         eprintln!("{}: {summary}", path.display());
     }
+    let domain = match read.radius {
+        Some(r) => loaded
+            .domain
+            .inflate(r)
+            .with_context(|| format!("--radius {r}: {}", path.display()))?,
+        None => loaded.domain,
+    };
     Ok(Input {
-        domain: Arc::new(loaded.domain),
+        domain: Arc::new(domain),
         crs,
         origins: loaded.origins,
+        radius: read.radius,
     })
 }
 

@@ -67,7 +67,7 @@ pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
     };
     let found = e
         .shortest_path(from, to)
-        .map_err(|err| explain(err, e.domain(), &input.origins))?;
+        .map_err(|err| explain(err, e.domain(), &input.origins, input.radius))?;
     let snap_json = moved.map(|(df, dt)| serde_json::json!({"start": df, "goal": dt}));
     if format == PathFormat::Geojson {
         let extra: Vec<(&str, serde_json::Value)> =

@@ -130,7 +130,7 @@ fn crossing_points_are_rounded_into_free_space() {
     let hole = &d.polygons()[0].holes[0];
     assert_eq!(hole.len(), 12);
     for &v in hole {
-        assert!(in_closed_free(&regions, v), "{v:?}");
+        assert!(in_closed_free(&regions, &grid_of(&regions), v), "{v:?}");
     }
     assert!(keeps(&d, &a.outer) && keeps(&d, &b.outer));
 }
@@ -174,7 +174,10 @@ fn a_crossing_too_shallow_to_round_is_a_typed_error() {
         match free_space(std::slice::from_ref(&room), &[a, b]) {
             Ok(d) => {
                 for q in &d.polygons()[0].holes[0] {
-                    assert!(in_closed_free(&regions, *q), "2^-{k}: {q:?}");
+                    assert!(
+                        in_closed_free(&regions, &grid_of(&regions), *q),
+                        "2^-{k}: {q:?}"
+                    );
                 }
                 outcomes.push(true);
             }
@@ -364,4 +367,9 @@ fn engines_agree_next_to_a_sliver_of_the_overlay() {
     let d = Arc::new(free_space(std::slice::from_ref(&room), &obs).unwrap());
     let (a, b) = (p(-40.0, -40.0), p(-1.1099656357388323, 9.666666666666666));
     assert!((length(Arc::try_unwrap(d).unwrap(), a, b) - 68.3788500295246).abs() < 1e-9);
+}
+
+/// The overlay's grid over some regions' boxes.
+fn grid_of(regions: &[Region]) -> BoxGrid {
+    BoxGrid::new(regions.iter().map(|r| (r.lo, r.hi)).collect())
 }
