@@ -23,6 +23,7 @@ pub(crate) struct BoundaryIndex {
 
 /// The nearest point of a domain's boundary to some point.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct BoundaryPoint {
     /// The point of the boundary (rounded in floating point).
     pub point: Point,

@@ -37,6 +37,7 @@
 mod clearance;
 mod domain;
 mod inflate;
+mod interop;
 pub mod io;
 pub mod overlay;
 pub mod predicates;
@@ -49,6 +50,10 @@ mod visibility;
 
 /// The point type of the crate: nalgebra's `Point2<f64>`.
 pub type Point = nalgebra::Point2<f64>;
+
+/// geo-types, whose `Polygon`, `MultiPolygon` and `LineString` convert to and
+/// from [`Domain`] and [`Path`] (`From` and `TryFrom`).
+pub use geo_types;
 
 pub use clearance::BoundaryPoint;
 pub use domain::{Domain, PolygonWithHoles};

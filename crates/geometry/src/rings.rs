@@ -9,6 +9,7 @@ use std::fmt;
 
 /// Which ring of a polygon.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum RingRole {
     /// The exterior ring.
     Outer,
@@ -18,6 +19,7 @@ pub enum RingRole {
 
 /// A ring of a domain: its polygon and its role there.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct RingId {
     /// Index of the polygon (component) in the input.
     pub polygon: usize,

@@ -18,6 +18,7 @@ pub const SNAP_NUDGE_ULPS: f64 = 1_048_576.0;
 /// An obstacle of a domain: hole `hole` of polygon `polygon`, as
 /// [`Domain::polygons`] lists them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Obstacle {
     /// The polygon (component).
     pub polygon: usize,
@@ -27,6 +28,7 @@ pub struct Obstacle {
 
 /// The nearest free point to a point.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Snap {
     /// The free point (the point itself if it is free).
     pub point: Point,

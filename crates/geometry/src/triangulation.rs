@@ -56,6 +56,7 @@ pub enum PinchPoints {
 
 /// Where a point lies relative to a domain.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub enum PointLocation {
     /// In the interior of free space.
     Free,

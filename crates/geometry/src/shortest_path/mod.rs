@@ -19,6 +19,7 @@ use std::fmt;
 
 /// A shortest path: its waypoints (start and goal included) and its length.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Path {
     /// Waypoints from start to goal; consecutive points see each other.
     pub points: Vec<Point>,
