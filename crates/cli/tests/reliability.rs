@@ -1009,3 +1009,69 @@ fn a_robot_radius_keeps_its_clearance_and_closes_narrow_passages() {
     assert_bad_input(&path("-1"), &["--radius -1", "finite number >= 0"]);
     assert_bad_input(&path("30"), &["fits nowhere"]);
 }
+
+/// A ROS map (YAML + PGM, shipped in examples/data): paths in metres, the
+/// unknown patch blocked unless `--unknown free`, a point in it named by
+/// its pixel, a missing image named by its path.
+#[test]
+fn a_ros_map_reads_with_its_origin_resolution_and_unknown_cells() {
+    let yaml = "examples/data/lab.yaml";
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let at = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_trackability"))
+            .current_dir(&root)
+            .args(args)
+            .output()
+            .unwrap()
+    };
+    let o = at(&[
+        "path",
+        "--domain",
+        yaml,
+        "--from",
+        "-0.9,-0.4",
+        "--to",
+        "0.9,0.9",
+        "--json",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let o = at(&[
+        "path", "--domain", yaml, "--from", "0.5,-0.2", "--to", "0.9,0.9",
+    ]);
+    assert_bad_input(&o, &["inside an obstacle (cell (30, 24))"]);
+    let o = at(&[
+        "path",
+        "--domain",
+        yaml,
+        "--from",
+        "0.5,-0.2",
+        "--to",
+        "0.9,0.9",
+        "--unknown",
+        "free",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let dir = tempfile::tempdir().unwrap();
+    let lost = write(
+        dir.path(),
+        "lost.yaml",
+        "image: nowhere.pgm\nresolution: 1\norigin: [0, 0, 0]\n",
+    );
+    let o = run(&["path", "--domain", s(&lost), "--from", "0,0", "--to", "1,1"]);
+    assert_bad_input(&o, &["nowhere.pgm", "cannot read"]);
+    let rotated = write(
+        dir.path(),
+        "rotated.yaml",
+        "image: lab.pgm\nresolution: 1\norigin: [0, 0, 1.57]\n",
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&rotated),
+        "--from",
+        "0,0",
+        "--to",
+        "1,1",
+    ]);
+    assert_bad_input(&o, &["line 3", "yaw of 1.57"]);
+}

@@ -16,7 +16,7 @@ use trackability_geometry::{Path, PointLocation, QueryError, ShortestPathEngine}
 /// Arguments of `trackability distances`.
 #[derive(clap::Args, Debug)]
 pub(crate) struct DistancesArgs {
-    /// Domain file (.geojson, .json, .wkt, .poly, .mesh, .map).
+    /// Domain file (.geojson, .json, .wkt, .poly, .mesh, .map, .yaml).
     #[arg(long)]
     domain: PathBuf,
     #[command(flatten)]

@@ -82,6 +82,18 @@ pub(crate) struct ReadArgs {
     /// points of the grown obstacles are closed.
     #[arg(long, allow_hyphen_values = true)]
     radius: Option<f64>,
+    /// A ROS map's (.yaml) unknown cells: blocked (the default) or free.
+    #[arg(long, value_enum, default_value_t = UnknownArg::Blocked)]
+    unknown: UnknownArg,
+}
+
+/// `--unknown`.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum UnknownArg {
+    /// Unknown cells are obstacles.
+    Blocked,
+    /// Unknown cells are free space.
+    Free,
 }
 
 /// `--pinch-points`.
@@ -107,6 +119,10 @@ impl ReadArgs {
                 PinchPointsArg::Passable => trackability_geometry::PinchPoints::Passable,
                 PinchPointsArg::Closed => trackability_geometry::PinchPoints::Closed,
             }),
+            unknown: match self.unknown {
+                UnknownArg::Blocked => io::ros_map::UnknownCells::Blocked,
+                UnknownArg::Free => io::ros_map::UnknownCells::Free,
+            },
         }
     }
 }

@@ -11,7 +11,7 @@ use std::path::PathBuf;
 /// Arguments of `trackability path`.
 #[derive(clap::Args, Debug)]
 pub(crate) struct PathArgs {
-    /// Domain file (.geojson, .json, .wkt, .poly, .mesh, .map).
+    /// Domain file (.geojson, .json, .wkt, .poly, .mesh, .map, .yaml).
     #[arg(long)]
     domain: PathBuf,
     #[command(flatten)]

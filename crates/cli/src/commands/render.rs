@@ -13,7 +13,7 @@ use trackability_geometry::{MeshEngine, ShortestPathEngine, VisibilityGraph};
 /// Arguments of `trackability render`.
 #[derive(clap::Args, Debug)]
 pub(crate) struct RenderArgs {
-    /// Domain file (.geojson, .json, .wkt, .poly, .mesh, .map).
+    /// Domain file (.geojson, .json, .wkt, .poly, .mesh, .map, .yaml).
     #[arg(long)]
     domain: PathBuf,
     #[command(flatten)]

@@ -36,11 +36,11 @@ fn free(c: u8) -> Option<bool> {
     }
 }
 
-/// The grid read from a `.map` file: which cells are free, row by row.
-struct Grid {
-    width: usize,
-    height: usize,
-    cells: Vec<bool>,
+/// A grid of cells: which are free, row by row (row index = y).
+pub(super) struct Grid {
+    pub(super) width: usize,
+    pub(super) height: usize,
+    pub(super) cells: Vec<bool>,
 }
 
 impl Grid {
@@ -264,26 +264,38 @@ pub fn read(text: &str, limits: &ReadLimits) -> Result<(Domain, super::Origins),
             message: "no free cell (free: . G S)".into(),
         });
     }
-    let mut loops = Vec::new();
-    for ring in boundary_loops(&grid) {
-        split_at_repeats(ring, &mut loops);
-    }
-    limits.check(loops.iter().map(Vec::len).sum())?;
-    let loops = loops
-        .into_iter()
-        .map(|r| {
-            r.into_iter()
-                .map(|(x, y)| Point::new(x as f64, y as f64))
-                .collect()
-        })
-        .collect();
     let origins = super::Origins::Cells {
         origin: Point::origin(),
         resolution: 1.0,
         rows: grid.height,
         rows_from_top: false,
     };
-    Ok((Domain::from_boundary_loops(loops)?, origins))
+    let domain = domain_of_cells(&grid, limits, |x, y| Point::new(x as f64, y as f64))?;
+    Ok((domain, origins))
+}
+
+/// The free space of a grid's free cells, traced exactly on the integer
+/// grid (corner contacts closed), each grid point `(x, y)` placed at
+/// `place(x, y)` (which must preserve orientation: a translation and a
+/// positive scale).
+///
+/// # Errors
+/// [`FormatError::TooLarge`] past the vertex cap; an invalid domain.
+pub(super) fn domain_of_cells(
+    grid: &Grid,
+    limits: &ReadLimits,
+    place: impl Fn(i64, i64) -> Point,
+) -> Result<Domain, FormatError> {
+    let mut loops = Vec::new();
+    for ring in boundary_loops(grid) {
+        split_at_repeats(ring, &mut loops);
+    }
+    limits.check(loops.iter().map(Vec::len).sum())?;
+    let loops = loops
+        .into_iter()
+        .map(|r| r.into_iter().map(|(x, y)| place(x, y)).collect())
+        .collect();
+    Ok(Domain::from_boundary_loops(loops)?)
 }
 
 /// Parses a `.map` file into a domain (default caps).

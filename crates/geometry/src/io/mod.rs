@@ -17,6 +17,7 @@ pub mod mesh;
 mod origins;
 pub mod points;
 pub mod poly;
+pub mod ros_map;
 pub mod scenario;
 mod tokens;
 pub mod wkt_format;
@@ -39,6 +40,8 @@ pub enum Format {
     Mesh,
     /// A Moving AI grid map.
     GridMap,
+    /// A ROS map: a YAML file naming a PGM image.
+    RosMap,
 }
 
 impl Format {
@@ -51,6 +54,7 @@ impl Format {
             "poly" => Some(Self::Poly),
             "mesh" => Some(Self::Mesh),
             "map" => Some(Self::GridMap),
+            "yaml" | "yml" => Some(Self::RosMap),
             _ => None,
         }
     }
@@ -164,7 +168,7 @@ pub enum LoadError {
         source: std::io::Error,
     },
     /// The extension names no known format.
-    #[error("{}: unknown domain format (expected .geojson, .json, .wkt, .poly or .mesh)", path.display())]
+    #[error("{}: unknown domain format (expected .geojson, .json, .wkt, .poly, .mesh, .map or .yaml)", path.display())]
     UnknownFormat {
         /// The file.
         path: PathBuf,
@@ -206,6 +210,12 @@ pub fn parse_domain_with(
         Format::Poly => poly::parse_with(text, limits),
         Format::Mesh => mesh::parse_with(text, limits),
         Format::GridMap => grid_map::parse_with(text, limits),
+        Format::RosMap => Err(FormatError::Content {
+            place: "the map YAML".into(),
+            message: "a ROS map names its image file: load it from a path (load_domain), or read \
+                      the YAML and the image with io::ros_map"
+                .into(),
+        }),
     }
 }
 
@@ -229,6 +239,8 @@ pub struct ReadOptions {
     /// choice (passable for GeoJSON, WKT and `.poly`; closed for `.mesh`
     /// and `.map`, whose cells connect only through sides).
     pub pinch_points: Option<crate::PinchPoints>,
+    /// What a ROS map's unknown cells are (other formats ignore it).
+    pub unknown: ros_map::UnknownCells,
 }
 
 /// A domain read from a file, with what a GeoJSON file held.
@@ -259,6 +271,9 @@ pub fn load_domain_with(
         path: path.to_path_buf(),
         source,
     })?;
+    if format == Format::RosMap {
+        return load_ros_map(path, &text, options);
+    }
     let loaded = if format == Format::GeoJson {
         geojson_format::read(&text, &options.limits, &options.geojson).map(|(domain, summary)| {
             Loaded {
@@ -291,6 +306,37 @@ pub fn load_domain_with(
     loaded.map_err(|source| LoadError::Format {
         path: path.to_path_buf(),
         source,
+    })
+}
+
+/// A ROS map: the YAML at `path` (its text given), the image beside it.
+fn load_ros_map(path: &Path, text: &str, options: &ReadOptions) -> Result<Loaded, LoadError> {
+    let at = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| LoadError::Format { path, source }
+    };
+    let yaml = ros_map::parse_yaml(text).map_err(at(path))?;
+    let image_path = path
+        .parent()
+        .unwrap_or_else(|| Path::new("."))
+        .join(&yaml.image);
+    let bytes = std::fs::read(&image_path).map_err(|source| LoadError::Io {
+        path: image_path.clone(),
+        source,
+    })?;
+    let image = ros_map::parse_pgm(&bytes).map_err(at(&image_path))?;
+    let (domain, origins) =
+        ros_map::read(&yaml, &image, options.unknown, &options.limits).map_err(at(path))?;
+    let domain = match options.pinch_points {
+        Some(choice) => domain
+            .with_pinch_points(choice)
+            .map_err(|e| at(path)(FormatError::from(e)))?,
+        None => domain,
+    };
+    Ok(Loaded {
+        domain,
+        summary: None,
+        origins,
     })
 }
 
