@@ -75,3 +75,55 @@ pub(crate) fn game_features(trajectory: &Trajectory) -> Vec<Value> {
         ),
     ]
 }
+
+/// A domain's structures as features: the domain (role `domain`), its
+/// free triangles as one MultiPolygon (role `triangulation`, with their
+/// count), the visibility graph's edges as one MultiLineString (role
+/// `visibility-graph`, with their count), and paths (role `path`, with
+/// their length). The domain feature keeps the document a valid domain
+/// file.
+pub(crate) fn structure_features(
+    domain: &trackability_geometry::Domain,
+    triangulation: bool,
+    graph: Option<&trackability_geometry::VisibilityGraph>,
+    paths: &[Vec<Point>],
+) -> Vec<Value> {
+    use trackability_geometry::FaceClass;
+    let xy = |p: Point| json!([p.x, p.y]);
+    let mut features = vec![json!({
+        "type": "Feature",
+        "properties": {"role": "domain"},
+        "geometry": trackability_geometry::io::geojson_format::domain_geometry(domain),
+    })];
+    if triangulation {
+        let triangles: Vec<Value> = domain
+            .triangulation()
+            .triangles()
+            .filter(|(_, class)| *class == FaceClass::Free)
+            .map(|(t, _)| json!([[xy(t[0]), xy(t[1]), xy(t[2]), xy(t[0])]]))
+            .collect();
+        features.push(json!({
+            "type": "Feature",
+            "properties": {"role": "triangulation", "triangles": triangles.len()},
+            "geometry": {"type": "MultiPolygon", "coordinates": triangles},
+        }));
+    }
+    if let Some(g) = graph {
+        let edges: Vec<Value> = g
+            .segments(domain)
+            .map(|(a, b)| json!([xy(a), xy(b)]))
+            .collect();
+        features.push(json!({
+            "type": "Feature",
+            "properties": {"role": "visibility-graph", "edges": edges.len()},
+            "geometry": {"type": "MultiLineString", "coordinates": edges},
+        }));
+    }
+    for p in paths {
+        let length = trackability_geometry::polyline_length(p);
+        let mut f = path_feature(Some(p), Some(length), "ok", None, &[]);
+        f["properties"]["role"] = json!("path");
+        features.push(f);
+    }
+    features
+}

@@ -1054,3 +1054,67 @@ fn play_writes_the_game_as_geojson() {
         assert!(geojson::GeoJson::from_json_value(v.clone()).is_ok());
     }
 }
+
+/// `render --out X.geojson`: the domain, its triangulation and visibility
+/// graph and the queries' paths as GeoJSON, with the input's crs; the
+/// document reads back as the same domain; another extension is refused.
+#[test]
+fn render_writes_the_structures_as_geojson() {
+    let dir = tempfile::tempdir().unwrap();
+    let crs = serde_json::json!({"type": "name", "properties": {"name": "EPSG:25832"}});
+    let doc = serde_json::json!({
+        "type": "FeatureCollection", "crs": crs,
+        "features": [
+            {"type": "Feature", "properties": {"role": "domain"},
+             "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]]]}},
+            {"type": "Feature", "properties": {"role": "obstacle"},
+             "geometry": {"type": "Polygon", "coordinates": [[[4, 4], [6, 4], [6, 6], [4, 6], [4, 4]]]}}
+        ]
+    });
+    let f = write(dir.path(), "d.geojson", &doc.to_string());
+    let q = write(dir.path(), "q.csv", "sx,sy,tx,ty\n1,5,9,5\n");
+    let out = dir.path().join("structures.geojson");
+    let o = run(&[
+        "render",
+        "--domain",
+        f.to_str().unwrap(),
+        "--queries",
+        q.to_str().unwrap(),
+        "--triangulation",
+        "--visibility-graph",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = std::fs::read_to_string(&out).unwrap();
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(v["crs"], crs);
+    let fs = v["features"].as_array().unwrap();
+    let role = |k: usize| fs[k]["properties"]["role"].as_str().unwrap().to_string();
+    assert_eq!(
+        (0..fs.len()).map(role).collect::<Vec<_>>(),
+        ["domain", "triangulation", "visibility-graph", "path"]
+    );
+    // A square with a square hole: 8 free triangles.
+    assert_eq!(fs[1]["properties"]["triangles"], 8);
+    assert_eq!(
+        fs[1]["geometry"]["coordinates"].as_array().unwrap().len(),
+        8
+    );
+    // The graph joins the hole's four corners (its turning vertices) along
+    // the hole's sides; the diagonals cross the hole.
+    assert_eq!(fs[2]["properties"]["edges"], 4);
+    assert_eq!(fs[3]["geometry"]["type"], "LineString");
+    assert!(geojson::GeoJson::from_json_value(v.clone()).is_ok());
+    let again = trackability_geometry::io::geojson_format::parse(&text).unwrap();
+    assert_eq!(again.polygons()[0].holes.len(), 1);
+    let o = run(&[
+        "render",
+        "--domain",
+        f.to_str().unwrap(),
+        "--out",
+        dir.path().join("x.png").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains(".svg or .geojson"));
+}

@@ -127,12 +127,6 @@ impl ReadArgs {
     }
 }
 
-/// Loads a domain file (format by extension). GeoJSON files print a
-/// one-line summary of what they held on stderr.
-pub(crate) fn load(path: &Path, read: &ReadArgs) -> Result<Arc<Domain>> {
-    load_input(path, read).map(|input| input.domain)
-}
-
 /// A domain file as read: the domain, a GeoJSON file's `crs` member (for
 /// GeoJSON output) and where its obstacles came from (for messages).
 pub(crate) struct Input {
@@ -146,7 +140,9 @@ pub(crate) struct Input {
     pub radius: Option<f64>,
 }
 
-/// As [`load`], with the `crs` member and the obstacles' origins.
+/// Loads a domain file (format by extension), with a GeoJSON file's `crs`
+/// member and the obstacles' origins. GeoJSON files print a one-line
+/// summary of what they held on stderr.
 pub(crate) fn load_input(path: &Path, read: &ReadArgs) -> Result<Input> {
     if read.obstacles_only && io::Format::from_path(path) != Some(io::Format::GeoJson) {
         anyhow::bail!(

@@ -1,7 +1,7 @@
 //! `trackability render`: the domain (and optionally its triangulation, its
-//! visibility graph and the shortest paths of queries) as SVG.
+//! visibility graph and the shortest paths of queries) as SVG, or as
+//! GeoJSON for a GIS.
 
-use super::load;
 use crate::output::write_file;
 use crate::pictures::svg::domain_svg;
 use crate::Outcome;
@@ -27,13 +27,40 @@ pub(crate) struct RenderArgs {
     /// Draw the visibility graph.
     #[arg(long)]
     visibility_graph: bool,
-    /// Output SVG file.
+    /// Output file: .svg (a picture) or .geojson / .json (the domain, the
+    /// triangulation as a MultiPolygon, the visibility graph as a
+    /// MultiLineString, the paths as LineStrings, and a GeoJSON input's
+    /// crs).
     #[arg(long)]
     out: PathBuf,
 }
 
+/// What `render` writes, by the output's extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum RenderFormat {
+    Svg,
+    GeoJson,
+}
+
+fn render_format(out: &std::path::Path) -> Result<RenderFormat> {
+    let ext = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match ext.as_deref() {
+        Some("svg") => Ok(RenderFormat::Svg),
+        Some("geojson" | "json") => Ok(RenderFormat::GeoJson),
+        _ => anyhow::bail!(
+            "--out {}: the extension chooses the output, .svg or .geojson (or .json)",
+            out.display()
+        ),
+    }
+}
+
 pub(crate) fn run(a: RenderArgs) -> Result<Outcome> {
-    let domain = load(&a.domain, &a.read)?;
+    let format = render_format(&a.out)?;
+    let input = super::load_input(&a.domain, &a.read)?;
+    let domain = input.domain;
     let mut paths = Vec::new();
     if let Some(q) = &a.queries {
         let text =
@@ -49,9 +76,25 @@ pub(crate) fn run(a: RenderArgs) -> Result<Outcome> {
         }
     }
     let graph = a.visibility_graph.then(|| VisibilityGraph::build(&domain));
-    let title = format!("{}", a.domain.display());
-    let svg = domain_svg(&domain, a.triangulation, graph.as_ref(), &paths, &title);
-    write_file(&a.out, svg)?;
+    let text = match format {
+        RenderFormat::Svg => {
+            let title = format!("{}", a.domain.display());
+            domain_svg(&domain, a.triangulation, graph.as_ref(), &paths, &title)
+        }
+        RenderFormat::GeoJson => {
+            let features = crate::geojson_out::structure_features(
+                &domain,
+                a.triangulation,
+                graph.as_ref(),
+                &paths,
+            );
+            format!(
+                "{}\n",
+                crate::geojson_out::collection(features, input.crs.as_ref())
+            )
+        }
+    };
+    write_file(&a.out, text)?;
     eprintln!("wrote {}", a.out.display());
     Ok(Outcome::Ok)
 }

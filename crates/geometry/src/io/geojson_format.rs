@@ -73,7 +73,17 @@ impl std::fmt::Display for Summary {
 }
 
 /// The roles a feature may have (compared without regard to case).
-pub const ROLES: [&str; 5] = ["domain", "obstacle", "point", "path", "certificate"];
+/// `triangulation` and `visibility-graph` are what `render` writes beside
+/// the domain: read back, they are ignored like a fixture's paths.
+pub const ROLES: [&str; 7] = [
+    "domain",
+    "obstacle",
+    "point",
+    "path",
+    "certificate",
+    "triangulation",
+    "visibility-graph",
+];
 
 fn ring_points(ring: &[Vec<f64>], place: &str) -> Result<Vec<Point>, FormatError> {
     ring.iter()
@@ -231,7 +241,7 @@ pub fn read(
             _ if all_obstacles => &mut obstacles,
             None | Some("domain") => &mut domain,
             Some("obstacle") => &mut obstacles,
-            Some("point" | "path" | "certificate") => {
+            Some("point" | "path" | "certificate" | "triangulation" | "visibility-graph") => {
                 summary.ignored += 1;
                 return Ok(());
             }
