@@ -1,8 +1,9 @@
 //! Criterion benches of the geometry crate: domain build and mesh-engine
 //! queries on the public maps (TRACKABILITY_DATA; skipped visibly when
 //! absent), a seeded random-domain series from 1k to 100k vertices, the
-//! visibility engine where it is feasible (up to about 5k vertices), and
-//! one source to many targets against independent queries.
+//! visibility engine where it is feasible (up to about 5k vertices), one
+//! source to many targets against independent queries, and large generated
+//! grid maps (`.map`: reading, building, querying).
 //!
 //! The comparison with the polyanya crate runs both sides in the same run:
 //! `bash benches/peer-table.sh`.
@@ -188,5 +189,72 @@ fn one_to_many(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, public_maps, visibility, random_series, one_to_many);
+/// A seeded city-like grid map of `side` x `side` cells: about `side^2 / 400`
+/// blocked rectangles of 2 to 12 cells a side, as Moving AI `.map` text.
+fn generated_map(side: usize, seed: u64) -> String {
+    let mut rng = trackability::geometry::seeded::Xorshift::from_state(seed | 1);
+    let mut cells = vec![b'.'; side * side];
+    for _ in 0..side * side / 400 {
+        let pick = |rng: &mut trackability::geometry::seeded::Xorshift, n: usize| {
+            (rng.next_f64() * n as f64) as usize % n
+        };
+        let (x, y) = (pick(&mut rng, side), pick(&mut rng, side));
+        let (w, h) = (2 + pick(&mut rng, 11), 2 + pick(&mut rng, 11));
+        for r in y..(y + h).min(side) {
+            for c in x..(x + w).min(side) {
+                cells[r * side + c] = b'@';
+            }
+        }
+    }
+    let mut text = format!("type octile\nheight {side}\nwidth {side}\nmap\n");
+    for row in cells.chunks(side) {
+        text.push_str(std::str::from_utf8(row).expect("ASCII"));
+        text.push('\n');
+    }
+    text
+}
+
+/// Large generated grid maps: reading a `.map` (tracing the blocked cells
+/// into polygons, then the triangulation), and 100 mesh queries on it. No
+/// peer reads these formats; the tracing's share is the difference from
+/// building the same polygons (`random_domain_build` measures that part).
+fn grid_maps(c: &mut Criterion) {
+    let mut g = c.benchmark_group("grid_map");
+    g.sampling_mode(SamplingMode::Flat).sample_size(10);
+    for side in [256usize, 512, 1024] {
+        let text = generated_map(side, 11);
+        let d = Arc::new(io::grid_map::parse(&text).expect("a map with free cells"));
+        eprintln!(
+            "grid_map {side}x{side}: {} vertices, {} components",
+            d.num_vertices(),
+            d.polygons().len()
+        );
+        g.bench_with_input(BenchmarkId::new("read", side), &text, |b, t| {
+            b.iter(|| black_box(io::grid_map::parse(t).expect("valid")))
+        });
+        let polys = d.polygons().to_vec();
+        g.bench_with_input(BenchmarkId::new("build_polygons", side), &polys, |b, p| {
+            b.iter(|| black_box(Domain::from_polygons(p.clone()).expect("valid")))
+        });
+        let e = MeshEngine::new(d.clone());
+        let pts = points(&d, 200, 13);
+        g.bench_function(BenchmarkId::new("mesh_100_queries", side), |b| {
+            b.iter(|| {
+                for w in pts.chunks(2) {
+                    black_box(e.distance(w[0], w[1]).ok());
+                }
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    public_maps,
+    visibility,
+    random_series,
+    one_to_many,
+    grid_maps
+);
 criterion_main!(benches);
