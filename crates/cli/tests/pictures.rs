@@ -211,13 +211,23 @@ fn http(
 /// Drives replay.html in headless Chromium through WebDriver: presses the
 /// right-arrow key on the slider `presses` times, reads the shown D and
 /// takes a screenshot.
-fn drive_replay(
-    driver: &str,
-    browser: &str,
-    page: &Path,
-    presses: usize,
-    shot: &Path,
-) -> (String, String) {
+/// What the replay page showed after the slider moved and the zoom
+/// button was pressed.
+struct Shown {
+    /// D as the page prints it (4 significant digits).
+    text: String,
+    /// D exactly (`data-value`).
+    exact: String,
+    /// The slider's position.
+    slider: String,
+    /// The picture's viewBox before and after "zoom in".
+    view_before: String,
+    view_after: String,
+    /// The legend's text.
+    legend: String,
+}
+
+fn drive_replay(driver: &str, browser: &str, page: &Path, presses: usize, shot: &Path) -> Shown {
     let port = std::net::TcpListener::bind("127.0.0.1:0")
         .unwrap()
         .local_addr()
@@ -274,25 +284,28 @@ fn drive_replay(
         &format!("/session/{id}/element/{slider}/value"),
         Some(&serde_json::json!({"text": keys})),
     );
+    let get = |path: String| {
+        http(port, "GET", &format!("/session/{id}/element/{path}"), None)["value"]
+            .as_str()
+            .unwrap_or("")
+            .to_string()
+    };
     let dval = find("#dval");
-    let shown = http(
+    let text = get(format!("{dval}/text"));
+    let exact = get(format!("{dval}/attribute/data-value"));
+    let value = get(format!("{slider}/property/value"));
+    let view = find("#view");
+    let view_before = get(format!("{view}/attribute/viewBox"));
+    let zoom = find("#zoom-in");
+    http(
         port,
-        "GET",
-        &format!("/session/{id}/element/{dval}/text"),
-        None,
-    )["value"]
-        .as_str()
-        .unwrap_or("")
-        .to_string();
-    let value = http(
-        port,
-        "GET",
-        &format!("/session/{id}/element/{slider}/property/value"),
-        None,
-    )["value"]
-        .as_str()
-        .unwrap_or("")
-        .to_string();
+        "POST",
+        &format!("/session/{id}/element/{zoom}/click"),
+        Some(&serde_json::json!({})),
+    );
+    let view_after = get(format!("{view}/attribute/viewBox"));
+    let legend_el = find("#legend");
+    let legend = get(format!("{legend_el}/text"));
     let png = http(port, "GET", &format!("/session/{id}/screenshot"), None)["value"]
         .as_str()
         .unwrap_or("")
@@ -301,7 +314,67 @@ fn drive_replay(
     http(port, "DELETE", &format!("/session/{id}"), None);
     let _ = child.kill();
     let _ = child.wait();
-    (shown, value)
+    Shown {
+        text,
+        exact,
+        slider: value,
+        view_before,
+        view_after,
+        legend,
+    }
+}
+
+/// The checks both browser tests make: the slider moved to `frame`, D
+/// is shown to 4 significant digits and exactly in `data-value` (equal to
+/// the trajectory's), "zoom in" halves the viewBox, and the legend names
+/// the players (and the obstacles when there are some).
+fn check_shown(shown: &Shown, frame: usize, d: f64, obstacles: bool) {
+    assert_eq!(shown.slider, frame.to_string(), "the slider moved");
+    let exact: f64 = shown
+        .exact
+        .parse()
+        .unwrap_or_else(|_| panic!("{:?}", shown.exact));
+    assert_eq!(exact, d, "the page holds D of frame {frame} exactly");
+    let text: f64 = shown
+        .text
+        .trim()
+        .parse()
+        .unwrap_or_else(|_| panic!("{:?}", shown.text));
+    assert!(
+        (text - d).abs() <= 5e-4 * d.abs(),
+        "{text} is not {d} to 4 digits"
+    );
+    assert!(
+        shown.text.trim().trim_start_matches(['0', '.', '-']).len() <= 5,
+        "{:?}",
+        shown.text
+    );
+    let width = |v: &str| {
+        v.split_whitespace()
+            .nth(2)
+            .and_then(|w| w.parse::<f64>().ok())
+            .unwrap_or(f64::NAN)
+    };
+    assert_eq!(width(&shown.view_before), 640.0, "{}", shown.view_before);
+    assert_eq!(
+        width(&shown.view_after),
+        320.0,
+        "zoom in halves the view: {}",
+        shown.view_after
+    );
+    for name in ["tracker P", "target Q", "report Q~", "error disk"] {
+        assert!(
+            shown.legend.contains(name),
+            "legend lacks {name}: {}",
+            shown.legend
+        );
+    }
+    assert_eq!(
+        shown.legend.contains("obstacles"),
+        obstacles,
+        "{}",
+        shown.legend
+    );
 }
 
 /// Chromium and ChromeDriver, or None after a visible SKIPPED message (a
@@ -354,17 +427,8 @@ fn html_replay_shows_the_trajectory_distance_in_a_real_browser() {
         .collect();
     // 300 presses of the right-arrow key move the slider to frame 300 (t = 3).
     let shot = dir.path().join("shot.b64");
-    let (shown, value) = drive_replay(&driver, &browser, &out.join("replay.html"), 300, &shot);
-    assert_eq!(value, "300", "the slider moved");
-    let shown: f64 = shown
-        .trim()
-        .parse()
-        .unwrap_or_else(|_| panic!("D shown is not a number: {shown:?}"));
-    assert_eq!(
-        shown, rows[300][7],
-        "the page shows D at t = {} from the trajectory",
-        rows[300][0]
-    );
+    let shown = drive_replay(&driver, &browser, &out.join("replay.html"), 300, &shot);
+    check_shown(&shown, 300, rows[300][7], false);
     assert!(
         std::fs::metadata(&shot).unwrap().len() > 1000,
         "screenshot taken"
@@ -425,8 +489,6 @@ fn an_obstacle_replay_shows_the_trajectory_distance_in_a_real_browser() {
         "the domain's rings are embedded"
     );
     let shot = dir.path().join("shot.b64");
-    let (shown, value) = drive_replay(&driver, &browser, &out.join("replay.html"), 100, &shot);
-    assert_eq!(value, "100", "the slider moved");
-    let shown: f64 = shown.trim().parse().unwrap();
-    assert_eq!(shown, rows[100][7], "D at t = {}", rows[100][0]);
+    let shown = drive_replay(&driver, &browser, &out.join("replay.html"), 100, &shot);
+    check_shown(&shown, 100, rows[100][7], true);
 }

@@ -153,7 +153,7 @@ fn write_out(dest: &Path, report: &Report) -> Result<()> {
 /// sigma_vs_lambda.svg (sigma* and sigma_low), and the T2 greedy run at
 /// lambda 2 as game.svg and replay.html.
 fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
-    use crate::pictures::{game, plots};
+    use crate::pictures::{game, palette, plots};
     use plotters::style::RGBColor;
     use trackability_game::bounds;
     let pick = |id: &str, tracker: &str, target: &str| -> Vec<(f64, f64)> {
@@ -171,19 +171,19 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
         plots::Series {
             label: "T1 measured (greedy vs tangent)".into(),
             points: pick("T1", "greedy", "tangent"),
-            color: RGBColor(208, 2, 27),
+            color: palette::VERMILLION,
             markers: true,
         },
         plots::Series {
             label: "upper bound 1 - sqrt(1 - 1/lambda^2)".into(),
             points: ls.iter().map(|&l| (l, bounds::greedy_rate(l))).collect(),
-            color: RGBColor(208, 2, 27),
+            color: palette::VERMILLION,
             markers: false,
         },
         plots::Series {
             label: "T2 measured (phase vs greedy)".into(),
             points: pick("T2", "greedy", "phase"),
-            color: RGBColor(31, 95, 191),
+            color: palette::BLUE,
             markers: true,
         },
         plots::Series {
@@ -193,7 +193,7 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
                 .filter(|&&l| l >= 2.0)
                 .map(|&l| (l, bounds::phase_rate(l, bounds::alpha_max(l, 1.0), 1.0)))
                 .collect(),
-            color: RGBColor(31, 95, 191),
+            color: palette::BLUE,
             markers: false,
         },
     ];
@@ -207,7 +207,7 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
             "decoy",
             "T6 measured (ModifiedGreedy vs decoy, obstacles) / upper bound 2/(lambda+1)",
             bounds::modified_greedy_rate,
-            RGBColor(42, 122, 42),
+            palette::GREEN,
         ),
         (
             "T7",
@@ -215,7 +215,7 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
             "gadget",
             "T7 measured (gadget target vs ModifiedGreedy) / lower bound 1/(2+2 lambda)",
             bounds::gadget_rate,
-            RGBColor(245, 166, 35),
+            palette::ORANGE,
         ),
     ];
     for (id, tracker, target, label, bound, color) in obstacle_lines {
@@ -255,29 +255,39 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
     .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
     std::fs::write(dir.join("rates_vs_lambda.svg"), plot)
         .context("cannot write rates_vs_lambda.svg")?;
+    // Both speeds tend to 1 like 1/(2 lambda^2): sigma - 1 on log-log axes
+    // shows the large-lambda end, which linear axes flatten onto 1.
     let ls: Vec<f64> = (0..80)
-        .map(|i| 1.2 + (20.0 - 1.2) * i as f64 / 79.0)
+        .map(|i| 1.2 * (100.0f64 / 1.2).powf(i as f64 / 79.0))
         .collect();
     let series = vec![
         plots::Series {
-            label: "sigma* = (1 - 1/lambda^2)^(-1/2): greedy keeps D <= D0".into(),
-            points: ls.iter().map(|&l| (l, bounds::sigma_star(l))).collect(),
-            color: RGBColor(208, 2, 27),
+            label: "sigma* - 1, sigma* = (1 - 1/lambda^2)^(-1/2): greedy keeps D <= D0".into(),
+            points: ls
+                .iter()
+                .map(|&l| (l, bounds::sigma_star(l) - 1.0))
+                .collect(),
+            color: palette::VERMILLION,
             markers: false,
         },
         plots::Series {
-            label: "sigma_low (alpha 0.68): the target keeps D >= D0".into(),
+            label: "sigma_low - 1 (alpha 0.68): the target keeps D >= D0".into(),
             points: ls
                 .iter()
                 .filter(|&&l| l >= 2.0)
-                .map(|&l| (l, bounds::sigma_low(l, 0.68)))
+                .map(|&l| (l, bounds::sigma_low(l, 0.68) - 1.0))
                 .collect(),
-            color: RGBColor(31, 95, 191),
+            color: palette::BLUE,
             markers: false,
         },
     ];
-    let plot = plots::linear("Tracker speed against lambda", "lambda", "sigma", &series)
-        .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
+    let plot = plots::log_log(
+        "Tracker speed against lambda (sigma - 1)",
+        "lambda",
+        "sigma - 1",
+        &series,
+    )
+    .map_err(|e| anyhow::anyhow!("plot: {e}"))?;
     std::fs::write(dir.join("sigma_vs_lambda.svg"), plot)
         .context("cannot write sigma_vs_lambda.svg")?;
     gadget_pictures(dir, report)?;

@@ -9,15 +9,15 @@ use plotters::style::RGBColor;
 use trackability_game::trajectory::{Step, Trajectory};
 use trackability_geometry::Point;
 
-/// The colours of the D(t) plot (colour-blind-safe: blue, red, green,
-/// orange).
-pub(crate) const MEASURED: RGBColor = RGBColor(31, 95, 191);
+/// The colours of the D(t) plot (Okabe-Ito: blue, vermillion, bluish
+/// green, orange).
+pub(crate) const MEASURED: RGBColor = super::palette::BLUE;
 /// The upper bound's colour.
-pub(crate) const UPPER: RGBColor = RGBColor(208, 2, 27);
+pub(crate) const UPPER: RGBColor = super::palette::VERMILLION;
 /// The lower bound's colour.
-pub(crate) const LOWER: RGBColor = RGBColor(42, 122, 42);
+pub(crate) const LOWER: RGBColor = super::palette::GREEN;
 /// The phase ends' colour.
-pub(crate) const PHASES: RGBColor = RGBColor(245, 166, 35);
+pub(crate) const PHASES: RGBColor = super::palette::ORANGE;
 
 /// The trajectory as CSV: `t,px,py,qx,qy,ox,oy,d` (and `pz,qz,oz` in 3D),
 /// numbers in shortest round-trip form.

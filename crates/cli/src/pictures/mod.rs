@@ -4,6 +4,7 @@
 
 pub(crate) mod game;
 pub(crate) mod html;
+pub(crate) mod palette;
 pub(crate) mod plots;
 pub(crate) mod svg;
 

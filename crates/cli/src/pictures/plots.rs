@@ -98,7 +98,57 @@ fn emptiest_corner(
         .clone()
 }
 
-/// A plot on log-log axes (all values must be positive).
+/// The ticks of a log axis over `[lo, hi]`: the labelled ones (every
+/// decade, and 2 and 5 times it when the axis spans up to four decades, or
+/// every integer multiple within about one decade; 3 times it beyond four)
+/// and the unlabelled ones (every integer multiple of every decade).
+pub(crate) fn log_ticks(lo: f64, hi: f64) -> (Vec<f64>, Vec<f64>) {
+    if !(lo > 0.0 && hi > lo && lo.is_finite() && hi.is_finite()) {
+        return (Vec::new(), Vec::new());
+    }
+    let decades = (hi / lo).log10();
+    let labelled: &[u32] = if decades <= 1.3 {
+        &[1, 2, 3, 4, 5, 6, 7, 8, 9]
+    } else if decades <= 4.0 {
+        &[1, 2, 5]
+    } else {
+        &[1, 3]
+    };
+    let (k0, k1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+    let (mut bold, mut light) = (Vec::new(), Vec::new());
+    for k in k0..=k1 {
+        for m in 1..=9u32 {
+            let v = f64::from(m) * 10f64.powi(k);
+            if v < lo || v > hi {
+                continue;
+            }
+            if labelled.contains(&m) {
+                bold.push(v);
+            } else {
+                light.push(v);
+            }
+        }
+    }
+    (bold, light)
+}
+
+/// A log axis tick's label: the shortest decimal of one or two
+/// significant digits (`0.02`, `5`, `300`), or `2e-5` beyond four decades
+/// from 1.
+pub(crate) fn tick_label(v: f64) -> String {
+    let k = (v.log10() + 1e-9).floor() as i32;
+    if !(-4..=4).contains(&k) {
+        return format!("{v:.0e}");
+    }
+    let decimals = usize::try_from(-k).unwrap_or(0);
+    let text = format!("{v:.decimals$}");
+    // 1.5-style labels do not occur (mantissas are integers), but keep
+    // the text short if one does.
+    text.trim_end_matches('.').to_string()
+}
+
+/// A plot on log-log axes (all values must be positive), ticked at every
+/// decade with labelled intermediate ticks ([`log_ticks`]).
 pub(crate) fn log_log(
     title: &str,
     x_label: &str,
@@ -116,15 +166,14 @@ pub(crate) fn log_log(
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(80)
-            .build_cartesian_2d(
-                (x0 * 0.9..x1 * 1.1).log_scale(),
-                (y0 * 0.7..y1 * 1.4).log_scale(),
-            )
+            .build_cartesian_2d(axis(x0 * 0.9, x1 * 1.1), axis(y0 * 0.7, y1 * 1.4))
             .map_err(|e| e.to_string())?;
         chart
             .configure_mesh()
             .light_line_style(RGBColor(238, 238, 238))
             .bold_line_style(RGBColor(205, 205, 205))
+            .x_label_formatter(&|v| tick_label(*v))
+            .y_label_formatter(&|v| tick_label(*v))
             .x_desc(x_label)
             .y_desc(y_label)
             .draw()
@@ -145,6 +194,18 @@ pub(crate) fn log_log(
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
+}
+
+/// A log axis over `[lo, hi]` with [`log_ticks`]' ticks.
+fn axis(
+    lo: f64,
+    hi: f64,
+) -> plotters::coord::combinators::WithKeyPoints<plotters::coord::combinators::LogCoord<f64>> {
+    let (bold, light) = log_ticks(lo, hi);
+    (lo..hi)
+        .log_scale()
+        .with_key_points(bold)
+        .with_light_points(light)
 }
 
 fn draw<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
@@ -184,4 +245,29 @@ fn draw<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = 
         .draw()
         .map_err(|e| e.to_string())?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn log_axes_tick_every_decade_and_label_intermediate_ticks() {
+        // rates_vs_lambda's x axis: lambda 1.35 to 17.6, 1.1 decades.
+        let (bold, light) = log_ticks(1.35, 17.6);
+        let labels: Vec<String> = bold.iter().map(|&v| tick_label(v)).collect();
+        assert_eq!(labels, ["2", "3", "4", "5", "6", "7", "8", "9", "10"]);
+        assert!(light.is_empty());
+        // Three decades: 1, 2, 5 labelled, the rest light.
+        let (bold, light) = log_ticks(0.001, 1.0);
+        let labels: Vec<String> = bold.iter().map(|&v| tick_label(v)).collect();
+        assert_eq!(
+            labels,
+            ["0.001", "0.002", "0.005", "0.01", "0.02", "0.05", "0.1", "0.2", "0.5", "1"]
+        );
+        assert_eq!(light.len(), 6 * 3);
+        // Beyond four decades from 1: exponent form.
+        assert_eq!(tick_label(2e-5), "2e-5");
+        assert_eq!(tick_label(300.0), "300");
+    }
 }
