@@ -22,6 +22,45 @@ fn svg_elements(path: &Path) -> Vec<String> {
         .collect()
 }
 
+/// The texts of an SVG's elements of class `class` (legend entries,
+/// labels), and of every text element when `class` is empty.
+fn texts(path: &Path, class: &str) -> Vec<String> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .filter(|n| class.is_empty() || n.attribute("class") == Some(class))
+        .filter_map(|n| n.text().map(|t| t.trim().to_string()))
+        .collect()
+}
+
+/// Whether a drawing has a scale bar (a group of class `scalebar` with a
+/// bar and its length in the domain's units).
+fn has_scale_bar(path: &Path) -> bool {
+    let text = std::fs::read_to_string(path).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    doc.descendants().any(|n| {
+        n.attribute("class") == Some("scalebar")
+            && n.children().any(|c| c.attribute("class") == Some("bar"))
+            && n.descendants()
+                .any(|c| c.text().is_some_and(|t| t.contains("domain units")))
+    })
+}
+
+/// The drawing's legend names exactly what it must, and the scale bar is
+/// there.
+fn assert_legend(path: &Path, names: &[&str]) {
+    let legend = texts(path, "legend");
+    for name in names {
+        assert!(
+            legend.iter().any(|l| l.contains(name)),
+            "{}: legend {legend:?} lacks {name}",
+            path.display()
+        );
+    }
+    assert!(has_scale_bar(path), "{}: no scale bar", path.display());
+}
+
 #[test]
 fn render_draws_domain_triangulation_graph_and_paths() {
     let dir = tempfile::tempdir().unwrap();
@@ -69,6 +108,20 @@ fn render_draws_domain_triangulation_graph_and_paths() {
             && text.contains(r#"class="tri""#)
             && text.contains(r#"class="path""#)
     );
+    // Obstacles are drawn as such: a blocked backdrop under the free space.
+    assert!(text.contains(r#"class="blocked""#) && text.contains(r#"class="free""#));
+    assert_legend(
+        &out,
+        &[
+            "free space",
+            "obstacles (1 holes)",
+            "triangulation",
+            "visibility graph",
+            "2 shortest paths",
+            "start",
+            "goal",
+        ],
+    );
 }
 
 #[test]
@@ -102,8 +155,32 @@ fn play_and_reproduce_write_svg_pictures() {
         game.iter().filter(|e| *e == "circle").count() >= 10,
         "reports and error disks"
     );
+    assert_legend(
+        &out.join("game.svg"),
+        &[
+            "tracker P",
+            "target Q",
+            "reports Q~",
+            "error disk",
+            "P(0)",
+            "Q(0)",
+        ],
+    );
+    // The tracker's path is drawn over the reports and the target's path.
+    let g = std::fs::read_to_string(out.join("game.svg")).unwrap();
+    let (o, q, p) = (
+        g.find(r#"class="o""#).unwrap(),
+        g.find(r#"<polyline class="q""#).unwrap(),
+        g.find(r#"<polyline class="p""#).unwrap(),
+    );
+    assert!(o < q && q < p, "draw order: reports, Q, then P");
     let dist = svg_elements(&out.join("distance.svg"));
     assert!(dist.iter().any(|e| e == "polyline"), "D(t) curve");
+    let axis = texts(&out.join("distance.svg"), "");
+    assert!(
+        axis.iter().any(|t| t == "t") && axis.iter().any(|t| t == "D(t)"),
+        "axis titles: {axis:?}"
+    );
     assert!(dist.iter().any(|e| e == "text"), "axis labels and legend");
     let text = std::fs::read_to_string(out.join("distance.svg")).unwrap();
     assert!(
@@ -129,6 +206,25 @@ fn play_and_reproduce_write_svg_pictures() {
         let els = svg_elements(&r.join(f));
         assert!(els.len() > 10, "{f}");
     }
+    // Log axes: a labelled tick at every decade and between them.
+    let ticks = texts(&r.join("rates_vs_lambda.svg"), "");
+    for label in ["2", "3", "5", "10", "0.01", "0.1", "lambda", "rate dD/dt"] {
+        assert!(
+            ticks.iter().any(|t| t == label),
+            "rates_vs_lambda.svg lacks the tick or axis {label}: {ticks:?}"
+        );
+    }
+    let ticks = texts(&r.join("sigma_vs_lambda.svg"), "");
+    for label in ["2", "10", "100", "0.001", "sigma - 1"] {
+        assert!(
+            ticks.iter().any(|t| t == label),
+            "sigma_vs_lambda.svg lacks {label}: {ticks:?}"
+        );
+    }
+    assert_legend(
+        &r.join("gadget_game.svg"),
+        &["tracker P", "target Q", "obstacles"],
+    );
     let t = std::fs::read_to_string(r.join("rates_vs_lambda.svg")).unwrap();
     for series in [
         "T1 measured",
@@ -450,6 +546,30 @@ fn fixture_pictures_draw_the_domain_paths_and_named_points() {
     assert!(els.iter().filter(|e| *e == "text").count() >= 9);
     let els = svg_elements(&dir.path().join("u-trap-lambda8.svg"));
     assert!(els.iter().any(|e| e == "path"), "the domain");
+    assert_legend(
+        &dir.path().join("gadget-tree-k3-lambda2.svg"),
+        &[
+            "free space",
+            "obstacles",
+            "paths to q_a",
+            "paths to q_b",
+            "paths to q_c",
+            "named points",
+        ],
+    );
+    // The legend names only what is drawn: the decoy comb has no paths.
+    let decoy = dir.path().join("decoy-comb-lambda4.svg");
+    assert!(!texts(&decoy, "legend").iter().any(|l| l.contains("paths")));
+    // A long thin strip is drawn at least 180 pixels high.
+    let strip = std::fs::read_to_string(dir.path().join("phase-gadget-lambda4.svg")).unwrap();
+    let doc = roxmltree::Document::parse(&strip).unwrap();
+    let height: f64 = doc
+        .root_element()
+        .attribute("height")
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert!(height >= 180.0, "height {height}");
 }
 
 #[test]

@@ -38,13 +38,9 @@ fn generate() -> Result<BTreeMap<String, String>> {
             geojson_format::write(&domain, f.features()?),
         );
         let (paths, points) = f.drawing();
-        let legend = format!(
-            "{} vertices; blue: paths to q_a, green: to q_b, orange: to q_c (reports)",
-            domain.num_vertices()
-        );
         files.insert(
             format!("{name}.svg"),
-            fixture_svg(&domain, &paths, &points, name, &legend),
+            fixture_svg(&domain, &paths, &points, name),
         );
     }
     Ok(files)

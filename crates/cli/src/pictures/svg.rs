@@ -4,9 +4,51 @@ use std::fmt::Write as _;
 use trackability_geometry::FaceClass;
 use trackability_geometry::{Domain, Point, VisibilityGraph};
 
+/// How a legend entry is drawn: a stroke, a dot or a filled box, in the
+/// style of the class it names.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Swatch {
+    /// A short stroke (paths, edges).
+    Line,
+    /// A dot (points).
+    Dot,
+    /// A ring (error disks).
+    Ring,
+    /// A filled box (areas).
+    Area,
+}
+
+/// One legend entry: the class whose style it shows, how, and its words.
+pub(crate) struct Legend {
+    pub class: &'static str,
+    pub swatch: Swatch,
+    pub label: String,
+}
+
+impl Legend {
+    pub(crate) fn new(class: &'static str, swatch: Swatch, label: impl Into<String>) -> Self {
+        Self {
+            class,
+            swatch,
+            label: label.into(),
+        }
+    }
+}
+
+/// The shortest side a drawing is given, in pixels: a long thin strip (a
+/// phase gadget is 1200 x 90) is drawn wider instead of 60 pixels high.
+const MIN_SHORT_SIDE: f64 = 180.0;
+
+/// How much wider than asked a drawing may grow for [`MIN_SHORT_SIDE`].
+const MAX_STRETCH: f64 = 3.0;
+
+/// Pixels per legend row and the header's top line.
+const ROW: f64 = 18.0;
+
 /// A world-to-picture transform for a bounding box.
 pub(crate) struct Canvas {
     lo: Point,
+    hi: Point,
     scale: f64,
     width: f64,
     height: f64,
@@ -15,13 +57,19 @@ pub(crate) struct Canvas {
 }
 
 impl Canvas {
-    /// A canvas showing the box [lo, hi], about `size` pixels wide.
+    /// A canvas showing the box [lo, hi], its longer side about `size`
+    /// pixels (its shorter side at least [`MIN_SHORT_SIDE`], the longer
+    /// then growing up to [`MAX_STRETCH`] times `size`).
     pub(crate) fn new(lo: Point, hi: Point, size: f64) -> Self {
         let (w, h) = ((hi.x - lo.x).max(1e-12), (hi.y - lo.y).max(1e-12));
-        let scale = size / w.max(h);
+        let fit = size / w.max(h);
+        let scale = fit
+            .max(MIN_SHORT_SIDE / w.min(h))
+            .min(MAX_STRETCH * size / w.max(h));
         let margin = 20.0;
         Self {
             lo,
+            hi,
             scale,
             width: w * scale + 2.0 * margin,
             height: h * scale + 2.0 * margin,
@@ -92,55 +140,181 @@ impl Canvas {
         );
     }
 
-    /// A domain: free space filled, holes darker.
+    /// A domain: everything in its box that is not free space drawn as an
+    /// obstacle (holes, and what lies inside a hole without being free,
+    /// such as a building's courtyard), free space light on top.
     pub(crate) fn domain(&mut self, domain: &Domain) {
+        let (lo, hi) = domain.bounding_box();
+        let corners = [lo, Point::new(hi.x, lo.y), hi, Point::new(lo.x, hi.y)];
+        self.polygon(&[&corners], "blocked");
         for poly in domain.polygons() {
             let mut rings: Vec<&[Point]> = vec![&poly.outer];
             rings.extend(poly.holes.iter().map(|h| h.as_slice()));
             self.polygon(&rings, "free");
-            for h in &poly.holes {
-                self.polygon(&[h], "hole");
-            }
         }
     }
 
-    /// A label at a point.
+    /// A label at a point, to its upper right (`left`: to its upper left,
+    /// anchored at its end), so two labels of nearby points can be set
+    /// apart.
     pub(crate) fn text(&mut self, at: Point, s: &str, class: &str) {
+        self.label(at, s, class, false);
+    }
+
+    /// As [`Canvas::text`], on the chosen side.
+    pub(crate) fn label(&mut self, at: Point, s: &str, class: &str, left: bool) {
+        let (dx, dy, anchor) = if left {
+            (-6.0, 14.0, "end")
+        } else {
+            (6.0, -6.0, "start")
+        };
         let _ = writeln!(
             self.body,
-            r#"<text class="{class}" x="{:.3}" y="{:.3}">{}</text>"#,
-            self.x(at) + 4.0,
-            self.y(at) - 4.0,
+            r#"<text class="{class}" x="{:.3}" y="{:.3}" text-anchor="{anchor}">{}</text>"#,
+            self.x(at) + dx,
+            self.y(at) + dy,
             escape(s)
         );
     }
 
-    /// The finished document with a title and a legend line.
-    pub(crate) fn finish(self, title: &str, legend: &str) -> String {
+    /// A scale bar under the drawing: a round length (1, 2 or 5 times a
+    /// power of ten) near a quarter of the width, in the domain's units.
+    fn scale_bar(&self) -> String {
+        let world = self.hi.x - self.lo.x;
+        let target = world / 4.0;
+        let k = target.log10().floor();
+        let unit = 10f64.powf(k);
+        let length = [5.0, 2.0, 1.0]
+            .into_iter()
+            .map(|m| m * unit)
+            .find(|&l| l <= target)
+            .unwrap_or(unit);
+        let (x0, y) = (self.margin, self.height + 18.0);
+        let x1 = x0 + length * self.scale;
+        format!(
+            concat!(
+                r#"<g class="scalebar"><line class="bar" x1="{x0:.3}" y1="{y:.3}" x2="{x1:.3}" y2="{y:.3}"/>"#,
+                r#"<line class="bar" x1="{x0:.3}" y1="{a:.3}" x2="{x0:.3}" y2="{b:.3}"/>"#,
+                r#"<line class="bar" x1="{x1:.3}" y1="{a:.3}" x2="{x1:.3}" y2="{b:.3}"/>"#,
+                r#"<text class="label" x="{tx:.3}" y="{ty:.3}">{label} (domain units)</text></g>"#
+            ),
+            x0 = x0,
+            x1 = x1,
+            y = y,
+            a = y - 4.0,
+            b = y + 4.0,
+            tx = x1 + 8.0,
+            ty = y + 4.0,
+            label = crate::format::num(length)
+        )
+    }
+
+    /// The finished document: the title and the legend in a header above
+    /// the drawing (never over it), the scale bar below when `scale_bar`.
+    pub(crate) fn finish(self, title: &str, legend: &[Legend], scale_bar: bool) -> String {
+        // Legend entries in rows that fit the width.
+        let mut rows: Vec<Vec<(f64, &Legend)>> = vec![Vec::new()];
+        let mut x = 8.0;
+        for entry in legend {
+            let w = 34.0 + 6.5 * entry.label.chars().count() as f64;
+            if x + w > self.width.max(400.0) && x > 8.0 {
+                rows.push(Vec::new());
+                x = 8.0;
+            }
+            if let Some(row) = rows.last_mut() {
+                row.push((x, entry));
+            }
+            x += w + 10.0;
+        }
+        let header = ROW * (1.0 + rows.len() as f64) + 4.0;
+        let footer = if scale_bar { 34.0 } else { 0.0 };
+        let mut head = format!(
+            r#"<text class="title" x="8" y="{:.1}">{}</text>"#,
+            ROW - 4.0,
+            escape(title)
+        );
+        for (r, row) in rows.iter().enumerate() {
+            let y = ROW * (r as f64 + 2.0) - 4.0;
+            for (x, e) in row {
+                let mid = y - 4.0;
+                let swatch = match e.swatch {
+                    Swatch::Line => format!(
+                        r#"<line class="{}" x1="{x:.1}" y1="{mid:.1}" x2="{:.1}" y2="{mid:.1}"/>"#,
+                        e.class,
+                        x + 24.0
+                    ),
+                    Swatch::Dot => format!(
+                        r#"<circle class="{}" cx="{:.1}" cy="{mid:.1}" r="4"/>"#,
+                        e.class,
+                        x + 12.0
+                    ),
+                    Swatch::Ring => format!(
+                        r#"<circle class="{}" cx="{:.1}" cy="{mid:.1}" r="6"/>"#,
+                        e.class,
+                        x + 12.0
+                    ),
+                    Swatch::Area => format!(
+                        r#"<rect class="{}" x="{x:.1}" y="{:.1}" width="24" height="10"/>"#,
+                        e.class,
+                        mid - 5.0
+                    ),
+                };
+                let _ = write!(
+                    head,
+                    r#"<g class="legend-entry">{swatch}<text class="legend" x="{:.1}" y="{y:.1}">{}</text></g>"#,
+                    x + 30.0,
+                    escape(&e.label)
+                );
+            }
+        }
+        let bar = if scale_bar {
+            self.scale_bar()
+        } else {
+            String::new()
+        };
+        let (w, h) = (self.width.max(400.0), self.height + header + footer);
         format!(
             concat!(
                 r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.3} {h:.3}">"#,
                 "\n<title>{t}</title>\n<style>{style}</style>\n",
                 r#"<rect class="bg" x="0" y="0" width="{w:.3}" height="{h:.3}"/>"#,
-                "\n{body}",
-                r#"<text class="legend" x="8" y="14">{l}</text>"#,
-                "\n</svg>\n"
+                "\n<g class=\"legend-box\">{head}</g>\n",
+                "<g transform=\"translate(0 {header:.1})\">\n{body}{bar}</g>\n",
+                "</svg>\n"
             ),
-            w = self.width,
-            h = self.height,
+            w = w,
+            h = h,
             t = escape(title),
-            style = STYLE,
+            style = style(),
+            head = head,
+            header = header,
             body = self.body,
-            l = escape(legend)
+            bar = bar
         )
     }
 }
 
-const STYLE: &str = ".bg{fill:#ffffff}.free{fill:#eef3f8;stroke:#333;stroke-width:1}.hole{fill:#9aa5b1;stroke:#333;stroke-width:1}\
-.tri{stroke:#b0b8c0;stroke-width:0.4}.vis{stroke:#4a90d9;stroke-width:0.5;opacity:0.6}.path{stroke:#d0021b;stroke-width:2}\
-.p{stroke:#1f5fbf;stroke-width:1.5}.q{stroke:#d0021b;stroke-width:1.5}.o{fill:#f5a623}.disk{fill:none;stroke:#f5a623;stroke-width:0.8;opacity:0.7}\
-.start{fill:#2a7a2a}.goal{fill:#d0021b}.legend,.label{font:12px sans-serif;fill:#222}\
-.path-a{stroke:#1f5fbf;stroke-width:1.2}.path-b{stroke:#2a7a2a;stroke-width:1.2}.path-c{stroke:#f5a623;stroke-width:1.2;stroke-dasharray:4 2}.mark{fill:#222}";
+/// The drawings' CSS, in the palette's colours.
+fn style() -> String {
+    use super::palette::{hex, BLUE, GREEN, ORANGE, PURPLE, SKY, VERMILLION};
+    let (blue, ver, ora, green, sky, purple) = (
+        hex(BLUE),
+        hex(VERMILLION),
+        hex(ORANGE),
+        hex(GREEN),
+        hex(SKY),
+        hex(PURPLE),
+    );
+    format!(
+        ".bg{{fill:#ffffff}}.free{{fill:#ffffff;stroke:#333;stroke-width:1}}.blocked{{fill:#b4b4b4}}\
+.tri{{stroke:#9a9a9a;stroke-width:0.4}}.vis{{stroke:{sky};stroke-width:0.6}}.path{{stroke:{ver};stroke-width:2;fill:none}}\
+.p{{stroke:{blue};stroke-width:2;fill:none}}.q{{stroke:{ver};stroke-width:1.2;fill:none}}.o{{fill:{ora};opacity:0.8}}\
+.disk{{fill:none;stroke:{ora};stroke-width:0.8}}.start{{fill:{blue}}}.goal{{fill:{ora};stroke:#222;stroke-width:1}}\
+.legend,.label{{font:12px sans-serif;fill:#222}}.title{{font:bold 13px sans-serif;fill:#222}}\
+.path-a{{stroke:{blue};stroke-width:1.2;fill:none}}.path-b{{stroke:{green};stroke-width:1.2;fill:none}}\
+.path-c{{stroke:{purple};stroke-width:1.2;stroke-dasharray:4 2;fill:none}}.mark{{fill:#222}}.bar{{stroke:#222;stroke-width:1.5}}"
+    )
+}
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -181,41 +355,45 @@ pub(crate) fn domain_svg(
             c.circle(*b, 4.0, true, "goal");
         }
     }
-    let legend = format!(
-        "{} vertices, {} holes{}{}{}",
-        domain.num_vertices(),
-        domain
-            .polygons()
-            .iter()
-            .map(|p| p.holes.len())
-            .sum::<usize>(),
-        if triangulation {
-            "; grey: triangulation"
-        } else {
-            ""
-        },
-        if graph.is_some() {
-            "; blue: visibility graph"
-        } else {
-            ""
-        },
-        if paths.is_empty() {
-            String::new()
-        } else {
-            format!("; red: {} shortest paths", paths.len())
-        }
-    );
-    c.finish(title, &legend)
+    let holes: usize = domain.polygons().iter().map(|p| p.holes.len()).sum();
+    let mut legend = vec![
+        Legend::new(
+            "free",
+            Swatch::Area,
+            format!("free space ({} vertices)", domain.num_vertices()),
+        ),
+        Legend::new(
+            "blocked",
+            Swatch::Area,
+            format!("obstacles ({holes} holes)"),
+        ),
+    ];
+    if triangulation {
+        legend.push(Legend::new("tri", Swatch::Line, "triangulation"));
+    }
+    if graph.is_some() {
+        legend.push(Legend::new("vis", Swatch::Line, "visibility graph"));
+    }
+    if !paths.is_empty() {
+        legend.push(Legend::new(
+            "path",
+            Swatch::Line,
+            format!("{} shortest paths", paths.len()),
+        ));
+        legend.push(Legend::new("start", Swatch::Dot, "start"));
+        legend.push(Legend::new("goal", Swatch::Dot, "goal"));
+    }
+    c.finish(title, &legend, true)
 }
 
 /// A generated environment: the domain, its named paths (each with its
-/// class: `path-a`, `path-b`, `path-c` or `path`) and labelled points.
+/// class: `path-a`, `path-b`, `path-c` or `path`) and labelled points; the
+/// legend names only the classes drawn.
 pub(crate) fn fixture_svg(
     domain: &Domain,
     paths: &[(Vec<Point>, &str)],
     points: &[(Point, String)],
     title: &str,
-    legend: &str,
 ) -> String {
     let (lo, hi) = domain.bounding_box();
     let mut c = Canvas::new(lo, hi, 1000.0);
@@ -227,11 +405,33 @@ pub(crate) fn fixture_svg(
         c.circle(*p, 3.0, true, "mark");
         c.text(*p, label, "label");
     }
-    c.finish(title, legend)
+    let mut legend = vec![
+        Legend::new(
+            "free",
+            Swatch::Area,
+            format!("free space ({} vertices)", domain.num_vertices()),
+        ),
+        Legend::new("blocked", Swatch::Area, "obstacles"),
+    ];
+    for (class, label) in [
+        ("path-a", "paths to q_a"),
+        ("path-b", "paths to q_b"),
+        ("path-c", "paths to q_c (reports)"),
+        ("path", "paths"),
+    ] {
+        if paths.iter().any(|(_, c)| *c == class) {
+            legend.push(Legend::new(class, Swatch::Line, label));
+        }
+    }
+    if !points.is_empty() {
+        legend.push(Legend::new("mark", Swatch::Dot, "named points"));
+    }
+    c.finish(title, &legend, true)
 }
 
-/// A game drawn over a domain (or alone): P, Q, the reports and the
-/// error disks.
+/// A game drawn over a domain (or alone): the error disks at intervals
+/// (never clipped: the picture's box holds them), the reports, the
+/// target's path and the tracker's on top, the starts labelled apart.
 pub(crate) fn game_svg_in(
     domain: Option<&Domain>,
     ps: &[Point],
@@ -240,22 +440,28 @@ pub(crate) fn game_svg_in(
     radii: &[f64],
     title: &str,
 ) -> String {
-    let extra: Vec<Point> = domain
-        .map(|d| {
-            let (a, b) = d.bounding_box();
-            vec![a, b]
-        })
-        .unwrap_or_default();
-    let all = ps.iter().chain(qs).chain(os).chain(&extra);
+    let every = (qs.len() / 12).max(1);
+    let disks: Vec<usize> = (0..qs.len().min(radii.len())).step_by(every).collect();
     let (mut lo, mut hi) = (
         Point::new(f64::INFINITY, f64::INFINITY),
         Point::new(f64::NEG_INFINITY, f64::NEG_INFINITY),
     );
-    for p in all {
-        lo = Point::new(lo.x.min(p.x), lo.y.min(p.y));
-        hi = Point::new(hi.x.max(p.x), hi.y.max(p.y));
+    let mut grow = |p: Point, r: f64| {
+        lo = Point::new(lo.x.min(p.x - r), lo.y.min(p.y - r));
+        hi = Point::new(hi.x.max(p.x + r), hi.y.max(p.y + r));
+    };
+    for p in ps.iter().chain(qs).chain(os) {
+        grow(*p, 0.0);
     }
-    let pad = 0.05 * (hi.x - lo.x).max(hi.y - lo.y).max(1e-9);
+    for &k in &disks {
+        grow(qs[k], radii[k]);
+    }
+    if let Some(d) = domain {
+        let (a, b) = d.bounding_box();
+        grow(a, 0.0);
+        grow(b, 0.0);
+    }
+    let pad = 0.03 * (hi.x - lo.x).max(hi.y - lo.y).max(1e-9);
     let mut c = Canvas::new(
         Point::new(lo.x - pad, lo.y - pad),
         Point::new(hi.x + pad, hi.y + pad),
@@ -264,24 +470,41 @@ pub(crate) fn game_svg_in(
     if let Some(d) = domain {
         c.domain(d);
     }
-    let every = (ps.len() / 12).max(1);
-    for k in (0..qs.len()).step_by(every) {
+    for &k in &disks {
         c.circle(qs[k], radii[k], false, "disk");
     }
     let odd = (os.len() / 400).max(1);
     for k in (0..os.len()).step_by(odd) {
         c.circle(os[k], 1.5, true, "o");
     }
-    c.polyline(ps, "p");
     c.polyline(qs, "q");
+    c.polyline(ps, "p");
     if let (Some(p), Some(q)) = (ps.first(), qs.first()) {
         c.circle(*p, 4.0, true, "start");
         c.circle(*q, 4.0, true, "goal");
-        c.text(*p, "P(0)", "label");
-        c.text(*q, "Q(0)", "label");
+        // P(0) to the lower left of its point, Q(0) to the upper right:
+        // they never overlap, however near the starts are.
+        c.label(*p, "P(0)", "label", true);
+        c.label(*q, "Q(0)", "label", false);
     }
-    c.finish(
-        title,
-        "blue: tracker P; red: target Q; orange: reports Q~ and the error disk at intervals",
-    )
+    let mut legend = vec![
+        Legend::new("p", Swatch::Line, "tracker P"),
+        Legend::new("q", Swatch::Line, "target Q"),
+        Legend::new("o", Swatch::Dot, "reports Q~"),
+        Legend::new(
+            "disk",
+            Swatch::Ring,
+            if every == 1 {
+                "error disk".to_string()
+            } else {
+                format!("error disk, every {every} steps")
+            },
+        ),
+        Legend::new("start", Swatch::Dot, "P(0)"),
+        Legend::new("goal", Swatch::Dot, "Q(0)"),
+    ];
+    if domain.is_some() {
+        legend.push(Legend::new("blocked", Swatch::Area, "obstacles"));
+    }
+    c.finish(title, &legend, true)
 }
