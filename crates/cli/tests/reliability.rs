@@ -1075,3 +1075,76 @@ fn a_ros_map_reads_with_its_origin_resolution_and_unknown_cells() {
     ]);
     assert_bad_input(&o, &["line 3", "yaw of 1.57"]);
 }
+
+/// `sweep --shard K/N` splits the runs by id (shards disjoint, together the
+/// whole sweep, whatever machine runs them), and `--resume` keeps the
+/// finished rows, runs the missing and the failed ones again, and writes
+/// the same rows a sweep from scratch writes.
+#[test]
+fn sweep_shards_split_the_runs_and_resume_finishes_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = |out: &Path, extra: &[&str]| {
+        let mut args = vec![
+            "sweep",
+            "--tracker",
+            "greedy,modified-greedy",
+            "--target",
+            "tangent,phase",
+            "--lambda",
+            "2,4",
+            "--time",
+            "2",
+            "--out",
+            s(out),
+        ];
+        args.extend_from_slice(extra);
+        run(&args)
+    };
+    let rows = |out: &Path| -> Vec<String> {
+        let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+        let mut r: Vec<String> = csv.lines().skip(1).map(String::from).collect();
+        r.sort();
+        r
+    };
+    let full = dir.path().join("full");
+    assert_eq!(sweep(&full, &[]).status.code(), Some(0));
+    let all = rows(&full);
+    assert_eq!(all.len(), 8);
+    // Shards: disjoint, and together every run once.
+    let mut union = Vec::new();
+    for k in 1..=3 {
+        let out = dir.path().join(format!("shard{k}"));
+        let shard = format!("{k}/3");
+        let o = sweep(&out, &["--shard", &shard]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        union.extend(rows(&out));
+    }
+    union.sort();
+    assert_eq!(union, all, "the shards' rows are the full sweep's");
+    let o = sweep(&dir.path().join("bad"), &["--shard", "4/3"]);
+    assert_eq!(o.status.code(), Some(2));
+    // Resume: a row lost and a row failed are run again; the rest is kept.
+    let csv = std::fs::read_to_string(full.join("sweep.csv")).unwrap();
+    let mut lines: Vec<String> = csv.lines().map(String::from).collect();
+    lines.remove(3);
+    let cells: Vec<&str> = lines[1].split(',').collect();
+    let failed = format!("{},error,,,,,,,,,interrupted", cells[..13].join(","));
+    lines[1] = failed;
+    std::fs::write(full.join("sweep.csv"), lines.join("\n") + "\n").unwrap();
+    let o = sweep(&full, &["--resume"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("resuming: 6 finished runs kept"),
+        "{}",
+        stderr(&o)
+    );
+    assert_eq!(
+        rows(&full),
+        all,
+        "the resumed sweep has every row, as computed from scratch"
+    );
+    // Nothing left to do: a second resume keeps all 8.
+    let o = sweep(&full, &["--resume"]);
+    assert!(stderr(&o).contains("resuming: 8 finished runs kept"));
+    assert_eq!(rows(&full), all);
+}

@@ -1,6 +1,7 @@
 //! `trackability sweep`: the options of `play` as lists, every combination
 //! run in parallel; one CSV row per run, joined to its parameters by a run id.
 
+mod resume;
 mod table;
 
 use super::play::{make_sensor, play_one, Players};
@@ -65,6 +66,31 @@ pub(crate) struct SweepArgs {
     /// Print only the summary JSON on stdout.
     #[arg(long)]
     json: bool,
+    /// Run only shard K of N (`K/N`): the runs whose id modulo N is K - 1.
+    /// Ids derive from the parameters, so N machines given the same lists
+    /// and shards 1/N to N/N run every run once.
+    #[arg(long)]
+    shard: Option<resume::Shard>,
+    /// Keep the finished rows of the sweep.csv already in --out and run
+    /// only the others (failed runs are run again).
+    #[arg(long)]
+    resume: bool,
+}
+
+impl SweepArgs {
+    /// The finished rows kept by `--resume` (none without it).
+    fn earlier(&self) -> Result<Vec<resume::Earlier>> {
+        if !self.resume {
+            return Ok(Vec::new());
+        }
+        let rows = resume::finished_rows(&self.out.join("sweep.csv"))?;
+        eprintln!(
+            "resuming: {} finished runs kept from {}",
+            rows.len(),
+            self.out.join("sweep.csv").display()
+        );
+        Ok(rows)
+    }
 }
 
 fn list<T: std::str::FromStr>(s: &str, what: &str) -> Result<Vec<T>> {
@@ -120,6 +146,8 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
     specs = expand(specs, &dims, |p, &v| p.dim = Some(v));
     let mut seen = std::collections::HashSet::new();
     specs.retain(|p| seen.insert(p.id()));
+    let earlier = a.earlier()?;
+    let specs = resume::to_run(specs, a.shard, &earlier);
     let bar = progress(specs.len());
     // Each run is checked and played on its own: a bad combination (an
     // out-of-range d0, a rule violation) fails its row, not the sweep.
@@ -136,7 +164,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
         "tracker": trackers, "target": targets, "sensor": sensors, "lambda": lambdas, "eps": epss,
             "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": time, "dt": a.dt,
     });
-    write_outputs(&a, &rows, parameters)
+    write_outputs(&a, &earlier, &rows, parameters)
 }
 
 /// One plane run of the sweep.
@@ -224,6 +252,8 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
     specs = expand(specs, &sensors, |p, v| p.sensor = v.clone());
     specs = expand(specs, &lambdas, |p, &v| p.lambda = v);
     specs = expand(specs, &sigmas, |p, &v| p.sigma = v);
+    let earlier = a.earlier()?;
+    let specs = resume::to_run(specs, a.shard, &earlier);
     let bar = progress(specs.len());
     let rows: Vec<Row> = specs
         .into_par_iter()
@@ -274,7 +304,7 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
         "fixture": fixtures, "tracker": trackers, "target": targets, "sensor": sensors,
             "lambda": lambdas, "sigma": sigmas, "time": a.time, "dt": a.dt,
     });
-    write_outputs(a, &rows, parameters)
+    write_outputs(a, &earlier, &rows, parameters)
 }
 
 /// The progress bar of a sweep of `runs` runs.
@@ -287,14 +317,24 @@ fn progress(runs: usize) -> ProgressBar {
     bar
 }
 
-/// Writes sweep.csv and summary.json (with the rates' range over the runs
-/// that finished) and prints the summary or a line; then, if any run
-/// failed, names each on stderr and ends with an error (exit 2).
-fn write_outputs(a: &SweepArgs, rows: &[Row], parameters: serde_json::Value) -> Result<Outcome> {
-    let runs = rows.len();
-    let rates: Vec<f64> = rows
+/// Writes sweep.csv (the rows kept by `--resume` first, then this run's)
+/// and summary.json (with the rates' range over the runs that finished)
+/// and prints the summary or a line; then, if any run failed, names each
+/// on stderr and ends with an error (exit 2).
+fn write_outputs(
+    a: &SweepArgs,
+    earlier: &[resume::Earlier],
+    rows: &[Row],
+    parameters: serde_json::Value,
+) -> Result<Outcome> {
+    let runs = earlier.len() + rows.len();
+    let rates: Vec<f64> = earlier
         .iter()
-        .filter_map(|r| r.result.as_ref().ok().map(|f| f.rate))
+        .filter_map(|e| e.rate)
+        .chain(
+            rows.iter()
+                .filter_map(|r| r.result.as_ref().ok().map(|f| f.rate)),
+        )
         .collect();
     let failed: Vec<String> = rows
         .iter()
@@ -305,7 +345,14 @@ fn write_outputs(a: &SweepArgs, rows: &[Row], parameters: serde_json::Value) -> 
                 .map(|e| format!("{}: {}", r.params.describe(), crate::message(e)))
         })
         .collect();
-    let csv = table::csv(rows);
+    let fresh = table::csv(rows);
+    let (header, body) = fresh.split_once('\n').unwrap_or((&fresh, ""));
+    let mut csv = format!("{header}\n");
+    for e in earlier {
+        csv.push_str(&e.line);
+        csv.push('\n');
+    }
+    csv.push_str(body);
     let folder = RunFolder::create(&a.out)?;
     folder.write("sweep.csv", &csv)?;
     let path = a.out.join("sweep.csv");
@@ -314,6 +361,8 @@ fn write_outputs(a: &SweepArgs, rows: &[Row], parameters: serde_json::Value) -> 
         "schema": 1,
         "version": env!("CARGO_PKG_VERSION"),
         "runs": runs,
+        "kept": earlier.len(),
+        "shard": a.shard.map(|s| format!("{}/{}", s.k, s.n)),
         "failed": failed.len(),
         "csv": path.display().to_string(),
         "parameters": parameters,
