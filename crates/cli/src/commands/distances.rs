@@ -11,7 +11,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::time::Instant;
 use trackability_geometry::io::scenario::{self, Query};
-use trackability_geometry::{Path, PointLocation, QueryError, ShortestPathEngine};
+use trackability_geometry::{
+    distances_batch, Path, Point, PointLocation, QueryError, ShortestPathEngine,
+};
 
 /// Arguments of `trackability distances`.
 #[derive(clap::Args, Debug)]
@@ -97,39 +99,79 @@ struct Answer {
     snapped: Option<(f64, f64)>,
 }
 
-/// Answers one query: a path for GeoJSON (whose features draw it), a
-/// length otherwise.
-fn answer(e: &dyn ShortestPathEngine, q: &Query, snap: bool, paths: bool) -> Answer {
-    let (from, to, snapped) = if snap {
-        match (
-            snap_quietly(e.domain(), q.from),
-            snap_quietly(e.domain(), q.to),
-        ) {
-            (Ok((from, df)), Ok((to, dt))) => (from, to, Some((df, dt))),
-            // No free point near an endpoint (a coordinate beyond the
-            // predicates' range): the query as given, which says why.
-            _ => (q.from, q.to, None),
-        }
-    } else {
-        (q.from, q.to, None)
-    };
-    let found = if paths {
-        e.shortest_path(from, to)
-            .map(|p| p.map(|p| (Some(p.length), Some(p))))
-    } else {
-        e.distance(from, to).map(|l| l.map(|l| (Some(l), None)))
-    };
-    let (length, path, status) = match found {
-        Ok(Some((length, path))) => (length, path, "ok"),
-        Ok(None) => (None, None, "unreachable"),
-        Err(err) => (None, None, status_of(&err)),
-    };
-    Answer {
-        path,
-        length,
-        status,
-        snapped,
+/// A query's endpoints, moved to the nearest free points with `--snap`
+/// (with the distances moved), else as given.
+fn endpoints(
+    e: &dyn ShortestPathEngine,
+    q: &Query,
+    snap: bool,
+) -> (Point, Point, Option<(f64, f64)>) {
+    if !snap {
+        return (q.from, q.to, None);
     }
+    match (
+        snap_quietly(e.domain(), q.from),
+        snap_quietly(e.domain(), q.to),
+    ) {
+        (Ok((from, df)), Ok((to, dt))) => (from, to, Some((df, dt))),
+        // No free point near an endpoint (a coordinate beyond the
+        // predicates' range): the query as given, which says why.
+        _ => (q.from, q.to, None),
+    }
+}
+
+/// How many queries are answered between two updates of the progress bar
+/// (each batch in parallel).
+const BATCH: usize = 4096;
+
+/// Answers the queries: their lengths in parallel batches
+/// ([`distances_batch`]), or their paths for GeoJSON (whose features draw
+/// them).
+fn answers(
+    e: &(dyn ShortestPathEngine + Sync),
+    queries: &[Query],
+    snap: bool,
+    paths: bool,
+    bar: &ProgressBar,
+) -> Vec<Answer> {
+    let status = |r: Result<Option<f64>, QueryError>| match r {
+        Ok(Some(l)) => (Some(l), "ok"),
+        Ok(None) => (None, "unreachable"),
+        Err(err) => (None, status_of(&err)),
+    };
+    let mut out = Vec::with_capacity(queries.len());
+    for chunk in queries.chunks(BATCH) {
+        let ends: Vec<_> = chunk.iter().map(|q| endpoints(e, q, snap)).collect();
+        if paths {
+            for &(from, to, snapped) in &ends {
+                let found = e.shortest_path(from, to);
+                let (length, st) = match &found {
+                    Ok(Some(p)) => (Some(p.length), "ok"),
+                    Ok(None) => (None, "unreachable"),
+                    Err(err) => (None, status_of(err)),
+                };
+                out.push(Answer {
+                    path: found.ok().flatten(),
+                    length,
+                    status: st,
+                    snapped,
+                });
+            }
+        } else {
+            let pairs: Vec<(Point, Point)> = ends.iter().map(|&(f, t, _)| (f, t)).collect();
+            for (r, &(_, _, snapped)) in distances_batch(e, &pairs).into_iter().zip(&ends) {
+                let (length, st) = status(r);
+                out.push(Answer {
+                    path: None,
+                    length,
+                    status: st,
+                    snapped,
+                });
+            }
+        }
+        bar.inc(chunk.len() as u64);
+    }
+    out
 }
 
 pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
@@ -145,14 +187,7 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
     );
     let geojson = a.format == DistancesFormat::Geojson;
     let t1 = Instant::now();
-    let answers: Vec<Answer> = queries
-        .iter()
-        .map(|q| {
-            let out = answer(e.as_ref(), q, a.snap, geojson);
-            bar.inc(1);
-            out
-        })
-        .collect();
+    let answers = answers(e.as_ref(), &queries, a.snap, geojson, &bar);
     bar.finish_and_clear();
     let secs = t1.elapsed().as_secs_f64();
     eprintln!(

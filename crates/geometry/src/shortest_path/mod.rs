@@ -142,6 +142,35 @@ pub enum QueryError {
     },
 }
 
+/// The distances of many (start, goal) pairs, answered in parallel on
+/// rayon's threads, in the pairs' order: one entry per pair, as
+/// [`ShortestPathEngine::distance`] answers it. The command line's
+/// `distances` and the Python package's `Domain.distances` both use it.
+///
+/// ```
+/// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+/// use std::sync::Arc;
+/// use trackability_geometry::{distances_batch, Domain, MeshEngine, Point};
+/// let sq = |x: f64, y: f64, s: f64| vec![Point::new(x, y), Point::new(x + s, y),
+///     Point::new(x + s, y + s), Point::new(x, y + s)];
+/// let e = MeshEngine::new(Arc::new(Domain::new(sq(0.0, 0.0, 10.0), vec![sq(4.0, 4.0, 2.0)])?));
+/// let pairs = [(Point::new(1.0, 1.0), Point::new(1.0, 4.0)), (Point::new(5.0, 5.0), Point::new(1.0, 1.0))];
+/// let d = distances_batch(&e, &pairs);
+/// assert_eq!(d[0].as_ref().ok(), Some(&Some(3.0)));
+/// assert!(d[1].is_err()); // (5, 5) is inside the hole
+/// # Ok(()) }
+/// ```
+pub fn distances_batch<E: ShortestPathEngine + Sync + ?Sized>(
+    engine: &E,
+    pairs: &[(Point, Point)],
+) -> Vec<Result<Option<f64>, QueryError>> {
+    use rayon::prelude::*;
+    pairs
+        .par_iter()
+        .map(|&(from, to)| engine.distance(from, to))
+        .collect()
+}
+
 /// An exact shortest-path engine over a domain.
 pub trait ShortestPathEngine {
     /// The domain searched.
