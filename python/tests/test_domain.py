@@ -1,0 +1,104 @@
+"""The Python package against the Rust crates' answers: domains from
+files, GeoJSON, WKT and geo-interface objects; paths and batched distances;
+errors as the package's exceptions with their places."""
+
+import json
+import math
+import pathlib
+
+import numpy as np
+import pytest
+
+import trackability as tr
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SQUARE = "POLYGON((0 0,10 0,10 10,0 10,0 0),(4 4,6 4,6 6,4 6,4 4))"
+
+
+def test_a_path_around_the_hole_is_exact():
+    d = tr.Domain.from_wkt(SQUARE)
+    p = d.shortest_path((1, 5), (9, 5))
+    assert abs(p.length - (2 * math.sqrt(10) + 2)) < 1e-12
+    assert p.points.shape == (4, 2) and p.points.dtype == np.float64
+    assert p.__geo_interface__["type"] == "LineString"
+    v = d.shortest_path((1, 5), (9, 5), engine="visibility")
+    assert abs(v.length - p.length) < 1e-9
+
+
+def test_distances_are_batched_with_statuses_in_order():
+    d = tr.Domain.from_wkt(SQUARE)
+    q = np.array([[1, 1, 1, 4], [5, 5, 1, 1], [-3, 5, 1, 1], [1, 5, 9, 5]], dtype=np.float64)
+    lengths, statuses = d.distances(q)
+    assert statuses == ["ok", "blocked", "outside", "ok"]
+    assert lengths[0] == 3.0 and math.isnan(lengths[1]) and math.isnan(lengths[2])
+    assert abs(lengths[3] - d.shortest_path((1, 5), (9, 5)).length) < 1e-12
+    with pytest.raises(ValueError, match="4 columns|sx, sy, tx, ty"):
+        d.distances(np.zeros((2, 3)))
+
+
+def test_locate_and_nearest_free_point():
+    d = tr.Domain.from_wkt(SQUARE)
+    pts = np.array([[1.0, 1.0], [5.0, 5.0], [4.0, 5.0], [20.0, 0.0]])
+    assert d.locate(pts) == ["free", "blocked", "boundary", "outside"]
+    (x, y), dist = d.nearest_free_point((4.5, 5.0))
+    assert (x, y) == (4.0, 5.0) and dist == 0.5
+
+
+def test_files_of_every_shipped_format_load():
+    for name in ["demo.wkt", "map.poly", "map.mesh", "rooms.map", "lab.yaml", "buildings.geojson"]:
+        d = tr.Domain.from_file(ROOT / "examples" / "data" / name)
+        assert d.num_vertices > 0, name
+    with pytest.raises(tr.FormatError, match="cannot read"):
+        tr.Domain.from_file(ROOT / "examples" / "data" / "missing.wkt")
+    with pytest.raises(tr.FormatError, match="more than 10 vertices"):
+        tr.Domain.from_file(ROOT / "examples" / "data" / "map.poly", max_vertices=10)
+
+
+def test_geojson_dicts_geo_interface_and_back():
+    square = {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]]]}
+    block = {"type": "Polygon", "coordinates": [[[4, 4], [6, 4], [6, 6], [4, 6], [4, 4]]]}
+
+    class Shape:  # anything with __geo_interface__, as shapely geometries have
+        def __init__(self, g):
+            self.__geo_interface__ = g
+
+    d = tr.from_shapely(Shape(square), obstacles=[Shape(block)])
+    assert d.locate(np.array([[5.0, 5.0]])) == ["blocked"]
+    again = tr.from_geojson(json.loads(d.to_geojson()))
+    assert again.num_vertices == d.num_vertices
+    with pytest.raises(TypeError, match="Polygon or MultiPolygon"):
+        tr.from_shapely({"type": "Point", "coordinates": [0, 0]})
+
+
+def test_errors_carry_their_place():
+    bowtie = "POLYGON((0 0,2 2,2 0,0 2,0 0))"
+    with pytest.raises(tr.DomainError) as e:
+        tr.Domain.from_wkt(bowtie)
+    assert e.value.ring == "exterior ring of polygon 0"
+    assert e.value.polygon == 0 and e.value.hole is None
+    assert e.value.near is not None
+    assert isinstance(e.value, tr.TrackabilityError)
+    with pytest.raises(tr.QueryError, match="not in free space"):
+        tr.Domain.from_wkt(SQUARE).shortest_path((5, 5), (1, 1))
+    with pytest.raises(tr.FormatError):
+        tr.from_geojson("{ not json")
+
+
+def test_a_robot_radius_keeps_clearance():
+    d = tr.Domain.from_wkt(SQUARE)
+    r = d.inflate(0.5)
+    assert r.locate(np.array([[3.7, 5.0], [3.4, 5.0]])) == ["blocked", "free"]
+    p = r.shortest_path((1, 5), (9, 5))
+    assert p.length > d.shortest_path((1, 5), (9, 5)).length
+
+
+def test_the_package_docstring_examples_run():
+    import doctest
+
+    assert doctest.testmod(tr).failed == 0
+
+
+def test_the_quickstart_example_runs():
+    import runpy
+
+    runpy.run_path(str(ROOT / "python" / "examples" / "quickstart.py"), run_name="__main__")

@@ -1,0 +1,68 @@
+"""Type stubs of the native module (PyO3)."""
+
+from os import PathLike
+from typing import Any, Dict, List, Literal, Optional, Tuple, Union
+
+import numpy as np
+import numpy.typing as npt
+
+Engine = Literal["mesh", "visibility"]
+Status = Literal["ok", "unreachable", "blocked", "outside"]
+Location = Literal["free", "boundary", "blocked", "outside"]
+
+class TrackabilityError(Exception): ...
+
+class DomainError(TrackabilityError):
+    ring: Optional[str]
+    polygon: Optional[int]
+    hole: Optional[int]
+    vertex: Optional[int]
+    edge: Optional[int]
+    near: Optional[Tuple[float, float]]
+
+class FormatError(TrackabilityError): ...
+class QueryError(TrackabilityError): ...
+
+class Path:
+    """A shortest path."""
+
+    @property
+    def length(self) -> float: ...
+    @property
+    def points(self) -> npt.NDArray[np.float64]:
+        """The waypoints as an (n, 2) array, start and goal included."""
+    @property
+    def __geo_interface__(self) -> Dict[str, Any]: ...
+    def __len__(self) -> int: ...
+
+class Domain:
+    """A validated polygonal domain with its shortest-path engines."""
+
+    @staticmethod
+    def from_file(
+        path: Union[str, PathLike[str]],
+        *,
+        max_vertices: Optional[int] = None,
+        unknown: Literal["blocked", "free"] = "blocked",
+        radius: Optional[float] = None,
+    ) -> Domain: ...
+    @staticmethod
+    def from_geojson_text(text: str) -> Domain: ...
+    @staticmethod
+    def from_wkt(text: str) -> Domain: ...
+    def to_geojson(self) -> str: ...
+    def inflate(self, radius: float) -> Domain: ...
+    @property
+    def num_vertices(self) -> int: ...
+    @property
+    def bounds(self) -> Tuple[Tuple[float, float], Tuple[float, float]]: ...
+    def shortest_path(
+        self, a: Tuple[float, float], b: Tuple[float, float], engine: Engine = "mesh"
+    ) -> Optional[Path]: ...
+    def distances(
+        self, queries: npt.NDArray[np.float64], engine: Engine = "mesh"
+    ) -> Tuple[npt.NDArray[np.float64], List[Status]]: ...
+    def locate(self, points: npt.NDArray[np.float64]) -> List[Location]: ...
+    def nearest_free_point(self, p: Tuple[float, float]) -> Tuple[Tuple[float, float], float]: ...
+
+def version() -> str: ...
