@@ -202,17 +202,9 @@ fn band(a: Point, b: Point, r: f64) -> Option<PolygonWithHoles> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_shapes::square as sq;
     use crate::{MeshEngine, PointLocation, ShortestPathEngine};
     use std::sync::Arc;
-
-    fn sq(x: f64, y: f64, s: f64) -> Vec<Point> {
-        vec![
-            Point::new(x, y),
-            Point::new(x + s, y),
-            Point::new(x + s, y + s),
-            Point::new(x, y + s),
-        ]
-    }
 
     #[test]
     fn a_radius_of_zero_is_the_domain_itself() {

@@ -45,6 +45,8 @@ mod rings;
 pub mod seeded;
 mod shortest_path;
 mod snap;
+#[cfg(test)]
+mod test_shapes;
 mod triangulation;
 mod visibility;
 

@@ -129,15 +129,7 @@ impl Domain {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn sq(x: f64, y: f64, s: f64) -> Vec<Point> {
-        vec![
-            Point::new(x, y),
-            Point::new(x + s, y),
-            Point::new(x + s, y + s),
-            Point::new(x, y + s),
-        ]
-    }
+    use crate::test_shapes::square as sq;
 
     #[test]
     fn a_point_in_an_obstacle_snaps_to_its_nearest_side_and_names_it() {
@@ -206,14 +198,7 @@ mod tests {
             x in -5.0f64..25.0, y in -5.0f64..25.0,
             holes in proptest::collection::vec((0u8..4, 0u8..4, 0.5f64..4.0), 0..5)
         ) {
-            let mut rects = Vec::new();
-            let mut used = std::collections::HashSet::new();
-            for (i, j, s) in holes {
-                if used.insert((i, j)) {
-                    rects.push(sq(1.0 + 5.0 * f64::from(i), 1.0 + 5.0 * f64::from(j), s));
-                }
-            }
-            let d = Domain::new(sq(0.0, 0.0, 20.0), rects).unwrap();
+            let d = crate::test_shapes::room_with_squares(&holes);
             let p = Point::new(x, y);
             let s = d.nearest_free_point(p).unwrap();
             proptest::prop_assert!(d.contains(s.point));
