@@ -440,6 +440,21 @@ impl Domain {
     }
 }
 
+/// The rows of `trackability reproduce` (`--quick` when `quick`), as the
+/// JSON text of `reproduce --json`: the Python layer parses it into dicts.
+/// Runs with the GIL released (about 30 s quick, 80 s full, one core).
+#[pyfunction]
+#[pyo3(signature = (quick=true))]
+fn reproduce_json(py: Python<'_>, quick: bool) -> PyResult<String> {
+    use trackability_game::reproduce::{reproduce, Scale};
+    let scale = if quick { Scale::quick() } else { Scale::full() };
+    let report = py
+        .allow_threads(|| reproduce(scale, |_| {}))
+        .map_err(|e| TrackabilityError::new_err(e.to_string()))?;
+    let rows: Vec<serde_json::Value> = report.rows.iter().map(|r| r.to_json()).collect();
+    Ok(serde_json::Value::Array(rows).to_string())
+}
+
 /// The crate version the package was built from.
 #[pyfunction]
 fn version() -> &'static str {
@@ -452,6 +467,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Domain>()?;
     m.add_class::<Path>()?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
+    m.add_function(wrap_pyfunction!(reproduce_json, m)?)?;
     m.add("TrackabilityError", py.get_type::<TrackabilityError>())?;
     m.add("DomainError", py.get_type::<DomainError>())?;
     m.add("FormatError", py.get_type::<FormatError>())?;

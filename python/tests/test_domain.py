@@ -102,3 +102,12 @@ def test_the_quickstart_example_runs():
     import runpy
 
     runpy.run_path(str(ROOT / "python" / "examples" / "quickstart.py"), run_name="__main__")
+
+
+def test_reproduce_quick_returns_the_rows_of_the_command_line():
+    rows = tr.reproduce(quick=True)
+    assert len(rows) == 178
+    assert {"id", "setting", "tracker", "target", "lambda", "sigma", "measured", "bound",
+            "tolerance", "kind", "holds"} <= set(rows[0])
+    assert all(r["holds"] for r in rows), [r["id"] for r in rows if not r["holds"]]
+    assert any(r["id"] == "T7" and r["phases"] >= 1 for r in rows)

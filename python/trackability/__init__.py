@@ -26,6 +26,7 @@ from ._native import (
     Path,
     QueryError,
     TrackabilityError,
+    reproduce_json,
     version,
 )
 
@@ -38,6 +39,7 @@ __all__ = [
     "TrackabilityError",
     "from_geojson",
     "from_shapely",
+    "reproduce",
     "version",
 ]
 
@@ -81,3 +83,11 @@ def from_shapely(polygon: Any, obstacles: Optional[Iterable[Any]] = None) -> Dom
             {"type": "Feature", "properties": {"role": "obstacle"}, "geometry": _geometry(o)}
         )
     return from_geojson({"type": "FeatureCollection", "features": features})
+
+
+def reproduce(quick: bool = True) -> list:
+    """The rows of `trackability reproduce` (`--quick` by default) as
+    dicts with the keys of `reproduce --json`: id, setting, tracker,
+    target, lambda, sigma, measured, bound, tolerance, kind, holds and, for
+    phase statistics, phases."""
+    return json.loads(reproduce_json(quick))
