@@ -5,12 +5,11 @@ use crate::format::{num, read_script};
 use crate::output::{outln, RunFolder};
 use crate::pictures::game;
 use crate::Outcome;
-use anyhow::{anyhow, bail, Context, Result};
+use anyhow::{bail, Context, Result};
 use std::path::PathBuf;
-use trackability_game::sensor::ReportPolicy;
-use trackability_game::target::{Flee, Phase, RandomWalk, Scripted, Tangent, Target};
+use trackability_game::plane_game;
 use trackability_game::trajectory::Trajectory;
-use trackability_game::{bounds, sensor::Sensor, simulation::GameConfig, tracker, Vector};
+use trackability_game::{bounds, sensor::Sensor, simulation::GameConfig, tracker};
 
 /// Arguments of `trackability play`.
 #[derive(clap::Args, Debug)]
@@ -177,29 +176,6 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
     }
 }
 
-/// The target named on the command line, in R^D.
-pub(crate) fn make_target<const D: usize>(
-    name: &str,
-    alpha: Option<f64>,
-    seed: u64,
-    script: Option<&PathBuf>,
-) -> Result<Box<dyn Target<D>>> {
-    Ok(match name {
-        "phase" => Box::new(Phase::<D>::new(alpha)),
-        "tangent" => Box::new(Tangent),
-        "flee" => Box::new(Flee::new(ReportPolicy::Uniform, seed)),
-        "random-walk" => Box::new(RandomWalk::<D>::new(ReportPolicy::Uniform, seed)),
-        "scripted" => {
-            let path = script.ok_or_else(|| anyhow!("--target scripted needs --script FILE"))?;
-            Box::new(Scripted::<D>::new(read_script::<D>(path)?, ReportPolicy::Uniform, seed))
-        }
-        "u-trap" | "gadget" | "decoy" => {
-            bail!("--target {name}: a target of the obstacle game (use --fixture NAME)")
-        }
-        other => bail!("--target: unknown target {other:?} (expected phase, tangent, flee, random-walk, scripted, u-trap or gadget)"),
-    })
-}
-
 /// Says on stderr when trajectory.csv keeps one step in `stride`.
 fn announce_stride(stride: u64, steps: u64, max_samples: u64) {
     if stride > 1 {
@@ -214,53 +190,43 @@ pub(crate) const DEFAULT_MAX_SAMPLES: u64 = 1_000_000;
 
 /// The sensor named on the command line.
 pub(crate) fn make_sensor(name: &str, lambda: f64, eps: f64) -> Result<Sensor> {
-    Ok(match name {
-        "exact" => Sensor::Exact,
-        "relative" => Sensor::Relative { lambda },
-        "absolute" => Sensor::Absolute { eps },
-        "geodesic" => {
-            bail!("--sensor geodesic needs obstacles (--domain FILE or --fixture NAME)")
-        }
-        other => bail!(
-            "--sensor: unknown sensor {other:?} (expected exact, relative, geodesic or absolute)"
-        ),
-    })
+    Ok(plane_game::sensor_by_name(name, lambda, eps)?)
 }
 
-/// Who plays a game in the plane: the tracker with its parameters and the
-/// target with its own.
-pub(crate) struct Players<'a> {
-    pub tracker: &'a str,
-    pub params: trackability_game::strategy::TrackerParams,
-    pub target: &'a str,
-    pub alpha: Option<f64>,
-    pub seed: u64,
-    pub script: Option<&'a PathBuf>,
+/// The players of a plane game as the command line names them (the
+/// script read from its file when the target is scripted).
+pub(crate) fn players<const D: usize>(
+    tracker: &str,
+    params: trackability_game::strategy::TrackerParams,
+    target: &str,
+    alpha: Option<f64>,
+    seed: u64,
+    script: Option<&PathBuf>,
+) -> Result<plane_game::Players<D>> {
+    let script = match (target, script) {
+        ("scripted", Some(path)) => Some(read_script::<D>(path)?),
+        _ => None,
+    };
+    Ok(plane_game::Players {
+        tracker: tracker.into(),
+        params,
+        target: target.into(),
+        alpha,
+        seed,
+        script,
+    })
 }
 
 /// Plays one game in R^D: the outcome and the alpha played.
 pub(crate) fn play_one<const D: usize>(
-    players: &Players<'_>,
+    players: &plane_game::Players<D>,
     cfg: &GameConfig,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<(trackability_game::simulation::Outcome<D>, Option<f64>)> {
-    let Players {
-        tracker: tracker_name,
-        params,
-        target: target_name,
-        alpha,
-        seed,
-        script,
-    } = *players;
-    let mut target = make_target::<D>(target_name, alpha, seed, script)?;
-    let mut tr = tracker::by_name::<D>(tracker_name, &params).context("--tracker")?;
-    let p0 = Vector::<D>::zeros();
-    let mut q0 = Vector::<D>::zeros();
-    q0[0] = cfg.d0;
-    let o =
-        trackability_game::simulation::play_observed(cfg, &mut *tr, &mut *target, p0, q0, progress)
-            .context("rule violation")?;
-    Ok((o, target.alpha()))
+    plane_game::play_named(players, cfg, progress).map_err(|e| match e {
+        plane_game::PlaneGameError::Tracker(t) => anyhow::Error::new(t).context("--tracker"),
+        other => other.into(),
+    })
 }
 
 /// What `play` writes beside summary.json.
@@ -291,61 +257,22 @@ pub(crate) fn write_trajectory(
 
 fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
     let mut bar = crate::output::StepProgress::default();
-    let players = Players {
-        tracker: &a.tracker,
-        params: a.tracker_args.params(),
-        target: &a.target,
-        alpha: a.alpha,
-        seed: a.seed(),
-        script: a.script.as_ref(),
-    };
+    let players = players::<D>(
+        &a.tracker,
+        a.tracker_args.params(),
+        &a.target,
+        a.alpha,
+        a.seed(),
+        a.script.as_ref(),
+    )?;
     let (o, alpha_played) =
         play_one::<D>(&players, cfg, &mut |done, total| bar.update(done, total))?;
     drop(bar);
     let run = RunFolder::create(&a.out)?;
     let trajectory = Trajectory::of_plane(&o);
     write_trajectory(&run, &trajectory, a.format, None)?;
-    // Summary.
-    let d_end = o.d_end();
-    let t_end = o.samples.last().map_or(cfg.horizon, |s| s.t);
-    let mut applicable = serde_json::Map::new();
-    if let Sensor::Relative { lambda } = cfg.sensor {
-        applicable.insert("greedy_rate".into(), bounds::greedy_rate(lambda).into());
-        applicable.insert("sigma_star".into(), bounds::sigma_star(lambda).into());
-        if a.target == "phase" {
-            let alpha = alpha_played.unwrap_or(0.0);
-            applicable.insert("alpha".into(), alpha.into());
-            applicable.insert(
-                "phase_rate".into(),
-                bounds::phase_rate(lambda, alpha, cfg.sigma).into(),
-            );
-        }
-    }
-    let summary = serde_json::json!({
-        "schema": 1,
-        "version": env!("CARGO_PKG_VERSION"),
-        "status": if o.captured { "captured" } else { "ok" },
-        "tracker": a.tracker,
-        "target": a.target,
-        "sensor": cfg.sensor.name(),
-        "lambda": cfg.sensor.lambda(),
-        "eps": match cfg.sensor { Sensor::Absolute { eps } => Some(eps), _ => None },
-        "sigma": cfg.sigma,
-        "alpha": alpha_played,
-        "d0": cfg.d0,
-        "time": cfg.horizon,
-        "dt": cfg.dt,
-        "seed": a.seed(),
-        "dim": D,
-        "d_end": d_end,
-        "t_end": t_end,
-        "rate": (d_end - cfg.d0) / t_end,
-        "phase_ends": o.phase_ends.iter().map(|&(t, d)| serde_json::json!({"t": t, "d": d})).collect::<Vec<_>>(),
-        "phase_rates": o.phase_rates(cfg.d0),
-        "steps_checked": o.steps_checked,
-        "record_every": cfg.record_every,
-        "bounds": applicable,
-    });
+    let summary = plane_game::plane_summary(&players, cfg, &o, alpha_played, Some(a.seed()));
+    let (d_end, t_end) = (o.d_end(), o.samples.last().map_or(cfg.horizon, |s| s.t));
     run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
     write_pictures(&run, a, cfg, &trajectory, alpha_played)?;
     run.commit()?;

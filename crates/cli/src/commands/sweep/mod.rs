@@ -4,7 +4,7 @@
 mod resume;
 mod table;
 
-use super::play::{make_sensor, play_one, Players};
+use super::play::{make_sensor, play_one, players};
 use crate::output::{outln, RunFolder};
 use crate::Outcome;
 use anyhow::{anyhow, bail, Context, Result};
@@ -180,17 +180,16 @@ fn play_plane(a: &SweepArgs, p: &Params) -> Result<Finished> {
         ..GameConfig::default()
     };
     cfg.validate()?;
-    let players = Players {
-        tracker: &p.tracker,
-        params: a.tracker_args.params(),
-        target: &p.target,
-        alpha: None,
-        seed: p.seed.unwrap_or(0),
-        script: None,
-    };
+    let (params, seed) = (a.tracker_args.params(), p.seed.unwrap_or(0));
     Ok(match p.dim.unwrap_or(2) {
-        2 => finished(play_one::<2>(&players, &cfg, &mut |_, _| {})?.0, &cfg),
-        3 => finished(play_one::<3>(&players, &cfg, &mut |_, _| {})?.0, &cfg),
+        2 => {
+            let players = players::<2>(&p.tracker, params, &p.target, None, seed, None)?;
+            finished(play_one::<2>(&players, &cfg, &mut |_, _| {})?.0, &cfg)
+        }
+        3 => {
+            let players = players::<3>(&p.tracker, params, &p.target, None, seed, None)?;
+            finished(play_one::<3>(&players, &cfg, &mut |_, _| {})?.0, &cfg)
+        }
         d => bail!("--dim must be 2 or 3, got {d}"),
     })
 }
