@@ -111,3 +111,33 @@ def test_reproduce_quick_returns_the_rows_of_the_command_line():
             "tolerance", "kind", "holds"} <= set(rows[0])
     assert all(r["holds"] for r in rows), [r["id"] for r in rows if not r["holds"]]
     assert any(r["id"] == "T7" and r["phases"] >= 1 for r in rows)
+
+
+def test_play_returns_the_trajectory_and_the_summary_of_the_command_line():
+    import subprocess
+    import tempfile
+
+    g = tr.play("greedy", "tangent", "relative", lambda_=3.0, time=5.0)
+    n = len(g["t"])
+    assert g["p"].shape == (n, 2) and g["q"].shape == (n, 2) and g["d"].shape == (n,)
+    s = g["summary"]
+    assert s["steps_checked"] == 500 and s["tracker"] == "greedy" and s["lambda"] == 3.0
+    assert abs(s["d_end"] - g["d"][-1]) == 0.0
+    # The command line's summary.json has the same keys and values.
+    cli = ROOT / "target" / "debug" / "trackability"
+    if cli.exists():
+        with tempfile.TemporaryDirectory() as out:
+            subprocess.run(
+                [str(cli), "play", "--tracker", "greedy", "--target", "tangent", "--sensor",
+                 "relative", "--lambda", "3", "--time", "5", "--out", out],
+                check=True, capture_output=True,
+            )
+            on_disk = json.loads(pathlib.Path(out, "summary.json").read_text())
+        assert set(on_disk) == set(s)
+        assert on_disk["d_end"] == s["d_end"] and on_disk["rate"] == s["rate"]
+    g3 = tr.play("greedy", "phase", "relative", dim=3, time=2.0)
+    assert g3["p"].shape[1] == 3
+    with pytest.raises(tr.TrackabilityError, match="unknown tracker"):
+        tr.play("nobody")
+    with pytest.raises(tr.TrackabilityError, match="geodesic needs obstacles"):
+        tr.play(sensor="geodesic")

@@ -26,6 +26,7 @@ from ._native import (
     Path,
     QueryError,
     TrackabilityError,
+    play_json,
     reproduce_json,
     version,
 )
@@ -39,6 +40,7 @@ __all__ = [
     "TrackabilityError",
     "from_geojson",
     "from_shapely",
+    "play",
     "reproduce",
     "version",
 ]
@@ -91,3 +93,32 @@ def reproduce(quick: bool = True) -> list:
     target, lambda, sigma, measured, bound, tolerance, kind, holds and, for
     phase statistics, phases."""
     return json.loads(reproduce_json(quick))
+
+
+def play(
+    tracker: str = "greedy",
+    target: str = "phase",
+    sensor: str = "relative",
+    *,
+    lambda_: float = 2.0,
+    eps: float = 1.0,
+    sigma: float = 1.0,
+    d0: float = 1.0,
+    time: float = 100.0,
+    dt: float = 0.01,
+    seed: int = 0,
+    dim: int = 2,
+    alpha: Optional[float] = None,
+    window: Optional[int] = None,
+    beta: Optional[float] = None,
+) -> dict:
+    """One game in the plane (or R^3), with the names and defaults of
+    `trackability play`: trackers greedy, modified-greedy, predictive,
+    averaging; targets phase, tangent, flee, random-walk; sensors exact,
+    relative (lambda_), absolute (eps). Every rule is checked at every
+    step. Returns {"t", "p", "q", "o", "d": numpy arrays of the recorded
+    steps (p, q, o of shape (n, dim)), "summary": summary.json's dict}."""
+    t, p, q, o, d, summary = play_json(
+        tracker, target, sensor, lambda_, eps, sigma, d0, time, dt, seed, dim, alpha, window, beta
+    )
+    return {"t": t, "p": p, "q": q, "o": o, "d": d, "summary": json.loads(summary)}

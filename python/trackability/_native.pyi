@@ -66,4 +66,27 @@ class Domain:
     def nearest_free_point(self, p: Tuple[float, float]) -> Tuple[Tuple[float, float], float]: ...
 
 def reproduce_json(quick: bool = True) -> str: ...
+def play_json(
+    tracker: str,
+    target: str,
+    sensor: str,
+    lambda_: float = 2.0,
+    eps: float = 1.0,
+    sigma: float = 1.0,
+    d0: float = 1.0,
+    time: float = 100.0,
+    dt: float = 0.01,
+    seed: int = 0,
+    dim: int = 2,
+    alpha: Optional[float] = None,
+    window: Optional[int] = None,
+    beta: Optional[float] = None,
+) -> Tuple[
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    str,
+]: ...
 def version() -> str: ...
