@@ -28,6 +28,7 @@ pub mod rules;
 pub mod sensor;
 pub mod simulation;
 pub mod strategy;
+pub mod sweep_table;
 pub mod target;
 pub mod tracker;
 pub mod trajectory;

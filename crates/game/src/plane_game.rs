@@ -78,9 +78,11 @@ pub fn sensor_by_name(name: &str, lambda: f64, eps: f64) -> Result<Sensor, Plane
                 "--sensor geodesic needs obstacles (--domain FILE or --fixture NAME)".into(),
             ))
         }
-        other => return Err(PlaneGameError::Name(format!(
+        other => {
+            return Err(PlaneGameError::Name(format!(
             "--sensor: unknown sensor {other:?} (expected exact, relative, geodesic or absolute)"
-        ))),
+        )))
+        }
     })
 }
 

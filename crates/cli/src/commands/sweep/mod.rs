@@ -2,17 +2,15 @@
 //! run in parallel; one CSV row per run, joined to its parameters by a run id.
 
 mod resume;
-mod table;
 
-use super::play::{make_sensor, play_one, players};
 use crate::output::{outln, RunFolder};
 use crate::Outcome;
 use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::path::PathBuf;
-use table::{expand, Finished, Params, Row};
-use trackability_game::{simulation::GameConfig, tracker};
+use trackability_game::sweep_table::{self as table, expand, Finished, Params, PlaneLists, Row};
+use trackability_game::tracker;
 
 /// Arguments of `trackability sweep` (comma-separated lists).
 #[derive(clap::Args, Debug)]
@@ -125,27 +123,20 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
     for t in &trackers {
         tracker::by_name::<2>(t, &a.tracker_args.params()).context("--tracker")?;
     }
-    let base = Params {
-        time: Some(time),
+    let lists = PlaneLists {
+        trackers: trackers.clone(),
+        targets: targets.clone(),
+        sensors: sensors.clone(),
+        lambdas: lambdas.clone(),
+        epss: epss.clone(),
+        sigmas: sigmas.clone(),
+        d0s: d0s.clone(),
+        seeds: seeds.clone(),
+        dims: dims.clone(),
+        time,
         dt: a.dt,
-        ..Params::default()
     };
-    let mut specs = expand(vec![base], &trackers, |p, v| p.tracker = v.clone());
-    specs = expand(specs, &targets, |p, v| p.target = v.clone());
-    specs = expand(specs, &sensors, |p, v| p.sensor = v.clone());
-    // lambda only matters for the relative sensor, eps for the absolute one.
-    specs = expand(specs, &lambdas, |p, &v| {
-        p.lambda = (p.sensor == "relative").then_some(v)
-    });
-    specs = expand(specs, &epss, |p, &v| {
-        p.eps = (p.sensor == "absolute").then_some(v)
-    });
-    specs = expand(specs, &sigmas, |p, &v| p.sigma = v);
-    specs = expand(specs, &d0s, |p, &v| p.d0 = Some(v));
-    specs = expand(specs, &seeds, |p, &v| p.seed = Some(v));
-    specs = expand(specs, &dims, |p, &v| p.dim = Some(v));
-    let mut seen = std::collections::HashSet::new();
-    specs.retain(|p| seen.insert(p.id()));
+    let specs = table::plane_specs(&lists);
     let earlier = a.earlier()?;
     let specs = resume::to_run(specs, a.shard, &earlier);
     let bar = progress(specs.len());
@@ -154,7 +145,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
     let rows: Vec<Row> = specs
         .into_par_iter()
         .map(|params| {
-            let result = play_plane(&a, &params);
+            let result = table::play_plane(&params, a.tracker_args.params(), a.max_steps);
             bar.inc(1);
             Row { params, result }
         })
@@ -165,55 +156,6 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
             "sigma": sigmas, "d0": d0s, "seed": seeds, "dim": dims, "time": time, "dt": a.dt,
     });
     write_outputs(&a, &earlier, &rows, parameters)
-}
-
-/// One plane run of the sweep.
-fn play_plane(a: &SweepArgs, p: &Params) -> Result<Finished> {
-    let sensor = make_sensor(&p.sensor, p.lambda.unwrap_or(2.0), p.eps.unwrap_or(1.0))?;
-    let cfg = GameConfig {
-        sensor,
-        sigma: p.sigma,
-        d0: p.d0.unwrap_or(1.0),
-        horizon: p.time.unwrap_or(100.0),
-        dt: p.dt,
-        max_steps: a.max_steps,
-        ..GameConfig::default()
-    };
-    cfg.validate()?;
-    let (params, seed) = (a.tracker_args.params(), p.seed.unwrap_or(0));
-    Ok(match p.dim.unwrap_or(2) {
-        2 => {
-            let players = players::<2>(&p.tracker, params, &p.target, None, seed, None)?;
-            finished(play_one::<2>(&players, &cfg, &mut |_, _| {})?.0, &cfg)
-        }
-        3 => {
-            let players = players::<3>(&p.tracker, params, &p.target, None, seed, None)?;
-            finished(play_one::<3>(&players, &cfg, &mut |_, _| {})?.0, &cfg)
-        }
-        d => bail!("--dim must be 2 or 3, got {d}"),
-    })
-}
-
-/// A finished plane run's measurements.
-fn finished<const D: usize>(
-    o: trackability_game::simulation::Outcome<D>,
-    cfg: &GameConfig,
-) -> Finished {
-    let d0 = o.samples.first().map_or(cfg.d0, |s| s.d);
-    let d_end = o.d_end();
-    let t_end = o.samples.last().map_or(0.0, |s| s.t);
-    Finished {
-        captured: o.captured,
-        lambda: None,
-        time: cfg.horizon,
-        d0,
-        d_end,
-        t_end,
-        rate: (d_end - d0) / t_end,
-        phase_rates: o.phase_rates(d0),
-        max_rate: Some(o.max_rate),
-        steps_checked: o.steps_checked,
-    }
 }
 
 /// The sweep over fixtures: every fixture built once, the games on it run
@@ -293,7 +235,8 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
                     }
                 }),
                 None => Err(anyhow!("no fixture named for the run")),
-            };
+            }
+            .map_err(|e| crate::message(&e));
             bar.inc(1);
             Row { params, result }
         })
@@ -341,7 +284,7 @@ fn write_outputs(
             r.result
                 .as_ref()
                 .err()
-                .map(|e| format!("{}: {}", r.params.describe(), crate::message(e)))
+                .map(|e| format!("{}: {e}", r.params.describe()))
         })
         .collect();
     let fresh = table::csv(rows);

@@ -4,9 +4,9 @@
 //! the sweep.csv already in the output folder and runs only the others
 //! (failed runs are run again).
 
-use super::table::{Params, COLUMNS};
 use anyhow::{bail, Context, Result};
 use std::path::Path;
+use trackability_game::sweep_table::{csv_field, Params, COLUMNS};
 
 /// A shard `K/N`: 1 <= K <= N.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -135,11 +135,7 @@ pub(crate) fn finished_rows(path: &Path) -> Result<Vec<Earlier>> {
         if matches!(r[status].as_str(), "ok" | "captured") {
             out.push(Earlier {
                 id: r[0].clone(),
-                line: r
-                    .iter()
-                    .map(|f| super::table::csv_field(f))
-                    .collect::<Vec<_>>()
-                    .join(","),
+                line: r.iter().map(|f| csv_field(f)).collect::<Vec<_>>().join(","),
                 rate: r[rate].parse().ok(),
             });
         }

@@ -1,11 +1,21 @@
 //! The sweep's rows, typed: each run's parameters and its result or error,
 //! in one schema for plane and obstacle sweeps (a column that does not
-//! apply to a run is empty), with run ids derived from the parameters.
+//! apply to a run is empty), with run ids derived from the parameters; the
+//! plane sweep's runs expanded from its lists and played. One place for
+//! the command line's `sweep` and the Python package's sweeps.
 
-use crate::format::num;
+use crate::plane_game::{play_named, sensor_by_name, Players};
+use crate::simulation::{GameConfig, Outcome};
+use crate::strategy::TrackerParams;
+
+/// A number as every output writes it: the shortest text that reads back
+/// as the same f64.
+fn num(x: f64) -> String {
+    format!("{x:?}")
+}
 
 /// The columns of sweep.csv.
-pub(crate) const COLUMNS: [&str; 23] = [
+pub const COLUMNS: [&str; 23] = [
     "run",
     "fixture",
     "tracker",
@@ -34,24 +44,36 @@ pub(crate) const COLUMNS: [&str; 23] = [
 /// A run's parameters (as asked; a finished obstacle run shows the lambda,
 /// horizon and D0 its fixture resolved).
 #[derive(Clone, Debug, Default)]
-pub(crate) struct Params {
+pub struct Params {
+    /// The fixture (obstacle sweeps).
     pub fixture: Option<String>,
+    /// The tracker's name.
     pub tracker: String,
+    /// The target's name.
     pub target: String,
+    /// The sensor's name.
     pub sensor: String,
+    /// lambda (relative sensor; a fixture's own when None).
     pub lambda: Option<f64>,
+    /// eps (absolute sensor).
     pub eps: Option<f64>,
+    /// The tracker's speed.
     pub sigma: f64,
+    /// The initial distance (plane games).
     pub d0: Option<f64>,
+    /// The horizon.
     pub time: Option<f64>,
+    /// The time step.
     pub dt: f64,
+    /// The seed (plane games).
     pub seed: Option<u64>,
+    /// The dimension, 2 or 3 (plane games).
     pub dim: Option<usize>,
 }
 
 impl Params {
     /// The parameter cells, `fixture` to `dim`.
-    pub(crate) fn cells(&self) -> Vec<String> {
+    pub fn cells(&self) -> Vec<String> {
         let opt = |v: Option<f64>| v.map_or(String::new(), num);
         vec![
             self.fixture.clone().unwrap_or_default(),
@@ -72,7 +94,7 @@ impl Params {
     /// The run id: 16 hex digits of a 64-bit FNV-1a hash of the parameter
     /// cells as asked, so the same run has the same id in every sweep that
     /// contains it, whatever the lists' order.
-    pub(crate) fn id(&self) -> String {
+    pub fn id(&self) -> String {
         let mut h: u64 = 0xcbf2_9ce4_8422_2325;
         for cell in self.cells() {
             for b in cell.bytes().chain(std::iter::once(0x1f)) {
@@ -84,7 +106,7 @@ impl Params {
     }
 
     /// The run named with its parameters, for messages.
-    pub(crate) fn describe(&self) -> String {
+    pub fn describe(&self) -> String {
         let named: Vec<String> = COLUMNS[1..13]
             .iter()
             .zip(self.cells())
@@ -97,11 +119,7 @@ impl Params {
 
 /// Every combination of `runs` with `values`, `set` giving each value its
 /// place (the lists' product, built one list at a time).
-pub(crate) fn expand<T>(
-    runs: Vec<Params>,
-    values: &[T],
-    set: impl Fn(&mut Params, &T),
-) -> Vec<Params> {
+pub fn expand<T>(runs: Vec<Params>, values: &[T], set: impl Fn(&mut Params, &T)) -> Vec<Params> {
     let mut out = Vec::with_capacity(runs.len() * values.len());
     for r in runs {
         for v in values {
@@ -115,28 +133,40 @@ pub(crate) fn expand<T>(
 
 /// What a finished run measured.
 #[derive(Clone, Debug)]
-pub(crate) struct Finished {
+pub struct Finished {
+    /// Whether the tracker caught the target.
     pub captured: bool,
     /// The values the run resolved (a fixture's own lambda, horizon, D0).
     pub lambda: Option<f64>,
+    /// The horizon played.
     pub time: f64,
+    /// D at the start.
     pub d0: f64,
+    /// D at the end.
     pub d_end: f64,
+    /// The time at the end.
     pub t_end: f64,
+    /// (D(T) - D(0)) / T.
     pub rate: f64,
+    /// The per-phase rates.
     pub phase_rates: Vec<f64>,
+    /// The largest (D(t) - D(0)) / t (plane games).
     pub max_rate: Option<f64>,
+    /// Steps simulated, each with every rule checked.
     pub steps_checked: u64,
 }
 
-/// One row: the parameters and what became of the run.
-pub(crate) struct Row {
+/// One row: the parameters and what became of the run (its error's
+/// message when it failed).
+pub struct Row {
+    /// The run's parameters.
     pub params: Params,
-    pub result: anyhow::Result<Finished>,
+    /// What it measured, or its error's message.
+    pub result: Result<Finished, String>,
 }
 
 /// A CSV field, quoted when it holds a comma, a quote or a line break.
-pub(crate) fn csv_field(s: &str) -> String {
+pub fn csv_field(s: &str) -> String {
     if s.contains([',', '"', '\n', '\r']) {
         format!("\"{}\"", s.replace('"', "\"\""))
     } else {
@@ -146,7 +176,7 @@ pub(crate) fn csv_field(s: &str) -> String {
 
 /// sweep.csv: the header and a row per run; a failed run's row has
 /// `status` = `error`, empty result columns and its message in `error`.
-pub(crate) fn csv(rows: &[Row]) -> String {
+pub fn csv(rows: &[Row]) -> String {
     let mut out = COLUMNS.join(",");
     out.push('\n');
     for row in rows {
@@ -178,13 +208,129 @@ pub(crate) fn csv(rows: &[Row]) -> String {
                 cells.extend(row.params.cells());
                 cells.push("error".into());
                 cells.extend(std::iter::repeat_n(String::new(), 8));
-                cells.push(csv_field(&crate::message(e)));
+                cells.push(csv_field(e));
             }
         }
         out.push_str(&cells.join(","));
         out.push('\n');
     }
     out
+}
+
+/// The lists of a plane sweep (the options of `play` as lists).
+#[derive(Clone, Debug)]
+pub struct PlaneLists {
+    /// Trackers.
+    pub trackers: Vec<String>,
+    /// Targets.
+    pub targets: Vec<String>,
+    /// Sensors.
+    pub sensors: Vec<String>,
+    /// lambda values (relative sensor).
+    pub lambdas: Vec<f64>,
+    /// eps values (absolute sensor).
+    pub epss: Vec<f64>,
+    /// Tracker speeds.
+    pub sigmas: Vec<f64>,
+    /// Initial distances.
+    pub d0s: Vec<f64>,
+    /// Seeds.
+    pub seeds: Vec<u64>,
+    /// Dimensions.
+    pub dims: Vec<usize>,
+    /// The horizon.
+    pub time: f64,
+    /// The time step.
+    pub dt: f64,
+}
+
+/// Every run of a plane sweep, each once: the lists' product, lambda kept
+/// only for the relative sensor and eps only for the absolute one.
+pub fn plane_specs(l: &PlaneLists) -> Vec<Params> {
+    let base = Params {
+        time: Some(l.time),
+        dt: l.dt,
+        ..Params::default()
+    };
+    let mut specs = expand(vec![base], &l.trackers, |p, v| p.tracker = v.clone());
+    specs = expand(specs, &l.targets, |p, v| p.target = v.clone());
+    specs = expand(specs, &l.sensors, |p, v| p.sensor = v.clone());
+    specs = expand(specs, &l.lambdas, |p, &v| {
+        p.lambda = (p.sensor == "relative").then_some(v)
+    });
+    specs = expand(specs, &l.epss, |p, &v| {
+        p.eps = (p.sensor == "absolute").then_some(v)
+    });
+    specs = expand(specs, &l.sigmas, |p, &v| p.sigma = v);
+    specs = expand(specs, &l.d0s, |p, &v| p.d0 = Some(v));
+    specs = expand(specs, &l.seeds, |p, &v| p.seed = Some(v));
+    specs = expand(specs, &l.dims, |p, &v| p.dim = Some(v));
+    let mut seen = std::collections::HashSet::new();
+    specs.retain(|p| seen.insert(p.id()));
+    specs
+}
+
+/// Plays one run of a plane sweep (each run checked and played on its
+/// own: a bad combination fails its row, not the sweep).
+///
+/// # Errors
+/// The run's error message: a bad parameter, a name, a rule violation.
+pub fn play_plane(p: &Params, params: TrackerParams, max_steps: u64) -> Result<Finished, String> {
+    let sensor = sensor_by_name(&p.sensor, p.lambda.unwrap_or(2.0), p.eps.unwrap_or(1.0))
+        .map_err(|e| e.to_string())?;
+    let cfg = GameConfig {
+        sensor,
+        sigma: p.sigma,
+        d0: p.d0.unwrap_or(1.0),
+        horizon: p.time.unwrap_or(100.0),
+        dt: p.dt,
+        max_steps,
+        ..GameConfig::default()
+    };
+    cfg.validate().map_err(|e| e.to_string())?;
+    fn run<const D: usize>(
+        p: &Params,
+        params: TrackerParams,
+        cfg: &GameConfig,
+    ) -> Result<Finished, String> {
+        let players = Players::<D> {
+            tracker: p.tracker.clone(),
+            params,
+            target: p.target.clone(),
+            alpha: None,
+            seed: p.seed.unwrap_or(0),
+            script: None,
+        };
+        let (o, _) = play_named(&players, cfg, &mut |_, _| {}).map_err(|e| match e {
+            crate::plane_game::PlaneGameError::Tracker(t) => format!("--tracker: {t}"),
+            other => other.to_string(),
+        })?;
+        Ok(finished(o, cfg))
+    }
+    match p.dim.unwrap_or(2) {
+        2 => run::<2>(p, params, &cfg),
+        3 => run::<3>(p, params, &cfg),
+        d => Err(format!("--dim must be 2 or 3, got {d}")),
+    }
+}
+
+/// A finished plane run's measurements.
+fn finished<const D: usize>(o: Outcome<D>, cfg: &GameConfig) -> Finished {
+    let d0 = o.samples.first().map_or(cfg.d0, |s| s.d);
+    let d_end = o.d_end();
+    let t_end = o.samples.last().map_or(0.0, |s| s.t);
+    Finished {
+        captured: o.captured,
+        lambda: None,
+        time: cfg.horizon,
+        d0,
+        d_end,
+        t_end,
+        rate: (d_end - d0) / t_end,
+        phase_rates: o.phase_rates(d0),
+        max_rate: Some(o.max_rate),
+        steps_checked: o.steps_checked,
+    }
 }
 
 #[cfg(test)]
