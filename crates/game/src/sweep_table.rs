@@ -363,7 +363,7 @@ mod tests {
     fn every_row_has_every_column() {
         let rows = [Row {
             params: Params::default(),
-            result: Err(anyhow::anyhow!("d0 must be positive")),
+            result: Err("d0 must be positive".to_string()),
         }];
         let text = csv(&rows);
         let line = text.lines().nth(1).unwrap();
