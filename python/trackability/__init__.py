@@ -42,8 +42,11 @@ __all__ = [
     "from_shapely",
     "play",
     "reproduce",
+    "sweep",
     "version",
 ]
+
+from . import sweep  # noqa: E402  (after the native names it uses)
 
 __version__ = version()
 
