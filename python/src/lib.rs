@@ -153,6 +153,15 @@ fn load_error(py: Python<'_>, e: &LoadError) -> PyErr {
     }
 }
 
+/// A bad radius is a ValueError; no room left or a failed overlay, a
+/// DomainError.
+fn inflate_error(radius: f64, e: &trackability_geometry::InflateError) -> PyErr {
+    match e {
+        trackability_geometry::InflateError::BadRadius(_) => PyValueError::new_err(e.to_string()),
+        other => DomainError::new_err(format!("radius {radius}: {other}")),
+    }
+}
+
 fn query_error(e: &RustQueryError) -> PyErr {
     QueryError::new_err(e.to_string())
 }
@@ -282,7 +291,7 @@ impl Domain {
         let domain = match radius {
             Some(r) => py
                 .allow_threads(|| loaded.domain.inflate(r))
-                .map_err(|e| DomainError::new_err(format!("radius {r}: {e}")))?,
+                .map_err(|e| inflate_error(r, &e))?,
             None => loaded.domain,
         };
         Ok(Self::wrap(domain))
@@ -318,7 +327,7 @@ impl Domain {
     fn inflate(&self, py: Python<'_>, radius: f64) -> PyResult<Self> {
         let d = py
             .allow_threads(|| self.inner.inflate(radius))
-            .map_err(|e| DomainError::new_err(e.to_string()))?;
+            .map_err(|e| inflate_error(radius, &e))?;
         Ok(Self::wrap(d))
     }
 

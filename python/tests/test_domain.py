@@ -90,6 +90,10 @@ def test_a_robot_radius_keeps_clearance():
     assert r.locate(np.array([[3.7, 5.0], [3.4, 5.0]])) == ["blocked", "free"]
     p = r.shortest_path((1, 5), (9, 5))
     assert p.length > d.shortest_path((1, 5), (9, 5)).length
+    with pytest.raises(ValueError, match="finite number >= 0"):
+        d.inflate(-1.0)
+    with pytest.raises(tr.DomainError, match="fits nowhere"):
+        d.inflate(6.0)
 
 
 def test_the_package_docstring_examples_run():

@@ -19,8 +19,8 @@ pub enum PlaneGameError {
     /// A name no target, sensor or tracker has, or one of another game.
     #[error("{0}")]
     Name(String),
-    /// The tracker's name or parameters.
-    #[error(transparent)]
+    /// The tracker's name or parameters (said as the option that names it).
+    #[error("--tracker: {0}")]
     Tracker(#[from] TrackerError),
     /// A rule broken while playing (or the work cap).
     #[error("rule violation: {0}")]

@@ -301,10 +301,7 @@ pub fn play_plane(p: &Params, params: TrackerParams, max_steps: u64) -> Result<F
             seed: p.seed.unwrap_or(0),
             script: None,
         };
-        let (o, _) = play_named(&players, cfg, &mut |_, _| {}).map_err(|e| match e {
-            crate::plane_game::PlaneGameError::Tracker(t) => format!("--tracker: {t}"),
-            other => other.to_string(),
-        })?;
+        let (o, _) = play_named(&players, cfg, &mut |_, _| {}).map_err(|e| e.to_string())?;
         Ok(finished(o, cfg))
     }
     match p.dim.unwrap_or(2) {

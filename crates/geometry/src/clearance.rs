@@ -132,9 +132,10 @@ fn robust_sign(p: Point, q: Point, r: Point) -> i8 {
     }
 }
 
-/// A vertex index as the polyline stores it. Domains are capped far below
-/// 2^32 vertices by the readers' limits; a larger one saturates, which
-/// `Polyline::new` would reject loudly rather than alias.
+/// A vertex index as the polyline stores it (u32). A domain holds far
+/// fewer than 2^32 vertices (each costs about 1 KB with its
+/// triangulation, and the readers cap them at `--max-vertices`), so the
+/// conversion does not saturate in practice.
 fn index(i: usize) -> u32 {
     u32::try_from(i).unwrap_or(u32::MAX)
 }

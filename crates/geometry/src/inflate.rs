@@ -92,8 +92,12 @@ impl Domain {
     /// obstacle grown and every outer ring shrunk by `radius`, so that
     /// every path of the result keeps clearance at least `radius` from
     /// this domain's boundary (up to [`inflate_margin`]). A radius of 0 is
-    /// the domain itself (with pinch points closed). See the module
-    /// `inflate` (its source) for the construction and what it costs.
+    /// the domain itself (with pinch points closed). The construction:
+    /// bands of width `radius` on every edge's free side and regular
+    /// [`INFLATE_SIDES`]-gons of inradius [`CORNER_GROWTH`] times `radius`
+    /// at the vertices, subtracted by the exact overlay; a shortest path
+    /// pays at most `(CORNER_GROWTH sec(pi / INFLATE_SIDES) - 1) radius
+    /// phi` per turn of angle `phi` (the README's `--radius`).
     ///
     /// ```
     /// # fn main() -> Result<(), Box<dyn std::error::Error>> {

@@ -223,10 +223,7 @@ pub(crate) fn play_one<const D: usize>(
     cfg: &GameConfig,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<(trackability_game::simulation::Outcome<D>, Option<f64>)> {
-    plane_game::play_named(players, cfg, progress).map_err(|e| match e {
-        plane_game::PlaneGameError::Tracker(t) => anyhow::Error::new(t).context("--tracker"),
-        other => other.into(),
-    })
+    Ok(plane_game::play_named(players, cfg, progress)?)
 }
 
 /// What `play` writes beside summary.json.
