@@ -1148,3 +1148,56 @@ fn sweep_shards_split_the_runs_and_resume_finishes_them() {
     assert!(stderr(&o).contains("resuming: 8 finished runs kept"));
     assert_eq!(rows(&full), all);
 }
+
+/// Growing a large domain's obstacles takes seconds: `--radius` says so
+/// on stderr before it starts (from INFLATE_NOTICE_VERTICES = 2,000
+/// vertices on), and stays quiet on small domains.
+#[test]
+fn a_long_inflation_says_what_it_is_doing() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut wkt = String::from("POLYGON((0 0,100 0,100 60,0 60,0 0)");
+    for i in 0..25 {
+        for j in 0..20 {
+            let (x, y) = (1.0 + 4.0 * f64::from(i), 1.0 + 3.0 * f64::from(j));
+            wkt.push_str(&format!(
+                ",({x} {y},{x} {},{} {},{} {y},{x} {y})",
+                y + 1.0,
+                x + 1.0,
+                y + 1.0,
+                x + 1.0
+            ));
+        }
+    }
+    wkt.push(')');
+    let f = write(dir.path(), "many.wkt", &wkt);
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&f),
+        "--from",
+        "0.2,0.2",
+        "--to",
+        "99.8,59.8",
+        "--radius",
+        "0.1",
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("growing the obstacles of 2004 vertices by the radius 0.1"),
+        "{}",
+        stderr(&o)
+    );
+    let small = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let o = run(&[
+        "path",
+        "--domain",
+        s(&small),
+        "--from",
+        "1,1",
+        "--to",
+        "9,9",
+        "--radius",
+        "0.1",
+    ]);
+    assert!(!stderr(&o).contains("growing"), "{}", stderr(&o));
+}

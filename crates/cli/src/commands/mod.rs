@@ -140,6 +140,10 @@ pub(crate) struct Input {
     pub radius: Option<f64>,
 }
 
+/// From this many vertices on, `--radius` says on stderr that it is
+/// growing the obstacles (about half a second and more).
+const INFLATE_NOTICE_VERTICES: usize = 2_000;
+
 /// Loads a domain file (format by extension), with a GeoJSON file's `crs`
 /// member and the obstacles' origins. GeoJSON files print a one-line
 /// summary of what they held on stderr.
@@ -156,10 +160,22 @@ pub(crate) fn load_input(path: &Path, read: &ReadArgs) -> Result<Input> {
         eprintln!("{}: {summary}", path.display());
     }
     let domain = match read.radius {
-        Some(r) => loaded
-            .domain
-            .inflate(r)
-            .with_context(|| format!("--radius {r}: {}", path.display()))?,
+        Some(r) => {
+            // Inflating costs an overlay of about 40 pieces per vertex
+            // (seconds for tens of thousands of vertices): say so first.
+            let n = loaded.domain.num_vertices();
+            if n >= INFLATE_NOTICE_VERTICES {
+                eprintln!(
+                    "{}: growing the obstacles of {n} vertices by the radius {}...",
+                    path.display(),
+                    crate::format::num(r)
+                );
+            }
+            loaded
+                .domain
+                .inflate(r)
+                .with_context(|| format!("--radius {r}: {}", path.display()))?
+        }
         None => loaded.domain,
     };
     Ok(Input {
