@@ -76,51 +76,26 @@ fn domain_error(py: Python<'_>, e: &RustDomainError) -> PyErr {
         _ => {}
     }
     let value = err.value(py);
-    let set = |name: &str, v: PyObject| value.setattr(name, v).is_ok();
-    let none = || py.None();
-    let ok = set(
-        "ring",
-        ring.map_or_else(none, |r| {
-            r.to_string()
-                .into_pyobject(py)
-                .map_or_else(|_| none(), |v| v.into_any().unbind())
-        }),
-    ) && set(
-        "polygon",
-        ring.map_or_else(none, |r| {
-            r.polygon
-                .into_pyobject(py)
-                .map_or_else(|_| none(), |v| v.into_any().unbind())
-        }),
-    ) && set(
-        "hole",
-        ring.and_then(|r| match r.role {
-            RingRole::Hole(h) => Some(h),
-            RingRole::Outer => None,
-        })
-        .map_or_else(none, |h| {
-            h.into_pyobject(py)
-                .map_or_else(|_| none(), |v| v.into_any().unbind())
-        }),
-    ) && set(
-        "vertex",
-        vertex.map_or_else(none, |v| {
-            v.into_pyobject(py)
-                .map_or_else(|_| none(), |v| v.into_any().unbind())
-        }),
-    ) && set(
-        "edge",
-        edge.map_or_else(none, |v| {
-            v.into_pyobject(py)
-                .map_or_else(|_| none(), |v| v.into_any().unbind())
-        }),
-    ) && set(
-        "near",
-        near.map_or_else(none, |xy| {
-            xy.into_pyobject(py)
-                .map_or_else(|_| none(), |v| v.into_any().unbind())
-        }),
-    );
+    // Each place an int, a str or (x, y), or None where it does not apply.
+    fn opt<'py, T: IntoPyObject<'py>>(py: Python<'py>, v: Option<T>) -> PyObject {
+        use pyo3::IntoPyObjectExt;
+        v.and_then(|v| v.into_py_any(py).ok())
+            .unwrap_or_else(|| py.None())
+    }
+    let hole = ring.and_then(|r| match r.role {
+        RingRole::Hole(h) => Some(h),
+        RingRole::Outer => None,
+    });
+    let ok = [
+        ("ring", opt(py, ring.map(|r| r.to_string()))),
+        ("polygon", opt(py, ring.map(|r| r.polygon))),
+        ("hole", opt(py, hole)),
+        ("vertex", opt(py, vertex)),
+        ("edge", opt(py, edge)),
+        ("near", opt(py, near)),
+    ]
+    .into_iter()
+    .all(|(name, v)| value.setattr(name, v).is_ok());
     if ok {
         err
     } else {
@@ -397,11 +372,7 @@ impl Domain {
             let (l, s) = match r {
                 Ok(Some(l)) => (l, "ok"),
                 Ok(None) => (f64::NAN, "unreachable"),
-                Err(RustQueryError::NotInFreeSpace {
-                    location: PointLocation::Blocked,
-                    ..
-                }) => (f64::NAN, "blocked"),
-                Err(_) => (f64::NAN, "outside"),
+                Err(e) => (f64::NAN, e.status()),
             };
             lengths.push(l);
             statuses.push(s);
@@ -696,6 +667,16 @@ fn sweep_run(
     Ok(row_line(&csv(&[Row { params: p, result }])))
 }
 
+/// The finished rows (status ok or captured) of the sweep.csv at `path`
+/// as [(run id, CSV line)], none if there is no file: the resume rule the
+/// command line's `sweep --resume` uses.
+#[pyfunction]
+fn sweep_finished(path: std::path::PathBuf) -> PyResult<Vec<(String, String)>> {
+    trackability_game::sweep_table::finished_rows(&path)
+        .map(|rows| rows.into_iter().map(|e| (e.id, e.line)).collect())
+        .map_err(PyValueError::new_err)
+}
+
 /// The row of a run that could not be played at all (a task lost), with
 /// `message` as its error.
 #[pyfunction]
@@ -757,6 +738,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep_run, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_error_row, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_header, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep_finished, m)?)?;
     m.add("TrackabilityError", py.get_type::<TrackabilityError>())?;
     m.add("DomainError", py.get_type::<DomainError>())?;
     m.add("FormatError", py.get_type::<FormatError>())?;

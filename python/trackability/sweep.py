@@ -20,7 +20,6 @@ local instance unless one is running; `address` joins a cluster).
 from __future__ import annotations
 
 import csv
-import io
 import json
 import os
 import pathlib
@@ -29,30 +28,6 @@ from concurrent.futures import ThreadPoolExecutor
 from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
 
 from . import _native
-
-FINISHED = ("ok", "captured")
-
-
-def _finished_rows(path: pathlib.Path) -> Dict[str, List[str]]:
-    """The finished rows of an earlier sweep.csv by run id (none if absent)."""
-    if not path.exists():
-        return {}
-    with path.open(newline="") as f:
-        rows = list(csv.reader(f))
-    if not rows:
-        return {}
-    header = _native.sweep_header().split(",")
-    if rows[0] != header:
-        raise ValueError(f"{path}: not a sweep.csv of this schema (expected the header {','.join(header)})")
-    status = header.index("status")
-    return {r[0]: r for r in rows[1:] if len(r) == len(header) and r[status] in FINISHED}
-
-
-def _line(fields: List[str]) -> str:
-    buf = io.StringIO()
-    csv.writer(buf, lineterminator="\n").writerow(fields)
-    return buf.getvalue()
-
 
 def _play_local(todo: List[Tuple[str, str]], options: Mapping[str, Any], workers: Optional[int]) -> List[str]:
     # The native call releases the GIL: threads run games in parallel.
@@ -102,15 +77,16 @@ def run(
         raise ValueError(f"backend {backend!r}: expected 'local' or 'ray'")
     path = pathlib.Path(out)
     specs = _native.sweep_specs(json.dumps(dict(grid)))
-    kept = _finished_rows(path)
+    # The command line's resume rule: finished rows kept as written.
+    kept = dict(_native.sweep_finished(str(path)))
     todo = [(i, p) for i, p in specs if i not in kept]
     options = {"window": window, "beta": beta, "max_steps": max_steps}
     lines = _play_ray(todo, options, address) if backend == "ray" else _play_local(todo, options, workers)
     new = dict(zip((i for i, _ in todo), lines))
-    body = [_line(kept[i]) if i in kept else new[i] + "\n" for i, _ in specs]
+    body = [(kept[i] if i in kept else new[i]) + "\n" for i, _ in specs]
     # Finished rows of other sweeps in the same file stay.
     ids = {i for i, _ in specs}
-    body += [_line(r) for i, r in kept.items() if i not in ids]
+    body += [line + "\n" for i, line in kept.items() if i not in ids]
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".sweep-", suffix=".csv")
     with os.fdopen(fd, "w", newline="") as f:

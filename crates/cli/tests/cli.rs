@@ -901,15 +901,10 @@ fn version_names_the_commit() {
     }
 }
 
-/// `--format geojson` on path and distances: the paths as LineStrings with
-/// length, status and the query's id, parsed back; the input's `crs`
-/// member carried through.
-#[test]
-fn geojson_output_carries_the_paths_and_the_crs() {
-    let dir = tempfile::tempdir().unwrap();
-    let crs =
-        serde_json::json!({"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32633"}});
-    let doc = serde_json::json!({
+/// The 10 x 10 square with the 2 x 2 hole as a GeoJSON FeatureCollection
+/// (roles domain and obstacle) with the `crs` member given.
+fn square_with_hole_in(crs: &serde_json::Value) -> String {
+    serde_json::json!({
         "type": "FeatureCollection",
         "crs": crs,
         "features": [
@@ -918,8 +913,19 @@ fn geojson_output_carries_the_paths_and_the_crs() {
             {"type": "Feature", "properties": {"role": "obstacle"},
              "geometry": {"type": "Polygon", "coordinates": [[[4, 4], [6, 4], [6, 6], [4, 6], [4, 4]]]}}
         ]
-    });
-    let f = write(dir.path(), "d.geojson", &doc.to_string());
+    })
+    .to_string()
+}
+
+/// `--format geojson` on path and distances: the paths as LineStrings with
+/// length, status and the query's id, parsed back; the input's `crs`
+/// member carried through.
+#[test]
+fn geojson_output_carries_the_paths_and_the_crs() {
+    let dir = tempfile::tempdir().unwrap();
+    let crs =
+        serde_json::json!({"type": "name", "properties": {"name": "urn:ogc:def:crs:EPSG::32633"}});
+    let f = write(dir.path(), "d.geojson", &square_with_hole_in(&crs));
     let o = run(&[
         "path",
         "--domain",
@@ -1062,16 +1068,7 @@ fn play_writes_the_game_as_geojson() {
 fn render_writes_the_structures_as_geojson() {
     let dir = tempfile::tempdir().unwrap();
     let crs = serde_json::json!({"type": "name", "properties": {"name": "EPSG:25832"}});
-    let doc = serde_json::json!({
-        "type": "FeatureCollection", "crs": crs,
-        "features": [
-            {"type": "Feature", "properties": {"role": "domain"},
-             "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [10, 10], [0, 10], [0, 0]]]}},
-            {"type": "Feature", "properties": {"role": "obstacle"},
-             "geometry": {"type": "Polygon", "coordinates": [[[4, 4], [6, 4], [6, 6], [4, 6], [4, 4]]]}}
-        ]
-    });
-    let f = write(dir.path(), "d.geojson", &doc.to_string());
+    let f = write(dir.path(), "d.geojson", &square_with_hole_in(&crs));
     let q = write(dir.path(), "q.csv", "sx,sy,tx,ty\n1,5,9,5\n");
     let out = dir.path().join("structures.geojson");
     let o = run(&[

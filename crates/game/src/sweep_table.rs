@@ -217,6 +217,109 @@ pub fn csv(rows: &[Row]) -> String {
     out
 }
 
+/// A row of an earlier sweep.csv, as written.
+pub struct Earlier {
+    /// The run id.
+    pub id: String,
+    /// The row's text (its fields joined again, quoted as needed).
+    pub line: String,
+    /// Its rate, if it has one.
+    pub rate: Option<f64>,
+}
+
+/// The records of a CSV text (fields unquoted; a quoted field may hold
+/// commas, quotes and line breaks).
+fn records(text: &str) -> Result<Vec<Vec<String>>, String> {
+    let mut out = Vec::new();
+    let mut record = Vec::new();
+    let mut field = String::new();
+    let mut quoted = false;
+    let mut chars = text.chars().peekable();
+    let mut line = 1usize;
+    while let Some(c) = chars.next() {
+        match (quoted, c) {
+            (true, '"') if chars.peek() == Some(&'"') => {
+                chars.next();
+                field.push('"');
+            }
+            (true, '"') => quoted = false,
+            (true, c) => {
+                line += usize::from(c == '\n');
+                field.push(c);
+            }
+            (false, '"') if field.is_empty() => quoted = true,
+            (false, ',') => record.push(std::mem::take(&mut field)),
+            (false, '\r') => {}
+            (false, '\n') => {
+                line += 1;
+                record.push(std::mem::take(&mut field));
+                out.push(std::mem::take(&mut record));
+            }
+            (false, c) => field.push(c),
+        }
+    }
+    if quoted {
+        return Err(format!("line {line}: a quoted field is not closed"));
+    }
+    if !field.is_empty() || !record.is_empty() {
+        record.push(field);
+        out.push(record);
+    }
+    Ok(out)
+}
+
+/// The finished rows (status `ok` or `captured`) of the sweep.csv at
+/// `path`; none when there is no such file. Failed rows are left out: the
+/// resumed sweep runs them again.
+///
+/// # Errors
+/// A file that cannot be read or is not a sweep.csv of this schema (its
+/// header), or a row with the wrong number of fields, named by its line.
+pub fn finished_rows(path: &std::path::Path) -> Result<Vec<Earlier>, String> {
+    let text = match std::fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(format!("{}: cannot read: {e}", path.display())),
+    };
+    let rows = records(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let Some((header, body)) = rows.split_first() else {
+        return Ok(Vec::new());
+    };
+    if header
+        .iter()
+        .map(String::as_str)
+        .ne(COLUMNS.iter().copied())
+    {
+        return Err(format!(
+            "{}: not a sweep.csv of this schema (expected the header {})",
+            path.display(),
+            COLUMNS.join(",")
+        ));
+    }
+    let column = |name: &str| COLUMNS.iter().position(|c| *c == name).unwrap_or(0);
+    let (status, rate) = (column("status"), column("rate"));
+    let mut out = Vec::new();
+    for (i, r) in body.iter().enumerate() {
+        if r.len() != COLUMNS.len() {
+            return Err(format!(
+                "{}: row {}: {} fields, expected {}",
+                path.display(),
+                i + 1,
+                r.len(),
+                COLUMNS.len()
+            ));
+        }
+        if matches!(r[status].as_str(), "ok" | "captured") {
+            out.push(Earlier {
+                id: r[0].clone(),
+                line: r.iter().map(|f| csv_field(f)).collect::<Vec<_>>().join(","),
+                rate: r[rate].parse().ok(),
+            });
+        }
+    }
+    Ok(out)
+}
+
 /// The lists of a plane sweep (the options of `play` as lists).
 #[derive(Clone, Debug)]
 pub struct PlaneLists {
@@ -333,6 +436,13 @@ fn finished<const D: usize>(o: Outcome<D>, cfg: &GameConfig) -> Finished {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn quoted_fields_with_commas_and_line_breaks_are_one_field() {
+        let r = records("a,b\n1,\"x, \"\"y\"\"\nz\"\n").unwrap();
+        assert_eq!(r, vec![vec!["a", "b"], vec!["1", "x, \"y\"\nz"]]);
+        assert!(records("a,\"open\n").is_err());
+    }
 
     #[test]
     fn csv_fields_are_quoted_only_when_needed() {

@@ -236,6 +236,11 @@ mod tests {
             let truth = brute_nearest(&d, p);
             proptest::prop_assert!((b.distance - truth).abs() <= 1e-12 * (1.0 + truth));
             proptest::prop_assert!(d.near_boundary(p, truth + 1e-12));
+            // The segment clearance through the BVH equals the edge-by-edge one.
+            let q = Point::new(y, x);
+            let index = d.boundary_index();
+            let (bvh, brute) = (index.segment_clearance(p, q), index.brute_segment_clearance(p, q));
+            proptest::prop_assert!((bvh - brute).abs() <= 1e-12 * (1.0 + brute), "{} vs {}", bvh, brute);
         }
     }
 }

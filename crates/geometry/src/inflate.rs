@@ -66,6 +66,14 @@ pub enum InflateError {
     /// Nothing is left: the radius fills the whole domain.
     #[error("a robot of radius {0} fits nowhere in the domain")]
     NoRoom(f64),
+    /// The polygons of the result do not form a valid domain.
+    #[error("growing the obstacles by {radius}: {source}")]
+    Invalid {
+        /// The radius.
+        radius: f64,
+        /// Why.
+        source: crate::DomainError,
+    },
     /// The overlay of the grown obstacles failed.
     #[error("growing the obstacles by {radius}: {source}")]
     Overlay {
@@ -120,14 +128,7 @@ impl Domain {
             return Err(InflateError::BadRadius(radius));
         }
         let closed = |d: Result<Domain, crate::DomainError>| {
-            d.map_err(|error| InflateError::Overlay {
-                radius,
-                source: OverlayError::Invalid {
-                    index: 0,
-                    obstacle: false,
-                    error,
-                },
-            })
+            d.map_err(|source| InflateError::Invalid { radius, source })
         };
         if radius == 0.0 {
             return closed(Domain::from_polygons_with(

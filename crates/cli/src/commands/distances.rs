@@ -11,9 +11,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::time::Instant;
 use trackability_geometry::io::scenario::{self, Query};
-use trackability_geometry::{
-    distances_batch, Path, Point, PointLocation, QueryError, ShortestPathEngine,
-};
+use trackability_geometry::{distances_batch, Path, Point, QueryError, ShortestPathEngine};
 
 /// Arguments of `trackability distances`.
 #[derive(clap::Args, Debug)]
@@ -59,19 +57,6 @@ pub(crate) enum DistancesFormat {
     /// A GeoJSON FeatureCollection, one feature per query (each with its
     /// path: slower than csv, which measures lengths only).
     Geojson,
-}
-
-/// A query's status word and its error, if any.
-fn status_of(e: &QueryError) -> &'static str {
-    match e {
-        QueryError::NotInFreeSpace {
-            location: PointLocation::Blocked,
-            ..
-        } => "blocked",
-        // Outside every outer ring, or beyond the coordinate range that
-        // any domain can reach.
-        QueryError::NotInFreeSpace { .. } | QueryError::BadCoordinate { .. } => "outside",
-    }
 }
 
 fn read_queries(a: &DistancesArgs) -> Result<Vec<Query>> {
@@ -137,7 +122,7 @@ fn answers(
     let status = |r: Result<Option<f64>, QueryError>| match r {
         Ok(Some(l)) => (Some(l), "ok"),
         Ok(None) => (None, "unreachable"),
-        Err(err) => (None, status_of(&err)),
+        Err(err) => (None, err.status()),
     };
     let mut out = Vec::with_capacity(queries.len());
     for chunk in queries.chunks(BATCH) {
@@ -148,7 +133,7 @@ fn answers(
                 let (length, st) = match &found {
                     Ok(Some(p)) => (Some(p.length), "ok"),
                     Ok(None) => (None, "unreachable"),
-                    Err(err) => (None, status_of(err)),
+                    Err(err) => (None, err.status()),
                 };
                 out.push(Answer {
                     path: found.ok().flatten(),

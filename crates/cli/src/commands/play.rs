@@ -143,7 +143,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         })?;
         return play_obstacles(&a);
     }
-    let sensor = make_sensor(&a.sensor, a.lambda(), a.eps())?;
+    let sensor = plane_game::sensor_by_name(&a.sensor, a.lambda(), a.eps())?;
     // The tracker is built (and its name and parameters checked) before
     // anything runs.
     tracker::by_name::<2>(&a.tracker, &a.tracker_args.params()).context("--tracker")?;
@@ -188,11 +188,6 @@ fn announce_stride(stride: u64, steps: u64, max_samples: u64) {
 /// The default of `--max-samples`: a trajectory.csv of about 150 MB.
 pub(crate) const DEFAULT_MAX_SAMPLES: u64 = 1_000_000;
 
-/// The sensor named on the command line.
-pub(crate) fn make_sensor(name: &str, lambda: f64, eps: f64) -> Result<Sensor> {
-    Ok(plane_game::sensor_by_name(name, lambda, eps)?)
-}
-
 /// The players of a plane game as the command line names them (the
 /// script read from its file when the target is scripted).
 pub(crate) fn players<const D: usize>(
@@ -215,15 +210,6 @@ pub(crate) fn players<const D: usize>(
         seed,
         script,
     })
-}
-
-/// Plays one game in R^D: the outcome and the alpha played.
-pub(crate) fn play_one<const D: usize>(
-    players: &plane_game::Players<D>,
-    cfg: &GameConfig,
-    progress: &mut dyn FnMut(u64, u64),
-) -> Result<(trackability_game::simulation::Outcome<D>, Option<f64>)> {
-    Ok(plane_game::play_named(players, cfg, progress)?)
 }
 
 /// What `play` writes beside summary.json.
@@ -263,7 +249,7 @@ fn play_dim<const D: usize>(a: &PlayArgs, cfg: &GameConfig) -> Result<Outcome> {
         a.script.as_ref(),
     )?;
     let (o, alpha_played) =
-        play_one::<D>(&players, cfg, &mut |done, total| bar.update(done, total))?;
+        plane_game::play_named(&players, cfg, &mut |done, total| bar.update(done, total))?;
     drop(bar);
     let run = RunFolder::create(&a.out)?;
     let trajectory = Trajectory::of_plane(&o);

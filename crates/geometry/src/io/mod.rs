@@ -271,8 +271,14 @@ pub fn load_domain_with(
         path: path.to_path_buf(),
         source,
     })?;
+    let at = |source| LoadError::Format {
+        path: path.to_path_buf(),
+        source,
+    };
     if format == Format::RosMap {
-        return load_ros_map(path, &text, options);
+        // The image's errors name the image: the loader names its files.
+        let loaded = load_ros_map(path, &text, options)?;
+        return pinch_points_as_chosen(loaded, options).map_err(at);
     }
     let loaded = if format == Format::GeoJson {
         geojson_format::read(&text, &options.limits, &options.geojson).map(|(domain, summary)| {
@@ -295,21 +301,26 @@ pub fn load_domain_with(
             origins: Origins::Rings,
         })
     };
-    let loaded = match (loaded, options.pinch_points) {
-        (Ok(l), Some(choice)) => l
-            .domain
-            .with_pinch_points(choice)
-            .map(|domain| Loaded { domain, ..l })
-            .map_err(FormatError::from),
-        (other, _) => other,
-    };
-    loaded.map_err(|source| LoadError::Format {
-        path: path.to_path_buf(),
-        source,
-    })
+    loaded
+        .and_then(|l| pinch_points_as_chosen(l, options))
+        .map_err(at)
 }
 
-/// A ROS map: the YAML at `path` (its text given), the image beside it.
+/// The loaded domain with the pinch points the options choose (the
+/// format's own when they choose none).
+fn pinch_points_as_chosen(l: Loaded, options: &ReadOptions) -> Result<Loaded, FormatError> {
+    match options.pinch_points {
+        Some(choice) => Ok(Loaded {
+            domain: l.domain.with_pinch_points(choice)?,
+            ..l
+        }),
+        None => Ok(l),
+    }
+}
+
+/// A ROS map: the YAML at `path` (its text given), the image beside it
+/// (the pinch points as the format has them; the caller applies the
+/// options' choice).
 fn load_ros_map(path: &Path, text: &str, options: &ReadOptions) -> Result<Loaded, LoadError> {
     let at = |path: &Path| {
         let path = path.to_path_buf();
@@ -327,12 +338,6 @@ fn load_ros_map(path: &Path, text: &str, options: &ReadOptions) -> Result<Loaded
     let image = ros_map::parse_pgm(&bytes).map_err(at(&image_path))?;
     let (domain, origins) =
         ros_map::read(&yaml, &image, options.unknown, &options.limits).map_err(at(path))?;
-    let domain = match options.pinch_points {
-        Some(choice) => domain
-            .with_pinch_points(choice)
-            .map_err(|e| at(path)(FormatError::from(e)))?,
-        None => domain,
-    };
     Ok(Loaded {
         domain,
         summary: None,

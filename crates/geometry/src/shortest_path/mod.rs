@@ -171,6 +171,22 @@ pub fn distances_batch<E: ShortestPathEngine + Sync + ?Sized>(
         .collect()
 }
 
+impl QueryError {
+    /// The status word `distances` writes for a query that failed so:
+    /// `blocked` for an endpoint inside an obstacle, `outside` for one
+    /// outside every outer ring or beyond the coordinate range any domain
+    /// can reach.
+    pub fn status(&self) -> &'static str {
+        match self {
+            QueryError::NotInFreeSpace {
+                location: PointLocation::Blocked,
+                ..
+            } => "blocked",
+            QueryError::NotInFreeSpace { .. } | QueryError::BadCoordinate { .. } => "outside",
+        }
+    }
+}
+
 /// An exact shortest-path engine over a domain.
 pub trait ShortestPathEngine {
     /// The domain searched.

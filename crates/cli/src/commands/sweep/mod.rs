@@ -77,7 +77,7 @@ pub(crate) struct SweepArgs {
 
 impl SweepArgs {
     /// The finished rows kept by `--resume` (none without it).
-    fn earlier(&self) -> Result<Vec<resume::Earlier>> {
+    fn earlier(&self) -> Result<Vec<table::Earlier>> {
         if !self.resume {
             return Ok(Vec::new());
         }
@@ -265,7 +265,7 @@ fn progress(runs: usize) -> ProgressBar {
 /// on stderr and ends with an error (exit 2).
 fn write_outputs(
     a: &SweepArgs,
-    earlier: &[resume::Earlier],
+    earlier: &[table::Earlier],
     rows: &[Row],
     parameters: serde_json::Value,
 ) -> Result<Outcome> {
