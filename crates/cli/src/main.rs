@@ -5,7 +5,6 @@
 //! problem. `--json` puts only JSON on stdout; every JSON document carries
 //! `"schema": 1`.
 
-mod catalog;
 mod commands;
 mod format;
 mod geojson_out;

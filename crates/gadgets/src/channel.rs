@@ -83,6 +83,26 @@ impl Channel {
         self
     }
 
+    /// The distance between the ports.
+    pub fn span(&self) -> f64 {
+        self.span
+    }
+
+    /// The prescribed shortest-path length.
+    pub fn length(&self) -> f64 {
+        self.length
+    }
+
+    /// The corridor width.
+    pub fn width(&self) -> f64 {
+        self.width
+    }
+
+    /// The number of zigzag points.
+    pub fn teeth(&self) -> usize {
+        self.teeth
+    }
+
     fn centerline(&self, amplitude: f64) -> Vec<Point> {
         let m = self.teeth + 1;
         let mut pts = vec![Point::new(0.0, 0.0)];

@@ -13,7 +13,9 @@
 //! - [`UTrap`]: the U-trap chain of the Euclidean-error lower bound;
 //! - [`Intersection`]: three ports at pairwise distance 2 delta;
 //! - [`DecoyComb`]: the decoy comb, on which ModifiedGreedy's upper bound
-//!   is attained.
+//!   is attained;
+//! - [`catalog`]: the named fixtures, and any built gadget's named points,
+//!   measured paths and certificate as GeoJSON features.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 #![deny(rustdoc::broken_intra_doc_links)]
@@ -21,6 +23,7 @@
 // One path per public type: the builders' modules are private and their
 // items re-exported here; `ribbon`, the building blocks, stays a module.
 mod branching;
+pub mod catalog;
 mod channel;
 mod comb;
 mod error;

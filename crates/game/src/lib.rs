@@ -22,6 +22,7 @@ pub mod bounds;
 pub mod branch_target;
 pub mod decoy_target;
 pub mod obstacle;
+pub mod obstacle_game;
 pub mod plane_game;
 pub mod reproduce;
 pub mod rules;

@@ -25,6 +25,11 @@ fn scale<const D: usize>(a: &Vector<D>, b: &Vector<D>) -> f64 {
 /// minutes, not days.
 pub const DEFAULT_MAX_STEPS: u64 = 100_000_000;
 
+/// The default cap on recorded samples of a game (`--max-samples`): a
+/// trajectory.csv of about 150 MB; a longer game is recorded every k-th
+/// step ([`record_stride`]).
+pub const DEFAULT_MAX_SAMPLES: u64 = 1_000_000;
+
 /// The recording stride that keeps at most about `max_samples` of `steps`
 /// (at least 1): the `record_every` of both games' configs.
 pub fn record_stride(steps: u64, max_samples: u64) -> u64 {

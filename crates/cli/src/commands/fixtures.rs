@@ -1,5 +1,5 @@
 //! `trackability fixtures [--out DIR] [--check]`: the generated
-//! environments ([`crate::catalog`]), written deterministically: every
+//! environments ([`trackability_gadgets::catalog`]), written deterministically: every
 //! coordinate is built with + - x / and sqrt only (corridor pieces), then
 //! snapped to the integer grid of the polygon union (i_overlay's integer
 //! arithmetic) and tuned by secant steps on measured lengths, so every
@@ -7,14 +7,15 @@
 //! `--check` regenerates into a temporary folder and compares byte for byte
 //! with `fixtures/`, listing changed, missing and extra files.
 
-use crate::catalog;
 use crate::output::{outln, write_file};
 use crate::pictures::svg::fixture_svg;
 use crate::Outcome;
 use anyhow::{Context, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use trackability_geometry::io::geojson_format;
+use trackability_gadgets::catalog::{self, Environment, Fixture};
+use trackability_gadgets::End;
+use trackability_geometry::{MeshEngine, Point, ShortestPathEngine};
 
 /// Arguments of `trackability fixtures`.
 #[derive(clap::Args, Debug)]
@@ -33,17 +34,45 @@ fn generate() -> Result<BTreeMap<String, String>> {
     for name in catalog::NAMES {
         let f = catalog::build(name).with_context(|| format!("building fixture {name}"))?;
         let domain = f.domain();
-        files.insert(
-            format!("{name}.geojson"),
-            geojson_format::write(&domain, f.features()?),
-        );
-        let (paths, points) = f.drawing();
+        files.insert(format!("{name}.geojson"), f.geojson()?);
+        let (paths, points) = drawing(&f);
         files.insert(
             format!("{name}.svg"),
             fixture_svg(&domain, &paths, &points, name),
         );
     }
     Ok(files)
+}
+
+/// A polyline to draw and its CSS class.
+type ClassedPath = (Vec<Point>, &'static str);
+
+/// The paths to draw of a fixture (with a class each) and the points to
+/// mark.
+fn drawing(f: &Fixture) -> (Vec<ClassedPath>, Vec<(Point, String)>) {
+    let mut paths = Vec::new();
+    let mut points = Vec::new();
+    if let Some(tree) = f.tree() {
+        points.push((tree.start, "start".to_string()));
+        for (i, b) in tree.branches.iter().enumerate() {
+            for (end, class) in [(End::A, "path-a"), (End::B, "path-b"), (End::C, "path-c")] {
+                paths.push((b.path(end).points.clone(), class));
+            }
+            points.push((b.root, format!("g{i}")));
+        }
+    } else if let Environment::Channel(g, _) = &f.env {
+        if let Ok(Some(p)) = MeshEngine::new(g.domain.clone()).shortest_path(g.a, g.b) {
+            paths.push((p.points, "path"));
+        }
+    } else if let Environment::Intersection(g) = &f.env {
+        for (n, p) in ["a", "b", "c"].iter().zip(g.ports) {
+            points.push((p, n.to_string()));
+        }
+    } else if let Some(c) = f.comb() {
+        points.push((c.start, "start".into()));
+        points.push((c.target_start, "target".into()));
+    }
+    (paths, points)
 }
 
 fn write_all(dir: &Path, files: &BTreeMap<String, String>) -> Result<()> {

@@ -1,12 +1,12 @@
 //! `trackability play`: one game, its trajectory and summary.
 
-use super::obstacle_game::{Ground, ObstacleGame, ObstacleSpec};
 use crate::format::{num, read_script};
 use crate::output::{outln, RunFolder};
 use crate::pictures::game;
 use crate::Outcome;
 use anyhow::{bail, Context, Result};
 use std::path::PathBuf;
+use trackability_game::obstacle_game::{self, ObstacleGame, ObstacleSpec};
 use trackability_game::plane_game;
 use trackability_game::trajectory::Trajectory;
 use trackability_game::{bounds, sensor::Sensor, simulation::GameConfig, tracker};
@@ -90,7 +90,7 @@ pub(crate) struct PlayArgs {
     /// Most rows of trajectory.csv of a game (plane or obstacles): a longer
     /// game is recorded every k-th step (phase ends and the final state
     /// always), k given on stderr and in summary.json as `record_every`.
-    #[arg(long, default_value_t = DEFAULT_MAX_SAMPLES)]
+    #[arg(long, default_value_t = trackability_game::simulation::DEFAULT_MAX_SAMPLES)]
     max_samples: u64,
     /// Print only the summary JSON on stdout.
     #[arg(long)]
@@ -184,9 +184,6 @@ fn announce_stride(stride: u64, steps: u64, max_samples: u64) {
         );
     }
 }
-
-/// The default of `--max-samples`: a trajectory.csv of about 150 MB.
-pub(crate) const DEFAULT_MAX_SAMPLES: u64 = 1_000_000;
 
 /// The players of a plane game as the command line names them (the
 /// script read from its file when the target is scripted).
@@ -326,11 +323,17 @@ fn write_pictures(
 
 /// The game among obstacles: a domain file or a fixture.
 fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
-    let ground = match (&a.domain, &a.fixture) {
-        (Some(path), _) => Ground::File(path.clone(), a.read.clone()),
-        (None, Some(name)) => Ground::fixture(name)?,
+    use super::obstacle_game as og;
+    let (ground, crs) = match (&a.domain, &a.fixture) {
+        (Some(path), _) => og::file_ground(path, &a.read)?,
+        (None, Some(name)) => (og::fixture_ground(name)?, None),
         (None, None) => bail!("an obstacle game needs --domain FILE or --fixture NAME"),
     };
+    let tracker_start = a
+        .tracker_start
+        .as_deref()
+        .map(|s| crate::format::parse_point(s, "--tracker-start"))
+        .transpose()?;
     let spec = ObstacleSpec {
         tracker: a.tracker.clone(),
         target: a.target.clone(),
@@ -339,58 +342,36 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         sigma: a.sigma,
         dt: a.dt,
         time: a.time,
-        script: a.script.clone(),
-        tracker_start: a.tracker_start.clone(),
+        script: og::script(a.script.as_ref())?,
+        tracker_start,
         max_steps: a.max_steps,
         params: a.tracker_args.params(),
         max_samples: a.max_samples,
     };
+    let game = og::run(&ground, &spec)?;
     let ObstacleGame {
         outcome: o,
-        domain,
-        source,
-        crs,
         lambda,
         sensor,
-        p0,
-        q0,
         horizon,
         record_every,
-    } = super::obstacle_game::run(&ground, &spec)?;
+        ..
+    } = &game;
+    let (lambda, sensor, record_every) = (*lambda, *sensor, *record_every);
+    let (domain, source) = (ground.domain.clone(), &ground.source);
     announce_stride(
         record_every,
-        trackability_game::simulation::step_count(horizon, a.dt),
+        trackability_game::simulation::step_count(*horizon, a.dt),
         a.max_samples,
     );
     let run = RunFolder::create(&a.out)?;
     // Phases: the target's where it has them (u-trap, gadget), else
     // ModifiedGreedy's.
-    let (phase_ends, phases_of, phase_rates) = super::obstacle_game::phases(&o);
-    let trajectory = Trajectory::of_obstacles(&o, domain.clone(), phase_ends.to_vec());
+    let (phase_ends, _, _) = obstacle_game::phases(o);
+    let trajectory = Trajectory::of_obstacles(o, domain.clone(), phase_ends.to_vec());
     write_trajectory(&run, &trajectory, a.format, crs.as_ref())?;
-    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
-    let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
-    let summary = serde_json::json!({
-        "schema": 1,
-        "version": env!("CARGO_PKG_VERSION"),
-        "status": if o.captured { "captured" } else { "ok" },
-        "domain": source,
-        "fixture": a.fixture,
-        "tracker": a.tracker, "target": a.target, "sensor": sensor.name(), "lambda": lambda, "sigma": a.sigma,
-        "time": horizon, "dt": a.dt, "seed": null, "dim": 2,
-        "tracker_start": [p0.x, p0.y], "target_start": [q0.x, q0.y],
-        "d0": d0, "d_end": d_end, "t_end": t_end, "rate": (d_end - d0) / t_end.max(f64::MIN_POSITIVE),
-        "phases_of": phases_of,
-        "phase_ends": phase_ends.iter().map(|&(t, d)| serde_json::json!({"t": t, "d": d})).collect::<Vec<_>>(),
-        "phase_rates": phase_rates,
-        "steps_checked": o.steps_checked,
-        "record_every": record_every,
-        "bounds": {
-            "modified_greedy_rate": bounds::modified_greedy_rate(lambda),
-            "gadget_rate": bounds::gadget_rate(lambda),
-            "u_trap_rate": trackability_gadgets::GUARANTEED_RATE,
-        },
-    });
+    let summary = game.summary(&ground, &spec);
+    let (d0, d_end, t_end) = game.ends();
     run.write("summary.json", serde_json::to_string_pretty(&summary)?)?;
     let title = format!(
         "{} vs {} on {source}, {} sensor, lambda {}",

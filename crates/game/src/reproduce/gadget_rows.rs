@@ -16,9 +16,9 @@ use trackability_gadgets::{BranchTree, GadgetTree, UTrap};
 pub const T5_LAMBDAS: [f64; 3] = [2.0, 8.0, 32.0];
 /// The precisions of the T6 and T7 rows.
 pub const T7_LAMBDAS: [f64; 3] = [2.0, 4.0, 8.0];
-/// The phases of the trees reproduce plays (the layout holds 4 at lambda 2
-/// and 4, 5 at lambda 8; deeper trees wait for a faster obstacle game).
-pub const PHASES: usize = 3;
+/// The phases of the trees reproduce plays: the fixtures' (see
+/// [`trackability_gadgets::catalog::PHASES`]).
+pub const PHASES: usize = trackability_gadgets::catalog::PHASES;
 
 /// Plays `tracker` against the branch target on a tree.
 ///

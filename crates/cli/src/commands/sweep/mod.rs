@@ -9,7 +9,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::path::PathBuf;
-use trackability_game::sweep_table::{self as table, expand, Finished, Params, PlaneLists, Row};
+use trackability_game::sweep_table::{self as table, expand, Params, PlaneLists, Row};
 use trackability_game::tracker;
 
 /// Arguments of `trackability sweep` (comma-separated lists).
@@ -161,7 +161,8 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
 /// The sweep over fixtures: every fixture built once, the games on it run
 /// in parallel.
 fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
-    use super::obstacle_game::{self, Ground, ObstacleSpec};
+    use super::obstacle_game;
+    use trackability_game::obstacle_game::{Ground, ObstacleSpec};
     obstacle_game::refuse_plane_options(|option| match option {
         "--d0" => a.d0.is_some(),
         "--seed" => a.seed.is_some(),
@@ -180,7 +181,7 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
     let sigmas: Vec<f64> = list(&a.sigma, "sigma")?;
     let grounds: std::collections::HashMap<String, Ground> = fixtures
         .iter()
-        .map(|f| Ok((f.clone(), Ground::fixture(f)?)))
+        .map(|f| Ok((f.clone(), obstacle_game::fixture_ground(f)?)))
         .collect::<Result<_>>()?;
     let base = Params {
         time: a.time,
@@ -216,24 +217,7 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
             };
             let ground = params.fixture.as_ref().and_then(|f| grounds.get(f));
             let result = match ground {
-                Some(g) => obstacle_game::run(g, &spec).map(|game| {
-                    let o = &game.outcome;
-                    let (_, _, phase_rates) = obstacle_game::phases(o);
-                    let d0 = o.samples.first().map_or(f64::NAN, |s| s.d);
-                    let (t_end, d_end) = o.samples.last().map_or((0.0, f64::NAN), |s| (s.t, s.d));
-                    Finished {
-                        captured: o.captured,
-                        lambda: Some(game.lambda),
-                        time: game.horizon,
-                        d0,
-                        d_end,
-                        t_end,
-                        rate: (d_end - d0) / t_end.max(f64::MIN_POSITIVE),
-                        phase_rates,
-                        max_rate: None,
-                        steps_checked: o.steps_checked,
-                    }
-                }),
+                Some(g) => obstacle_game::run(g, &spec).map(|game| game.finished()),
                 None => Err(anyhow!("no fixture named for the run")),
             }
             .map_err(|e| crate::message(&e));
