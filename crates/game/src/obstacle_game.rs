@@ -13,7 +13,7 @@ use crate::obstacle::{
 };
 use crate::simulation::{record_stride, step_count, ConfigError};
 use crate::strategy::{TrackerError, TrackerParams};
-use crate::sweep_table::Finished;
+use crate::sweep_table::{Finished, Params};
 use std::sync::Arc;
 use trackability_gadgets::catalog::{self, CatalogError, Fixture};
 use trackability_geometry::predicates::CoordinateError;
@@ -203,6 +203,42 @@ impl ObstacleSpec {
             max_samples: crate::simulation::DEFAULT_MAX_SAMPLES,
         }
     }
+}
+
+impl ObstacleSpec {
+    /// The spec of a sweep run on a fixture: its parameters, the tracker's
+    /// parameters, the step cap; a thousand samples recorded (a sweep keeps
+    /// no trajectory).
+    pub fn of_run(p: &Params, params: TrackerParams, max_steps: u64) -> Self {
+        Self {
+            lambda: p.lambda,
+            sigma: p.sigma,
+            dt: p.dt,
+            time: p.time,
+            sensor: p.sensor.clone(),
+            max_steps,
+            params,
+            max_samples: 1000,
+            ..Self::new(p.tracker.clone(), p.target.clone())
+        }
+    }
+}
+
+/// Plays one run of a sweep over fixtures on `ground` (its fixture, built
+/// once for every run on it).
+///
+/// # Errors
+/// The run's error message: a bad parameter, a name, a rule violation.
+pub fn play_run(
+    p: &Params,
+    ground: &Ground,
+    params: TrackerParams,
+    max_steps: u64,
+) -> Result<Finished, String> {
+    let spec = ObstacleSpec::of_run(p, params, max_steps);
+    play(ground, &spec, &mut |_, _| {})
+        .map(|game| game.finished())
+        .map_err(|e| e.to_string())
 }
 
 /// A game played.

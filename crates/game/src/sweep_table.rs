@@ -373,6 +373,45 @@ pub fn plane_specs(l: &PlaneLists) -> Vec<Params> {
     specs
 }
 
+/// The lists of a sweep over fixtures (obstacle games).
+#[derive(Clone, Debug)]
+pub struct ObstacleLists {
+    /// The fixtures' names.
+    pub fixtures: Vec<String>,
+    /// Trackers.
+    pub trackers: Vec<String>,
+    /// Targets.
+    pub targets: Vec<String>,
+    /// Sensors.
+    pub sensors: Vec<String>,
+    /// lambda values (`None`: each fixture's own).
+    pub lambdas: Vec<Option<f64>>,
+    /// Tracker speeds.
+    pub sigmas: Vec<f64>,
+    /// The horizon (`None`: each fixture's schedule).
+    pub time: Option<f64>,
+    /// The time step.
+    pub dt: f64,
+}
+
+/// Every run of a sweep over fixtures, each once: the lists' product.
+pub fn obstacle_specs(l: &ObstacleLists) -> Vec<Params> {
+    let base = Params {
+        time: l.time,
+        dt: l.dt,
+        ..Params::default()
+    };
+    let mut specs = expand(vec![base], &l.fixtures, |p, v| p.fixture = Some(v.clone()));
+    specs = expand(specs, &l.trackers, |p, v| p.tracker = v.clone());
+    specs = expand(specs, &l.targets, |p, v| p.target = v.clone());
+    specs = expand(specs, &l.sensors, |p, v| p.sensor = v.clone());
+    specs = expand(specs, &l.lambdas, |p, &v| p.lambda = v);
+    specs = expand(specs, &l.sigmas, |p, &v| p.sigma = v);
+    let mut seen = std::collections::HashSet::new();
+    specs.retain(|p| seen.insert(p.id()));
+    specs
+}
+
 /// Plays one run of a plane sweep (each run checked and played on its
 /// own: a bad combination fails its row, not the sweep).
 ///

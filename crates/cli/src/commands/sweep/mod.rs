@@ -9,7 +9,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use std::path::PathBuf;
-use trackability_game::sweep_table::{self as table, expand, Params, PlaneLists, Row};
+use trackability_game::sweep_table::{self as table, PlaneLists, Row};
 use trackability_game::tracker;
 
 /// Arguments of `trackability sweep` (comma-separated lists).
@@ -162,7 +162,7 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
 /// in parallel.
 fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
     use super::obstacle_game;
-    use trackability_game::obstacle_game::{Ground, ObstacleSpec};
+    use trackability_game::obstacle_game::{play_run, Ground};
     obstacle_game::refuse_plane_options(|option| match option {
         "--d0" => a.d0.is_some(),
         "--seed" => a.seed.is_some(),
@@ -183,44 +183,26 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
         .iter()
         .map(|f| Ok((f.clone(), obstacle_game::fixture_ground(f)?)))
         .collect::<Result<_>>()?;
-    let base = Params {
+    let specs = table::obstacle_specs(&table::ObstacleLists {
+        fixtures: fixtures.clone(),
+        trackers: trackers.clone(),
+        targets: targets.clone(),
+        sensors: sensors.clone(),
+        lambdas: lambdas.clone(),
+        sigmas: sigmas.clone(),
         time: a.time,
         dt: a.dt,
-        ..Params::default()
-    };
-    let mut specs = expand(vec![base], &fixtures, |p, v| p.fixture = Some(v.clone()));
-    specs = expand(specs, &trackers, |p, v| p.tracker = v.clone());
-    specs = expand(specs, &targets, |p, v| p.target = v.clone());
-    specs = expand(specs, &sensors, |p, v| p.sensor = v.clone());
-    specs = expand(specs, &lambdas, |p, &v| p.lambda = v);
-    specs = expand(specs, &sigmas, |p, &v| p.sigma = v);
+    });
     let earlier = a.earlier()?;
     let specs = resume::to_run(specs, a.shard, &earlier);
     let bar = progress(specs.len());
     let rows: Vec<Row> = specs
         .into_par_iter()
         .map(|params| {
-            let spec = ObstacleSpec {
-                tracker: params.tracker.clone(),
-                target: params.target.clone(),
-                sensor: params.sensor.clone(),
-                lambda: params.lambda,
-                sigma: params.sigma,
-                dt: params.dt,
-                time: params.time,
-                script: None,
-                tracker_start: None,
-                max_steps: a.max_steps,
-                params: a.tracker_args.params(),
-                // A sweep keeps no trajectory: a few samples suffice.
-                max_samples: 1000,
+            let result = match params.fixture.as_ref().and_then(|f| grounds.get(f)) {
+                Some(g) => play_run(&params, g, a.tracker_args.params(), a.max_steps),
+                None => Err("no fixture named for the run".to_string()),
             };
-            let ground = params.fixture.as_ref().and_then(|f| grounds.get(f));
-            let result = match ground {
-                Some(g) => obstacle_game::run(g, &spec).map(|game| game.finished()),
-                None => Err(anyhow!("no fixture named for the run")),
-            }
-            .map_err(|e| crate::message(&e));
             bar.inc(1);
             Row { params, result }
         })
