@@ -1,0 +1,286 @@
+//! Domains and paths: reading, validating, querying.
+
+use std::sync::{Arc, OnceLock};
+
+use numpy::ndarray::Array2;
+use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+use trackability_geometry::io::{self, geojson_format, ReadOptions};
+use trackability_geometry::{
+    distances_batch, Domain as RustDomain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine,
+};
+
+use crate::{format_error, inflate_error, load_error, location_name, query_error, QueryError};
+
+/// A shortest path: its length and waypoints.
+#[pyclass(module = "trackability", frozen)]
+pub(crate) struct Path {
+    /// The Euclidean length.
+    #[pyo3(get)]
+    pub(crate) length: f64,
+    pub(crate) points: Vec<Point>,
+}
+
+#[pymethods]
+impl Path {
+    /// The waypoints, start and goal included, as an (n, 2) float64 array.
+    #[getter]
+    fn points<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
+        let mut a = Array2::<f64>::zeros((self.points.len(), 2));
+        for (i, p) in self.points.iter().enumerate() {
+            a[[i, 0]] = p.x;
+            a[[i, 1]] = p.y;
+        }
+        a.into_pyarray(py)
+    }
+
+    /// The path as a GeoJSON LineString (the geo interface shapely reads).
+    #[getter]
+    fn __geo_interface__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let d = PyDict::new(py);
+        d.set_item("type", "LineString")?;
+        let coords: Vec<(f64, f64)> = self.points.iter().map(|p| (p.x, p.y)).collect();
+        d.set_item("coordinates", coords)?;
+        Ok(d)
+    }
+
+    fn __len__(&self) -> usize {
+        self.points.len()
+    }
+
+    fn __repr__(&self) -> String {
+        format!(
+            "Path(length={:?}, {} waypoints)",
+            self.length,
+            self.points.len()
+        )
+    }
+}
+
+/// A validated polygonal domain with its shortest-path engines (built on
+/// first use and kept).
+#[pyclass(module = "trackability", frozen)]
+pub(crate) struct Domain {
+    pub(crate) inner: Arc<RustDomain>,
+    mesh: OnceLock<MeshEngine>,
+    visibility: OnceLock<VisibilityEngine>,
+}
+
+impl Domain {
+    pub(crate) fn wrap(d: RustDomain) -> Self {
+        Self {
+            inner: Arc::new(d),
+            mesh: OnceLock::new(),
+            visibility: OnceLock::new(),
+        }
+    }
+
+    fn engine(&self, name: &str) -> PyResult<&(dyn ShortestPathEngine + Sync)> {
+        match name {
+            "mesh" => Ok(self
+                .mesh
+                .get_or_init(|| MeshEngine::new(self.inner.clone()))),
+            "visibility" => Ok(self
+                .visibility
+                .get_or_init(|| VisibilityEngine::new(self.inner.clone()))),
+            other => Err(PyValueError::new_err(format!(
+                "engine {other:?}: expected \"mesh\" or \"visibility\""
+            ))),
+        }
+    }
+}
+
+fn point(p: (f64, f64)) -> Point {
+    Point::new(p.0, p.1)
+}
+
+#[pymethods]
+impl Domain {
+    /// Reads a domain file, the format by its extension (.geojson, .json,
+    /// .wkt, .poly, .mesh, .map, .yaml). `max_vertices` caps its size;
+    /// `unknown` says what a ROS map's unknown cells are ("blocked" or
+    /// "free"); `radius` grows the obstacles by a robot's radius.
+    #[staticmethod]
+    #[pyo3(signature = (path, *, max_vertices=None, unknown="blocked", radius=None))]
+    fn from_file(
+        py: Python<'_>,
+        path: std::path::PathBuf,
+        max_vertices: Option<usize>,
+        unknown: &str,
+        radius: Option<f64>,
+    ) -> PyResult<Self> {
+        let mut options = ReadOptions::default();
+        if let Some(m) = max_vertices {
+            options.limits.max_vertices = m;
+        }
+        options.unknown = match unknown {
+            "blocked" => io::ros_map::UnknownCells::Blocked,
+            "free" => io::ros_map::UnknownCells::Free,
+            other => {
+                return Err(PyValueError::new_err(format!(
+                    "unknown={other:?}: expected \"blocked\" or \"free\""
+                )))
+            }
+        };
+        let loaded = py
+            .allow_threads(|| io::load_domain_with(&path, &options))
+            .map_err(|e| load_error(py, &e))?;
+        let domain = match radius {
+            Some(r) => py
+                .allow_threads(|| loaded.domain.inflate(r))
+                .map_err(|e| inflate_error(r, &e))?,
+            None => loaded.domain,
+        };
+        Ok(Self::wrap(domain))
+    }
+
+    /// A domain from GeoJSON text (a Polygon, MultiPolygon, Feature or
+    /// FeatureCollection with roles, as the command line reads it).
+    #[staticmethod]
+    fn from_geojson_text(py: Python<'_>, text: &str) -> PyResult<Self> {
+        let d = py
+            .allow_threads(|| geojson_format::parse(text))
+            .map_err(|e| format_error(py, &e, "GeoJSON: "))?;
+        Ok(Self::wrap(d))
+    }
+
+    /// A domain from WKT (`POLYGON` or `MULTIPOLYGON`).
+    #[staticmethod]
+    fn from_wkt(py: Python<'_>, text: &str) -> PyResult<Self> {
+        let d = py
+            .allow_threads(|| io::parse_domain(text, io::Format::Wkt))
+            .map_err(|e| format_error(py, &e, "WKT: "))?;
+        Ok(Self::wrap(d))
+    }
+
+    /// The domain as GeoJSON text (a FeatureCollection with the domain's
+    /// feature, which reads back as the same domain).
+    fn to_geojson(&self) -> String {
+        geojson_format::write(&self.inner, Vec::new())
+    }
+
+    /// The domain grown by a robot's radius (obstacles grown, outer
+    /// boundary shrunk; every path keeps clearance >= radius).
+    fn inflate(&self, py: Python<'_>, radius: f64) -> PyResult<Self> {
+        let d = py
+            .allow_threads(|| self.inner.inflate(radius))
+            .map_err(|e| inflate_error(radius, &e))?;
+        Ok(Self::wrap(d))
+    }
+
+    /// The number of vertices.
+    #[getter]
+    fn num_vertices(&self) -> usize {
+        self.inner.num_vertices()
+    }
+
+    /// ((xmin, ymin), (xmax, ymax)).
+    #[getter]
+    fn bounds(&self) -> ((f64, f64), (f64, f64)) {
+        let (lo, hi) = self.inner.bounding_box();
+        ((lo.x, lo.y), (hi.x, hi.y))
+    }
+
+    /// The shortest path from `a` to `b` ((x, y) pairs), or None when they
+    /// lie in different components. Raises QueryError for an endpoint
+    /// outside free space.
+    #[pyo3(signature = (a, b, engine="mesh"))]
+    fn shortest_path(
+        &self,
+        py: Python<'_>,
+        a: (f64, f64),
+        b: (f64, f64),
+        engine: &str,
+    ) -> PyResult<Option<Path>> {
+        let e = self.engine(engine)?;
+        let found = py
+            .allow_threads(|| e.shortest_path(point(a), point(b)))
+            .map_err(|err| query_error(&err))?;
+        Ok(found.map(|p| Path {
+            length: p.length,
+            points: p.points,
+        }))
+    }
+
+    /// The distances of the rows (sx, sy, tx, ty) of an (n, 4) float64
+    /// array, in parallel with the GIL released: (lengths, statuses), the
+    /// lengths a float64 array (NaN unless the status is "ok"), the
+    /// statuses "ok", "unreachable", "blocked" or "outside" as the command
+    /// line's `distances` writes them.
+    #[pyo3(signature = (queries, engine="mesh"))]
+    fn distances<'py>(
+        &self,
+        py: Python<'py>,
+        queries: PyReadonlyArray2<'py, f64>,
+        engine: &str,
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Vec<&'static str>)> {
+        let q = queries.as_array();
+        if q.ncols() != 4 {
+            return Err(PyValueError::new_err(format!(
+                "queries: expected an (n, 4) array of sx, sy, tx, ty, got {} columns",
+                q.ncols()
+            )));
+        }
+        let pairs: Vec<(Point, Point)> = q
+            .rows()
+            .into_iter()
+            .map(|r| (Point::new(r[0], r[1]), Point::new(r[2], r[3])))
+            .collect();
+        let e = self.engine(engine)?;
+        let results = py.allow_threads(|| distances_batch(e, &pairs));
+        let mut lengths = Vec::with_capacity(results.len());
+        let mut statuses = Vec::with_capacity(results.len());
+        for r in results {
+            let (l, s) = match r {
+                Ok(Some(l)) => (l, "ok"),
+                Ok(None) => (f64::NAN, "unreachable"),
+                Err(e) => (f64::NAN, e.status()),
+            };
+            lengths.push(l);
+            statuses.push(s);
+        }
+        Ok((lengths.into_pyarray(py), statuses))
+    }
+
+    /// Where each row (x, y) of an (n, 2) float64 array lies: "free",
+    /// "boundary", "blocked" (inside an obstacle) or "outside".
+    fn locate(&self, points: PyReadonlyArray2<'_, f64>) -> PyResult<Vec<&'static str>> {
+        let p = points.as_array();
+        if p.ncols() != 2 {
+            return Err(PyValueError::new_err(format!(
+                "points: expected an (n, 2) array, got {} columns",
+                p.ncols()
+            )));
+        }
+        p.rows()
+            .into_iter()
+            .map(|r| {
+                self.inner
+                    .try_locate(Point::new(r[0], r[1]))
+                    .map(location_name)
+                    .map_err(|e| QueryError::new_err(format!("({}, {}): {e}", r[0], r[1])))
+            })
+            .collect()
+    }
+
+    /// The free point nearest to `p` and its distance: ((x, y), distance).
+    fn nearest_free_point(&self, p: (f64, f64)) -> PyResult<((f64, f64), f64)> {
+        let s = self
+            .inner
+            .nearest_free_point(point(p))
+            .map_err(|e| QueryError::new_err(e.to_string()))?;
+        Ok(((s.point.x, s.point.y), s.distance))
+    }
+
+    fn __repr__(&self) -> String {
+        let holes: usize = self.inner.polygons().iter().map(|p| p.holes.len()).sum();
+        format!(
+            "Domain({} vertices, {} polygons, {holes} holes)",
+            self.inner.num_vertices(),
+            self.inner.polygons().len()
+        )
+    }
+}
