@@ -24,6 +24,16 @@ pub(crate) struct Path {
     pub(crate) points: Vec<Point>,
 }
 
+impl Path {
+    /// The Python side of a path.
+    pub(crate) fn of(p: trackability_geometry::Path) -> Self {
+        Self {
+            length: p.length,
+            points: p.points,
+        }
+    }
+}
+
 #[pymethods]
 impl Path {
     /// The waypoints, start and goal included, as an (n, 2) float64 array.
@@ -65,14 +75,22 @@ impl Path {
 #[pyclass(module = "trackability", frozen)]
 pub(crate) struct Domain {
     pub(crate) inner: Arc<RustDomain>,
+    /// Where it was read from (a file's path), for games' summaries.
+    pub(crate) source: Option<String>,
     mesh: OnceLock<MeshEngine>,
     visibility: OnceLock<VisibilityEngine>,
 }
 
 impl Domain {
     pub(crate) fn wrap(d: RustDomain) -> Self {
+        Self::of_arc(Arc::new(d))
+    }
+
+    /// A domain shared with a gadget or a game.
+    pub(crate) fn of_arc(inner: Arc<RustDomain>) -> Self {
         Self {
-            inner: Arc::new(d),
+            inner,
+            source: None,
             mesh: OnceLock::new(),
             visibility: OnceLock::new(),
         }
@@ -134,7 +152,10 @@ impl Domain {
                 .map_err(|e| inflate_error(r, &e))?,
             None => loaded.domain,
         };
-        Ok(Self::wrap(domain))
+        Ok(Self {
+            source: Some(path.display().to_string()),
+            ..Self::wrap(domain)
+        })
     }
 
     /// A domain from GeoJSON text (a Polygon, MultiPolygon, Feature or
@@ -199,10 +220,7 @@ impl Domain {
         let found = py
             .allow_threads(|| e.shortest_path(point(a), point(b)))
             .map_err(|err| query_error(&err))?;
-        Ok(found.map(|p| Path {
-            length: p.length,
-            points: p.points,
-        }))
+        Ok(found.map(Path::of))
     }
 
     /// The distances of the rows (sx, sy, tx, ty) of an (n, 4) float64

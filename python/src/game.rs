@@ -1,9 +1,10 @@
 //! Games: in the plane and R^3, and among obstacles; reproduce.
 
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2};
+use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use trackability_geometry::Point;
 
 use crate::TrackabilityError;
 
@@ -16,7 +17,7 @@ type Recorded = (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>, String);
 /// samples as arrays (p, q, o of shape (n, dim)) and `summary.json`'s
 /// text. Plays with the GIL released.
 #[pyfunction]
-#[pyo3(signature = (tracker, target, sensor, lambda_=2.0, eps=1.0, sigma=1.0, d0=1.0, time=100.0, dt=0.01, seed=0, dim=2, alpha=None, window=None, beta=None))]
+#[pyo3(signature = (tracker, target, sensor, lambda_=2.0, eps=1.0, sigma=1.0, d0=1.0, time=100.0, dt=0.01, seed=0, dim=2, alpha=None, window=None, beta=None, wait=None, max_steps=None, max_samples=None))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn play_json<'py>(
     py: Python<'py>,
@@ -34,6 +35,9 @@ pub(crate) fn play_json<'py>(
     alpha: Option<f64>,
     window: Option<usize>,
     beta: Option<f64>,
+    wait: Option<f64>,
+    max_steps: Option<u64>,
+    max_samples: Option<u64>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
     use trackability_game::plane_game::{plane_summary, play_named, sensor_by_name, Players};
     use trackability_game::simulation::GameConfig;
@@ -45,14 +49,20 @@ pub(crate) fn play_json<'py>(
         d0,
         horizon: time,
         dt,
+        max_steps: max_steps.unwrap_or(trackability_game::simulation::DEFAULT_MAX_STEPS),
         ..GameConfig::default()
     };
     cfg.validate().map_err(|e| err(&e))?;
-    let params = TrackerParams {
-        window,
-        beta,
-        ..TrackerParams::default()
+    // Samples capped as the command line caps them (every step is checked).
+    let stride = trackability_game::simulation::record_stride(
+        trackability_game::simulation::step_count(time, dt),
+        max_samples_of(max_samples)?,
+    );
+    let cfg = GameConfig {
+        record_every: usize::try_from(stride).unwrap_or(usize::MAX),
+        ..cfg
     };
+    let params = TrackerParams { window, beta, wait };
     fn run<const D: usize>(
         players: Players<D>,
         cfg: &GameConfig,
@@ -138,4 +148,129 @@ pub(crate) fn reproduce_json(py: Python<'_>, quick: bool) -> PyResult<String> {
         .map_err(|e| TrackabilityError::new_err(e.to_string()))?;
     let rows: Vec<serde_json::Value> = report.rows.iter().map(|r| r.to_json()).collect();
     Ok(serde_json::Value::Array(rows).to_string())
+}
+
+/// The cap on recorded samples (None: the command line's default).
+fn max_samples_of(m: Option<u64>) -> PyResult<u64> {
+    match m {
+        Some(0) => Err(PyValueError::new_err("max_samples must be at least 1")),
+        Some(m) => Ok(m),
+        None => Ok(trackability_game::simulation::DEFAULT_MAX_SAMPLES),
+    }
+}
+
+/// What an obstacle game is played on: a `Domain` or a `Gadget`.
+fn ground_of(on: &Bound<'_, PyAny>) -> PyResult<trackability_game::obstacle_game::Ground> {
+    use trackability_game::obstacle_game::Ground;
+    if let Ok(g) = on.downcast::<crate::gadgets::Gadget>() {
+        let g = g.get();
+        let label = g
+            .name
+            .clone()
+            .unwrap_or_else(|| g.fixture.kind().to_string());
+        return Ok(Ground::of_fixture(label, g.fixture.clone()));
+    }
+    if let Ok(d) = on.downcast::<crate::domain::Domain>() {
+        let d = d.get();
+        let source = d.source.clone().unwrap_or_else(|| "the domain".to_string());
+        return Ok(Ground::domain(d.inner.clone(), source));
+    }
+    Err(pyo3::exceptions::PyTypeError::new_err(format!(
+        "an obstacle game is played on a Domain or a Gadget, got {}",
+        on.get_type().name()?
+    )))
+}
+
+/// (x, y) rows of an (n, 2) float64 array, named `what` in errors.
+fn points_of(a: &PyReadonlyArray2<'_, f64>, what: &str) -> PyResult<Vec<Point>> {
+    let v = a.as_array();
+    if v.ncols() != 2 || v.nrows() == 0 {
+        return Err(PyValueError::new_err(format!(
+            "{what}: expected an (n, 2) float64 array with n >= 1, got shape {:?}",
+            v.shape()
+        )));
+    }
+    Ok(v.rows()
+        .into_iter()
+        .map(|r| Point::new(r[0], r[1]))
+        .collect())
+}
+
+/// Plays one game among obstacles on `on` (a Domain or a Gadget), named
+/// as the command line names it; returns (t, p, q, o, d, summary JSON) as
+/// `play_json` does. The fixture's lambda, starts and schedule where None.
+/// Plays with the GIL released.
+#[pyfunction]
+#[pyo3(signature = (on, tracker, target, sensor, lambda_=None, sigma=1.0, dt=0.01, time=None, tracker_start=None, script=None, window=None, beta=None, wait=None, max_steps=None, max_samples=None))]
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn play_obstacle_json<'py>(
+    py: Python<'py>,
+    on: &Bound<'py, PyAny>,
+    tracker: &str,
+    target: &str,
+    sensor: &str,
+    lambda_: Option<f64>,
+    sigma: f64,
+    dt: f64,
+    time: Option<f64>,
+    tracker_start: Option<(f64, f64)>,
+    script: Option<PyReadonlyArray2<'py, f64>>,
+    window: Option<usize>,
+    beta: Option<f64>,
+    wait: Option<f64>,
+    max_steps: Option<u64>,
+    max_samples: Option<u64>,
+) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
+    use trackability_game::obstacle_game::{play, ObstacleSpec, Script};
+    let ground = ground_of(on)?;
+    let script = script
+        .map(|a| points_of(&a, "script"))
+        .transpose()?
+        .map(|points| Script {
+            points,
+            source: "script".into(),
+        });
+    let mut spec = ObstacleSpec::new(tracker, target);
+    spec.sensor = sensor.to_string();
+    spec.lambda = lambda_;
+    spec.sigma = sigma;
+    spec.dt = dt;
+    spec.time = time;
+    spec.tracker_start = tracker_start.map(|(x, y)| Point::new(x, y));
+    spec.script = script;
+    spec.params = trackability_game::strategy::TrackerParams { window, beta, wait };
+    if let Some(m) = max_steps {
+        spec.max_steps = m;
+    }
+    spec.max_samples = max_samples_of(max_samples)?;
+    let game = py
+        .allow_threads(|| play(&ground, &spec, &mut |_, _| {}))
+        .map_err(|e| TrackabilityError::new_err(e.to_string()))?;
+    let summary = game.summary(&ground, &spec).to_string();
+    let s = &game.outcome.samples;
+    let xy = |f: fn(&trackability_game::obstacle::ObstacleSample) -> Point| {
+        let v: Vec<f64> = s.iter().flat_map(|x| [f(x).x, f(x).y]).collect();
+        Array2::from_shape_vec((s.len(), 2), v)
+            .map(|a| a.into_pyarray(py).into_any().unbind())
+            .map_err(|e| TrackabilityError::new_err(e.to_string()))
+    };
+    let items: Vec<PyObject> = vec![
+        s.iter()
+            .map(|x| x.t)
+            .collect::<Vec<f64>>()
+            .into_pyarray(py)
+            .into_any()
+            .unbind(),
+        xy(|x| x.p)?,
+        xy(|x| x.q)?,
+        xy(|x| x.o)?,
+        s.iter()
+            .map(|x| x.d)
+            .collect::<Vec<f64>>()
+            .into_pyarray(py)
+            .into_any()
+            .unbind(),
+        summary.into_pyobject(py)?.into_any().unbind(),
+    ];
+    pyo3::types::PyTuple::new(py, items)
 }

@@ -35,6 +35,13 @@ pyo3::create_exception!(
 );
 pyo3::create_exception!(
     _native,
+    GadgetError,
+    TrackabilityError,
+    "A gadget that cannot be built or certified (a parameter out of range, a layout that does not \
+     fit, a property that does not hold), or an unknown fixture name."
+);
+pyo3::create_exception!(
+    _native,
     QueryError,
     TrackabilityError,
     "A query endpoint outside free space or with a coordinate the predicates cannot handle."
@@ -143,11 +150,12 @@ pub(crate) fn location_name(l: PointLocation) -> &'static str {
 }
 
 mod domain;
+mod gadgets;
 mod game;
 mod sweep;
 
 use domain::{Domain, Path};
-use game::{play_json, reproduce_json};
+use game::{play_json, play_obstacle_json, reproduce_json};
 use sweep::{sweep_error_row, sweep_finished, sweep_header, sweep_run, sweep_specs};
 
 /// The crate version the package was built from.
@@ -161,9 +169,18 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     let py = m.py();
     m.add_class::<Domain>()?;
     m.add_class::<Path>()?;
+    m.add_class::<gadgets::Gadget>()?;
+    m.add_class::<gadgets::Channel>()?;
+    m.add_class::<gadgets::Intersection>()?;
+    m.add_class::<gadgets::UTrap>()?;
+    m.add_class::<gadgets::PhaseGadget>()?;
+    m.add_class::<gadgets::GadgetTree>()?;
+    m.add_class::<gadgets::DecoyComb>()?;
+    m.add_function(wrap_pyfunction!(gadgets::fixture, m)?)?;
     m.add_function(wrap_pyfunction!(version, m)?)?;
     m.add_function(wrap_pyfunction!(reproduce_json, m)?)?;
     m.add_function(wrap_pyfunction!(play_json, m)?)?;
+    m.add_function(wrap_pyfunction!(play_obstacle_json, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_specs, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_run, m)?)?;
     m.add_function(wrap_pyfunction!(sweep_error_row, m)?)?;
@@ -173,5 +190,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DomainError", py.get_type::<DomainError>())?;
     m.add("FormatError", py.get_type::<FormatError>())?;
     m.add("QueryError", py.get_type::<QueryError>())?;
+    m.add("GadgetError", py.get_type::<GadgetError>())?;
     Ok(())
 }

@@ -1,9 +1,10 @@
-"""trackability: exact geodesic geometry in polygonal domains (and, in the
-Rust crates, the tracking game under imprecise localization).
+"""trackability: exact geodesic geometry in polygonal domains and the
+tracking game under imprecise localization.
 
 A thin front on the Rust library: domains are validated exactly, shortest
 paths are exact, batches of queries run in parallel on the Rust side with
-the GIL released.
+the GIL released; the paper's gadgets are built and certified there, and
+games are played there with every rule checked at every step.
 
 >>> import numpy as np, trackability as tr
 >>> d = tr.Domain.from_wkt("POLYGON((0 0,10 0,10 10,0 10,0 0),(4 4,6 4,6 6,4 6,4 4))")
@@ -17,27 +18,46 @@ the GIL released.
 from __future__ import annotations
 
 import json
-from typing import Any, Iterable, Mapping, Optional, Union
+from typing import Any, Iterable, Mapping, Optional, Tuple, Union
 
 from ._native import (
+    Channel,
+    DecoyComb,
     Domain,
     DomainError,
     FormatError,
+    Gadget,
+    GadgetError,
+    GadgetTree,
+    Intersection,
     Path,
+    PhaseGadget,
     QueryError,
     TrackabilityError,
+    UTrap,
+    fixture,
     play_json,
+    play_obstacle_json,
     reproduce_json,
     version,
 )
 
 __all__ = [
+    "Channel",
+    "DecoyComb",
     "Domain",
     "DomainError",
     "FormatError",
+    "Gadget",
+    "GadgetError",
+    "GadgetTree",
+    "Intersection",
     "Path",
+    "PhaseGadget",
     "QueryError",
     "TrackabilityError",
+    "UTrap",
+    "fixture",
     "from_geojson",
     "from_shapely",
     "play",
@@ -103,25 +123,75 @@ def play(
     target: str = "phase",
     sensor: str = "relative",
     *,
-    lambda_: float = 2.0,
-    eps: float = 1.0,
+    lambda_: Optional[float] = None,
+    eps: Optional[float] = None,
     sigma: float = 1.0,
-    d0: float = 1.0,
-    time: float = 100.0,
+    d0: Optional[float] = None,
+    time: Optional[float] = None,
     dt: float = 0.01,
-    seed: int = 0,
-    dim: int = 2,
+    seed: Optional[int] = None,
+    dim: Optional[int] = None,
     alpha: Optional[float] = None,
     window: Optional[int] = None,
     beta: Optional[float] = None,
+    wait: Optional[float] = None,
+    domain: Optional[Domain] = None,
+    fixture: Union[str, Gadget, None] = None,
+    tracker_start: Optional[Tuple[float, float]] = None,
+    script: Any = None,
+    max_steps: Optional[int] = None,
+    max_samples: Optional[int] = None,
 ) -> dict:
-    """One game in the plane (or R^3), with the names and defaults of
-    `trackability play`: trackers greedy, modified-greedy, predictive,
-    averaging; targets phase, tangent, flee, random-walk; sensors exact,
-    relative (lambda_), absolute (eps). Every rule is checked at every
-    step. Returns {"t", "p", "q", "o", "d": numpy arrays of the recorded
-    steps (p, q, o of shape (n, dim)), "summary": summary.json's dict}."""
-    t, p, q, o, d, summary = play_json(
-        tracker, target, sensor, lambda_, eps, sigma, d0, time, dt, seed, dim, alpha, window, beta
-    )
+    """One game, with the names and defaults of `trackability play`; every
+    rule is checked at every step.
+
+    In the plane (or R^3, `dim=3`): trackers greedy, modified-greedy,
+    predictive, averaging; targets phase, tangent, flee, random-walk;
+    sensors exact, relative (`lambda_`, default 2), absolute (`eps`,
+    default 1); P(0) = 0, Q(0) = (d0, 0), d0 default 1; horizon `time`
+    default 100.
+
+    Among obstacles, on `domain=` (a Domain) or `fixture=` (a catalog name
+    such as "u-trap-lambda8", or a Gadget built here): targets u-trap and
+    gadget (tree fixtures), decoy (the comb), scripted and flee (from
+    `script`, an (n, 2) array of waypoints); sensors relative (Euclidean
+    error) and geodesic; lambda, the tracker's start and the horizon
+    default to the fixture's (a domain needs `tracker_start`). The plane's
+    options (eps, d0, seed, dim, alpha) are refused there.
+
+    Returns {"t", "p", "q", "o", "d": numpy arrays of the recorded steps
+    (p, q, o of shape (n, dim)), "summary": summary.json's dict}."""
+    if domain is not None or fixture is not None:
+        if domain is not None and fixture is not None:
+            raise ValueError("play: give domain= or fixture=, not both")
+        plane_only = {"eps": eps, "d0": d0, "seed": seed, "dim": dim, "alpha": alpha}
+        for name, value in plane_only.items():
+            if value is not None:
+                raise ValueError(
+                    f"{name} does not apply to an obstacle game (domain= or fixture=)"
+                )
+        on = globals()["fixture"](fixture) if isinstance(fixture, str) else (fixture or domain)
+        if script is not None:
+            import numpy as np
+
+            script = np.ascontiguousarray(script, dtype=np.float64)
+        t, p, q, o, d, summary = play_obstacle_json(
+            on, tracker, target, sensor, lambda_, sigma, dt, time, tracker_start, script,
+            window, beta, wait, max_steps, max_samples,
+        )
+    else:
+        if tracker_start is not None or script is not None:
+            raise ValueError("tracker_start and script apply to games among obstacles")
+        t, p, q, o, d, summary = play_json(
+            tracker, target, sensor,
+            2.0 if lambda_ is None else lambda_,
+            1.0 if eps is None else eps,
+            sigma,
+            1.0 if d0 is None else d0,
+            100.0 if time is None else time,
+            dt,
+            0 if seed is None else seed,
+            2 if dim is None else dim,
+            alpha, window, beta, wait, max_steps, max_samples,
+        )
     return {"t": t, "p": p, "q": q, "o": o, "d": d, "summary": json.loads(summary)}

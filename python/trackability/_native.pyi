@@ -22,6 +22,7 @@ class DomainError(TrackabilityError):
 
 class FormatError(TrackabilityError): ...
 class QueryError(TrackabilityError): ...
+class GadgetError(TrackabilityError): ...
 
 class Path:
     """A shortest path."""
@@ -65,6 +66,92 @@ class Domain:
     def locate(self, points: npt.NDArray[np.float64]) -> List[Location]: ...
     def nearest_free_point(self, p: Tuple[float, float]) -> Tuple[Tuple[float, float], float]: ...
 
+GadgetKind = Literal[
+    "channel", "intersection", "u-trap-chain", "phase-gadget", "gadget-tree", "decoy-comb"
+]
+
+class Gadget:
+    """A built gadget: its domain, named points, measured paths and certificate."""
+
+    @property
+    def domain(self) -> Domain: ...
+    @property
+    def kind(self) -> GadgetKind: ...
+    @property
+    def name(self) -> Optional[str]:
+        """The catalog's name, for a fixture."""
+    @property
+    def lambda_(self) -> Optional[float]: ...
+    @property
+    def tracker_start(self) -> Optional[Tuple[float, float]]: ...
+    @property
+    def points(self) -> Dict[str, Tuple[float, float]]: ...
+    @property
+    def paths(self) -> Dict[str, Path]: ...
+    @property
+    def certificate(self) -> Dict[str, Any]: ...
+    def to_geojson(self) -> str:
+        """The fixture file's text."""
+
+def fixture(name: str) -> Gadget:
+    """The catalog's fixture `name` (u-trap-lambda8, gadget-tree-k3-lambda4, ...), built."""
+
+class Channel:
+    """A corridor between ports `span` apart whose shortest path has length `length`."""
+
+    def __init__(
+        self, span: float, length: float, *, width: Optional[float] = None, teeth: Optional[int] = None
+    ) -> None: ...
+    def build(self) -> Gadget: ...
+
+class Intersection:
+    """Three ports at pairwise distance 2 delta."""
+
+    def __init__(self, delta: float, *, arm: Optional[float] = None) -> None: ...
+    def build(self) -> Gadget: ...
+
+class UTrap:
+    """The U-trap chain of the Euclidean-error lower bound."""
+
+    def __init__(
+        self,
+        lambda_: float,
+        *,
+        d0: float = 1.0,
+        traps: Optional[int] = None,
+        growth: Optional[float] = None,
+        width: Optional[float] = None,
+    ) -> None: ...
+    def build(self) -> Gadget: ...
+
+class PhaseGadget:
+    """The phase gadget of the Lemma (P1 to P4 certified)."""
+
+    def __init__(
+        self, lambda_: float, *, d: float = 1.0, rung: Optional[float] = None, delta: Optional[float] = None
+    ) -> None: ...
+    def build(self) -> Gadget: ...
+
+class GadgetTree:
+    """The gadget tree of Theorem 7: k phases of phase gadgets."""
+
+    def __init__(
+        self,
+        lambda_: float,
+        k: int,
+        *,
+        d0: float = 1.0,
+        rung: Optional[float] = None,
+        delta: Optional[float] = None,
+    ) -> None: ...
+    def build(self) -> Gadget: ...
+
+class DecoyComb:
+    """The decoy comb, on which ModifiedGreedy's upper bound is attained."""
+
+    def __init__(self, lambda_: float, *, d0: float = 1.0, phases: Optional[int] = None) -> None: ...
+    def build(self) -> Gadget: ...
+
 def reproduce_json(quick: bool = True) -> str: ...
 def play_json(
     tracker: str,
@@ -81,6 +168,9 @@ def play_json(
     alpha: Optional[float] = None,
     window: Optional[int] = None,
     beta: Optional[float] = None,
+    wait: Optional[float] = None,
+    max_steps: Optional[int] = None,
+    max_samples: Optional[int] = None,
 ) -> Tuple[
     npt.NDArray[np.float64],
     npt.NDArray[np.float64],
@@ -90,10 +180,35 @@ def play_json(
     str,
 ]: ...
 def sweep_specs(grid: str) -> List[Tuple[str, str]]: ...
+def play_obstacle_json(
+    on: Union[Domain, Gadget],
+    tracker: str,
+    target: str,
+    sensor: str,
+    lambda_: Optional[float] = None,
+    sigma: float = 1.0,
+    dt: float = 0.01,
+    time: Optional[float] = None,
+    tracker_start: Optional[Tuple[float, float]] = None,
+    script: Optional[npt.NDArray[np.float64]] = None,
+    window: Optional[int] = None,
+    beta: Optional[float] = None,
+    wait: Optional[float] = None,
+    max_steps: Optional[int] = None,
+    max_samples: Optional[int] = None,
+) -> Tuple[
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    npt.NDArray[np.float64],
+    str,
+]: ...
 def sweep_run(
     params: str,
     window: Optional[int] = None,
     beta: Optional[float] = None,
+    wait: Optional[float] = None,
     max_steps: Optional[int] = None,
 ) -> str: ...
 def sweep_error_row(params: str, message: str) -> str: ...

@@ -1,4 +1,5 @@
-"""Parameter sweeps of the plane game, on this machine's cores or on Ray.
+"""Parameter sweeps of the game (in the plane, or among obstacles on the
+catalog's fixtures), on this machine's cores or on Ray.
 
 `run(grid)` expands the grid exactly as `trackability sweep` does (the
 same run ids, derived from the parameters), plays every run not already
@@ -66,13 +67,17 @@ def run(
     workers: Optional[int] = None,
     window: Optional[int] = None,
     beta: Optional[float] = None,
+    wait: Optional[float] = None,
     max_steps: Optional[int] = None,
 ) -> Dict[str, Any]:
     """Runs the sweep `grid` (lists under the names of `trackability
-    sweep`'s options: tracker, target, sensor, lambda, eps, sigma, d0,
-    seed, dim; numbers time and dt) into `out` (a sweep.csv, written
-    atomically), resuming what is already there. Returns {"runs", "kept",
-    "ran", "failed", "csv"}."""
+    sweep`'s options: fixture, tracker, target, sensor, lambda, eps, sigma,
+    d0, seed, dim; numbers time and dt) into `out` (a sweep.csv, written
+    atomically), resuming what is already there. With `fixture` (catalog
+    names, e.g. ["u-trap-lambda2", "u-trap-lambda8"]) the runs are games
+    among obstacles, each fixture built once per process; lambda and time
+    then default to each fixture's own, and eps, d0, seed, dim are
+    refused. Returns {"runs", "kept", "ran", "failed", "csv"}."""
     if backend not in ("local", "ray"):
         raise ValueError(f"backend {backend!r}: expected 'local' or 'ray'")
     path = pathlib.Path(out)
@@ -80,7 +85,7 @@ def run(
     # The command line's resume rule: finished rows kept as written.
     kept = dict(_native.sweep_finished(str(path)))
     todo = [(i, p) for i, p in specs if i not in kept]
-    options = {"window": window, "beta": beta, "max_steps": max_steps}
+    options = {"window": window, "beta": beta, "wait": wait, "max_steps": max_steps}
     lines = _play_ray(todo, options, address) if backend == "ray" else _play_local(todo, options, workers)
     new = dict(zip((i for i, _ in todo), lines))
     body = [(kept[i] if i in kept else new[i]) + "\n" for i, _ in specs]
