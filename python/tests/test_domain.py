@@ -117,7 +117,7 @@ def test_reproduce_quick_returns_the_rows_of_the_command_line():
     assert any(r["id"] == "T7" and r["phases"] >= 1 for r in rows)
 
 
-def test_play_returns_the_trajectory_and_the_summary_of_the_command_line():
+def test_play_returns_the_trajectory_and_the_summary_of_the_command_line(cli):
     import subprocess
     import tempfile
 
@@ -128,17 +128,15 @@ def test_play_returns_the_trajectory_and_the_summary_of_the_command_line():
     assert s["steps_checked"] == 500 and s["tracker"] == "greedy" and s["lambda"] == 3.0
     assert abs(s["d_end"] - g["d"][-1]) == 0.0
     # The command line's summary.json has the same keys and values.
-    cli = ROOT / "target" / "debug" / "trackability"
-    if cli.exists():
-        with tempfile.TemporaryDirectory() as out:
-            subprocess.run(
-                [str(cli), "play", "--tracker", "greedy", "--target", "tangent", "--sensor",
-                 "relative", "--lambda", "3", "--time", "5", "--out", out],
-                check=True, capture_output=True,
-            )
-            on_disk = json.loads(pathlib.Path(out, "summary.json").read_text())
-        assert set(on_disk) == set(s)
-        assert on_disk["d_end"] == s["d_end"] and on_disk["rate"] == s["rate"]
+    with tempfile.TemporaryDirectory() as out:
+        subprocess.run(
+            [str(cli), "play", "--tracker", "greedy", "--target", "tangent", "--sensor",
+             "relative", "--lambda", "3", "--time", "5", "--out", out],
+            check=True, capture_output=True,
+        )
+        on_disk = json.loads(pathlib.Path(out, "summary.json").read_text())
+    assert set(on_disk) == set(s)
+    assert on_disk["d_end"] == s["d_end"] and on_disk["rate"] == s["rate"]
     g3 = tr.play("greedy", "phase", "relative", dim=3, time=2.0)
     assert g3["p"].shape[1] == 3
     with pytest.raises(tr.TrackabilityError, match="unknown tracker"):

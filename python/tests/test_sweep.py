@@ -14,15 +14,23 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 GRID = {"tracker": ["greedy", "modified-greedy"], "target": ["tangent"], "lambda": [2, 4], "d0": [1, -2], "time": 2.0}
 
 
+# Two fixtures, two trackers; the comb has no tree for the u-trap target:
+# its two runs fail and keep their rows.
+FIXTURE_GRID = {
+    "fixture": ["u-trap-lambda2", "decoy-comb-lambda4"],
+    "tracker": ["greedy", "modified-greedy"],
+    "target": ["u-trap"],
+    "sensor": ["relative"],
+    "dt": 0.01,
+}
+
+
 def rows(path):
     with open(path, newline="") as f:
         return sorted(tuple(r) for r in list(csv.reader(f))[1:])
 
 
-def cli_sweep(tmp_path):
-    cli = ROOT / "target" / "debug" / "trackability"
-    if not cli.exists():
-        pytest.skip(f"{cli} not built (cargo build -p trackability-cli)")
+def cli_sweep(cli, tmp_path):
     out = tmp_path / "cli"
     subprocess.run(
         [str(cli), "sweep", "--tracker", "greedy,modified-greedy", "--target", "tangent",
@@ -32,11 +40,11 @@ def cli_sweep(tmp_path):
     return rows(out / "sweep.csv")
 
 
-def test_a_local_sweep_writes_the_command_lines_rows(tmp_path):
+def test_a_local_sweep_writes_the_command_lines_rows(cli, tmp_path):
     out = tmp_path / "py" / "sweep.csv"
     s = tr.sweep.run(GRID, out)
     assert (s["runs"], s["ran"], s["failed"]) == (8, 8, 4)  # d0 -2 fails, its rows kept
-    assert rows(out) == cli_sweep(tmp_path)
+    assert rows(out) == cli_sweep(cli, tmp_path)
 
 
 def test_resume_skips_finished_runs_and_retries_failed_ones(tmp_path):
@@ -71,8 +79,35 @@ def test_a_ray_sweep_writes_the_same_rows(tmp_path):
         local = tmp_path / "local.csv"
         tr.sweep.run(GRID, local)
         assert rows(out) == rows(local)
+        # Obstacle games on Ray: each worker builds the fixture once.
+        s = tr.sweep.run(FIXTURE_GRID, tmp_path / "ray-fixtures.csv", backend="ray")
+        assert (s["runs"], s["failed"]) == (4, 2), s
+        tr.sweep.run(FIXTURE_GRID, tmp_path / "local-fixtures.csv")
+        assert rows(tmp_path / "ray-fixtures.csv") == rows(tmp_path / "local-fixtures.csv")
     finally:
         ray.shutdown()
+
+
+def test_a_fixture_sweep_writes_the_command_lines_rows(cli, tmp_path):
+    grid = FIXTURE_GRID
+    out = tmp_path / "py.csv"
+    s = tr.sweep.run(grid, out)
+    assert (s["runs"], s["ran"], s["failed"]) == (4, 4, 2), s
+    cli_out = tmp_path / "cli"
+    subprocess.run(
+        [str(cli), "sweep", "--fixture", "u-trap-lambda2,decoy-comb-lambda4", "--tracker",
+         "greedy,modified-greedy", "--target", "u-trap", "--sensor", "relative", "--dt", "0.01",
+         "--out", str(cli_out)],
+        capture_output=True,
+    )
+    assert rows(out) == rows(cli_out / "sweep.csv")
+    # The plane's options are refused on fixtures, as on the command line.
+    with pytest.raises(ValueError, match="--seed does not apply to an obstacle game"):
+        tr.sweep.run(dict(grid, seed=[1]), tmp_path / "bad.csv")
+    with pytest.raises(ValueError, match="not an option of a sweep"):
+        tr.sweep.run(dict(grid, lamda=[2]), tmp_path / "bad.csv")
+    with pytest.raises(ValueError, match="empty list"):
+        tr.sweep.run(dict(grid, tracker=[]), tmp_path / "bad.csv")
 
 
 def test_the_sweep_modules_docstring_examples_run():

@@ -314,6 +314,15 @@ fn setup(ground: &Ground, a: &ObstacleSpec) -> Result<Setup, ObstacleGameError> 
             a.dt
         )));
     }
+    // The U-trap's reports lie across thin walls: close in the plane, far
+    // along paths. Under the geodesic sensor every one breaks the report
+    // rule, so the pairing is refused before the first step.
+    if a.target == "u-trap" && a.sensor == "geodesic" {
+        return Err(setup_error(
+            "--target u-trap reports for the relative (Euclidean-error) sensor: its reports lie \
+             across the traps' walls, beyond what --sensor geodesic allows (use --sensor relative)",
+        ));
+    }
     let (target, q0, horizon): (Box<dyn ObstacleTarget>, Point, Option<f64>) =
         match (a.target.as_str(), &tree, &comb) {
             ("u-trap", Some(t), _) => (
@@ -583,6 +592,19 @@ mod tests {
         let e = play(&ground, &spec, &mut |_, _| {}).unwrap_err();
         assert!(matches!(e, ObstacleGameError::NotFree { .. }), "{e}");
         assert!(e.to_string().starts_with("w.csv: waypoint 1"), "{e}");
+    }
+
+    /// The u-trap target under the geodesic sensor broke the report rule
+    /// at step 7 and was reported as a rule violation, as if a player had
+    /// cheated: the pairing is refused up front.
+    #[test]
+    fn the_u_trap_target_is_refused_under_the_geodesic_sensor() {
+        let ground = Ground::fixture("u-trap-lambda8").unwrap();
+        let mut spec = ObstacleSpec::new("modified-greedy", "u-trap");
+        spec.sensor = "geodesic".into();
+        let e = play(&ground, &spec, &mut |_, _| {}).unwrap_err();
+        assert!(matches!(e, ObstacleGameError::Setup(_)), "{e}");
+        assert!(e.to_string().contains("use --sensor relative"), "{e}");
     }
 
     #[test]
