@@ -3,16 +3,17 @@
 use std::sync::{Arc, OnceLock};
 
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::PyDict;
+use pyo3::types::{PyDict, PyList, PyString};
 
 use trackability_geometry::io::{self, geojson_format, ReadOptions};
 use trackability_geometry::{
     distances_batch, Domain as RustDomain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine,
 };
 
+use crate::arrays::float_rows;
 use crate::{format_error, inflate_error, load_error, location_name, query_error, QueryError};
 
 /// A shortest path: its length and waypoints.
@@ -232,24 +233,27 @@ impl Domain {
     fn distances<'py>(
         &self,
         py: Python<'py>,
-        queries: PyReadonlyArray2<'py, f64>,
+        queries: &Bound<'py, PyAny>,
         engine: &str,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Vec<&'static str>)> {
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyList>)> {
+        let queries = float_rows(queries, "queries", 4, "sx, sy, tx, ty")?;
         let q = queries.as_array();
-        if q.ncols() != 4 {
-            return Err(PyValueError::new_err(format!(
-                "queries: expected an (n, 4) array of sx, sy, tx, ty, got {} columns",
-                q.ncols()
-            )));
-        }
-        let pairs: Vec<(Point, Point)> = q
-            .rows()
-            .into_iter()
-            .map(|r| (Point::new(r[0], r[1]), Point::new(r[2], r[3])))
-            .collect();
+        let pair = |r: &[f64]| (Point::new(r[0], r[1]), Point::new(r[2], r[3]));
+        let pairs: Vec<(Point, Point)> = match q.as_slice() {
+            // A C-contiguous array (numpy's default) read as one slice.
+            Some(flat) => flat.chunks_exact(4).map(pair).collect(),
+            None => q
+                .rows()
+                .into_iter()
+                .map(|r| pair(&[r[0], r[1], r[2], r[3]]))
+                .collect(),
+        };
         let e = self.engine(engine)?;
         let results = py.allow_threads(|| distances_batch(e, &pairs));
         let mut lengths = Vec::with_capacity(results.len());
+        // One Python string per status word, shared by every row: the
+        // binding adds no allocation per query beyond the list's slot.
+        let mut words: Vec<(&'static str, Bound<'py, PyString>)> = Vec::new();
         let mut statuses = Vec::with_capacity(results.len());
         for r in results {
             let (l, s) = match r {
@@ -258,21 +262,24 @@ impl Domain {
                 Err(e) => (f64::NAN, e.status()),
             };
             lengths.push(l);
-            statuses.push(s);
+            let word = match words.iter().find(|(w, _)| *w == s) {
+                Some((_, p)) => p.clone(),
+                None => {
+                    let p = PyString::intern(py, s);
+                    words.push((s, p.clone()));
+                    p
+                }
+            };
+            statuses.push(word);
         }
-        Ok((lengths.into_pyarray(py), statuses))
+        Ok((lengths.into_pyarray(py), PyList::new(py, statuses)?))
     }
 
     /// Where each row (x, y) of an (n, 2) float64 array lies: "free",
     /// "boundary", "blocked" (inside an obstacle) or "outside".
-    fn locate(&self, points: PyReadonlyArray2<'_, f64>) -> PyResult<Vec<&'static str>> {
+    fn locate(&self, points: &Bound<'_, PyAny>) -> PyResult<Vec<&'static str>> {
+        let points = float_rows(points, "points", 2, "x, y")?;
         let p = points.as_array();
-        if p.ncols() != 2 {
-            return Err(PyValueError::new_err(format!(
-                "points: expected an (n, 2) array, got {} columns",
-                p.ncols()
-            )));
-        }
         p.rows()
             .into_iter()
             .map(|r| {

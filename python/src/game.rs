@@ -1,7 +1,7 @@
 //! Games: in the plane and R^3, and among obstacles; reproduce.
 
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2, PyReadonlyArray2};
+use numpy::{IntoPyArray, PyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use trackability_geometry::Point;
@@ -181,14 +181,14 @@ fn ground_of(on: &Bound<'_, PyAny>) -> PyResult<trackability_game::obstacle_game
     )))
 }
 
-/// (x, y) rows of an (n, 2) float64 array, named `what` in errors.
-fn points_of(a: &PyReadonlyArray2<'_, f64>, what: &str) -> PyResult<Vec<Point>> {
+/// The waypoints of an (n, 2) float64 array, n >= 1.
+fn waypoints(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
+    let a = crate::arrays::float_rows(obj, "script", 2, "waypoints x, y")?;
     let v = a.as_array();
-    if v.ncols() != 2 || v.nrows() == 0 {
-        return Err(PyValueError::new_err(format!(
-            "{what}: expected an (n, 2) float64 array with n >= 1, got shape {:?}",
-            v.shape()
-        )));
+    if v.nrows() == 0 {
+        return Err(PyValueError::new_err(
+            "script: expected an (n, 2) float64 array of waypoints x, y, got no rows",
+        ));
     }
     Ok(v.rows()
         .into_iter()
@@ -214,7 +214,7 @@ pub(crate) fn play_obstacle_json<'py>(
     dt: f64,
     time: Option<f64>,
     tracker_start: Option<(f64, f64)>,
-    script: Option<PyReadonlyArray2<'py, f64>>,
+    script: Option<Bound<'py, PyAny>>,
     window: Option<usize>,
     beta: Option<f64>,
     wait: Option<f64>,
@@ -224,7 +224,7 @@ pub(crate) fn play_obstacle_json<'py>(
     use trackability_game::obstacle_game::{play, ObstacleSpec, Script};
     let ground = ground_of(on)?;
     let script = script
-        .map(|a| points_of(&a, "script"))
+        .map(|a| waypoints(&a))
         .transpose()?
         .map(|points| Script {
             points,

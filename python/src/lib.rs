@@ -149,6 +149,7 @@ pub(crate) fn location_name(l: PointLocation) -> &'static str {
     }
 }
 
+mod arrays;
 mod domain;
 mod gadgets;
 mod game;

@@ -32,8 +32,23 @@ def test_distances_are_batched_with_statuses_in_order():
     assert statuses == ["ok", "blocked", "outside", "ok"]
     assert lengths[0] == 3.0 and math.isnan(lengths[1]) and math.isnan(lengths[2])
     assert abs(lengths[3] - d.shortest_path((1, 5), (9, 5)).length) < 1e-12
-    with pytest.raises(ValueError, match="4 columns|sx, sy, tx, ty"):
+    with pytest.raises(ValueError, match=r"expected an \(n, 4\) float64 array .* got 3 columns"):
         d.distances(np.zeros((2, 3)))
+
+
+def test_arrays_of_another_dtype_or_shape_are_value_errors_naming_the_shape():
+    d = tr.Domain.from_wkt(SQUARE)
+    for bad, given in [(np.zeros((2, 4), dtype=np.int64), "int64 array of shape (2, 4)"),
+                       (np.zeros((2, 4), dtype=np.float32), "float32 array"),
+                       (np.zeros(4), "of shape (4,)"),
+                       ([[1.0, 1.0, 2.0, 2.0]], "a list")]:
+        with pytest.raises(ValueError, match=r"\(n, 4\) float64") as e:
+            d.distances(bad)
+        assert given in str(e.value), str(e.value)
+    with pytest.raises(ValueError, match=r"points: expected an \(n, 2\) float64 array"):
+        d.locate(np.zeros((3, 2), dtype=np.int32))
+    lengths, _ = d.distances(np.asarray([[1, 1, 1, 4]], dtype=np.float64))
+    assert lengths[0] == 3.0
 
 
 def test_locate_and_nearest_free_point():

@@ -1,0 +1,149 @@
+"""The Python package's performance beside the Rust side, in one run on
+this machine (the issue's targets: `Domain.distances` on 10,000 queries
+at most 1.1x `distances_batch`; a Ray sweep of 64 runs of at least 1 s each
+on 2 CPUs within 1.5x of the command line's sweep, `ray.init` and worker
+start excluded).
+
+    python python/benchmarks/bench.py [--map examples/data/map.poly] [--queries 10000]
+        [--rounds 5] [--skip-ray] [--runs 64] [--run-time T]
+
+It builds the Rust sides with cargo (release). Timings are wall times:
+medians of `--rounds` rounds for the queries, one sweep each for the
+sweeps (each run of a sweep is itself a median-free single game).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import pathlib
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+import numpy as np
+
+import trackability as tr
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def cargo(*args: str) -> str:
+    out = subprocess.run(
+        ["cargo", *args], cwd=ROOT, check=True, capture_output=True, text=True
+    )
+    return out.stdout
+
+
+def bench_distances(map_path: pathlib.Path, n: int, rounds: int) -> dict:
+    d = tr.Domain.from_file(map_path)
+    (x0, y0), (x1, y1) = d.bounds
+    rng = np.random.default_rng(0)
+    q = rng.uniform([x0, y0, x0, y0], [x1, y1, x1, y1], (n, 4))
+    d.distances(q)  # warm-up: the engine is built on first use
+    py_times, rust_times = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        csv = pathlib.Path(tmp) / "q.csv"
+        with open(csv, "w") as f:
+            f.write("sx,sy,tx,ty\n")
+            for r in q:
+                f.write(",".join(repr(float(v)) for v in r) + "\n")
+        # The two sides alternate, three times each, so that a change of
+        # the machine's load or clock falls on both.
+        for _ in range(3):
+            rust = json.loads(
+                cargo("run", "-q", "--release", "--example", "batch_side", "--",
+                      str(map_path), str(csv), str(rounds))
+            )
+            rust_times.append(rust["median_s"])
+            times = []
+            for _ in range(rounds):
+                t0 = time.perf_counter()
+                d.distances(q)
+                times.append(time.perf_counter() - t0)
+            py_times.append(statistics.median(times))
+    py, rs = statistics.median(py_times), statistics.median(rust_times)
+    return {"map": str(map_path), "queries": n, "python_s": py, "rust_s": rs,
+            "ratio": py / rs, "target": 1.1}
+
+
+def bench_sweep(runs: int, run_time: float) -> dict:
+    import ray
+
+    seeds = list(range(runs))
+    grid = {"tracker": ["predictive"], "target": ["random-walk"], "seed": seeds, "time": run_time}
+    cli = ROOT / "target" / "release" / "trackability"
+    cargo("build", "-q", "--release", "-p", "trackability-cli")
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        subprocess.run(
+            [str(cli), "sweep", "--tracker", "predictive", "--target", "random-walk",
+             "--seed", ",".join(map(str, seeds)), "--time", repr(run_time),
+             "--out", str(pathlib.Path(tmp, "cli"))],
+            check=True, capture_output=True,
+        )
+        cli_s = time.perf_counter() - t0
+        one = json.loads(pathlib.Path(tmp, "cli", "summary.json").read_text())
+        os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+        ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+        try:
+            # Worker start excluded: both workers up, the package imported.
+            @ray.remote
+            def warm() -> str:
+                import trackability
+
+                return trackability.version()
+
+            ray.get([warm.remote() for _ in range(4)])
+            t0 = time.perf_counter()
+            s = tr.sweep.run(grid, pathlib.Path(tmp, "ray.csv"), backend="ray")
+            ray_s = time.perf_counter() - t0
+        finally:
+            ray.shutdown()
+        t0 = time.perf_counter()
+        tr.sweep.run(grid, pathlib.Path(tmp, "local.csv"), workers=2)
+        local_s = time.perf_counter() - t0
+    assert s["failed"] == 0 and one["failed"] == 0
+    per_run = cli_s * 2 / runs
+    return {"runs": runs, "run_time": run_time, "seconds_per_run_on_one_core": per_run,
+            "cli_s": cli_s, "ray_s": ray_s, "local_s": local_s,
+            "ray_ratio": ray_s / cli_s, "local_ratio": local_s / cli_s, "target": 1.5}
+
+
+def main() -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--map", action="append",
+                   help="a domain file (repeatable; default examples/data/map.poly and, with "
+                        "TRACKABILITY_DATA set, its poly/900.poly)")
+    p.add_argument("--queries", type=int, default=10_000)
+    p.add_argument("--rounds", type=int, default=5)
+    p.add_argument("--skip-ray", action="store_true")
+    p.add_argument("--runs", type=int, default=64)
+    p.add_argument("--run-time", type=float, default=None,
+                   help="each run's horizon (default: about 1 s of work per run)")
+    a = p.parse_args()
+    maps = a.map or [str(ROOT / "examples" / "data" / "map.poly")]
+    data = os.environ.get("TRACKABILITY_DATA")
+    if not a.map and data:
+        maps.append(str(pathlib.Path(data) / "poly" / "900.poly"))
+    results = []
+    for m in maps:
+        d = bench_distances(pathlib.Path(m), a.queries, a.rounds)
+        results.append(d)
+        print(f"distances, {d['queries']} queries on {d['map']}: Python {d['python_s'] * 1e3:.1f} ms, "
+              f"Rust distances_batch {d['rust_s'] * 1e3:.1f} ms: ratio {d['ratio']:.3f} "
+              "(target <= 1.1)")
+    if not a.skip_ray:
+        s = bench_sweep(a.runs, a.run_time or 100_000.0)
+        print(f"sweep, {s['runs']} runs of {s['seconds_per_run_on_one_core']:.2f} s: command line "
+              f"{s['cli_s']:.1f} s, Ray {s['ray_s']:.1f} s (ratio {s['ray_ratio']:.3f}, target <= 1.5), "
+              f"local threads {s['local_s']:.1f} s (ratio {s['local_ratio']:.3f})")
+    json.dump({"distances": results, **({} if a.skip_ray else {"sweep": s})}, sys.stdout)
+    print()
+
+
+if __name__ == "__main__":
+    main()
