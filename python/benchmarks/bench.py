@@ -88,7 +88,8 @@ def bench_sweep(runs: int, run_time: float) -> dict:
         cli_s = time.perf_counter() - t0
         one = json.loads(pathlib.Path(tmp, "cli", "summary.json").read_text())
         os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-        ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+        ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False,
+                 runtime_env=tr.sweep.RAY_RUNTIME_ENV)
         try:
             # Worker start excluded: both workers up, the package imported.
             @ray.remote

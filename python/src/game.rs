@@ -137,7 +137,7 @@ pub(crate) fn play_json<'py>(
 
 /// The rows of `trackability reproduce` (`--quick` when `quick`), as the
 /// JSON text of `reproduce --json`: the Python layer parses it into dicts.
-/// Runs with the GIL released (about 30 s quick, 80 s full, one core).
+/// Runs with the GIL released (about 40 s quick, 90 s full, one core).
 #[pyfunction]
 #[pyo3(signature = (quick=true))]
 pub(crate) fn reproduce_json(py: Python<'_>, quick: bool) -> PyResult<String> {

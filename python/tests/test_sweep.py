@@ -71,7 +71,8 @@ def test_a_ray_sweep_writes_the_same_rows(tmp_path):
         print(msg)
         pytest.skip(msg)
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False,
+             runtime_env=tr.sweep.RAY_RUNTIME_ENV)
     try:
         out = tmp_path / "ray.csv"
         s = tr.sweep.run(GRID, out, backend="ray")

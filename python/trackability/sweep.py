@@ -36,11 +36,17 @@ def _play_local(todo: List[Tuple[str, str]], options: Mapping[str, Any], workers
         return list(pool.map(lambda t: _native.sweep_run(t[1], **options), todo))
 
 
+# One Rust thread per task: the tasks, not rayon, fill the cores. Used when
+# `run` starts Ray itself; pass it to your own `ray.init(runtime_env=...)`.
+RAY_RUNTIME_ENV = {"env_vars": {"RAYON_NUM_THREADS": "1"}}
+
+
 def _play_ray(todo: List[Tuple[str, str]], options: Mapping[str, Any], address: Optional[str]) -> List[str]:
     import ray  # optional dependency: pip install "ray[default]"
 
     if not ray.is_initialized():
-        ray.init(address=address, include_dashboard=False, log_to_driver=False)
+        ray.init(address=address, include_dashboard=False, log_to_driver=False,
+                 runtime_env=RAY_RUNTIME_ENV)
 
     @ray.remote
     def one(params: str) -> str:

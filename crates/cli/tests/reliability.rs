@@ -311,7 +311,7 @@ fn the_step_cap_refuses_a_run_before_it_starts() {
         "--target",
         "u-trap",
         "--sensor",
-        "geodesic",
+        "relative",
         "--max-steps",
         "100",
         "--out",

@@ -12,12 +12,13 @@ fn main() {
             let t = Instant::now();
             match GadgetTree::new(lambda, 1.0, k).build() {
                 Ok(g) => println!(
-                    "tree lambda {lambda} k {k}: {} gadgets, {} vertices, {:.2} s; P2 max {:.4}, P3 min margin {:.4} d0/lambda, P4 min {:.2e}, length error {:.1e}",
+                    "tree lambda {lambda} k {k}: {} gadgets, {} vertices, {:.2} s; P2 max {:.4}, P3 min margin {:.4} d0/lambda sampled, {:.4} certified, P4 min {:.2e}, length error {:.1e}",
                     g.tree.branches.len(),
                     g.tree.vertex_count(),
                     t.elapsed().as_secs_f64(),
                     g.report_ratio(),
                     g.growth_margin() * lambda,
+                    g.certified_growth_margin() * lambda,
                     g.certificates.iter().map(|c| c.entry_error).fold(f64::INFINITY, f64::min),
                     g.length_error()
                 ),

@@ -187,6 +187,158 @@ impl BranchTree {
         near.retain(|p| self.domain.contains(*p));
         near
     }
+
+    /// Samples that cover, with a certified radius, every point a tracker
+    /// can reach from ribbon `branch`'s junction within `reach`: points
+    /// along the longest edge of every free triangle that comes within
+    /// `reach` of the junction (wide ones cut into pieces first), at most
+    /// `reach` / [`COVER_SAMPLES`] apart, and the radius: every free point
+    /// x with d(junction, x) <= reach lies within geodesic distance
+    /// `radius` of one of them.
+    ///
+    /// Why it holds: such an x lies in a free triangle T within Euclidean
+    /// distance `reach` of the junction, and in one of its pieces; the
+    /// angles at a triangle's longest edge are acute, so x's foot y on that
+    /// edge lies on it, at most the piece's height over it away; y is at
+    /// most half a gap from a sample; the piece is convex and free, so the
+    /// segment from x to that sample is free and its length is their
+    /// geodesic distance. The radius is the largest height plus half gap.
+    pub fn covering_samples(&self, branch: usize, reach: f64) -> (Vec<Point>, f64) {
+        use trackability_geometry::FaceClass;
+        let root = self.branches[branch].root;
+        let h = reach / COVER_SAMPLES as f64;
+        let mut samples = Vec::new();
+        let mut radius: f64 = 0.0;
+        for (t, class) in self.domain.triangulation().triangles() {
+            if class != FaceClass::Free || triangle_distance(&t, root) > reach {
+                continue;
+            }
+            // Wide triangles are cut into four by their edge midpoints until
+            // each piece is at most reach / COVER_PIECES high over its
+            // longest edge: each piece is convex and in the triangle, so the
+            // argument holds piece by piece.
+            let mut pieces = vec![t];
+            while let Some(p) = pieces.pop() {
+                if triangle_distance(&p, root) > reach {
+                    continue;
+                }
+                let k = (0..3)
+                    .max_by(|&i, &j| {
+                        let len = |e: usize| (p[(e + 1) % 3] - p[e]).norm();
+                        len(i).total_cmp(&len(j))
+                    })
+                    .unwrap_or(0);
+                let (a, b) = (p[k], p[(k + 1) % 3]);
+                let len = (b - a).norm();
+                let area = ((p[1] - p[0]).perp(&(p[2] - p[0])) / 2.0).abs();
+                let height = if len > 0.0 { 2.0 * area / len } else { 0.0 };
+                if height > reach / COVER_PIECES as f64 {
+                    let m = |a: Point, b: Point| Point::from((a.coords + b.coords) / 2.0);
+                    let (m01, m12, m20) = (m(p[0], p[1]), m(p[1], p[2]), m(p[2], p[0]));
+                    pieces.extend([
+                        [p[0], m01, m20],
+                        [m01, p[1], m12],
+                        [m20, m12, p[2]],
+                        [m01, m12, m20],
+                    ]);
+                    continue;
+                }
+                // Sampled a hair inside the piece (on its image under the
+                // homothety about the opposite corner of ratio 1 -
+                // COVER_SHRINK), so that no sample rounds out of free space
+                // (a boundary edge's points would half of the time); that
+                // adds at most COVER_SHRINK (height + length).
+                let c = p[(k + 2) % 3];
+                let (a, b) = (a + (c - a) * COVER_SHRINK, b + (c - b) * COVER_SHRINK);
+                // Only the part of the edge that can hold the foot of an x
+                // within reach: within reach + height + h of the junction.
+                let Some((s0, s1)) = within_disk(a, b, root, reach + height + h) else {
+                    continue;
+                };
+                let steps = ((s1 - s0) * len / h).ceil().max(1.0) as usize;
+                // The gaps between the kept samples and to the interval's
+                // ends (a point that rounds out of free space is left out and
+                // widens its gap).
+                let mut gap: f64 = 0.0;
+                let mut last: Option<f64> = None;
+                for j in 0..=steps {
+                    let s = s0 + (s1 - s0) * j as f64 / steps as f64;
+                    let q = a + (b - a) * s;
+                    if self.domain.contains(q) {
+                        gap = gap.max(last.map_or(2.0 * (s - s0), |l| s - l) * len);
+                        last = Some(s);
+                        samples.push(q);
+                    }
+                }
+                gap = gap.max(last.map_or(2.0 * (s1 - s0), |l| 2.0 * (s1 - l)) * len);
+                radius = radius.max(height + gap / 2.0 + COVER_SHRINK * (height + len));
+            }
+        }
+        (samples, radius)
+    }
+}
+
+/// The highest piece [`BranchTree::covering_samples`] samples along its
+/// longest edge only: at most `reach` / 128 over it (higher triangles are
+/// cut; the corridors' own triangles are lower).
+pub const COVER_PIECES: usize = 128;
+
+/// How far [`BranchTree::covering_samples`] pulls its samples in from the
+/// edge towards the opposite corner (relative): far above rounding, far
+/// below the radius.
+pub const COVER_SHRINK: f64 = 1e-6;
+
+/// The parameters [s0, s1] of the part of segment a + (b - a) s, s in
+/// [0, 1], within distance `radius` of `c`, if any.
+fn within_disk(a: Point, b: Point, c: Point, radius: f64) -> Option<(f64, f64)> {
+    let ab = b - a;
+    let (aa, bb) = (ab.norm_squared(), 2.0 * ab.dot(&(a - c)));
+    let cc = (a - c).norm_squared() - radius * radius;
+    if aa == 0.0 {
+        return (cc <= 0.0).then_some((0.0, 1.0));
+    }
+    let disc = bb * bb - 4.0 * aa * cc;
+    if disc < 0.0 {
+        return None;
+    }
+    let root = disc.sqrt();
+    let (s0, s1) = ((-bb - root) / (2.0 * aa), (-bb + root) / (2.0 * aa));
+    let (s0, s1) = (s0.max(0.0), s1.min(1.0));
+    (s0 <= s1).then_some((s0, s1))
+}
+
+/// How finely [`BranchTree::covering_samples`] samples the longest
+/// edges: at most `reach` / 128 apart, so the gaps add at most `reach` /
+/// 256 to the radius (the pieces' height, at most `reach` /
+/// [`COVER_PIECES`], adds the rest).
+pub const COVER_SAMPLES: usize = 128;
+
+/// The Euclidean distance from `p` to the closed triangle `t` (0 inside).
+fn triangle_distance(t: &[Point; 3], p: Point) -> f64 {
+    use trackability_geometry::predicates::{orient, Orientation};
+    let ccw = orient(t[0], t[1], t[2]) != Orientation::Right;
+    let inside = (0..3).all(|k| {
+        let o = orient(t[k], t[(k + 1) % 3], p);
+        o == Orientation::Collinear || (o == Orientation::Left) == ccw
+    });
+    if inside {
+        return 0.0;
+    }
+    (0..3)
+        .map(|k| segment_distance(t[k], t[(k + 1) % 3], p))
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The Euclidean distance from `p` to the segment `[a, b]`.
+fn segment_distance(a: Point, b: Point, p: Point) -> f64 {
+    let ab = b - a;
+    let len2 = ab.norm_squared();
+    let s = if len2 == 0.0 {
+        0.0
+    } else {
+        ((p - a).dot(&ab) / len2).clamp(0.0, 1.0)
+    };
+    (p - (a + ab * s)).norm()
 }
 
 /// What the tree builder needs to know of each ribbon.

@@ -345,7 +345,10 @@ impl Fixture {
                             "gadget": i, "depth": c.depth, "d": c.d, "length": c.length,
                             "lengths_mesh": c.lengths_mesh, "lengths_visibility": c.lengths_visibility,
                             "p1_prefix_error": c.prefix_error, "p2_report_ratio": c.report_ratio,
-                            "p3_growth_margin": c.growth_margin, "p4_entry_error": c.entry_error,
+                            "p3_growth_margin": c.growth_margin,
+                            "p3_certified_margin": c.certified_growth_margin,
+                            "p3_covering_radius": c.covering_radius,
+                            "p4_entry_error": c.entry_error,
                             "samples": c.samples,
                         })
                     })

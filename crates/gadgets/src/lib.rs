@@ -33,7 +33,8 @@ pub mod ribbon;
 mod utrap;
 
 pub use branching::{
-    phase_steps, Branch, BranchTree, End, LENGTH_TOLERANCE, MAX_GADGET_VERTICES, MAX_RIBBONS,
+    phase_steps, Branch, BranchTree, End, COVER_PIECES, COVER_SAMPLES, LENGTH_TOLERANCE,
+    MAX_GADGET_VERTICES, MAX_RIBBONS,
 };
 pub use channel::{Channel, ChannelCertificate, ChannelGadget};
 pub use comb::{Comb, DecoyComb, Tooth};

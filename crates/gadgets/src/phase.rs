@@ -53,6 +53,16 @@ pub struct PhaseCertificate {
     /// (P3) The smallest max(d(p, q_a), d(p, q_b)) - d (1 + 1/(2 lambda)) over
     /// the sampled points p within d/lambda of Q(t_i).
     pub growth_margin: f64,
+    /// (P3, certified) A lower bound on the true minimum of P3 over every
+    /// point within d/lambda of Q(t_i): the smallest max(d(p, q_a), d(p,
+    /// q_b)) - d (1 + 1/(2 lambda)) over the covering samples
+    /// ([`crate::BranchTree::covering_samples`]) within d/lambda +
+    /// `covering_radius`, less `covering_radius` (max(d_a, d_b) is
+    /// 1-Lipschitz in p). At least 0: P3 is proved; negative: P3 rests on
+    /// the samples (measured, not proved).
+    pub certified_growth_margin: f64,
+    /// (P3) The covering radius of those samples.
+    pub covering_radius: f64,
     /// (P4) The smallest d(start, x) - d(start, Q(t_i)) - d(Q(t_i), x) over
     /// the sampled points x of the gadget: 0 when every path enters through
     /// the point Q(t_i), at least -[`JUNCTION_SLACK`] delta when it enters
@@ -93,6 +103,15 @@ impl GadgetNetwork {
         self.certificates
             .iter()
             .map(|c| c.growth_margin)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The smallest certified P3 margin over the gadgets (a proved lower
+    /// bound where it is at least 0).
+    pub fn certified_growth_margin(&self) -> f64 {
+        self.certificates
+            .iter()
+            .map(|c| c.certified_growth_margin)
             .fold(f64::INFINITY, f64::min)
     }
 
@@ -431,6 +450,22 @@ fn certify(
                 growth_margin = growth_margin.min(da[k].max(db[k]) - goal);
             }
         }
+        // P3 certified: the samples cover every reachable point within the
+        // covering radius; the minimum over the samples that can be nearest
+        // to one of them, less the radius.
+        let (cover, covering_radius) = tree.covering_samples(index, reach);
+        let (cr, ca, cb) = (
+            many(b.root, &cover)?,
+            many(b.ends[0], &cover)?,
+            many(b.ends[1], &cover)?,
+        );
+        let certified_growth_margin = cr
+            .iter()
+            .zip(ca.iter().zip(&cb))
+            .filter(|(r, _)| **r <= reach + covering_radius)
+            .map(|(_, (a, b))| a.max(*b) - goal)
+            .fold(f64::INFINITY, f64::min)
+            - covering_radius;
         // P4: entered only through the root.
         let d_root = if b.depth == 0 {
             d_start_root0
@@ -456,6 +491,8 @@ fn certify(
             prefix_error,
             report_ratio,
             growth_margin,
+            certified_growth_margin,
+            covering_radius,
             entry_error,
             samples,
         };

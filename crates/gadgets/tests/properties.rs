@@ -37,6 +37,12 @@ proptest! {
         prop_assert!(c.prefix_error <= 1e-9 * (2.0 * d + length), "{c:?}");
         prop_assert!(c.report_ratio <= 1.0, "{c:?}");
         prop_assert!(c.growth_margin >= 0.0, "{c:?}");
+        // The certified margin is a lower bound of the true minimum, the
+        // sampled one an upper estimate: never the other way round; and P3
+        // is proved (certified at least 0).
+        prop_assert!(c.certified_growth_margin <= c.growth_margin, "{c:?}");
+        prop_assert!(c.certified_growth_margin >= 0.0, "{c:?}");
+        prop_assert!(c.covering_radius > 0.0 && c.covering_radius < d / lambda, "{c:?}");
         prop_assert!(c.entry_error >= -JUNCTION_SLACK * delta - 1e-9, "{c:?}");
         // The reports lie on the measured path to q_c, which is in free space.
         let b = &g.tree.branches[0];
@@ -84,6 +90,8 @@ proptest! {
         for c in &g.certificates {
             prop_assert!(c.report_ratio <= 1.0, "{c:?}");
             prop_assert!(c.growth_margin >= 0.0, "{c:?}");
+            prop_assert!(c.certified_growth_margin <= c.growth_margin, "{c:?}");
+            prop_assert!(c.certified_growth_margin >= 0.0, "{c:?}");
             prop_assert!(c.entry_error >= -JUNCTION_SLACK * c.delta - 1e-9, "{c:?}");
         }
         prop_assert!(g.tree.branches[1].shape.bend.is_some());

@@ -370,8 +370,10 @@ fn t7_guarantee(net: &trackability_gadgets::GadgetNetwork, dt: f64) -> Vec<(f64,
         let entry = at()
             .map(|(_, c)| (-c.entry_error).max(0.0))
             .fold(0.0, f64::max);
+        // The certified P3 margin (a proved lower bound), not the sampled
+        // one (an upper estimate of the true minimum).
         let margin = at()
-            .map(|(_, c)| c.growth_margin)
+            .map(|(_, c)| c.certified_growth_margin)
             .fold(f64::INFINITY, f64::min);
         deficit = (deficit + entry + rest - margin).max(0.0);
         design *= growth;
@@ -415,8 +417,8 @@ pub(crate) fn t7_rows_of(
             "the T7 run: min over phase ends k of D(t_k) - d_k, d_k = d0 (1 + 1/(2 lambda))^k the \
              design distances (the proof's induction); tolerance = the largest deficit the \
              certificate allows (measured P4 entry slack and the target's rest at each phase \
-             end, less the P3 margin, carried over); scale d0/(2 lambda), the first phase's \
-             design growth"
+             end, less the certified P3 margin, carried over); scale d0/(2 lambda), the first \
+             phase's design growth"
                 .into(),
         tracker: tracker.into(),
         target: "gadget".into(),
@@ -432,14 +434,16 @@ pub(crate) fn t7_rows_of(
     let t7_row = Row {
         id: "T7",
         setting: format!(
-            "gadget tree ({} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e}), \
-             geodesic error: min over phase ends t_k of (D(t_k) - D(0))/t_k (the theorem is \
-             cumulative); tolerance = max over k of the bound less the certificate's guarantee \
-             (d_k - deficit_k - d0)/t_k at the phase ends as played",
+            "gadget tree ({} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e} \
+             sampled, {:.2e} certified), geodesic error: min over phase ends t_k of (D(t_k) - \
+             D(0))/t_k (the theorem is cumulative); tolerance = max over k of the bound less the \
+             certificate's guarantee (d_k - deficit_k - d0)/t_k at the phase ends as played, \
+             with the certified P3 margin",
             tree.phases(),
             2.0 * net.delta,
             net.report_ratio(),
-            net.growth_margin()
+            net.growth_margin(),
+            net.certified_growth_margin()
         ),
         tracker: tracker.into(),
         target: "gadget".into(),
