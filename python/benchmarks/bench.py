@@ -44,7 +44,7 @@ def bench_distances(map_path: pathlib.Path, n: int, rounds: int) -> dict:
     rng = np.random.default_rng(0)
     q = rng.uniform([x0, y0, x0, y0], [x1, y1, x1, y1], (n, 4))
     d.distances(q)  # warm-up: the engine is built on first use
-    py_times, rust_times = [], []
+    py_times, rust_times, py_min, rust_min = [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         csv = pathlib.Path(tmp) / "q.csv"
         with open(csv, "w") as f:
@@ -59,15 +59,20 @@ def bench_distances(map_path: pathlib.Path, n: int, rounds: int) -> dict:
                       str(map_path), str(csv), str(rounds))
             )
             rust_times.append(rust["median_s"])
+            rust_min.append(rust["min_s"])
             times = []
             for _ in range(rounds):
                 t0 = time.perf_counter()
                 d.distances(q)
                 times.append(time.perf_counter() - t0)
             py_times.append(statistics.median(times))
+            py_min.append(min(times))
     py, rs = statistics.median(py_times), statistics.median(rust_times)
+    # The fastest round of each side: the machine's noise only adds time.
+    pm, rm = min(py_min), min(rust_min)
     return {"map": str(map_path), "queries": n, "python_s": py, "rust_s": rs,
-            "ratio": py / rs, "target": 1.1}
+            "ratio": py / rs, "python_min_s": pm, "rust_min_s": rm, "min_ratio": pm / rm,
+            "target": 1.1}
 
 
 def bench_sweep(runs: int, run_time: float) -> dict:
@@ -134,9 +139,10 @@ def main() -> None:
     for m in maps:
         d = bench_distances(pathlib.Path(m), a.queries, a.rounds)
         results.append(d)
-        print(f"distances, {d['queries']} queries on {d['map']}: Python {d['python_s'] * 1e3:.1f} ms, "
-              f"Rust distances_batch {d['rust_s'] * 1e3:.1f} ms: ratio {d['ratio']:.3f} "
-              "(target <= 1.1)")
+        print(f"distances, {d['queries']} queries on {d['map']}: Python {d['python_s'] * 1e3:.2f} ms, "
+              f"Rust distances_batch {d['rust_s'] * 1e3:.2f} ms (medians): ratio {d['ratio']:.3f}; "
+              f"fastest rounds {d['python_min_s'] * 1e3:.2f} / {d['rust_min_s'] * 1e3:.2f} ms: "
+              f"ratio {d['min_ratio']:.3f} (target <= 1.1)")
     if not a.skip_ray:
         s = bench_sweep(a.runs, a.run_time or 100_000.0)
         print(f"sweep, {s['runs']} runs of {s['seconds_per_run_on_one_core']:.2f} s: command line "

@@ -239,40 +239,43 @@ impl Domain {
         let queries = float_rows(queries, "queries", 4, "sx, sy, tx, ty")?;
         let q = queries.as_array();
         let pair = |r: &[f64]| (Point::new(r[0], r[1]), Point::new(r[2], r[3]));
-        let pairs: Vec<(Point, Point)> = match q.as_slice() {
-            // A C-contiguous array (numpy's default) read as one slice.
-            Some(flat) => flat.chunks_exact(4).map(pair).collect(),
-            None => q
-                .rows()
-                .into_iter()
-                .map(|r| pair(&[r[0], r[1], r[2], r[3]]))
-                .collect(),
-        };
+        let flat = q.as_slice();
         let e = self.engine(engine)?;
-        let results = py.allow_threads(|| distances_batch(e, &pairs));
-        let mut lengths = Vec::with_capacity(results.len());
-        // One Python string per status word, shared by every row: the
-        // binding adds no allocation per query beyond the list's slot.
-        let mut words: Vec<(&'static str, Bound<'py, PyString>)> = Vec::new();
-        let mut statuses = Vec::with_capacity(results.len());
-        for r in results {
-            let (l, s) = match r {
-                Ok(Some(l)) => (l, "ok"),
-                Ok(None) => (f64::NAN, "unreachable"),
-                Err(e) => (f64::NAN, e.status()),
+        // Without the GIL, on rayon's threads: the pairs read from the
+        // array, the batch answered, each answer turned into a length and
+        // the index of its status word.
+        let (lengths, words): (Vec<f64>, Vec<&'static str>) = py.allow_threads(|| {
+            use rayon::prelude::*;
+            let pairs: Vec<(Point, Point)> = match flat {
+                // A C-contiguous array (numpy's default) read as one slice.
+                Some(flat) => flat.par_chunks_exact(4).map(pair).collect(),
+                None => q
+                    .rows()
+                    .into_iter()
+                    .map(|r| pair(&[r[0], r[1], r[2], r[3]]))
+                    .collect(),
             };
-            lengths.push(l);
-            let word = match words.iter().find(|(w, _)| *w == s) {
-                Some((_, p)) => p.clone(),
-                None => {
-                    let p = PyString::intern(py, s);
-                    words.push((s, p.clone()));
-                    p
-                }
-            };
-            statuses.push(word);
-        }
-        Ok((lengths.into_pyarray(py), PyList::new(py, statuses)?))
+            distances_batch(e, &pairs)
+                .into_par_iter()
+                .map(|r| match r {
+                    Ok(Some(l)) => (l, "ok"),
+                    Ok(None) => (f64::NAN, "unreachable"),
+                    Err(e) => (f64::NAN, e.status()),
+                })
+                .unzip()
+        });
+        // One Python string per status word, shared by every row.
+        let mut seen: Vec<(&'static str, Bound<'py, PyString>)> = Vec::new();
+        let mut string = |w: &'static str| match seen.iter().find(|(s, _)| std::ptr::eq(*s, w)) {
+            Some((_, p)) => p.clone(),
+            None => {
+                let p = PyString::intern(py, w);
+                seen.push((w, p.clone()));
+                p
+            }
+        };
+        let statuses = PyList::new(py, words.into_iter().map(&mut string).collect::<Vec<_>>())?;
+        Ok((lengths.into_pyarray(py), statuses))
     }
 
     /// Where each row (x, y) of an (n, 2) float64 array lies: "free",
