@@ -86,30 +86,33 @@ pub(crate) fn play_json<'py>(
             summary,
         ))
     }
-    let (tracker, target) = (tracker.to_string(), target.to_string());
+    // The players of either dimension (no script: the plane's scripted
+    // target is not bound).
+    fn players<const D: usize>(
+        tracker: &str,
+        target: &str,
+        params: TrackerParams,
+        alpha: Option<f64>,
+        seed: u64,
+    ) -> Players<D> {
+        Players {
+            tracker: tracker.to_string(),
+            params,
+            target: target.to_string(),
+            alpha,
+            seed,
+            script: None,
+        }
+    }
     let result = match dim {
-        2 => py.allow_threads(|| {
-            let players = Players {
-                tracker,
-                params,
-                target,
-                alpha,
-                seed,
-                script: None,
-            };
-            run::<2>(players, &cfg, seed)
-        }),
-        3 => py.allow_threads(|| {
-            let players = Players {
-                tracker,
-                params,
-                target,
-                alpha,
-                seed,
-                script: None,
-            };
-            run::<3>(players, &cfg, seed)
-        }),
+        2 => {
+            let p = players::<2>(tracker, target, params, alpha, seed);
+            py.allow_threads(|| run::<2>(p, &cfg, seed))
+        }
+        3 => {
+            let p = players::<3>(tracker, target, params, alpha, seed);
+            py.allow_threads(|| run::<3>(p, &cfg, seed))
+        }
         other => {
             return Err(PyValueError::new_err(format!(
                 "dim must be 2 or 3, got {other}"

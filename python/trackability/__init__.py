@@ -66,7 +66,7 @@ __all__ = [
     "version",
 ]
 
-from . import sweep  # noqa: E402  (after the native names it uses)
+from . import _native, sweep  # noqa: E402  (after the native names they use)
 
 __version__ = version()
 
@@ -152,7 +152,8 @@ def play(
     default 100.
 
     Among obstacles, on `domain=` (a Domain) or `fixture=` (a catalog name
-    such as "u-trap-lambda8", or a Gadget built here): targets u-trap and
+    such as "u-trap-lambda8", or a Gadget built here, whose kind the
+    summary's "fixture" then names): targets u-trap and
     gadget (tree fixtures), decoy (the comb), scripted and flee (from
     `script`, an (n, 2) array of waypoints); sensors relative (Euclidean
     error) and geodesic; lambda, the tracker's start and the horizon
@@ -170,7 +171,7 @@ def play(
                 raise ValueError(
                     f"{name} does not apply to an obstacle game (domain= or fixture=)"
                 )
-        on = globals()["fixture"](fixture) if isinstance(fixture, str) else (fixture or domain)
+        on = _native.fixture(fixture) if isinstance(fixture, str) else (fixture or domain)
         if script is not None:
             import numpy as np
 

@@ -13,9 +13,9 @@ use crate::Outcome;
 use anyhow::{Context, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
-use trackability_gadgets::catalog::{self, Environment, Fixture};
+use trackability_gadgets::catalog::{self, Environment, Feature, Fixture};
 use trackability_gadgets::End;
-use trackability_geometry::{MeshEngine, Point, ShortestPathEngine};
+use trackability_geometry::Point;
 
 /// Arguments of `trackability fixtures`.
 #[derive(clap::Args, Debug)]
@@ -35,7 +35,7 @@ fn generate() -> Result<BTreeMap<String, String>> {
         let f = catalog::build(name).with_context(|| format!("building fixture {name}"))?;
         let domain = f.domain();
         files.insert(format!("{name}.geojson"), f.geojson()?);
-        let (paths, points) = drawing(&f);
+        let (paths, points) = drawing(&f, &f.features()?);
         files.insert(
             format!("{name}.svg"),
             fixture_svg(&domain, &paths, &points, name),
@@ -49,7 +49,7 @@ type ClassedPath = (Vec<Point>, &'static str);
 
 /// The paths to draw of a fixture (with a class each) and the points to
 /// mark.
-fn drawing(f: &Fixture) -> (Vec<ClassedPath>, Vec<(Point, String)>) {
+fn drawing(f: &Fixture, features: &[Feature]) -> (Vec<ClassedPath>, Vec<(Point, String)>) {
     let mut paths = Vec::new();
     let mut points = Vec::new();
     if let Some(tree) = f.tree() {
@@ -60,9 +60,12 @@ fn drawing(f: &Fixture) -> (Vec<ClassedPath>, Vec<(Point, String)>) {
             }
             points.push((b.root, format!("g{i}")));
         }
-    } else if let Environment::Channel(g, _) = &f.env {
-        if let Ok(Some(p)) = MeshEngine::new(g.domain.clone()).shortest_path(g.a, g.b) {
-            paths.push((p.points, "path"));
+    } else if let Environment::Channel(..) = &f.env {
+        // The certified path A -> B, as the fixture file lists it.
+        for feature in features {
+            if let Feature::Path { path, .. } = feature {
+                paths.push((path.points.clone(), "path"));
+            }
         }
     } else if let Environment::Intersection(g) = &f.env {
         for (n, p) in ["a", "b", "c"].iter().zip(g.ports) {

@@ -21,11 +21,6 @@ pub(crate) fn file_ground(
     ))
 }
 
-/// The fixture `name`, built.
-pub(crate) fn fixture_ground(name: &str) -> Result<Ground> {
-    Ok(Ground::fixture(name)?)
-}
-
 /// The waypoints of `--script FILE`.
 pub(crate) fn script(path: Option<&PathBuf>) -> Result<Option<Script>> {
     path.map(|p| {
@@ -39,11 +34,6 @@ pub(crate) fn script(path: Option<&PathBuf>) -> Result<Option<Script>> {
         })
     })
     .transpose()
-}
-
-/// Refuses the first plane-only option that `given` says was given.
-pub(crate) fn refuse_plane_options(given: impl Fn(&str) -> bool) -> Result<()> {
-    Ok(obstacle_game::refuse_plane_options(given)?)
 }
 
 /// Plays one game with a progress bar on stderr, every rule checked.

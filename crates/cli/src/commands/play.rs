@@ -133,7 +133,7 @@ pub(crate) fn run(a: PlayArgs) -> Result<Outcome> {
         bail!("--max-samples must be at least 1");
     }
     if a.fixture.is_some() || a.domain.is_some() {
-        super::obstacle_game::refuse_plane_options(|option| match option {
+        obstacle_game::refuse_plane_options(|option| match option {
             "--d0" => a.d0.is_some(),
             "--seed" => a.seed.is_some(),
             "--dim" => a.dim.is_some(),
@@ -326,7 +326,7 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
     use super::obstacle_game as og;
     let (ground, crs) = match (&a.domain, &a.fixture) {
         (Some(path), _) => og::file_ground(path, &a.read)?,
-        (None, Some(name)) => (og::fixture_ground(name)?, None),
+        (None, Some(name)) => (obstacle_game::Ground::fixture(name)?, None),
         (None, None) => bail!("an obstacle game needs --domain FILE or --fixture NAME"),
     };
     let tracker_start = a

@@ -161,9 +161,8 @@ pub(crate) fn run(a: SweepArgs) -> Result<Outcome> {
 /// The sweep over fixtures: every fixture built once, the games on it run
 /// in parallel.
 fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
-    use super::obstacle_game;
-    use trackability_game::obstacle_game::{play_run, Ground};
-    obstacle_game::refuse_plane_options(|option| match option {
+    use trackability_game::obstacle_game::{play_run, refuse_plane_options, Ground};
+    refuse_plane_options(|option| match option {
         "--d0" => a.d0.is_some(),
         "--seed" => a.seed.is_some(),
         "--dim" => a.dim.is_some(),
@@ -181,7 +180,7 @@ fn run_obstacles(a: &SweepArgs) -> Result<Outcome> {
     let sigmas: Vec<f64> = list(&a.sigma, "sigma")?;
     let grounds: std::collections::HashMap<String, Ground> = fixtures
         .iter()
-        .map(|f| Ok((f.clone(), obstacle_game::fixture_ground(f)?)))
+        .map(|f| Ok((f.clone(), Ground::fixture(f)?)))
         .collect::<Result<_>>()?;
     let specs = table::obstacle_specs(&table::ObstacleLists {
         fixtures: fixtures.clone(),
