@@ -118,11 +118,7 @@ impl Gadget {
     /// feature holds it (a dict).
     #[getter]
     fn certificate<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        let props = self.features.iter().find_map(|f| match f {
-            Feature::Certificate(c) => Some(c),
-            _ => None,
-        });
-        let text = serde_json::Value::Object(props.cloned().unwrap_or_default()).to_string();
+        let text = serde_json::Value::Object(catalog::certificate_of(&self.features)).to_string();
         py.import("json")?.call_method1("loads", (text,))
     }
 

@@ -1,7 +1,7 @@
 //! Games: in the plane and R^3, and among obstacles; reproduce.
 
 use numpy::ndarray::Array2;
-use numpy::{IntoPyArray, PyArray2};
+use numpy::IntoPyArray;
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 use trackability_geometry::Point;
@@ -120,18 +120,27 @@ pub(crate) fn play_json<'py>(
         }
     }
     .map_err(TrackabilityError::new_err)?;
-    let (t, p, q, o, d, summary) = result;
-    let shape = |v: Vec<f64>| -> PyResult<Bound<'py, PyArray2<f64>>> {
+    recorded_tuple(py, result, dim)
+}
+
+/// The recorded samples as Python gets them: (t, p, q, o, d, summary
+/// JSON), p, q, o of shape (n, `dim`).
+fn recorded_tuple(
+    py: Python<'_>,
+    (t, p, q, o, d, summary): Recorded,
+    dim: usize,
+) -> PyResult<Bound<'_, pyo3::types::PyTuple>> {
+    let shape = |v: Vec<f64>| -> PyResult<PyObject> {
         let n = v.len() / dim;
         Array2::from_shape_vec((n, dim), v)
-            .map(|a| a.into_pyarray(py))
+            .map(|a| a.into_pyarray(py).into_any().unbind())
             .map_err(|e| TrackabilityError::new_err(e.to_string()))
     };
     let items: Vec<PyObject> = vec![
         t.into_pyarray(py).into_any().unbind(),
-        shape(p)?.into_any().unbind(),
-        shape(q)?.into_any().unbind(),
-        shape(o)?.into_any().unbind(),
+        shape(p)?,
+        shape(q)?,
+        shape(o)?,
         d.into_pyarray(py).into_any().unbind(),
         summary.into_pyobject(py)?.into_any().unbind(),
     ];
@@ -201,10 +210,11 @@ fn waypoints(obj: &Bound<'_, PyAny>) -> PyResult<Vec<Point>> {
 
 /// Plays one game among obstacles on `on` (a Domain or a Gadget), named
 /// as the command line names it; returns (t, p, q, o, d, summary JSON) as
-/// `play_json` does. The fixture's lambda, starts and schedule where None.
-/// Plays with the GIL released.
+/// `play_json` does. The fixture's lambda, starts and schedule where None;
+/// `plane_options` names the plane's options the caller gave, each an
+/// error here. Plays with the GIL released.
 #[pyfunction]
-#[pyo3(signature = (on, tracker, target, sensor, lambda_=None, sigma=1.0, dt=0.01, time=None, tracker_start=None, script=None, window=None, beta=None, wait=None, max_steps=None, max_samples=None))]
+#[pyo3(signature = (on, tracker, target, sensor, lambda_=None, sigma=1.0, dt=0.01, time=None, tracker_start=None, script=None, window=None, beta=None, wait=None, max_steps=None, max_samples=None, plane_options=Vec::new()))]
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn play_obstacle_json<'py>(
     py: Python<'py>,
@@ -223,8 +233,17 @@ pub(crate) fn play_obstacle_json<'py>(
     wait: Option<f64>,
     max_steps: Option<u64>,
     max_samples: Option<u64>,
+    plane_options: Vec<String>,
 ) -> PyResult<Bound<'py, pyo3::types::PyTuple>> {
-    use trackability_game::obstacle_game::{play, ObstacleSpec, Script};
+    use trackability_game::obstacle_game::{play, refuse_plane_options, ObstacleSpec, Script};
+    // The plane's options the caller gave (eps, d0, seed, dim, alpha):
+    // refused by the game crate's rule, as on the command line.
+    refuse_plane_options(|option| {
+        plane_options
+            .iter()
+            .any(|o| o == option.trim_start_matches("--"))
+    })
+    .map_err(|e| PyValueError::new_err(e.to_string()))?;
     let ground = ground_of(on)?;
     let script = script
         .map(|a| waypoints(&a))
@@ -251,29 +270,16 @@ pub(crate) fn play_obstacle_json<'py>(
         .map_err(|e| TrackabilityError::new_err(e.to_string()))?;
     let summary = game.summary(&ground, &spec).to_string();
     let s = &game.outcome.samples;
-    let xy = |f: fn(&trackability_game::obstacle::ObstacleSample) -> Point| {
-        let v: Vec<f64> = s.iter().flat_map(|x| [f(x).x, f(x).y]).collect();
-        Array2::from_shape_vec((s.len(), 2), v)
-            .map(|a| a.into_pyarray(py).into_any().unbind())
-            .map_err(|e| TrackabilityError::new_err(e.to_string()))
+    let xy = |f: fn(&trackability_game::obstacle::ObstacleSample) -> Point| -> Vec<f64> {
+        s.iter().flat_map(|x| [f(x).x, f(x).y]).collect()
     };
-    let items: Vec<PyObject> = vec![
-        s.iter()
-            .map(|x| x.t)
-            .collect::<Vec<f64>>()
-            .into_pyarray(py)
-            .into_any()
-            .unbind(),
-        xy(|x| x.p)?,
-        xy(|x| x.q)?,
-        xy(|x| x.o)?,
-        s.iter()
-            .map(|x| x.d)
-            .collect::<Vec<f64>>()
-            .into_pyarray(py)
-            .into_any()
-            .unbind(),
-        summary.into_pyobject(py)?.into_any().unbind(),
-    ];
-    pyo3::types::PyTuple::new(py, items)
+    let recorded = (
+        s.iter().map(|x| x.t).collect(),
+        xy(|x| x.p),
+        xy(|x| x.q),
+        xy(|x| x.o),
+        s.iter().map(|x| x.d).collect(),
+        summary,
+    );
+    recorded_tuple(py, recorded, 2)
 }

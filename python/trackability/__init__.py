@@ -165,12 +165,8 @@ def play(
     if domain is not None or fixture is not None:
         if domain is not None and fixture is not None:
             raise ValueError("play: give domain= or fixture=, not both")
-        plane_only = {"eps": eps, "d0": d0, "seed": seed, "dim": dim, "alpha": alpha}
-        for name, value in plane_only.items():
-            if value is not None:
-                raise ValueError(
-                    f"{name} does not apply to an obstacle game (domain= or fixture=)"
-                )
+        plane = {"eps": eps, "d0": d0, "seed": seed, "dim": dim, "alpha": alpha}
+        given = [name for name, value in plane.items() if value is not None]
         on = _native.fixture(fixture) if isinstance(fixture, str) else (fixture or domain)
         if script is not None:
             import numpy as np
@@ -178,7 +174,7 @@ def play(
             script = np.ascontiguousarray(script, dtype=np.float64)
         t, p, q, o, d, summary = play_obstacle_json(
             on, tracker, target, sensor, lambda_, sigma, dt, time, tracker_start, script,
-            window, beta, wait, max_steps, max_samples,
+            window, beta, wait, max_steps, max_samples, given,
         )
     else:
         if tracker_start is not None or script is not None:

@@ -196,6 +196,7 @@ def play_obstacle_json(
     wait: Optional[float] = None,
     max_steps: Optional[int] = None,
     max_samples: Optional[int] = None,
+    plane_options: List[str] = ...,
 ) -> Tuple[
     npt.NDArray[np.float64],
     npt.NDArray[np.float64],

@@ -387,14 +387,7 @@ impl Fixture {
     /// # Errors
     /// As [`Fixture::features`].
     pub fn certificate(&self) -> Result<Map<String, Value>, CatalogError> {
-        Ok(self
-            .features()?
-            .into_iter()
-            .find_map(|f| match f {
-                Feature::Certificate(c) => Some(c),
-                _ => None,
-            })
-            .unwrap_or_default())
+        Ok(certificate_of(&self.features()?))
     }
 
     /// The fixture file's text: the domain and the features as one GeoJSON
@@ -409,6 +402,17 @@ impl Fixture {
             features,
         ))
     }
+}
+
+/// The certificate among `features` (empty if there is none).
+pub fn certificate_of(features: &[Feature]) -> Map<String, Value> {
+    features
+        .iter()
+        .find_map(|f| match f {
+            Feature::Certificate(c) => Some(c.clone()),
+            _ => None,
+        })
+        .unwrap_or_default()
 }
 
 fn point(name: &str, at: Point, properties: Map<String, Value>) -> Feature {

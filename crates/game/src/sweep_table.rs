@@ -347,6 +347,14 @@ pub struct PlaneLists {
     pub dt: f64,
 }
 
+/// `specs` with each run id once (the first kept): a list naming a value
+/// twice runs it once.
+fn once_each(mut specs: Vec<Params>) -> Vec<Params> {
+    let mut seen = std::collections::HashSet::new();
+    specs.retain(|p| seen.insert(p.id()));
+    specs
+}
+
 /// Every run of a plane sweep, each once: the lists' product, lambda kept
 /// only for the relative sensor and eps only for the absolute one.
 pub fn plane_specs(l: &PlaneLists) -> Vec<Params> {
@@ -368,9 +376,7 @@ pub fn plane_specs(l: &PlaneLists) -> Vec<Params> {
     specs = expand(specs, &l.d0s, |p, &v| p.d0 = Some(v));
     specs = expand(specs, &l.seeds, |p, &v| p.seed = Some(v));
     specs = expand(specs, &l.dims, |p, &v| p.dim = Some(v));
-    let mut seen = std::collections::HashSet::new();
-    specs.retain(|p| seen.insert(p.id()));
-    specs
+    once_each(specs)
 }
 
 /// The lists of a sweep over fixtures (obstacle games).
@@ -407,9 +413,7 @@ pub fn obstacle_specs(l: &ObstacleLists) -> Vec<Params> {
     specs = expand(specs, &l.sensors, |p, v| p.sensor = v.clone());
     specs = expand(specs, &l.lambdas, |p, &v| p.lambda = v);
     specs = expand(specs, &l.sigmas, |p, &v| p.sigma = v);
-    let mut seen = std::collections::HashSet::new();
-    specs.retain(|p| seen.insert(p.id()));
-    specs
+    once_each(specs)
 }
 
 /// Plays one run of a plane sweep (each run checked and played on its

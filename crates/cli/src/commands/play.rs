@@ -357,10 +357,10 @@ fn play_obstacles(a: &PlayArgs) -> Result<Outcome> {
         record_every,
         ..
     } = &game;
-    let (lambda, sensor, record_every) = (*lambda, *sensor, *record_every);
+    let (lambda, sensor) = (*lambda, *sensor);
     let (domain, source) = (ground.domain.clone(), &ground.source);
     announce_stride(
-        record_every,
+        *record_every,
         trackability_game::simulation::step_count(*horizon, a.dt),
         a.max_samples,
     );
