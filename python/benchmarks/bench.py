@@ -5,11 +5,14 @@ on 2 CPUs within 1.5x of the command line's sweep, `ray.init` and worker
 start excluded).
 
     python python/benchmarks/bench.py [--map examples/data/map.poly] [--queries 10000]
-        [--rounds 5] [--skip-ray] [--runs 64] [--run-time T]
+        [--rounds 11] [--skip-ray] [--runs 64] [--run-time T]
 
 It builds the Rust sides with cargo (release). Timings are wall times:
 medians of `--rounds` rounds for the queries, one sweep each for the
-sweeps (each run of a sweep is itself a median-free single game).
+sweeps (each run of a sweep is itself a median-free single game). Beside
+the Rust process, the queries' line gives the same batch timed inside the
+Python process without the binding (`Domain._batch_seconds`): the ratio to
+it is the binding's own cost, apart from any difference of the processes.
 """
 
 from __future__ import annotations
@@ -44,7 +47,7 @@ def bench_distances(map_path: pathlib.Path, n: int, rounds: int) -> dict:
     rng = np.random.default_rng(0)
     q = rng.uniform([x0, y0, x0, y0], [x1, y1, x1, y1], (n, 4))
     d.distances(q)  # warm-up: the engine is built on first use
-    py_times, rust_times, py_min, rust_min = [], [], [], []
+    py_times, rust_times, py_min, rust_min, py_all, inproc = [], [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         csv = pathlib.Path(tmp) / "q.csv"
         with open(csv, "w") as f:
@@ -65,14 +68,21 @@ def bench_distances(map_path: pathlib.Path, n: int, rounds: int) -> dict:
                 t0 = time.perf_counter()
                 d.distances(q)
                 times.append(time.perf_counter() - t0)
+                # The same batch timed inside this process without the
+                # binding, round by round beside it: what the binding itself
+                # adds, apart from any difference of the processes.
+                inproc.extend(d._batch_seconds(q, 1))
+            py_all.extend(times)
             py_times.append(statistics.median(times))
             py_min.append(min(times))
     py, rs = statistics.median(py_times), statistics.median(rust_times)
     # The fastest round of each side: the machine's noise only adds time.
     pm, rm = min(py_min), min(rust_min)
+    ip = statistics.median(inproc)
     return {"map": str(map_path), "queries": n, "python_s": py, "rust_s": rs,
             "ratio": py / rs, "python_min_s": pm, "rust_min_s": rm, "min_ratio": pm / rm,
-            "target": 1.1}
+            "in_process_batch_s": ip, "in_process_ratio": statistics.median(py_all) / ip,
+            "in_process_min_ratio": pm / min(inproc), "target": 1.1}
 
 
 def bench_sweep(runs: int, run_time: float) -> dict:
@@ -125,7 +135,7 @@ def main() -> None:
                    help="a domain file (repeatable; default examples/data/map.poly and, with "
                         "TRACKABILITY_DATA set, its poly/900.poly)")
     p.add_argument("--queries", type=int, default=10_000)
-    p.add_argument("--rounds", type=int, default=5)
+    p.add_argument("--rounds", type=int, default=11)
     p.add_argument("--skip-ray", action="store_true")
     p.add_argument("--runs", type=int, default=64)
     p.add_argument("--run-time", type=float, default=None,
@@ -142,7 +152,9 @@ def main() -> None:
         print(f"distances, {d['queries']} queries on {d['map']}: Python {d['python_s'] * 1e3:.2f} ms, "
               f"Rust distances_batch {d['rust_s'] * 1e3:.2f} ms (medians): ratio {d['ratio']:.3f}; "
               f"fastest rounds {d['python_min_s'] * 1e3:.2f} / {d['rust_min_s'] * 1e3:.2f} ms: "
-              f"ratio {d['min_ratio']:.3f} (target <= 1.1)")
+              f"ratio {d['min_ratio']:.3f} (target <= 1.1); the batch alone in this process "
+              f"{d['in_process_batch_s'] * 1e3:.2f} ms: ratio {d['in_process_ratio']:.3f}, "
+              f"fastest rounds {d['in_process_min_ratio']:.3f}")
     if not a.skip_ray:
         s = bench_sweep(a.runs, a.run_time or 100_000.0)
         print(f"sweep, {s['runs']} runs of {s['seconds_per_run_on_one_core']:.2f} s: command line "

@@ -10,7 +10,8 @@ use pyo3::types::{PyDict, PyList, PyString};
 
 use trackability_geometry::io::{self, geojson_format, ReadOptions};
 use trackability_geometry::{
-    distances_batch, Domain as RustDomain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine,
+    distances_batch, distances_batch_with, Domain as RustDomain, MeshEngine, Point,
+    ShortestPathEngine, VisibilityEngine,
 };
 
 use crate::arrays::float_rows;
@@ -238,32 +239,28 @@ impl Domain {
     ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyList>)> {
         let queries = float_rows(queries, "queries", 4, "sx, sy, tx, ty")?;
         let q = queries.as_array();
-        let pair = |r: &[f64]| (Point::new(r[0], r[1]), Point::new(r[2], r[3]));
-        let flat = q.as_slice();
         let e = self.engine(engine)?;
-        // Without the GIL, on rayon's threads: the pairs read from the
-        // array, the batch answered, each answer turned into a length and
-        // the index of its status word.
-        let (lengths, words): (Vec<f64>, Vec<&'static str>) = py.allow_threads(|| {
-            use rayon::prelude::*;
-            let pairs: Vec<(Point, Point)> = match flat {
-                // A C-contiguous array (numpy's default) read as one slice.
-                Some(flat) => flat.par_chunks_exact(4).map(pair).collect(),
-                None => q
+        // Without the GIL, on rayon's threads, in one pass: each row read in
+        // place (a C-contiguous array, numpy's default, is a slice of rows;
+        // another is copied first), answered, and kept as a length and a
+        // status word.
+        let answer = |r: Result<Option<f64>, _>| match r {
+            Ok(Some(l)) => (l, "ok"),
+            Ok(None) => (f64::NAN, "unreachable"),
+            Err(e) => (f64::NAN, trackability_geometry::QueryError::status(&e)),
+        };
+        let rows: Option<&[[f64; 4]]> = q.as_slice().and_then(|f| bytemuck::try_cast_slice(f).ok());
+        let answers = match rows {
+            Some(rows) => py.allow_threads(|| distances_batch_with(e, rows, answer)),
+            None => {
+                let rows: Vec<[f64; 4]> = q
                     .rows()
                     .into_iter()
-                    .map(|r| pair(&[r[0], r[1], r[2], r[3]]))
-                    .collect(),
-            };
-            distances_batch(e, &pairs)
-                .into_par_iter()
-                .map(|r| match r {
-                    Ok(Some(l)) => (l, "ok"),
-                    Ok(None) => (f64::NAN, "unreachable"),
-                    Err(e) => (f64::NAN, e.status()),
-                })
-                .unzip()
-        });
+                    .map(|r| [r[0], r[1], r[2], r[3]])
+                    .collect();
+                py.allow_threads(|| distances_batch_with(e, &rows, answer))
+            }
+        };
         // One Python string per status word, shared by every row.
         let mut seen: Vec<(&'static str, Bound<'py, PyString>)> = Vec::new();
         let mut string = |w: &'static str| match seen.iter().find(|(s, _)| std::ptr::eq(*s, w)) {
@@ -274,8 +271,45 @@ impl Domain {
                 p
             }
         };
-        let statuses = PyList::new(py, words.into_iter().map(&mut string).collect::<Vec<_>>())?;
+        let mut lengths = Vec::with_capacity(answers.len());
+        let mut words = Vec::with_capacity(answers.len());
+        for (l, w) in answers {
+            lengths.push(l);
+            words.push(string(w));
+        }
+        let statuses = PyList::new(py, words)?;
         Ok((lengths.into_pyarray(py), statuses))
+    }
+
+    /// For `python/benchmarks/bench.py`: the seconds of each of `rounds`
+    /// calls of the Rust `distances_batch` on the rows of `queries` (read
+    /// once, before the clock runs), timed inside this process, so that
+    /// the binding's own cost is `distances`' time less these.
+    #[pyo3(signature = (queries, rounds, engine="mesh"))]
+    fn _batch_seconds(
+        &self,
+        py: Python<'_>,
+        queries: &Bound<'_, PyAny>,
+        rounds: usize,
+        engine: &str,
+    ) -> PyResult<Vec<f64>> {
+        let queries = float_rows(queries, "queries", 4, "sx, sy, tx, ty")?;
+        let pairs: Vec<(Point, Point)> = queries
+            .as_array()
+            .rows()
+            .into_iter()
+            .map(|r| (Point::new(r[0], r[1]), Point::new(r[2], r[3])))
+            .collect();
+        let e = self.engine(engine)?;
+        Ok(py.allow_threads(|| {
+            (0..rounds)
+                .map(|_| {
+                    let t0 = std::time::Instant::now();
+                    std::hint::black_box(distances_batch(e, &pairs));
+                    t0.elapsed().as_secs_f64()
+                })
+                .collect()
+        }))
     }
 
     /// Where each row (x, y) of an (n, 2) float64 array lies: "free",

@@ -31,9 +31,22 @@ def test_distances_are_batched_with_statuses_in_order():
     lengths, statuses = d.distances(q)
     assert statuses == ["ok", "blocked", "outside", "ok"]
     assert lengths[0] == 3.0 and math.isnan(lengths[1]) and math.isnan(lengths[2])
-    assert abs(lengths[3] - d.shortest_path((1, 5), (9, 5)).length) < 1e-12
+    assert lengths[3] == d.shortest_path((1, 5), (9, 5)).length  # to the bit
     with pytest.raises(ValueError, match=r"expected an \(n, 4\) float64 array .* got 3 columns"):
         d.distances(np.zeros((2, 3)))
+
+
+def test_distances_read_arrays_that_are_not_c_contiguous_as_the_same_rows():
+    d = tr.Domain.from_wkt(SQUARE)
+    q = np.array([[1, 1, 1, 4], [5, 5, 1, 1], [-3, 5, 1, 1], [1, 5, 9, 5]], dtype=np.float64)
+    expected = d.distances(q)
+    for view in [np.asfortranarray(q), np.repeat(q, 2, axis=0)[::2]]:
+        assert not view.flags["C_CONTIGUOUS"]
+        lengths, statuses = d.distances(view)
+        assert statuses == expected[1]
+        np.testing.assert_array_equal(lengths, expected[0])
+    seconds = d._batch_seconds(q, 3)
+    assert len(seconds) == 3 and all(s > 0 for s in seconds)
 
 
 def test_arrays_of_another_dtype_or_shape_are_value_errors_naming_the_shape():

@@ -63,6 +63,10 @@ class Domain:
     def distances(
         self, queries: npt.NDArray[np.float64], engine: Engine = "mesh"
     ) -> Tuple[npt.NDArray[np.float64], List[Status]]: ...
+    def _batch_seconds(
+        self, queries: npt.NDArray[np.float64], rounds: int, engine: Engine = "mesh"
+    ) -> List[float]:
+        """Benchmark hook: seconds of each round of the Rust batch alone."""
     def locate(self, points: npt.NDArray[np.float64]) -> List[Location]: ...
     def nearest_free_point(self, p: Tuple[float, float]) -> Tuple[Tuple[float, float], float]: ...
 

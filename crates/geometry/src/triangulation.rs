@@ -745,36 +745,38 @@ impl Triangulation {
         }
     }
 
-    /// The free faces whose closure contains the anchored point.
-    pub(crate) fn anchor_faces(&self, a: Anchor) -> Vec<u32> {
-        match a {
-            Anchor::Face(f) => vec![f],
-            Anchor::Edge { left, right, .. } => [left, right]
-                .into_iter()
-                .filter(|&f| self.is_free(f))
-                .collect(),
-            Anchor::Vertex(v) => self
-                .fan(v)
-                .iter()
-                .map(|e| e.face)
-                .filter(|&f| self.is_free(f))
-                .collect(),
-        }
+    /// The free faces whose closure contains the anchored point (no
+    /// allocation: the query hot path calls it).
+    pub(crate) fn anchor_faces(&self, a: Anchor) -> impl Iterator<Item = u32> + Clone + '_ {
+        let (pair, fan): ([u32; 2], &[FanEntry]) = match a {
+            Anchor::Face(f) => ([f, NONE], &[]),
+            Anchor::Edge { left, right, .. } => ([left, right], &[]),
+            Anchor::Vertex(v) => ([NONE, NONE], self.fan(v)),
+        };
+        pair.into_iter()
+            .chain(fan.iter().map(|e| e.face))
+            .filter(|&f| self.is_free(f))
     }
 
-    /// The free-space component of an anchored point.
+    /// Whether free face `f` is one of [`Self::anchor_faces`]`(a)`, in
+    /// constant time.
+    #[inline]
+    pub(crate) fn anchor_has_face(&self, a: Anchor, f: u32) -> bool {
+        self.is_free(f)
+            && match a {
+                Anchor::Face(g) => g == f,
+                Anchor::Edge { left, right, .. } => left == f || right == f,
+                Anchor::Vertex(v) => self.tri[f as usize].contains(&v),
+            }
+    }
+
     /// Whether two anchored points lie in one component of free space. (A
     /// point at a closed pinch point belongs to the components of all its
     /// sectors.)
     pub(crate) fn connected(&self, a: Anchor, b: Anchor) -> bool {
-        let cb: Vec<u32> = self
-            .anchor_faces(b)
-            .iter()
-            .map(|&f| self.component[f as usize])
-            .collect();
+        let cb = self.anchor_faces(b).map(|f| self.component[f as usize]);
         self.anchor_faces(a)
-            .iter()
-            .any(|&f| cb.contains(&self.component[f as usize]))
+            .any(|f| cb.clone().any(|c| c == self.component[f as usize]))
     }
 }
 

@@ -137,6 +137,10 @@ fn check_invariants(domain: Domain, seed: u64) -> Result<(), TestCaseError> {
             let (a, b) = (pts[i], pts[j]);
             let m = mesh.shortest_path(a, b).unwrap();
             let v = vis.shortest_path(a, b).unwrap();
+            // `distance` (which the mesh engine answers without building the
+            // path) is the path's length to the bit.
+            prop_assert_eq!(mesh.distance(a, b).unwrap(), m.as_ref().map(|p| p.length));
+            prop_assert_eq!(vis.distance(a, b).unwrap(), v.as_ref().map(|p| p.length));
             match (&m, &v) {
                 (Some(m), Some(v)) => {
                     let tol = 1e-9 * v.length.max(1.0);

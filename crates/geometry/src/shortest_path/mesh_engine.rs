@@ -22,7 +22,9 @@
 //!
 //! The search never consults the visibility graph.
 
-use super::{anchor_endpoint, Endpoint, FxMap, MinKey, Path, QueryError, ShortestPathEngine};
+use super::{
+    anchor_endpoint, kept_length, Endpoint, FxMap, MinKey, Path, QueryError, ShortestPathEngine,
+};
 use crate::predicates::{orient, Orientation};
 use crate::triangulation::{Anchor, Triangulation, NONE};
 use crate::{Domain, Point};
@@ -128,6 +130,10 @@ struct Scratch {
     opened: FxMap<(u32, u32), f64>,
     corners_seen:
         std::collections::HashSet<(u32, u32, bool), std::hash::BuildHasherDefault<super::FxHasher>>,
+    /// The fan faces a corner rotates through (see `Search::corner`).
+    rotation: Vec<(usize, bool)>,
+    /// A found path's waypoints, for a distance summed without a `Path`.
+    waypoints: Vec<Point>,
 }
 
 thread_local! {
@@ -169,6 +175,8 @@ impl<'a> Search<'a> {
         s.best_g.clear();
         s.opened.clear();
         s.corners_seen.clear();
+        s.rotation.clear();
+        s.waypoints.clear();
         SCRATCH.with(|cell| *cell.borrow_mut() = s);
     }
 
@@ -461,7 +469,7 @@ impl<'a> Search<'a> {
             // turn is taut only if the rotation meets the obstacle at v
             // before it reaches the half-plane behind the ray (where r sees
             // past v itself): `tight`.
-            let mut faces: Vec<(usize, bool)> = Vec::new();
+            let mut faces = std::mem::take(&mut self.s.rotation);
             let mut tight = false;
             let step = |j: usize| if right { (j + m - 1) % m } else { (j + 1) % m };
             // The far bounding out-edge of fan face j in the rotation direction.
@@ -501,10 +509,12 @@ impl<'a> Search<'a> {
             }
             if !faces.is_empty() {
                 let Some(r) = self.new_root(root, v) else {
+                    faces.clear();
+                    self.s.rotation = faces;
                     return;
                 };
                 new_root = Some(r);
-                for (j, part) in faces {
+                for &(j, part) in &faces {
                     let f = fan[j].face;
                     let (a, b) = (fan[j].target, fan[(j + 1) % m].target);
                     if part {
@@ -524,6 +534,8 @@ impl<'a> Search<'a> {
                     }
                 }
             }
+            faces.clear();
+            self.s.rotation = faces;
         }
         if t.pinch[v as usize] && t.pinch_points == crate::PinchPoints::Passable {
             let pr = self.s.roots[root as usize];
@@ -616,7 +628,8 @@ fn in_window(window: Option<(Ray, Ray)>, p: Point) -> bool {
 
 struct GoalSink {
     goal: Point,
-    faces: Vec<u32>,
+    /// Where the goal is anchored: the faces that may reach it.
+    anchor: Anchor,
     best: f64,
     best_root: u32,
 }
@@ -624,13 +637,13 @@ struct GoalSink {
 impl Sink for GoalSink {
     fn reach(
         &mut self,
-        _t: &Triangulation,
+        t: &Triangulation,
         face: u32,
         root: u32,
         roots: &[Root],
         window: Option<(Ray, Ray)>,
     ) {
-        if self.faces.contains(&face) && in_window(window, self.goal) {
+        if t.anchor_has_face(self.anchor, face) && in_window(window, self.goal) {
             let r = roots[root as usize];
             let g = r.g + (self.goal - r.p).norm();
             if g < self.best {
@@ -703,50 +716,58 @@ impl Sink for TargetsSink {
 }
 
 impl MeshEngine {
-    /// Runs a search and also returns the number of expanded nodes.
-    fn path_with_stats(&self, from: Point, to: Point) -> Result<(Option<Path>, usize), QueryError> {
+    /// Runs a goal-directed search and hands `finish` the waypoints of the
+    /// path found, start to goal (None: the goal is unreachable); returns
+    /// its answer and the number of expanded nodes. The waypoints live in
+    /// the thread's scratch: a warm query allocates nothing.
+    fn search_goal<R>(
+        &self,
+        from: Point,
+        to: Point,
+        finish: impl FnOnce(Option<&[Point]>) -> R,
+    ) -> Result<(R, usize), QueryError> {
         let t = self.domain.triangulation();
         let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
         let (to, b) = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
         if !t.connected(a, b) {
-            return Ok((None, 0));
+            return Ok((finish(None), 0));
         }
         if from == to {
-            return Ok((
-                Some(Path {
-                    points: vec![from, to],
-                    length: 0.0,
-                }),
-                0,
-            ));
+            return Ok((finish(Some(&[from, to])), 0));
         }
         let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
         let mut search = Search::new(t, from, start_vertex);
         let mut sink = GoalSink {
             goal: to,
-            faces: t.anchor_faces(b),
+            anchor: b,
             best: f64::INFINITY,
             best_root: NONE,
         };
         search.seed(a, &mut sink);
         search.run(&mut sink);
         let expanded = search.expanded;
-        if sink.best_root == NONE {
-            search.recycle();
-            return Ok((None, expanded));
-        }
-        let mut points = vec![to];
-        let mut r = sink.best_root;
-        while r != NONE {
-            points.push(search.s.roots[r as usize].p);
-            r = search.s.roots[r as usize].parent;
-        }
+        let answer = if sink.best_root == NONE {
+            finish(None)
+        } else {
+            let s = &mut search.s;
+            s.waypoints.push(to);
+            let mut r = sink.best_root;
+            while r != NONE {
+                s.waypoints.push(s.roots[r as usize].p);
+                r = s.roots[r as usize].parent;
+            }
+            s.waypoints.reverse();
+            finish(Some(&s.waypoints))
+        };
         search.recycle();
-        points.reverse();
-        Ok((
-            Some(Path::from_points(points).without_collinear_waypoints()),
-            expanded,
-        ))
+        Ok((answer, expanded))
+    }
+
+    /// Runs a search and also returns the number of expanded nodes.
+    fn path_with_stats(&self, from: Point, to: Point) -> Result<(Option<Path>, usize), QueryError> {
+        self.search_goal(from, to, |waypoints| {
+            waypoints.map(|w| Path::from_points(w.to_vec()).without_collinear_waypoints())
+        })
     }
 
     /// Like [`ShortestPathEngine::shortest_path`], also returning how many
@@ -771,6 +792,14 @@ impl ShortestPathEngine for MeshEngine {
 
     fn shortest_path(&self, from: Point, to: Point) -> Result<Option<Path>, QueryError> {
         Ok(self.path_with_stats(from, to)?.0)
+    }
+
+    /// The length of [`Self::shortest_path`]'s path, to the bit, without
+    /// building it.
+    fn distance(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
+        Ok(self
+            .search_goal(from, to, |waypoints| waypoints.map(kept_length))?
+            .0)
     }
 
     fn distances_from(
@@ -806,10 +835,7 @@ impl ShortestPathEngine for MeshEngine {
             // one exploration of everything up to the farthest target.
             for (i, &p) in normalized.iter().enumerate() {
                 if reachable[i] && best[i].is_infinite() {
-                    best[i] = self
-                        .path_with_stats(from, p)?
-                        .0
-                        .map_or(f64::INFINITY, |path| path.length);
+                    best[i] = self.distance(from, p)?.unwrap_or(f64::INFINITY);
                 }
             }
             return Ok(best

@@ -37,19 +37,11 @@ impl Path {
     /// The path without waypoints that lie exactly on the straight segment
     /// between their neighbours (decided exactly); the length is summed anew.
     pub fn without_collinear_waypoints(self) -> Self {
-        use crate::predicates::{collinear_between, orient, Orientation};
         if self.points.len() <= 2 {
             return self;
         }
-        let mut out: Vec<Point> = vec![self.points[0]];
-        for i in 1..self.points.len() - 1 {
-            let (a, b, c) = (out[out.len() - 1], self.points[i], self.points[i + 1]);
-            if orient(a, b, c) == Orientation::Collinear && a != c && collinear_between(a, c, b) {
-                continue;
-            }
-            out.push(b);
-        }
-        out.push(self.points[self.points.len() - 1]);
+        let mut out = Vec::with_capacity(self.points.len());
+        kept_waypoints(&self.points, |p| out.push(p));
         Self::from_points(out)
     }
 
@@ -87,6 +79,50 @@ impl Path {
     pub fn goal(&self) -> Point {
         self.points[self.points.len() - 1]
     }
+}
+
+/// The waypoints [`Path::without_collinear_waypoints`] keeps, in order:
+/// the one place of that rule, for the path and for a length summed
+/// without building it.
+fn kept_waypoints(points: &[Point], mut keep: impl FnMut(Point)) {
+    use crate::predicates::{collinear_between, orient, Orientation};
+    let Some((&first, rest)) = points.split_first() else {
+        return;
+    };
+    keep(first);
+    let Some((&last, inner)) = rest.split_last() else {
+        return;
+    };
+    let mut kept = first;
+    for (i, &b) in inner.iter().enumerate() {
+        let c = rest[i + 1];
+        if orient(kept, b, c) == Orientation::Collinear
+            && kept != c
+            && collinear_between(kept, c, b)
+        {
+            continue;
+        }
+        keep(b);
+        kept = b;
+    }
+    keep(last);
+}
+
+/// The length of `Path::from_points(points).without_collinear_waypoints()`,
+/// to the bit, without allocating.
+pub(crate) fn kept_length(points: &[Point]) -> f64 {
+    if points.len() <= 2 {
+        return polyline_length(points);
+    }
+    let mut length = 0.0;
+    let mut prev: Option<Point> = None;
+    kept_waypoints(points, |p| {
+        if let Some(q) = prev {
+            length += (p - q).norm();
+        }
+        prev = Some(p);
+    });
+    length
 }
 
 /// Sum of the segment lengths of a polyline.
@@ -142,10 +178,33 @@ pub enum QueryError {
     },
 }
 
+/// A (start, goal) query as [`distances_batch`] reads it: a pair of points,
+/// or four coordinates `[sx, sy, tx, ty]` (the rows of an `(n, 4)` array,
+/// read in place).
+pub trait QueryPair {
+    /// The start and the goal.
+    fn endpoints(&self) -> (Point, Point);
+}
+
+impl QueryPair for (Point, Point) {
+    #[inline]
+    fn endpoints(&self) -> (Point, Point) {
+        *self
+    }
+}
+
+impl QueryPair for [f64; 4] {
+    #[inline]
+    fn endpoints(&self) -> (Point, Point) {
+        (Point::new(self[0], self[1]), Point::new(self[2], self[3]))
+    }
+}
+
 /// The distances of many (start, goal) pairs, answered in parallel on
 /// rayon's threads, in the pairs' order: one entry per pair, as
 /// [`ShortestPathEngine::distance`] answers it. The command line's
-/// `distances` and the Python package's `Domain.distances` both use it.
+/// `distances` and the Python package's `Domain.distances` both use it
+/// (the latter through [`distances_batch_with`]).
 ///
 /// ```
 /// # fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -158,16 +217,35 @@ pub enum QueryError {
 /// let d = distances_batch(&e, &pairs);
 /// assert_eq!(d[0].as_ref().ok(), Some(&Some(3.0)));
 /// assert!(d[1].is_err()); // (5, 5) is inside the hole
+/// // Rows of coordinates serve as well.
+/// assert_eq!(distances_batch(&e, &[[1.0, 1.0, 1.0, 4.0]])[0], d[0]);
 /// # Ok(()) }
 /// ```
-pub fn distances_batch<E: ShortestPathEngine + Sync + ?Sized>(
-    engine: &E,
-    pairs: &[(Point, Point)],
-) -> Vec<Result<Option<f64>, QueryError>> {
+pub fn distances_batch<E, Q>(engine: &E, pairs: &[Q]) -> Vec<Result<Option<f64>, QueryError>>
+where
+    E: ShortestPathEngine + Sync + ?Sized,
+    Q: QueryPair + Sync,
+{
+    distances_batch_with(engine, pairs, |answer| answer)
+}
+
+/// As [`distances_batch`], each answer mapped by `map` on the thread that
+/// found it: a caller that keeps less than the whole answer (a length and a
+/// status) never holds the batch's answers in full.
+pub fn distances_batch_with<E, Q, T, F>(engine: &E, pairs: &[Q], map: F) -> Vec<T>
+where
+    E: ShortestPathEngine + Sync + ?Sized,
+    Q: QueryPair + Sync,
+    T: Send,
+    F: Fn(Result<Option<f64>, QueryError>) -> T + Sync,
+{
     use rayon::prelude::*;
     pairs
         .par_iter()
-        .map(|&(from, to)| engine.distance(from, to))
+        .map(|q| {
+            let (from, to) = q.endpoints();
+            map(engine.distance(from, to))
+        })
         .collect()
 }
 

@@ -271,3 +271,27 @@ fn negative_zero_endpoint_is_the_same_point_as_zero() {
         assert_eq!(m.distances_from(a, &[b]).unwrap(), vec![Some(expected)]);
     }
 }
+
+#[test]
+fn distance_without_a_path_skips_collinear_waypoints_as_the_path_does() {
+    // Eighth steps along a line of slope 3 (exactly collinear): the
+    // pieces' lengths sum to other bits than the one segment the path keeps.
+    let pts: Vec<Point> = (0..=5)
+        .map(|i| p(0.125 * f64::from(i), 0.375 * f64::from(i)))
+        .chain([p(0.625, 5.0)])
+        .collect();
+    for (points, kept) in [(&pts[..6], 2), (&pts[..], 3)] {
+        let path = Path::from_points(points.to_vec()).without_collinear_waypoints();
+        assert_eq!(path.points.len(), kept);
+        assert_eq!(super::kept_length(points).to_bits(), path.length.to_bits());
+    }
+    assert_ne!(
+        super::kept_length(&pts[..6]).to_bits(),
+        super::polyline_length(&pts[..6]).to_bits()
+    );
+    assert_eq!(
+        super::kept_length(&pts[..2]),
+        super::polyline_length(&pts[..2])
+    );
+    assert_eq!(super::kept_length(&[]), 0.0);
+}
