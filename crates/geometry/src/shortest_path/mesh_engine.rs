@@ -126,14 +126,60 @@ struct Scratch {
     roots: Vec<Root>,
     nodes: Vec<Node>,
     heap: BinaryHeap<MinKey>,
-    best_g: FxMap<u32, f64>,
+    best_g: BestG,
     opened: FxMap<(u32, u32), f64>,
     corners_seen:
         std::collections::HashSet<(u32, u32, bool), std::hash::BuildHasherDefault<super::FxHasher>>,
     /// The fan faces a corner rotates through (see `Search::corner`).
     rotation: Vec<(usize, bool)>,
+    /// Wall nodes waiting for their corners (see `Search::push_node`).
+    walls: Vec<Node>,
     /// A found path's waypoints, for a distance summed without a `Path`.
     waypoints: Vec<Point>,
+}
+
+/// The best known length to each vertex in the current query, in flat
+/// arrays indexed by vertex: an entry counts only where its stamp is the
+/// query's generation, so a new query starts without clearing anything.
+#[derive(Default)]
+struct BestG {
+    g: Vec<f64>,
+    stamp: Vec<u32>,
+    generation: u32,
+}
+
+impl BestG {
+    /// Starts a query over `n` vertices: every entry unknown (infinite).
+    fn start(&mut self, n: usize) {
+        if self.g.len() < n {
+            self.g.resize(n, f64::INFINITY);
+            self.stamp.resize(n, 0);
+        }
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 {
+            self.stamp.fill(0);
+            self.generation = 1;
+        }
+    }
+
+    /// The best known length to `v` (infinite if none).
+    #[inline]
+    fn get(&self, v: u32) -> f64 {
+        if self.stamp[v as usize] == self.generation {
+            self.g[v as usize]
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// Records a path of length `g` to `v` if it is shorter.
+    #[inline]
+    fn lower(&mut self, v: u32, g: f64) {
+        if g < self.get(v) {
+            self.g[v as usize] = g;
+            self.stamp[v as usize] = self.generation;
+        }
+    }
 }
 
 thread_local! {
@@ -154,6 +200,7 @@ struct Search<'a> {
 impl<'a> Search<'a> {
     fn new(t: &'a Triangulation, start: Point, start_vertex: u32) -> Self {
         let mut s = take_scratch();
+        s.best_g.start(t.num_vertices());
         s.roots.push(Root {
             p: start,
             vertex: start_vertex,
@@ -161,7 +208,7 @@ impl<'a> Search<'a> {
             g: 0.0,
         });
         if start_vertex != NONE {
-            s.best_g.insert(start_vertex, 0.0);
+            s.best_g.lower(start_vertex, 0.0);
         }
         Self { t, s, expanded: 0 }
     }
@@ -172,10 +219,10 @@ impl<'a> Search<'a> {
         s.roots.clear();
         s.nodes.clear();
         s.heap.clear();
-        s.best_g.clear();
         s.opened.clear();
         s.corners_seen.clear();
         s.rotation.clear();
+        s.walls.clear();
         s.waypoints.clear();
         SCRATCH.with(|cell| *cell.borrow_mut() = s);
     }
@@ -255,7 +302,17 @@ impl<'a> Search<'a> {
         })
     }
 
+    /// Queues a node. A wall node only turns at its ends (`corner`), which
+    /// costs the same whenever it happens, and nearly every node pushed is
+    /// popped before the search ends: so a wall node skips the heap and
+    /// its priority and waits on a stack that `run` empties before each
+    /// pop (the search still ends only when the heap's least priority
+    /// reaches the best length, with no wall waiting).
     fn push_node(&mut self, n: Node, sink: &impl Sink) {
+        if n.wall {
+            self.s.walls.push(n);
+            return;
+        }
         let (l, r) = self.interval(&n);
         let rt = self.s.roots[n.root as usize];
         let f = rt.g + sink.heuristic(rt.p, l, r);
@@ -309,22 +366,34 @@ impl<'a> Search<'a> {
     }
 
     fn run(&mut self, sink: &mut impl Sink) {
-        while let Some(MinKey(f, idx)) = self.s.heap.pop() {
+        loop {
+            while let Some(n) = self.s.walls.pop() {
+                if !self.stale(&n) {
+                    self.expanded += 1;
+                    self.expand(n, sink);
+                }
+            }
+            let Some(MinKey(f, idx)) = self.s.heap.pop() else {
+                return;
+            };
             if sink.done(f) {
                 return;
             }
             let n = self.s.nodes[idx as usize];
-            let root = self.s.roots[n.root as usize];
-            if root.vertex != NONE {
-                if let Some(&b) = self.s.best_g.get(&root.vertex) {
-                    if root.g > b * (1.0 + ROOT_PRUNE_TOLERANCE) {
-                        continue;
-                    }
-                }
+            if !self.stale(&n) {
+                self.expanded += 1;
+                self.expand(n, sink);
             }
-            self.expanded += 1;
-            self.expand(n, sink);
         }
+    }
+
+    /// Whether the node's root vertex has since been reached by a shorter
+    /// path (beyond [`ROOT_PRUNE_TOLERANCE`]): then the node is skipped.
+    #[inline]
+    fn stale(&self, n: &Node) -> bool {
+        let root = self.s.roots[n.root as usize];
+        root.vertex != NONE
+            && root.g > self.s.best_g.get(root.vertex) * (1.0 + ROOT_PRUNE_TOLERANCE)
     }
 
     /// Expands a node; a chain of single successors (a window passing
@@ -385,13 +454,10 @@ impl<'a> Search<'a> {
         let pr = self.s.roots[parent as usize];
         let pv = self.t.p(v);
         let g = pr.g + (pv - pr.p).norm();
-        let best = self.s.best_g.entry(v).or_insert(f64::INFINITY);
-        if g > *best * (1.0 + ROOT_PRUNE_TOLERANCE) {
+        if g > self.s.best_g.get(v) * (1.0 + ROOT_PRUNE_TOLERANCE) {
             return None;
         }
-        if g < *best {
-            *best = g;
-        }
+        self.s.best_g.lower(v, g);
         self.s.roots.push(Root {
             p: pv,
             vertex: v,
