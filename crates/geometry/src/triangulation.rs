@@ -135,6 +135,13 @@ pub struct Triangulation {
     sector_edges: Vec<[u32; 2]>,
     /// Connected component of closed free space, per free face.
     pub(crate) component: Vec<u32>,
+    /// Per free face of a *dead end*, the face it is entered from: the
+    /// neighbour across the one edge joining the face and everything behind
+    /// it (its subtree) to the rest of free space; NONE elsewhere. A
+    /// shortest path that enters a subtree so and leaves it again can be
+    /// shortened along that edge, so a search enters one only towards a
+    /// goal inside it (see [`Self::build_dead_ends`]).
+    pub(crate) exit: Vec<u32>,
     /// Whether paths may cross pinch points.
     pub(crate) pinch_points: PinchPoints,
     constraint_edges: usize,
@@ -343,9 +350,11 @@ impl Triangulation {
             sector_edges: Vec::new(),
             pinch_points,
             component: Vec::new(),
+            exit: Vec::new(),
         };
         t.build_fans();
         t.build_components();
+        t.build_dead_ends();
         Ok((t, nesting))
     }
 
@@ -471,6 +480,57 @@ impl Triangulation {
             }
         }
         self.component = (0..n as u32).map(|f| find(&mut parent, f)).collect();
+    }
+
+    /// Finds the dead ends by peeling: a free face with exactly one free
+    /// neighbour not yet peeled is peeled, its exit that neighbour, unless
+    /// the vertex opposite that edge is a passable pinch point (through
+    /// which paths could leave another way). Every vertex of a peeled
+    /// subtree other than the two of its exit edge is the opposite vertex
+    /// of one of its faces, so none of them is a passage. Where the free
+    /// faces' adjacency is a tree (a simple polygon) all but one face are
+    /// peeled, and a search follows the sleeve.
+    fn build_dead_ends(&mut self) {
+        let n = self.tri.len();
+        self.exit = vec![NONE; n];
+        let mut degree = vec![0u8; n];
+        let mut stack = Vec::new();
+        for f in 1..n {
+            if self.is_free(f as u32) {
+                degree[f] = self.adj[f].iter().filter(|&&g| self.is_free(g)).count() as u8;
+                if degree[f] == 1 {
+                    stack.push(f as u32);
+                }
+            }
+        }
+        let passable = self.pinch_points == PinchPoints::Passable;
+        while let Some(h) = stack.pop() {
+            let hu = h as usize;
+            if self.exit[hu] != NONE || degree[hu] != 1 {
+                continue;
+            }
+            let Some(i) = (0..3).find(|&i| {
+                let g = self.adj[hu][i];
+                self.is_free(g) && self.exit[g as usize] == NONE
+            }) else {
+                continue;
+            };
+            let apex = self.tri[hu][(i + 2) % 3];
+            if passable && self.pinch[apex as usize] {
+                continue;
+            }
+            let g = self.adj[hu][i];
+            self.exit[hu] = g;
+            degree[g as usize] -= 1;
+            if degree[g as usize] == 1 {
+                stack.push(g);
+            }
+        }
+    }
+
+    /// The number of free faces in dead ends (for statistics and tests).
+    pub fn num_dead_end_faces(&self) -> usize {
+        self.exit.iter().filter(|&&e| e != NONE).count()
     }
 
     /// Whether paths may cross pinch points.

@@ -94,6 +94,74 @@ fn grid_domain() -> impl Strategy<Value = Domain> {
     })
 }
 
+/// A simple polygon of teeth from below and above (its free faces' adjacency
+/// a tree: every face but one a dead end), optionally with a diamond hole
+/// standing on a tooth's top (a pinch point inside a pocket) and a square
+/// hole (a cycle).
+fn comb_domain() -> impl Strategy<Value = (Domain, Vec<usize>)> {
+    (
+        prop::collection::vec((0u8..4, 5u8..9), 3..8),
+        any::<bool>(),
+        any::<bool>(),
+        prop::collection::vec(any::<prop::sample::Index>(), 4),
+    )
+        .prop_map(|(cols, diamond, square, picks)| {
+            let n = cols.len();
+            let w = 2.0;
+            let mut ring: Vec<Point> = Vec::new();
+            let mut put = |p: Point| {
+                if ring.last() != Some(&p) {
+                    ring.push(p);
+                }
+            };
+            // The diamond stands on the middle of the highest bottom tooth.
+            let (tip, _) = cols
+                .iter()
+                .enumerate()
+                .max_by_key(|(_, c)| c.0)
+                .expect("three columns or more");
+            for (i, &(b, _)) in cols.iter().enumerate() {
+                let (x0, y) = (i as f64 * w, f64::from(b));
+                put(Point::new(x0, y));
+                if i == tip {
+                    put(Point::new(x0 + w / 2.0, y));
+                }
+                put(Point::new(x0 + w, y));
+            }
+            for (i, &(_, t)) in cols.iter().enumerate().rev() {
+                let (x1, y) = ((i + 1) as f64 * w, f64::from(t));
+                put(Point::new(x1, y));
+                put(Point::new(x1 - w, y));
+            }
+            if ring.first() == ring.last() {
+                ring.pop();
+            }
+            let mut holes = Vec::new();
+            if diamond {
+                let (x, y) = (tip as f64 * w + w / 2.0, f64::from(cols[tip].0));
+                holes.push(vec![
+                    Point::new(x, y),
+                    Point::new(x + 0.5, y + 0.5),
+                    Point::new(x, y + 1.0),
+                    Point::new(x - 0.5, y + 0.5),
+                ]);
+            }
+            if square && n > 3 {
+                let x = (if tip == 1 { 2.0 } else { 1.0 }) * w + 0.5;
+                holes.push(vec![
+                    Point::new(x, 3.8),
+                    Point::new(x + 1.0, 3.8),
+                    Point::new(x + 1.0, 4.6),
+                    Point::new(x, 4.6),
+                ]);
+            }
+            let d = Domain::new(ring, holes).expect("a comb is a valid domain");
+            let nv = d.triangulation().num_vertices();
+            let vertices = picks.iter().map(|i| i.index(nv)).collect();
+            (d, vertices)
+        })
+}
+
 fn free_points(d: &Domain, seed: u64, n: usize) -> Vec<Point> {
     let (lo, hi) = d.bounding_box();
     let mut rng = trackability_geometry::seeded::Xorshift::from_state(seed | 1);
@@ -122,6 +190,11 @@ fn free_points(d: &Domain, seed: u64, n: usize) -> Vec<Point> {
 }
 
 fn check_invariants(domain: Domain, seed: u64) -> Result<(), TestCaseError> {
+    let pts = free_points(&domain, seed, 6);
+    check_invariants_at(domain, pts)
+}
+
+fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseError> {
     domain
         .triangulation()
         .sanity_check()
@@ -129,7 +202,6 @@ fn check_invariants(domain: Domain, seed: u64) -> Result<(), TestCaseError> {
     let domain = Arc::new(domain);
     let mesh = MeshEngine::new(domain.clone());
     let vis = VisibilityEngine::new(domain.clone());
-    let pts = free_points(&domain, seed, 6);
     let n = pts.len();
     let mut dist = vec![vec![None; n]; n];
     for i in 0..n {
@@ -165,9 +237,12 @@ fn check_invariants(domain: Domain, seed: u64) -> Result<(), TestCaseError> {
                         prop_assert_eq!(m.length, straight);
                         prop_assert_eq!(v.length, straight);
                     } else {
+                        // A blocked pair's path bends; its length may round
+                        // to the straight one (a corner cut by 1e-16 is still
+                        // a wall: (10, 2) to (3.5, 4.6) past (5, 4)).
                         prop_assert!(
-                            m.length > straight,
-                            "blocked pair must be longer than straight"
+                            m.points.len() > 2 && m.length >= straight,
+                            "a blocked pair's path must bend and be no shorter than straight"
                         );
                     }
                     dist[i][j] = Some(m.length);
@@ -235,6 +310,15 @@ proptest! {
     #[test]
     fn invariants_hold_among_rectilinear_grid_obstacles(d in grid_domain(), seed in any::<u64>()) {
         check_invariants(d, seed)?;
+    }
+
+    /// Dead ends (a tree of faces, a pinch point inside a pocket, a cycle):
+    /// random points and vertices, which sit at the pockets' corners.
+    #[test]
+    fn invariants_hold_in_combs_of_dead_ends((d, vertices) in comb_domain(), seed in any::<u64>()) {
+        let mut pts = free_points(&d, seed, 5);
+        pts.extend(vertices.iter().map(|&v| d.triangulation().vertex(v)));
+        check_invariants_at(d, pts)?;
     }
 
     #[test]

@@ -127,6 +127,9 @@ struct Scratch {
     nodes: Vec<Node>,
     heap: BinaryHeap<MinKey>,
     best_g: BestG,
+    /// The dead-end faces the search may enter: those whose subtree holds
+    /// a goal or target (see `Search::want`).
+    wanted: Marks,
     opened: FxMap<(u32, u32), f64>,
     corners_seen:
         std::collections::HashSet<(u32, u32, bool), std::hash::BuildHasherDefault<super::FxHasher>>,
@@ -138,21 +141,19 @@ struct Scratch {
     waypoints: Vec<Point>,
 }
 
-/// The best known length to each vertex in the current query, in flat
-/// arrays indexed by vertex: an entry counts only where its stamp is the
-/// query's generation, so a new query starts without clearing anything.
+/// Marks over vertices or faces for the current query, in a flat array of
+/// stamps: an entry is marked only where its stamp is the query's
+/// generation, so a new query starts without clearing anything.
 #[derive(Default)]
-struct BestG {
-    g: Vec<f64>,
+struct Marks {
     stamp: Vec<u32>,
     generation: u32,
 }
 
-impl BestG {
-    /// Starts a query over `n` vertices: every entry unknown (infinite).
+impl Marks {
+    /// Starts a query over `n` entries, none marked.
     fn start(&mut self, n: usize) {
-        if self.g.len() < n {
-            self.g.resize(n, f64::INFINITY);
+        if self.stamp.len() < n {
             self.stamp.resize(n, 0);
         }
         self.generation = self.generation.wrapping_add(1);
@@ -162,10 +163,41 @@ impl BestG {
         }
     }
 
+    #[inline]
+    fn is_marked(&self, i: u32) -> bool {
+        self.stamp[i as usize] == self.generation
+    }
+
+    /// Marks entry `i`; false if it was marked already.
+    #[inline]
+    fn mark(&mut self, i: u32) -> bool {
+        let fresh = !self.is_marked(i);
+        self.stamp[i as usize] = self.generation;
+        fresh
+    }
+}
+
+/// The best known length to each vertex in the current query, indexed by
+/// vertex (an entry counts where it is marked).
+#[derive(Default)]
+struct BestG {
+    g: Vec<f64>,
+    known: Marks,
+}
+
+impl BestG {
+    /// Starts a query over `n` vertices: every entry unknown (infinite).
+    fn start(&mut self, n: usize) {
+        if self.g.len() < n {
+            self.g.resize(n, f64::INFINITY);
+        }
+        self.known.start(n);
+    }
+
     /// The best known length to `v` (infinite if none).
     #[inline]
     fn get(&self, v: u32) -> f64 {
-        if self.stamp[v as usize] == self.generation {
+        if self.known.is_marked(v) {
             self.g[v as usize]
         } else {
             f64::INFINITY
@@ -177,7 +209,7 @@ impl BestG {
     fn lower(&mut self, v: u32, g: f64) {
         if g < self.get(v) {
             self.g[v as usize] = g;
-            self.stamp[v as usize] = self.generation;
+            self.known.mark(v);
         }
     }
 }
@@ -201,6 +233,7 @@ impl<'a> Search<'a> {
     fn new(t: &'a Triangulation, start: Point, start_vertex: u32) -> Self {
         let mut s = take_scratch();
         s.best_g.start(t.num_vertices());
+        s.wanted.start(t.tri.len());
         s.roots.push(Root {
             p: start,
             vertex: start_vertex,
@@ -225,6 +258,14 @@ impl<'a> Search<'a> {
         s.walls.clear();
         s.waypoints.clear();
         SCRATCH.with(|cell| *cell.borrow_mut() = s);
+    }
+
+    /// Lets the search enter the dead ends that lead to a goal or target in
+    /// free face `f`: `f` and every face on its way out (`exit`).
+    fn want(&mut self, mut f: u32) {
+        while f != NONE && self.s.wanted.mark(f) {
+            f = self.t.exit[f as usize];
+        }
     }
 
     /// The ends x (left) and y (right) of a node's edge.
@@ -285,7 +326,9 @@ impl<'a> Search<'a> {
         seen: u8,
     ) -> Option<Node> {
         let beyond = self.t.adj[from as usize][li];
-        let wall = !self.t.is_free(beyond);
+        // Into a dead end with no goal behind it: only the ends may turn.
+        let wall = !self.t.is_free(beyond)
+            || (self.t.exit[beyond as usize] == from && !self.s.wanted.is_marked(beyond));
         if wall && !(left_at_x || right_at_y) {
             return None;
         }
@@ -803,6 +846,9 @@ impl MeshEngine {
         }
         let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
         let mut search = Search::new(t, from, start_vertex);
+        for f in t.anchor_faces(b) {
+            search.want(f);
+        }
         let mut sink = GoalSink {
             goal: to,
             anchor: b,
@@ -912,6 +958,9 @@ impl ShortestPathEngine for MeshEngine {
         }
         let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
         let mut search = Search::new(t, from, start_vertex);
+        for &f in by_face.keys() {
+            search.want(f);
+        }
         let mut sink = TargetsSink {
             targets: normalized,
             by_face,

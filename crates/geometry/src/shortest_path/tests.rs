@@ -295,3 +295,90 @@ fn distance_without_a_path_skips_collinear_waypoints_as_the_path_does() {
     );
     assert_eq!(super::kept_length(&[]), 0.0);
 }
+
+#[test]
+fn dead_ends_cover_all_faces_but_one_of_a_simple_polygon() {
+    // A comb of three pockets: the free faces' adjacency is a tree.
+    let comb = vec![
+        p(0.0, 0.0),
+        p(9.0, 0.0),
+        p(9.0, 6.0),
+        p(8.0, 6.0),
+        p(8.0, 2.0),
+        p(6.0, 2.0),
+        p(6.0, 6.0),
+        p(5.0, 6.0),
+        p(5.0, 2.0),
+        p(3.0, 2.0),
+        p(3.0, 6.0),
+        p(2.0, 6.0),
+        p(2.0, 2.0),
+        p(0.0, 2.0),
+    ];
+    let d = Domain::new(comb.clone(), vec![]).unwrap();
+    let t = d.triangulation();
+    assert_eq!(t.num_dead_end_faces(), t.num_free_faces() - 1);
+    // The search still reaches into the pockets, from pocket to pocket.
+    let (_, m, v) = engines(d);
+    let l = both(&m, &v, p(2.5, 5.5), p(8.5, 5.5)).unwrap();
+    assert!(l > 6.0 + 6.0, "down and up each pocket's side: {l}");
+    assert!(both(&m, &v, p(8.5, 5.9), p(8.0, 6.0)).is_some());
+    // A hole makes a cycle: its faces are not dead ends.
+    let with_hole = Domain::new(comb, vec![rect(0.5, 0.5, 1.5, 1.5)]).unwrap();
+    let t = with_hole.triangulation();
+    assert!(t.num_dead_end_faces() < t.num_free_faces() - 1);
+}
+
+#[test]
+fn a_passable_pinch_point_is_never_inside_a_dead_end() {
+    // Two rings (a square hole in each) with a tip triangle hanging off
+    // each, the tips touching at (2, 2): each tip triangle has one free
+    // neighbour and the pinch point opposite it. Closed, it is a dead end;
+    // passable (as in polygons), it is not: the other ring lies beyond.
+    let polygons = || {
+        vec![
+            PolygonWithHoles::new(
+                vec![
+                    p(0.0, -4.0),
+                    p(4.0, -4.0),
+                    p(4.0, 0.0),
+                    p(2.0, 2.0),
+                    p(0.0, 0.0),
+                ],
+                vec![rect(1.0, -3.5, 3.0, -2.5)],
+            ),
+            PolygonWithHoles::new(
+                vec![
+                    p(2.0, 2.0),
+                    p(4.0, 4.0),
+                    p(4.0, 8.0),
+                    p(0.0, 8.0),
+                    p(0.0, 4.0),
+                ],
+                vec![rect(1.0, 6.5, 3.0, 7.5)],
+            ),
+        ]
+    };
+    let open = Domain::from_polygons_with(polygons(), crate::PinchPoints::Passable).unwrap();
+    let closed = Domain::from_polygons_with(polygons(), crate::PinchPoints::Closed).unwrap();
+    let peeled_at = |t: &crate::Triangulation, v: u32| {
+        (0..t.tri.len())
+            .filter(|&f| t.exit[f] != crate::triangulation::NONE)
+            .filter(|&f| {
+                let i = (0..3).find(|&i| t.adj[f][i] == t.exit[f]).unwrap();
+                t.tri[f][(i + 2) % 3] == v
+            })
+            .count()
+    };
+    let (o, c) = (open.triangulation(), closed.triangulation());
+    let pinch = o.vertex_at(p(2.0, 2.0)).unwrap() as u32;
+    assert!(o.is_pinch(pinch as usize));
+    assert_eq!(peeled_at(o, pinch), 0);
+    assert_eq!(peeled_at(c, pinch), 2);
+    // The path through the pinch point is found from deep on either side.
+    let (_, m, v) = engines(open);
+    let l = both(&m, &v, p(0.5, -0.5), p(3.5, 4.5)).unwrap();
+    assert_relative_eq!(l, 2.0 * 8.5f64.sqrt(), max_relative = 1e-12);
+    let (_, m, v) = engines(closed);
+    assert_eq!(both(&m, &v, p(0.5, -0.5), p(3.5, 4.5)), None);
+}
