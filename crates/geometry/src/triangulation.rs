@@ -495,10 +495,10 @@ impl Triangulation {
         self.exit = vec![NONE; n];
         let mut degree = vec![0u8; n];
         let mut stack = Vec::new();
-        for f in 1..n {
+        for (f, d) in degree.iter_mut().enumerate().skip(1) {
             if self.is_free(f as u32) {
-                degree[f] = self.adj[f].iter().filter(|&&g| self.is_free(g)).count() as u8;
-                if degree[f] == 1 {
+                *d = self.adj[f].iter().filter(|&&g| self.is_free(g)).count() as u8;
+                if *d == 1 {
                     stack.push(f as u32);
                 }
             }
