@@ -5,62 +5,14 @@
 //!
 //! Run through `bash benches/peer-table.sh` (it builds both sides first).
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
-use trackability::geometry::{io, Domain, Point};
+use std::path::PathBuf;
+use trackability::geometry::io;
 
 #[path = "../tests/common/mod.rs"]
 mod common;
-
-const MAPS: &[&str] = &[
-    "poly/arena.poly",
-    "poly/brc202d.poly",
-    "poly/AR0602SR.poly",
-    "poly/CatwalkAlley.poly",
-    "poly/aurora.poly",
-    "poly/Berlin_0_1024.poly",
-    "poly/Denver_2_256.poly",
-    "poly/300.poly",
-    "poly/900.poly",
-    "poly/3000.poly",
-    "poly/6000.poly",
-    "mesh/v3-scene_mp_2p_01.mesh",
-];
-
-fn free_points(d: &Domain, n: usize, s: u64) -> Vec<Point> {
-    let (lo, hi) = d.bounding_box();
-    let mut rng = trackability::geometry::seeded::Xorshift::from_state(s);
-    let mut out = Vec::new();
-    while out.len() < n {
-        let x = rng.next_f64();
-        let y = rng.next_f64();
-        // Integer-and-a-half grid points, exactly representable in f32 too.
-        let p = Point::new(
-            ((lo.x + x * (hi.x - lo.x)) * 4.0).floor() / 4.0 + 0.125,
-            ((lo.y + y * (hi.y - lo.y)) * 4.0).floor() / 4.0 + 0.125,
-        );
-        if d.contains(p) {
-            out.push(p);
-        }
-    }
-    out
-}
-
-fn run(bin: &Path, args: &[&str]) -> Option<serde_json::Value> {
-    let out = Command::new(bin).args(args).output().ok()?;
-    if !out.status.success() {
-        eprintln!(
-            "{} failed: {}",
-            bin.display(),
-            String::from_utf8_lossy(&out.stderr)
-                .lines()
-                .last()
-                .unwrap_or("")
-        );
-        return None;
-    }
-    serde_json::from_slice(&out.stdout).ok()
-}
+#[path = "../benches/peers/queries.rs"]
+mod queries;
+use queries::{free_points, queries_csv, run, MAPS};
 
 fn main() {
     let Some(data) = common::data_dir("peer_table") else {
@@ -89,12 +41,8 @@ fn main() {
             continue;
         };
         let pts = free_points(&domain, 2 * queries, 0x5eed_0001);
-        let mut csv = String::from("sx,sy,tx,ty\n");
-        for q in pts.chunks(2) {
-            csv.push_str(&format!("{},{},{},{}\n", q[0].x, q[0].y, q[1].x, q[1].y));
-        }
         let qfile = std::env::temp_dir().join("trackability-peer-queries.csv");
-        std::fs::write(&qfile, csv).expect("temp file writable");
+        std::fs::write(&qfile, queries_csv(&pts)).expect("temp file writable");
         let (p, q) = (path.to_str().unwrap_or(""), qfile.to_str().unwrap_or(""));
         let (mut best_o, mut best_t): (Option<serde_json::Value>, Option<serde_json::Value>) =
             (None, None);

@@ -1,0 +1,71 @@
+//! What the peer comparisons share: the maps, the seeded queries and how a
+//! side is run (`examples/peer_table.rs`, `examples/peer_instructions.rs`).
+#![allow(dead_code)]
+
+use std::path::Path;
+use std::process::Command;
+use trackability::geometry::{Domain, Point};
+
+/// The public maps of the table, under TRACKABILITY_DATA.
+pub const MAPS: &[&str] = &[
+    "poly/arena.poly",
+    "poly/brc202d.poly",
+    "poly/AR0602SR.poly",
+    "poly/CatwalkAlley.poly",
+    "poly/aurora.poly",
+    "poly/Berlin_0_1024.poly",
+    "poly/Denver_2_256.poly",
+    "poly/300.poly",
+    "poly/900.poly",
+    "poly/3000.poly",
+    "poly/6000.poly",
+    "mesh/v3-scene_mp_2p_01.mesh",
+];
+
+/// `n` seeded free points of `d` on a quarter grid offset by 1/8, exactly
+/// representable in f32 too (polyanya reads f32).
+pub fn free_points(d: &Domain, n: usize, s: u64) -> Vec<Point> {
+    let (lo, hi) = d.bounding_box();
+    let mut rng = trackability::geometry::seeded::Xorshift::from_state(s);
+    let mut out = Vec::new();
+    while out.len() < n {
+        let x = rng.next_f64();
+        let y = rng.next_f64();
+        // Integer-and-a-half grid points, exactly representable in f32 too.
+        let p = Point::new(
+            ((lo.x + x * (hi.x - lo.x)) * 4.0).floor() / 4.0 + 0.125,
+            ((lo.y + y * (hi.y - lo.y)) * 4.0).floor() / 4.0 + 0.125,
+        );
+        if d.contains(p) {
+            out.push(p);
+        }
+    }
+    out
+}
+
+/// Runs one side and parses the JSON object it prints (None, said on
+/// stderr, if it fails).
+pub fn run(bin: &Path, args: &[&str]) -> Option<serde_json::Value> {
+    let out = Command::new(bin).args(args).output().ok()?;
+    if !out.status.success() {
+        eprintln!(
+            "{} failed: {}",
+            bin.display(),
+            String::from_utf8_lossy(&out.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        );
+        return None;
+    }
+    serde_json::from_slice(&out.stdout).ok()
+}
+
+/// The query CSV `sx,sy,tx,ty` of consecutive pairs of points.
+pub fn queries_csv(points: &[Point]) -> String {
+    let mut csv = String::from("sx,sy,tx,ty\n");
+    for q in points.chunks(2) {
+        csv.push_str(&format!("{},{},{},{}\n", q[0].x, q[0].y, q[1].x, q[1].y));
+    }
+    csv
+}
