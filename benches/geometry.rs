@@ -21,38 +21,9 @@ fn points(d: &Domain, n: usize, seed: u64) -> Vec<Point> {
     d.random_free_points(n, seed)
 }
 
-/// A seeded random domain: a square with about `n / 8` disjoint octagons
-/// on a jittered grid.
+/// A seeded random domain of about `n` vertices (octagons on a grid).
 fn random_domain(n: usize, seed: u64) -> Domain {
-    let holes = (n / 8).max(1);
-    let side = (holes as f64).sqrt().ceil() as usize;
-    let mut rng = trackability::geometry::seeded::Xorshift::from_state(seed | 1);
-    let mut rnd = || rng.next_f64();
-    let size = side as f64 * 10.0;
-    let outer = vec![
-        Point::new(0.0, 0.0),
-        Point::new(size, 0.0),
-        Point::new(size, size),
-        Point::new(0.0, size),
-    ];
-    let mut hs = Vec::new();
-    for k in 0..holes {
-        let (i, j) = (k % side, k / side);
-        let c = Point::new(
-            i as f64 * 10.0 + 5.0 + rnd() - 0.5,
-            j as f64 * 10.0 + 5.0 + rnd() - 0.5,
-        );
-        let r = 1.5 + rnd() * 2.0;
-        hs.push(
-            (0..8)
-                .map(|m| {
-                    let a = m as f64 / 8.0 * std::f64::consts::TAU + rnd() * 0.3;
-                    Point::new(c.x + r * a.cos(), c.y + r * a.sin())
-                })
-                .collect(),
-        );
-    }
-    Domain::new(outer, hs).expect("disjoint octagons")
+    trackability::geometry::seeded::octagon_field(n, seed).expect("disjoint octagons")
 }
 
 fn public_maps(c: &mut Criterion) {

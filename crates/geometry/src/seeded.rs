@@ -36,6 +36,46 @@ impl Xorshift {
     }
 }
 
+/// A seeded random domain of about `n` vertices for benchmarks: a square
+/// with about `n / 8` disjoint octagons (radius 1.5 to 3.5, corners
+/// jittered) on a jittered grid of 10 x 10 cells, one per cell.
+///
+/// # Errors
+/// None in practice (the cells keep the octagons disjoint); the domain's
+/// validation runs as for any input.
+pub fn octagon_field(n: usize, seed: u64) -> Result<crate::Domain, crate::DomainError> {
+    use crate::Point;
+    let holes = (n / 8).max(1);
+    let side = (holes as f64).sqrt().ceil() as usize;
+    let mut rng = Xorshift::from_state(seed | 1);
+    let mut rnd = || rng.next_f64();
+    let size = side as f64 * 10.0;
+    let outer = vec![
+        Point::new(0.0, 0.0),
+        Point::new(size, 0.0),
+        Point::new(size, size),
+        Point::new(0.0, size),
+    ];
+    let mut hs = Vec::with_capacity(holes);
+    for k in 0..holes {
+        let (i, j) = (k % side, k / side);
+        let c = Point::new(
+            i as f64 * 10.0 + 5.0 + rnd() - 0.5,
+            j as f64 * 10.0 + 5.0 + rnd() - 0.5,
+        );
+        let r = 1.5 + rnd() * 2.0;
+        hs.push(
+            (0..8)
+                .map(|m| {
+                    let a = m as f64 / 8.0 * std::f64::consts::TAU + rnd() * 0.3;
+                    Point::new(c.x + r * a.cos(), c.y + r * a.sin())
+                })
+                .collect(),
+        );
+    }
+    crate::Domain::new(outer, hs)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -47,5 +87,12 @@ mod tests {
         let x = Xorshift::new(42).next_f64();
         assert!((0.0..1.0).contains(&x));
         assert_eq!(Xorshift::from_state(0), Xorshift::from_state(1));
+    }
+
+    #[test]
+    fn an_octagon_field_has_about_the_vertices_asked_for() {
+        let d = octagon_field(800, 3).unwrap();
+        assert_eq!(d.num_vertices(), 4 + 8 * 100);
+        assert_eq!(d.polygons()[0].holes.len(), 100);
     }
 }
