@@ -218,20 +218,44 @@ thread_local! {
     static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
 }
 
-fn take_scratch() -> Scratch {
-    SCRATCH.with(|s| std::mem::take(&mut *s.borrow_mut()))
+impl Scratch {
+    /// Empties the containers, keeping their capacity (the stamped marks
+    /// start anew in `Search::new`).
+    fn clear(&mut self) {
+        self.roots.clear();
+        self.nodes.clear();
+        self.heap.clear();
+        self.opened.clear();
+        self.corners_seen.clear();
+        self.rotation.clear();
+        self.walls.clear();
+        self.waypoints.clear();
+    }
+}
+
+/// Runs `f` on the thread's scratch, cleared first (so a search that
+/// unwound mid-way leaves nothing behind): one access to the thread-local
+/// per query, which in a shared library (the Python package) is a call. A
+/// search nested in another on the same thread gets fresh containers.
+fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
+    SCRATCH.with(|cell| match cell.try_borrow_mut() {
+        Ok(mut s) => {
+            s.clear();
+            f(&mut s)
+        }
+        Err(_) => f(&mut Scratch::default()),
+    })
 }
 
 struct Search<'a> {
     t: &'a Triangulation,
-    /// The containers, borrowed from the thread's scratch for the query.
-    s: Scratch,
+    /// The containers: the thread's scratch, for the query.
+    s: &'a mut Scratch,
     expanded: usize,
 }
 
 impl<'a> Search<'a> {
-    fn new(t: &'a Triangulation, start: Point, start_vertex: u32) -> Self {
-        let mut s = take_scratch();
+    fn new(t: &'a Triangulation, s: &'a mut Scratch, start: Point, start_vertex: u32) -> Self {
         s.best_g.start(t.num_vertices());
         s.wanted.start(t.tri.len());
         s.roots.push(Root {
@@ -244,20 +268,6 @@ impl<'a> Search<'a> {
             s.best_g.lower(start_vertex, 0.0);
         }
         Self { t, s, expanded: 0 }
-    }
-
-    /// Hands the containers back to the thread's scratch, cleared.
-    fn recycle(self) {
-        let mut s = self.s;
-        s.roots.clear();
-        s.nodes.clear();
-        s.heap.clear();
-        s.opened.clear();
-        s.corners_seen.clear();
-        s.rotation.clear();
-        s.walls.clear();
-        s.waypoints.clear();
-        SCRATCH.with(|cell| *cell.borrow_mut() = s);
     }
 
     /// Lets the search enter the dead ends that lead to a goal or target in
@@ -845,34 +855,35 @@ impl MeshEngine {
             return Ok((finish(Some(&[from, to])), 0));
         }
         let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
-        let mut search = Search::new(t, from, start_vertex);
-        for f in t.anchor_faces(b) {
-            search.want(f);
-        }
-        let mut sink = GoalSink {
-            goal: to,
-            anchor: b,
-            best: f64::INFINITY,
-            best_root: NONE,
-        };
-        search.seed(a, &mut sink);
-        search.run(&mut sink);
-        let expanded = search.expanded;
-        let answer = if sink.best_root == NONE {
-            finish(None)
-        } else {
-            let s = &mut search.s;
-            s.waypoints.push(to);
-            let mut r = sink.best_root;
-            while r != NONE {
-                s.waypoints.push(s.roots[r as usize].p);
-                r = s.roots[r as usize].parent;
+        Ok(with_scratch(|s| {
+            let mut search = Search::new(t, s, from, start_vertex);
+            for f in t.anchor_faces(b) {
+                search.want(f);
             }
-            s.waypoints.reverse();
-            finish(Some(&s.waypoints))
-        };
-        search.recycle();
-        Ok((answer, expanded))
+            let mut sink = GoalSink {
+                goal: to,
+                anchor: b,
+                best: f64::INFINITY,
+                best_root: NONE,
+            };
+            search.seed(a, &mut sink);
+            search.run(&mut sink);
+            let expanded = search.expanded;
+            let answer = if sink.best_root == NONE {
+                finish(None)
+            } else {
+                let s = &mut *search.s;
+                s.waypoints.push(to);
+                let mut r = sink.best_root;
+                while r != NONE {
+                    s.waypoints.push(s.roots[r as usize].p);
+                    r = s.roots[r as usize].parent;
+                }
+                s.waypoints.reverse();
+                finish(Some(&s.waypoints))
+            };
+            (answer, expanded)
+        }))
     }
 
     /// Runs a search and also returns the number of expanded nodes.
@@ -957,10 +968,6 @@ impl ShortestPathEngine for MeshEngine {
                 .collect());
         }
         let start_vertex = if let Anchor::Vertex(v) = a { v } else { NONE };
-        let mut search = Search::new(t, from, start_vertex);
-        for &f in by_face.keys() {
-            search.want(f);
-        }
         let mut sink = TargetsSink {
             targets: normalized,
             by_face,
@@ -968,16 +975,41 @@ impl ShortestPathEngine for MeshEngine {
             pending,
             max_best: 0.0,
         };
-        if sink.pending > 0 {
-            search.seed(a, &mut sink);
-            search.run(&mut sink);
-        }
-        search.recycle();
+        with_scratch(|s| {
+            let mut search = Search::new(t, s, from, start_vertex);
+            for &f in sink.by_face.keys() {
+                search.want(f);
+            }
+            if sink.pending > 0 {
+                search.seed(a, &mut sink);
+                search.run(&mut sink);
+            }
+        });
         Ok(sink
             .best
             .into_iter()
             .zip(reachable)
             .map(|(b, r)| if r && b.is_finite() { Some(b) } else { None })
             .collect())
+    }
+}
+
+#[cfg(test)]
+mod scratch_tests {
+    use super::*;
+
+    #[test]
+    fn the_scratch_starts_empty_and_a_nested_search_gets_fresh_containers() {
+        let root = Root {
+            p: Point::new(1.0, 2.0),
+            vertex: NONE,
+            parent: NONE,
+            g: 0.0,
+        };
+        with_scratch(|s| {
+            s.roots.push(root);
+            with_scratch(|inner| assert!(inner.roots.is_empty()));
+        });
+        with_scratch(|s| assert!(s.roots.is_empty(), "left over from the last query"));
     }
 }
