@@ -74,22 +74,22 @@ fn parse_v2(t: &mut Tokens<'_>, limits: &ReadLimits) -> Result<Faces, FormatErro
     let np = t.count("the polygon count", MAX_COUNT)?;
     let mut points = Vec::with_capacity(nv);
     for i in 0..nv {
-        let x = t.number(&format!("x of vertex {i}"))?;
-        let y = t.number(&format!("y of vertex {i}"))?;
-        let n = t.count(&format!("the neighbour count of vertex {i}"), MAX_COUNT)?;
+        let x = t.number(format_args!("x of vertex {i}"))?;
+        let y = t.number(format_args!("y of vertex {i}"))?;
+        let n = t.count(format_args!("the neighbour count of vertex {i}"), MAX_COUNT)?;
         for _ in 0..n {
-            t.integer(&format!("a neighbouring polygon of vertex {i}"))?;
+            t.integer(format_args!("a neighbouring polygon of vertex {i}"))?;
         }
         points.push(Point::new(x, y));
     }
     let mut faces = Vec::with_capacity(np);
     for i in 0..np {
         let line = t.peek_line();
-        let n = t.count(&format!("the vertex count of polygon {i}"), MAX_COUNT)?;
+        let n = t.count(format_args!("the vertex count of polygon {i}"), MAX_COUNT)?;
         let mut vertices = Vec::with_capacity(n);
         for _ in 0..n {
             let line = t.peek_line();
-            let v = t.integer(&format!("a vertex of polygon {i}"))?;
+            let v = t.integer(format_args!("a vertex of polygon {i}"))?;
             if v < 0 || v as usize >= nv {
                 return Err(FormatError::Syntax {
                     line,
@@ -101,7 +101,7 @@ fn parse_v2(t: &mut Tokens<'_>, limits: &ReadLimits) -> Result<Faces, FormatErro
         let mut open = Vec::with_capacity(n);
         for _ in 0..n {
             let line = t.peek_line();
-            let p = t.integer(&format!("a neighbour of polygon {i}"))?;
+            let p = t.integer(format_args!("a neighbour of polygon {i}"))?;
             if p < -1 || p >= np as i64 {
                 return Err(FormatError::Syntax {
                     line,
@@ -131,14 +131,14 @@ fn parse_v3(t: &mut Tokens<'_>, limits: &ReadLimits) -> Result<Faces, FormatErro
     let nf = t.count("the face count", MAX_COUNT)?;
     let mut points = Vec::with_capacity(nv);
     for i in 0..nv {
-        let x = t.number(&format!("x of vertex {}", i + 1))?;
-        let y = t.number(&format!("y of vertex {}", i + 1))?;
+        let x = t.number(format_args!("x of vertex {}", i + 1))?;
+        let y = t.number(format_args!("y of vertex {}", i + 1))?;
         points.push(Point::new(x, y));
     }
     let mut raw = Vec::with_capacity(nf);
     for i in 1..=nf {
         let line = t.peek_line();
-        let trav = t.integer(&format!("the traversable flag of face {i}"))?;
+        let trav = t.integer(format_args!("the traversable flag of face {i}"))?;
         if trav != 0 && trav != 1 {
             return Err(FormatError::Syntax {
                 line,
@@ -147,11 +147,11 @@ fn parse_v3(t: &mut Tokens<'_>, limits: &ReadLimits) -> Result<Faces, FormatErro
                 ),
             });
         }
-        let n = t.count(&format!("the edge count of face {i}"), MAX_COUNT)?;
+        let n = t.count(format_args!("the edge count of face {i}"), MAX_COUNT)?;
         let mut vertices = Vec::with_capacity(n);
         for _ in 0..n {
             let line = t.peek_line();
-            let v = t.integer(&format!("a vertex of face {i}"))?;
+            let v = t.integer(format_args!("a vertex of face {i}"))?;
             if v < 1 || v as usize > nv {
                 return Err(FormatError::Syntax {
                     line,
@@ -163,7 +163,7 @@ fn parse_v3(t: &mut Tokens<'_>, limits: &ReadLimits) -> Result<Faces, FormatErro
         let mut nbrs = Vec::with_capacity(n);
         for _ in 0..n {
             let line = t.peek_line();
-            let k = t.integer(&format!("a neighbour of face {i}"))?;
+            let k = t.integer(format_args!("a neighbour of face {i}"))?;
             if k.unsigned_abs() as usize > nf {
                 return Err(FormatError::Syntax {
                     line,

@@ -53,13 +53,13 @@ pub fn parse_with(text: &str, limits: &ReadLimits) -> Result<Domain, FormatError
     }
     let mut rings = Vec::with_capacity(r);
     for i in 0..r {
-        let n = t.count(&format!("the vertex count of ring {i}"), MAX_COUNT)?;
+        let n = t.count(format_args!("the vertex count of ring {i}"), MAX_COUNT)?;
         total = total.saturating_add(n);
         limits.check(total)?;
         let mut ring = Vec::with_capacity(n);
         for k in 0..n {
-            let x = t.number(&format!("x of vertex {k} of ring {i}"))?;
-            let y = t.number(&format!("y of vertex {k} of ring {i}"))?;
+            let x = t.number(format_args!("x of vertex {k} of ring {i}"))?;
+            let y = t.number(format_args!("y of vertex {k} of ring {i}"))?;
             ring.push(Point::new(x, y));
         }
         rings.push(ring);

@@ -20,8 +20,10 @@ impl<'a> Tokens<'a> {
         }
     }
 
-    /// The next token, or an error naming what was expected.
-    pub fn next(&mut self, what: &str) -> Result<(usize, &'a str), FormatError> {
+    /// The next token, or an error naming what was expected. `what` is
+    /// formatted only for an error (callers pass `format_args!`: reading
+    /// a number allocates nothing).
+    pub fn next(&mut self, what: impl std::fmt::Display) -> Result<(usize, &'a str), FormatError> {
         match self.iter.next() {
             Some((line, t)) => {
                 self.last_line = line;
@@ -38,8 +40,8 @@ impl<'a> Tokens<'a> {
         self.iter.peek().is_none()
     }
 
-    pub fn number(&mut self, what: &str) -> Result<f64, FormatError> {
-        let (line, t) = self.next(what)?;
+    pub fn number(&mut self, what: impl std::fmt::Display) -> Result<f64, FormatError> {
+        let (line, t) = self.next(&what)?;
         let v: f64 = t.parse().map_err(|_| FormatError::Syntax {
             line,
             message: format!("expected {what}, found {:?}", super::cut(t)),
@@ -53,17 +55,21 @@ impl<'a> Tokens<'a> {
         Ok(v)
     }
 
-    pub fn integer(&mut self, what: &str) -> Result<i64, FormatError> {
-        let (line, t) = self.next(what)?;
+    pub fn integer(&mut self, what: impl std::fmt::Display) -> Result<i64, FormatError> {
+        let (line, t) = self.next(&what)?;
         t.parse().map_err(|_| FormatError::Syntax {
             line,
             message: format!("expected {what} (an integer), found {:?}", super::cut(t)),
         })
     }
 
-    pub fn count(&mut self, what: &str, max: usize) -> Result<usize, FormatError> {
+    pub fn count(
+        &mut self,
+        what: impl std::fmt::Display,
+        max: usize,
+    ) -> Result<usize, FormatError> {
         let line = self.peek_line();
-        let v = self.integer(what)?;
+        let v = self.integer(&what)?;
         if v < 0 || v as u64 > max as u64 {
             return Err(FormatError::Syntax {
                 line,
@@ -74,7 +80,7 @@ impl<'a> Tokens<'a> {
     }
 
     pub fn expect(&mut self, word: &str) -> Result<(), FormatError> {
-        let (line, t) = self.next(&format!("{word:?}"))?;
+        let (line, t) = self.next(format_args!("{word:?}"))?;
         if t != word {
             return Err(FormatError::Syntax {
                 line,
