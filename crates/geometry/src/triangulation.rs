@@ -183,8 +183,9 @@ impl Triangulation {
         even_odd: bool,
     ) -> Result<(Self, Vec<(u32, u32)>), DomainError> {
         // Unique vertices (exact coordinates) and ring edges over them.
-        let mut ids: HashMap<(u64, u64), u32> = HashMap::new();
-        let mut points: Vec<Point> = Vec::new();
+        let total: usize = rings.iter().map(|r| r.points.len()).sum();
+        let mut ids: HashMap<(u64, u64), u32> = HashMap::with_capacity(total);
+        let mut points: Vec<Point> = Vec::with_capacity(total);
         let mut ring_vids: Vec<Vec<u32>> = Vec::with_capacity(rings.len());
         for ring in rings {
             let vids = ring
@@ -199,8 +200,8 @@ impl Triangulation {
                 .collect();
             ring_vids.push(vids);
         }
-        let mut edges: Vec<[usize; 2]> = Vec::new();
-        let mut edge_owner: HashMap<(u32, u32), (usize, usize)> = HashMap::new();
+        let mut edges: Vec<[usize; 2]> = Vec::with_capacity(total);
+        let mut edge_owner: HashMap<(u32, u32), (usize, usize)> = HashMap::with_capacity(total);
         for (ri, vids) in ring_vids.iter().enumerate() {
             let n = vids.len();
             for k in 0..n {
