@@ -1,8 +1,9 @@
 //! Instruction counts against the `polyanya` crate, which do not move with
 //! the machine's load: both sides run under `valgrind --tool=callgrind` on
 //! the same seeded queries of each map, once with `PEER_SMALL` (default 200)
-//! and once with `PEER_BIG` (default 2000) queries; the difference is the
-//! queries' own cost, the rest (parsing, building, start-up) the set-up.
+//! and once with `PEER_BIG` (default 2000) queries, whose difference is the
+//! queries' own cost, and once with none: the set-up (start-up, parsing,
+//! building).
 //! Prints a markdown table of ours/theirs ratios per query, for the set-up
 //! and for the whole process at the big count.
 //!
@@ -93,15 +94,23 @@ fn main() {
         };
         let pts = free_points(&domain, 2 * big, 0x5eed_0001);
         let dir = std::env::temp_dir();
-        let (qs, qb) = (
+        let (q0, qs, qb) = (
+            dir.join("trackability-peer-none.csv"),
             dir.join("trackability-peer-small.csv"),
             dir.join("trackability-peer-big.csv"),
         );
+        std::fs::write(&q0, queries_csv(&[])).expect("temp file writable");
         std::fs::write(&qs, queries_csv(&pts[..2 * small])).expect("temp file writable");
         std::fs::write(&qb, queries_csv(&pts)).expect("temp file writable");
         let p = path.to_str().unwrap_or("");
-        let side = |bin: &Path| Some((instructions(bin, p, &qs)?, instructions(bin, p, &qb)?));
-        let (Some((os, ob)), Some((ts, tb))) = (side(&ours), side(&peer)) else {
+        let side = |bin: &Path| {
+            Some((
+                instructions(bin, p, &q0)?,
+                instructions(bin, p, &qs)?,
+                instructions(bin, p, &qb)?,
+            ))
+        };
+        let (Some((o0, os, ob)), Some((t0, ts, tb))) = (side(&ours), side(&peer)) else {
             println!(
                 "| {map} | {} | a side failed | | | | |",
                 domain.num_vertices()
@@ -110,14 +119,13 @@ fn main() {
         };
         let per_query = |s: u64, b: u64| (b.saturating_sub(s)) as f64 / (big - small) as f64;
         let (oq, tq) = (per_query(os, ob), per_query(ts, tb));
-        let setup = |s: u64, q: f64| s as f64 - q * small as f64;
         println!(
             "| {map} | {} | {:.2} | {:.2} M | {:.2} M | {:.2} | {:.2} |",
             domain.num_vertices(),
             oq / tq,
             oq / 1e6,
             tq / 1e6,
-            setup(os, oq) / setup(ts, tq),
+            o0 as f64 / t0 as f64,
             ob as f64 / tb as f64,
         );
     }
