@@ -13,13 +13,12 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use trackability::geometry::io;
 
 #[path = "../tests/common/mod.rs"]
 mod common;
 #[path = "../benches/peers/queries.rs"]
 mod queries;
-use queries::{free_points, queries_csv};
+use queries::{map_and_points, queries_csv};
 
 const DEFAULT_MAPS: &[&str] = &[
     "poly/brc202d.poly",
@@ -84,15 +83,10 @@ fn main() {
     );
     println!("|---|---|---|---|---|---|---|");
     for map in maps {
-        let path = data.join(map);
-        let Ok(domain) = io::load_domain(&path) else {
-            eprintln!(
-                "SKIPPED {map}: not found or not loadable under {}",
-                data.display()
-            );
+        let Some((domain, pts)) = map_and_points(&data, map, big) else {
             continue;
         };
-        let pts = free_points(&domain, 2 * big, 0x5eed_0001);
+        let path = data.join(map);
         let dir = std::env::temp_dir();
         let (q0, qs, qb) = (
             dir.join("trackability-peer-none.csv"),

@@ -6,13 +6,12 @@
 //! Run through `bash benches/peer-table.sh` (it builds both sides first).
 
 use std::path::PathBuf;
-use trackability::geometry::io;
 
 #[path = "../tests/common/mod.rs"]
 mod common;
 #[path = "../benches/peers/queries.rs"]
 mod queries;
-use queries::{free_points, queries_csv, run, MAPS};
+use queries::{map_and_points, queries_csv, run, MAPS};
 
 fn main() {
     let Some(data) = common::data_dir("peer_table") else {
@@ -32,15 +31,10 @@ fn main() {
         .iter()
         .filter(|m| only.as_deref().is_none_or(|o| m.contains(o)))
     {
-        let path = data.join(map);
-        let Ok(domain) = io::load_domain(&path) else {
-            eprintln!(
-                "SKIPPED {map}: not found or not loadable under {}",
-                data.display()
-            );
+        let Some((domain, pts)) = map_and_points(&data, map, queries) else {
             continue;
         };
-        let pts = free_points(&domain, 2 * queries, 0x5eed_0001);
+        let path = data.join(map);
         let qfile = std::env::temp_dir().join("trackability-peer-queries.csv");
         std::fs::write(&qfile, queries_csv(&pts)).expect("temp file writable");
         let (p, q) = (path.to_str().unwrap_or(""), qfile.to_str().unwrap_or(""));

@@ -4,7 +4,25 @@
 
 use std::path::Path;
 use std::process::Command;
-use trackability::geometry::{Domain, Point};
+use trackability::geometry::{io, Domain, Point};
+
+/// The seed of every comparison's queries.
+pub const QUERY_SEED: u64 = 0x5eed_0001;
+
+/// Map `map` under `data` with `2 * queries` seeded free points (pairs of
+/// consecutive points are the queries), or None, said on stderr as
+/// SKIPPED, when the map cannot be read.
+pub fn map_and_points(data: &Path, map: &str, queries: usize) -> Option<(Domain, Vec<Point>)> {
+    let Ok(domain) = io::load_domain(data.join(map)) else {
+        eprintln!(
+            "SKIPPED {map}: not found or not loadable under {}",
+            data.display()
+        );
+        return None;
+    };
+    let pts = free_points(&domain, 2 * queries, QUERY_SEED);
+    Some((domain, pts))
+}
 
 /// The public maps of the table, under TRACKABILITY_DATA.
 pub const MAPS: &[&str] = &[
