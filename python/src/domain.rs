@@ -1,5 +1,6 @@
 //! Domains and paths: reading, validating, querying.
 
+use std::borrow::Cow;
 use std::sync::{Arc, OnceLock};
 
 use numpy::ndarray::Array2;
@@ -110,6 +111,21 @@ impl Domain {
                 "engine {other:?}: expected \"mesh\" or \"visibility\""
             ))),
         }
+    }
+}
+
+/// The rows (sx, sy, tx, ty) of a validated (n, 4) array as `distances_batch`
+/// reads them: a C-contiguous array (numpy's default) in place, another
+/// copied.
+fn query_rows(q: numpy::ndarray::ArrayView2<'_, f64>) -> Cow<'_, [[f64; 4]]> {
+    match q.to_slice().and_then(|f| bytemuck::try_cast_slice(f).ok()) {
+        Some(rows) => Cow::Borrowed(rows),
+        None => Cow::Owned(
+            q.rows()
+                .into_iter()
+                .map(|r| [r[0], r[1], r[2], r[3]])
+                .collect(),
+        ),
     }
 }
 
@@ -240,27 +256,15 @@ impl Domain {
         let queries = float_rows(queries, "queries", 4, "sx, sy, tx, ty")?;
         let q = queries.as_array();
         let e = self.engine(engine)?;
-        // Without the GIL, on rayon's threads, in one pass: each row read in
-        // place (a C-contiguous array, numpy's default, is a slice of rows;
-        // another is copied first), answered, and kept as a length and a
-        // status word.
+        // Without the GIL, on rayon's threads, in one pass: each row read
+        // (`query_rows`), answered, and kept as a length and a status word.
         let answer = |r: Result<Option<f64>, _>| match r {
             Ok(Some(l)) => (l, "ok"),
             Ok(None) => (f64::NAN, "unreachable"),
             Err(e) => (f64::NAN, trackability_geometry::QueryError::status(&e)),
         };
-        let rows: Option<&[[f64; 4]]> = q.as_slice().and_then(|f| bytemuck::try_cast_slice(f).ok());
-        let answers = match rows {
-            Some(rows) => py.allow_threads(|| distances_batch_with(e, rows, answer)),
-            None => {
-                let rows: Vec<[f64; 4]> = q
-                    .rows()
-                    .into_iter()
-                    .map(|r| [r[0], r[1], r[2], r[3]])
-                    .collect();
-                py.allow_threads(|| distances_batch_with(e, &rows, answer))
-            }
-        };
+        let rows = query_rows(q);
+        let answers = py.allow_threads(|| distances_batch_with(e, &rows, answer));
         // One Python string per status word, shared by every row.
         let mut seen: Vec<(&'static str, Bound<'py, PyString>)> = Vec::new();
         let mut string = |w: &'static str| match seen.iter().find(|(s, _)| std::ptr::eq(*s, w)) {
@@ -294,12 +298,7 @@ impl Domain {
         engine: &str,
     ) -> PyResult<Vec<f64>> {
         let queries = float_rows(queries, "queries", 4, "sx, sy, tx, ty")?;
-        let pairs: Vec<(Point, Point)> = queries
-            .as_array()
-            .rows()
-            .into_iter()
-            .map(|r| (Point::new(r[0], r[1]), Point::new(r[2], r[3])))
-            .collect();
+        let pairs = query_rows(queries.as_array());
         let e = self.engine(engine)?;
         Ok(py.allow_threads(|| {
             (0..rounds)

@@ -627,12 +627,11 @@ impl<'a> Search<'a> {
                 faces.clear();
             }
             if !faces.is_empty() {
-                let Some(r) = self.new_root(root, v) else {
-                    faces.clear();
-                    self.s.rotation = faces;
-                    return;
-                };
-                new_root = Some(r);
+                new_root = self.new_root(root, v);
+            }
+            // Pruned: v is reached shorter from elsewhere, nothing to do here.
+            let pruned = !faces.is_empty() && new_root.is_none();
+            if let Some(r) = new_root {
                 for &(j, part) in &faces {
                     let f = fan[j].face;
                     let (a, b) = (fan[j].target, fan[(j + 1) % m].target);
@@ -655,6 +654,9 @@ impl<'a> Search<'a> {
             }
             faces.clear();
             self.s.rotation = faces;
+            if pruned {
+                return;
+            }
         }
         if t.pinch[v as usize] && t.pinch_points == crate::PinchPoints::Passable {
             let pr = self.s.roots[root as usize];
