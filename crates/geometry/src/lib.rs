@@ -35,6 +35,7 @@
 // their types are re-exported here; the public modules hold functions (the
 // readers and writers, the overlay, the predicates, the seeded generator).
 mod clearance;
+mod convex_pieces;
 mod domain;
 mod inflate;
 mod interop;
@@ -72,8 +73,9 @@ pub use snap::{nearest_on_segment, Obstacle, Snap, SnapError, SNAP_NUDGE_ULPS};
 pub use triangulation::{FaceClass, PinchPoints, PointLocation, Triangulation};
 pub use visibility::{Sight, VisibilityGraph};
 
-/// Test oracles (the `testing` feature): the brute-force visibility graph.
+/// Test oracles (the `testing` feature): the brute-force visibility graph
+/// and the triangle-by-triangle visibility expansion.
 #[cfg(feature = "testing")]
 pub mod testing {
-    pub use crate::visibility::naive_visibility_edges;
+    pub use crate::visibility::{naive_visibility_edges, visible_vertices_two_ways};
 }

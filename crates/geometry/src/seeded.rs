@@ -76,6 +76,66 @@ pub fn octagon_field(n: usize, seed: u64) -> Result<crate::Domain, crate::Domain
     crate::Domain::new(outer, hs)
 }
 
+/// The frame around [`squares_on_circle`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Frame {
+    /// A square with four corners: every triangulation on the domain's
+    /// vertices then joins the ring to those four corners by fans of long
+    /// thin triangles.
+    Square,
+    /// A regular polygon with one corner per square, four units outside
+    /// the ring.
+    Round,
+}
+
+/// The dense-visibility family for benchmarks: about `n / 4` small squares
+/// (side 1) on a circle, each turned to face its centre, spaced two sides
+/// apart, inside a frame. Every square's corners see most of the others'
+/// across the circle, so the visibility graph has about `n^2 / 10` edges
+/// while the domain has only about `n` vertices. No randomness: the squares
+/// sit at equal angles.
+///
+/// # Errors
+/// None in practice (the spacing keeps the squares disjoint); the domain's
+/// validation runs as for any input.
+pub fn squares_on_circle(n: usize, frame: Frame) -> Result<crate::Domain, crate::DomainError> {
+    use crate::Point;
+    let squares = (n / 4).max(3);
+    let radius = 3.0 * squares as f64 / std::f64::consts::TAU;
+    let size = radius + 4.0;
+    let outer = match frame {
+        Frame::Square => vec![
+            Point::new(-size, -size),
+            Point::new(size, -size),
+            Point::new(size, size),
+            Point::new(-size, size),
+        ],
+        Frame::Round => (0..squares)
+            .map(|k| {
+                let a = (k as f64 + 0.5) / squares as f64 * std::f64::consts::TAU;
+                Point::new(size * a.cos(), size * a.sin())
+            })
+            .collect(),
+    };
+    let holes = (0..squares)
+        .map(|k| {
+            let a = k as f64 / squares as f64 * std::f64::consts::TAU;
+            let (radial, tangent) = ((a.cos(), a.sin()), (-a.sin(), a.cos()));
+            let centre = (radius * radial.0, radius * radial.1);
+            [(-0.5, -0.5), (0.5, -0.5), (0.5, 0.5), (-0.5, 0.5)]
+                .iter()
+                .map(|&(r, t)| {
+                    Point::new(
+                        centre.0 + r * radial.0 + t * tangent.0,
+                        centre.1 + r * radial.1 + t * tangent.1,
+                    )
+                })
+                .collect()
+        })
+        .collect();
+    crate::Domain::new(outer, holes)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -94,5 +154,13 @@ mod tests {
         let d = octagon_field(800, 3).unwrap();
         assert_eq!(d.num_vertices(), 4 + 8 * 100);
         assert_eq!(d.polygons()[0].holes.len(), 100);
+    }
+
+    #[test]
+    fn squares_on_a_circle_have_the_vertices_asked_for() {
+        let d = squares_on_circle(400, Frame::Square).unwrap();
+        assert_eq!(d.num_vertices(), 4 + 400);
+        let d = squares_on_circle(400, Frame::Round).unwrap();
+        assert_eq!(d.num_vertices(), 100 + 400);
     }
 }

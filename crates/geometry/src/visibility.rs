@@ -6,14 +6,23 @@
 //! graze vertices, run along boundary edges and pass through pinch points.
 //!
 //! [`VisibilityGraph`] joins the turning vertices (reflex corners of free
-//! space and pinch points) that see each other, found by *triangular
-//! expansion* from each vertex: a search through the triangles that narrows
-//! an angular window bounded by rays through input vertices, so that every
-//! test is again an exact orientation test. Edges that cannot lie on a taut
-//! path (the segment enters the obstacle wedge at a reflex corner) are left
-//! out. [`naive_visibility_edges`] is the quadratic oracle it is tested
-//! against.
+//! space and pinch points) that see each other, found by an expansion from
+//! each vertex through the convex pieces of free space
+//! ([`crate::convex_pieces`]): a search that narrows an angular window
+//! bounded by rays through input vertices, so that every test is again an
+//! exact orientation test, and that crosses an empty convex region in one
+//! step (a binary search over its corners) where triangular expansion would
+//! cross its triangles one by one. Its cost is about the number of
+//! vertices seen times a logarithm, so the build follows the graph's size
+//! (dense visibility: rings of squares) rather than n^3. Edges that cannot
+//! lie on a taut path (the segment enters the obstacle wedge at a reflex
+//! corner) are left out. [`naive_visibility_edges`] is the quadratic oracle
+//! it is tested against, and triangular expansion the oracle of the
+//! pieces' expansion.
 
+#[cfg(any(test, feature = "testing"))]
+use crate::convex_pieces::Window;
+use crate::convex_pieces::{ConvexPieces, PieceWalk};
 use crate::predicates::{collinear_between, lex_cmp, orient, Orientation};
 use crate::triangulation::{Anchor, Triangulation, NONE};
 use crate::{Domain, Point};
@@ -258,111 +267,30 @@ fn leave_vertex(
     None
 }
 
-/// A window of directions from an apex: between the ray apex→`right` and
-/// the ray apex→`left`, counterclockwise, closed.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Window {
-    pub right: Point,
-    pub left: Point,
-}
-
 /// Every vertex visible from `s` in closed free space (seen through the
-/// interior of triangles), by triangular expansion. Calls `visit` once per
-/// visible vertex (possibly more than once for the same vertex).
+/// interior of free space, not only through a pinch point), by expansion
+/// through the convex pieces from those containing `s` whose faces pass
+/// `seed_filter`. Calls `visit(vertex, face)` once per sighting (possibly
+/// more than once for the same vertex), with a free face at the vertex on
+/// the side it is seen from.
 pub(crate) fn expand_visible(
     t: &Triangulation,
+    pieces: &ConvexPieces,
     s: Point,
     anchor: Anchor,
     seed_filter: impl Fn(u32) -> bool,
     mut visit: impl FnMut(u32, u32),
 ) {
-    // Stack items: (face h, local index li of x in h, window): h is entered
-    // across its edge x→y = (tri[h][li], tri[h][li + 1]).
-    let mut stack: Vec<(u32, usize, Window)> = Vec::new();
-    let seed_face =
-        |f: u32, stack: &mut Vec<(u32, usize, Window)>, visit: &mut dyn FnMut(u32, u32)| {
-            if !seed_filter(f) {
-                return;
-            }
-            let tri = t.tri[f as usize];
-            for v in tri {
-                visit(v, f);
-            }
-            for i in 0..3 {
-                let (y, x) = (tri[i], tri[(i + 1) % 3]);
-                let (py, px) = (t.p(y), t.p(x));
-                // Only edges that s looks across (s strictly on the face's side).
-                if orient(py, px, s) == Orientation::Left {
-                    let g = t.adj[f as usize][i];
-                    if t.is_free(g) {
-                        stack.push((
-                            g,
-                            t.local(g, x),
-                            Window {
-                                right: py,
-                                left: px,
-                            },
-                        ));
-                    }
-                }
-            }
-        };
-    match anchor {
-        Anchor::Face(f) => seed_face(f, &mut stack, &mut visit),
-        Anchor::Edge { left, right, .. } => {
-            for f in [left, right] {
-                if t.is_free(f) {
-                    seed_face(f, &mut stack, &mut visit);
-                }
-            }
-        }
-        Anchor::Vertex(v) => {
-            for e in t.fan(v) {
-                if t.is_free(e.face) {
-                    seed_face(e.face, &mut stack, &mut visit);
-                }
-            }
+    let mut walk = PieceWalk::new(t, pieces, s);
+    let mut seeded: Vec<u32> = Vec::new();
+    for f in t.anchor_faces(anchor) {
+        let p = pieces.piece_of(f);
+        if seed_filter(f) && !seeded.contains(&p) {
+            seeded.push(p);
+            walk.seed(p, &mut visit);
         }
     }
-    while let Some((h, li, w)) = stack.pop() {
-        let tri = t.tri[h as usize];
-        let (x, c) = (tri[li], tri[(li + 2) % 3]);
-        let pc = t.p(c);
-        let o_r = orient(s, w.right, pc);
-        let o_l = orient(s, w.left, pc);
-        if o_r != Orientation::Right && o_l != Orientation::Left {
-            visit(c, h);
-        }
-        // Left sub-edge: across c→x (local li + 2); right sub-edge: across y→c (local li + 1).
-        let mut push = |edge: usize, from: u32, win: Window| {
-            let g = t.adj[h as usize][edge];
-            if t.is_free(g) {
-                stack.push((g, t.local(g, from), win));
-            }
-        };
-        if o_r == Orientation::Left && o_l == Orientation::Right {
-            push(
-                (li + 2) % 3,
-                x,
-                Window {
-                    right: pc,
-                    left: w.left,
-                },
-            );
-            push(
-                (li + 1) % 3,
-                c,
-                Window {
-                    right: w.right,
-                    left: pc,
-                },
-            );
-        } else if o_r != Orientation::Left {
-            push((li + 2) % 3, x, w);
-        } else {
-            push((li + 1) % 3, c, w);
-        }
-    }
+    walk.run(&mut visit);
 }
 
 /// The visibility graph over the turning vertices of a domain.
@@ -377,11 +305,13 @@ pub struct VisibilityGraph {
     node_of: Vec<Option<NodeIndex>>,
     sector_nodes: std::collections::HashMap<(u32, u32), NodeIndex>,
     split: bool,
+    /// Free space in convex pieces, for the expansions from query points.
+    pieces: ConvexPieces,
 }
 
 impl VisibilityGraph {
-    /// Builds the graph by triangular expansion from every turning vertex,
-    /// keeping only edges that are tangent at both ends.
+    /// Builds the graph by expansion through the convex pieces from every
+    /// turning vertex, keeping only edges that are tangent at both ends.
     pub fn build(domain: &Domain) -> Self {
         let t = domain.triangulation();
         let split = t.pinch_points == crate::PinchPoints::Closed;
@@ -417,19 +347,21 @@ impl VisibilityGraph {
             node_of,
             sector_nodes,
             split,
+            pieces: ConvexPieces::build(t),
         };
-        let mut seen: std::collections::HashSet<NodeIndex> = std::collections::HashSet::new();
+        // Per node, the source that last found it (each found once per source).
+        let mut seen_from = vec![NONE; vg.graph.node_count()];
         for (u, sector) in sources {
             let pu = t.p(u);
             let Some(nu) = vg.node_for(t, u, first_face(t, u, sector)) else {
                 continue;
             };
             let mut found: Vec<(u32, u32)> = Vec::new();
-            seen.clear();
             let filter = |f: u32| sector == NONE || t.sector_at(u, f) == sector;
-            expand_visible(t, pu, Anchor::Vertex(u), filter, |w, f| {
+            expand_visible(t, &vg.pieces, pu, Anchor::Vertex(u), filter, |w, f| {
                 if let Some(nw) = vg.node_for(t, w, f) {
-                    if nw.index() > nu.index() && seen.insert(nw) {
+                    if nw.index() > nu.index() && seen_from[nw.index()] != nu.index() as u32 {
+                        seen_from[nw.index()] = nu.index() as u32;
                         found.push((w, f));
                     }
                 }
@@ -562,6 +494,7 @@ pub(crate) fn visible_nodes(
     let mut seen = std::collections::HashSet::new();
     expand_visible(
         t,
+        &g.pieces,
         s,
         anchor,
         |_| true,
@@ -576,4 +509,133 @@ pub(crate) fn visible_nodes(
         },
     );
     out
+}
+
+/// Every vertex visible from `s` in closed free space (seen through the
+/// interior of triangles), by triangular expansion: the oracle of
+/// [`expand_visible`], which crosses convex pieces instead of triangles.
+/// Calls `visit` once per visible vertex (possibly more than once for the
+/// same vertex).
+#[cfg(any(test, feature = "testing"))]
+fn expand_visible_by_triangles(
+    t: &Triangulation,
+    s: Point,
+    anchor: Anchor,
+    seed_filter: impl Fn(u32) -> bool,
+    mut visit: impl FnMut(u32, u32),
+) {
+    // Stack items: (face h, local index li of x in h, window): h is entered
+    // across its edge x→y = (tri[h][li], tri[h][li + 1]).
+    let mut stack: Vec<(u32, usize, Window)> = Vec::new();
+    let seed_face =
+        |f: u32, stack: &mut Vec<(u32, usize, Window)>, visit: &mut dyn FnMut(u32, u32)| {
+            if !seed_filter(f) {
+                return;
+            }
+            let tri = t.tri[f as usize];
+            for v in tri {
+                visit(v, f);
+            }
+            for i in 0..3 {
+                let (y, x) = (tri[i], tri[(i + 1) % 3]);
+                let (py, px) = (t.p(y), t.p(x));
+                // Only edges that s looks across (s strictly on the face's side).
+                if orient(py, px, s) == Orientation::Left {
+                    let g = t.adj[f as usize][i];
+                    if t.is_free(g) {
+                        stack.push((
+                            g,
+                            t.local(g, x),
+                            Window {
+                                right: py,
+                                left: px,
+                            },
+                        ));
+                    }
+                }
+            }
+        };
+    match anchor {
+        Anchor::Face(f) => seed_face(f, &mut stack, &mut visit),
+        Anchor::Edge { left, right, .. } => {
+            for f in [left, right] {
+                if t.is_free(f) {
+                    seed_face(f, &mut stack, &mut visit);
+                }
+            }
+        }
+        Anchor::Vertex(v) => {
+            for e in t.fan(v) {
+                if t.is_free(e.face) {
+                    seed_face(e.face, &mut stack, &mut visit);
+                }
+            }
+        }
+    }
+    while let Some((h, li, w)) = stack.pop() {
+        let tri = t.tri[h as usize];
+        let (x, c) = (tri[li], tri[(li + 2) % 3]);
+        let pc = t.p(c);
+        let o_r = orient(s, w.right, pc);
+        let o_l = orient(s, w.left, pc);
+        if o_r != Orientation::Right && o_l != Orientation::Left {
+            visit(c, h);
+        }
+        // Left sub-edge: across c→x (local li + 2); right sub-edge: across y→c (local li + 1).
+        let mut push = |edge: usize, from: u32, win: Window| {
+            let g = t.adj[h as usize][edge];
+            if t.is_free(g) {
+                stack.push((g, t.local(g, from), win));
+            }
+        };
+        if o_r == Orientation::Left && o_l == Orientation::Right {
+            push(
+                (li + 2) % 3,
+                x,
+                Window {
+                    right: pc,
+                    left: w.left,
+                },
+            );
+            push(
+                (li + 1) % 3,
+                c,
+                Window {
+                    right: w.right,
+                    left: pc,
+                },
+            );
+        } else if o_r != Orientation::Left {
+            push((li + 2) % 3, x, w);
+        } else {
+            push((li + 1) % 3, c, w);
+        }
+    }
+}
+
+/// The vertices visible from `p` (sorted, without repeats) found two ways:
+/// by the expansion through convex pieces the visibility graph uses, and by
+/// the triangle-by-triangle expansion it replaced. For tests, which demand
+/// that they agree; None for a point outside free space.
+#[cfg(any(test, feature = "testing"))]
+pub fn visible_vertices_two_ways(domain: &Domain, p: Point) -> Option<(Vec<usize>, Vec<usize>)> {
+    let t = domain.triangulation();
+    let anchor = t.anchor(p).ok()?;
+    let pieces = ConvexPieces::build(t);
+    let mut by_pieces = Vec::new();
+    expand_visible(
+        t,
+        &pieces,
+        p,
+        anchor,
+        |_| true,
+        |v, _| by_pieces.push(v as usize),
+    );
+    let mut by_triangles = Vec::new();
+    expand_visible_by_triangles(t, p, anchor, |_| true, |v, _| by_triangles.push(v as usize));
+    for list in [&mut by_pieces, &mut by_triangles] {
+        list.sort_unstable();
+        list.dedup();
+    }
+    Some((by_pieces, by_triangles))
 }

@@ -8,7 +8,7 @@
 use petgraph::algo::dijkstra;
 use proptest::prelude::*;
 use std::sync::Arc;
-use trackability_geometry::testing::naive_visibility_edges;
+use trackability_geometry::testing::{naive_visibility_edges, visible_vertices_two_ways};
 use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
 
 /// Star-shaped or convex holes, one per cell of a grid (so disjoint).
@@ -291,6 +291,24 @@ fn check_graph_against_oracle(domain: Domain) -> Result<(), TestCaseError> {
     Ok(())
 }
 
+/// The expansion through convex pieces sees exactly the vertices that
+/// triangular expansion sees, from every vertex and from free points (on
+/// edges and inside faces alike). (Vertices with no free face are skipped.)
+fn check_pieces_see_as_triangles(domain: &Domain, seed: u64) -> Result<(), TestCaseError> {
+    let t = domain.triangulation();
+    let from = (0..t.num_vertices())
+        .map(|v| t.vertex(v))
+        .chain(free_points(domain, seed, 6));
+    for p in from {
+        // A vertex between two touching obstacles has no free face to look from.
+        let Some((by_pieces, by_triangles)) = visible_vertices_two_ways(domain, p) else {
+            continue;
+        };
+        prop_assert_eq!(by_pieces, by_triangles, "from {:?}", p);
+    }
+    Ok(())
+}
+
 /// 128 cases by default; `PROPTEST_CASES=N` for a longer hunt.
 fn cases() -> u32 {
     std::env::var("PROPTEST_CASES")
@@ -329,5 +347,20 @@ proptest! {
     #[test]
     fn visibility_graph_matches_brute_force_oracle_grid(d in grid_domain()) {
         check_graph_against_oracle(d)?;
+    }
+
+    #[test]
+    fn convex_pieces_see_as_triangles_do_star(d in star_domain(), seed in any::<u64>()) {
+        check_pieces_see_as_triangles(&d, seed)?;
+    }
+
+    #[test]
+    fn convex_pieces_see_as_triangles_do_grid(d in grid_domain(), seed in any::<u64>()) {
+        check_pieces_see_as_triangles(&d, seed)?;
+    }
+
+    #[test]
+    fn convex_pieces_see_as_triangles_do_in_combs((d, _) in comb_domain(), seed in any::<u64>()) {
+        check_pieces_see_as_triangles(&d, seed)?;
     }
 }

@@ -1,0 +1,398 @@
+//! Free space cut into convex pieces: the free triangles of the
+//! triangulation merged greedily across the edges between them while the
+//! union stays convex (Hertel and Mehlhorn's rule: drop a diagonal when
+//! both its ends stay convex), for expansions that cross a large empty
+//! region in one step instead of one sliver triangle at a time.
+//!
+//! Every decision is an exact orientation test on input points: a corner is
+//! convex when its angle is at most pi (a straight corner stays), so a
+//! piece's corners, seen from a point outside it through one of its edges,
+//! come in angular order, and [`PieceWalk`] finds those inside a window of
+//! directions by binary search.
+
+use crate::predicates::{orient, Orientation};
+use crate::triangulation::{Triangulation, NONE};
+use crate::Point;
+
+/// The convex pieces of a triangulation's free space.
+#[derive(Clone, Debug)]
+pub(crate) struct ConvexPieces {
+    /// The piece of each face (NONE for a face that is not free).
+    piece_of: Vec<u32>,
+    /// Corners of piece `p` at `start[p]..start[p + 1]`, counterclockwise.
+    start: Vec<u32>,
+    /// Per corner: its vertex.
+    vertex: Vec<u32>,
+    /// Per corner `i` (the edge from corner `i` to the next): the piece
+    /// across it and the index (within that piece) of its corner where the
+    /// same edge starts; `(NONE, NONE)` where no free face lies across.
+    across: Vec<(u32, u32)>,
+    /// Per corner: a face of the piece at the corner (it decides the free
+    /// sector of a pinch point).
+    face: Vec<u32>,
+}
+
+impl ConvexPieces {
+    /// Merges the free faces of `t` into convex pieces.
+    pub(crate) fn build(t: &Triangulation) -> Self {
+        let n = t.tri.len();
+        let mut root: Vec<u32> = (0..n as u32).collect();
+        for f in 0..n as u32 {
+            if !t.is_free(f) {
+                continue;
+            }
+            for i in 0..3 {
+                let g = t.adj[f as usize][i];
+                if g < f || !t.is_free(g) {
+                    continue;
+                }
+                let (a, b) = (find(&mut root, f), find(&mut root, g));
+                if a == b {
+                    continue;
+                }
+                let tri = t.tri[f as usize];
+                let (u, w) = (tri[i], tri[(i + 1) % 3]);
+                if convex_after_merge(t, &mut root, u, w, [a, b])
+                    && convex_after_merge(t, &mut root, w, u, [a, b])
+                {
+                    root[b as usize] = a;
+                }
+            }
+        }
+        Self::from_roots(t, &mut root)
+    }
+
+    /// The pieces' boundaries from the merged faces: every face edge with
+    /// another piece (or no free face) across, chained counterclockwise.
+    fn from_roots(t: &Triangulation, root: &mut [u32]) -> Self {
+        let n = t.tri.len();
+        let mut piece_of = vec![NONE; n];
+        let mut count = 0u32;
+        let mut id_of_root = vec![NONE; n];
+        for f in 0..n as u32 {
+            if t.is_free(f) {
+                let r = find(root, f) as usize;
+                if id_of_root[r] == NONE {
+                    id_of_root[r] = count;
+                    count += 1;
+                }
+                piece_of[f as usize] = id_of_root[r];
+            }
+        }
+        // Boundary edges per piece: (piece, from vertex, face, local edge).
+        let mut edges: Vec<(u32, u32, u32, u8)> = Vec::new();
+        for f in 0..n as u32 {
+            let p = piece_of[f as usize];
+            if p == NONE {
+                continue;
+            }
+            for i in 0..3 {
+                let g = t.adj[f as usize][i];
+                if g == NONE || piece_of[g as usize] != p {
+                    edges.push((p, t.tri[f as usize][i], f, i as u8));
+                }
+            }
+        }
+        edges.sort_unstable();
+        let mut start = vec![0u32; count as usize + 1];
+        for e in &edges {
+            start[e.0 as usize + 1] += 1;
+        }
+        for p in 0..count as usize {
+            start[p + 1] += start[p];
+        }
+        // Chain each piece's edges: the next edge starts where this one ends.
+        let total = edges.len();
+        let mut vertex = Vec::with_capacity(total);
+        let mut face = Vec::with_capacity(total);
+        let mut corner_of_edge = vec![[NONE; 3]; n];
+        for p in 0..count as usize {
+            let run = &edges[start[p] as usize..start[p + 1] as usize];
+            let (mut v, mut f, mut i) = (run[0].1, run[0].2, run[0].3);
+            for _ in 0..run.len() {
+                corner_of_edge[f as usize][i as usize] = vertex.len() as u32;
+                vertex.push(v);
+                face.push(f);
+                let next = t.tri[f as usize][(i as usize + 1) % 3];
+                let k = run.partition_point(|e| e.1 < next);
+                // A convex piece passes each of its vertices once.
+                debug_assert!(k < run.len() && run[k].1 == next);
+                (v, f, i) = (next, run[k].2, run[k].3);
+            }
+        }
+        let across = (0..total)
+            .map(|c| {
+                let (f, v) = (face[c], vertex[c]);
+                let i = t.local(f, v);
+                let g = t.adj[f as usize][i];
+                if !t.is_free(g) {
+                    return (NONE, NONE);
+                }
+                let next = t.tri[f as usize][(i + 1) % 3];
+                let j = t.local(g, next);
+                let q = piece_of[g as usize];
+                (q, corner_of_edge[g as usize][j] - start[q as usize])
+            })
+            .collect();
+        Self {
+            piece_of,
+            start,
+            vertex,
+            across,
+            face,
+        }
+    }
+
+    /// Number of pieces.
+    #[cfg(test)]
+    pub(crate) fn len(&self) -> usize {
+        self.start.len() - 1
+    }
+
+    /// The piece of free face `f` (NONE for a face that is not free).
+    pub(crate) fn piece_of(&self, f: u32) -> u32 {
+        self.piece_of[f as usize]
+    }
+
+    /// The corners of piece `p`: (vertex, a face of the piece there),
+    /// counterclockwise.
+    pub(crate) fn corners(&self, p: u32) -> impl Iterator<Item = (u32, u32)> + '_ {
+        let r = self.range(p);
+        self.vertex[r.clone()]
+            .iter()
+            .copied()
+            .zip(self.face[r].iter().copied())
+    }
+
+    /// Number of corners of piece `p`.
+    fn size(&self, p: u32) -> usize {
+        self.range(p).len()
+    }
+
+    fn range(&self, p: u32) -> std::ops::Range<usize> {
+        self.start[p as usize] as usize..self.start[p as usize + 1] as usize
+    }
+
+    /// Corner `k` (taken modulo the piece's size) of piece `p`.
+    fn corner(&self, p: u32, k: usize) -> usize {
+        self.start[p as usize] as usize + k % self.size(p)
+    }
+
+    /// The piece across the edge from corner `k` of piece `p` and the index
+    /// of that edge's start there; None where no free face lies across.
+    fn across(&self, p: u32, k: usize) -> Option<(u32, usize)> {
+        let (q, j) = self.across[self.corner(p, k)];
+        (q != NONE).then_some((q, j as usize))
+    }
+}
+
+fn find(root: &mut [u32], mut f: u32) -> u32 {
+    while root[f as usize] != f {
+        let up = root[root[f as usize] as usize];
+        root[f as usize] = up;
+        f = up;
+    }
+    f
+}
+
+/// Whether the union of pieces `[a, b]` is convex at vertex `v`, where they
+/// meet along the edge from `v` to `w` (`a`'s face on its left): the run of
+/// `v`'s fan faces in either piece spans at most pi.
+fn convex_after_merge(t: &Triangulation, root: &mut [u32], v: u32, w: u32, ab: [u32; 2]) -> bool {
+    let fan = t.fan(v);
+    let m = fan.len();
+    let Some(k) = fan.iter().position(|e| e.target == w) else {
+        return false;
+    };
+    let mut inside = |f: u32| t.is_free(f) && ab.contains(&find(root, f));
+    // Counterclockwise from the edge: fan[k].face is left of v -> w.
+    let mut ccw = k;
+    for _ in 0..m {
+        if !inside(fan[ccw].face) {
+            break;
+        }
+        ccw = (ccw + 1) % m;
+    }
+    // Clockwise: fan[k - 1].face is right of v -> w.
+    let mut cw = k;
+    for _ in 0..m {
+        let before = (cw + m - 1) % m;
+        if !inside(fan[before].face) {
+            break;
+        }
+        cw = before;
+    }
+    if ccw == k || cw == k {
+        // A side of the edge outside the union, or a union all round `v`:
+        // neither happens for an edge between two pieces at a domain vertex.
+        return false;
+    }
+    // The union's angle at v runs counterclockwise from the out-edge to
+    // fan[cw].target to the out-edge to fan[ccw].target.
+    orient(t.p(v), t.p(fan[cw].target), t.p(fan[ccw].target)) != Orientation::Right
+}
+
+/// A window of directions from an apex: between the ray apex→`right` and
+/// the ray apex→`left`, counterclockwise, closed.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Window {
+    pub right: Point,
+    pub left: Point,
+}
+
+/// The expansion of a window from a source through the pieces.
+pub(crate) struct PieceWalk<'a> {
+    t: &'a Triangulation,
+    pieces: &'a ConvexPieces,
+    s: Point,
+    stack: Vec<(u32, usize, Window)>,
+}
+
+impl<'a> PieceWalk<'a> {
+    /// A walk from `s` with nothing seeded.
+    pub(crate) fn new(t: &'a Triangulation, pieces: &'a ConvexPieces, s: Point) -> Self {
+        Self {
+            t,
+            pieces,
+            s,
+            stack: Vec::new(),
+        }
+    }
+
+    /// Seeds piece `p`, which contains the source in its closure: visits
+    /// all its corners and queues the window of each edge the source looks
+    /// across (the source strictly inside the edge's half-plane).
+    pub(crate) fn seed(&mut self, p: u32, visit: &mut impl FnMut(u32, u32)) {
+        let m = self.pieces.size(p);
+        for (v, f) in self.pieces.corners(p) {
+            visit(v, f);
+        }
+        for k in 0..m {
+            let a = self.t.p(self.pieces.vertex[self.pieces.corner(p, k)]);
+            let b = self.t.p(self.pieces.vertex[self.pieces.corner(p, k + 1)]);
+            if orient(a, b, self.s) == Orientation::Left {
+                if let Some((q, j)) = self.pieces.across(p, k) {
+                    self.stack.push((q, j, Window { right: a, left: b }));
+                }
+            }
+        }
+    }
+
+    /// Runs the queued windows to the end, calling `visit(vertex, face)`
+    /// for every corner seen (possibly more than once for one vertex).
+    ///
+    /// A window enters piece `q` across the edge from its corner `j` (the
+    /// window's left end) to corner `j + 1` (its right end). The corners
+    /// from `j + 1` counterclockwise round to `j` (the far chain) are in
+    /// angular order as seen from the source within the edge's cone, so
+    /// binary searches find those in the window; each chain edge the
+    /// window's interior crosses passes on the part of it between the
+    /// corners, as triangular expansion would, one triangle at a time.
+    pub(crate) fn run(&mut self, visit: &mut impl FnMut(u32, u32)) {
+        let (t, pieces, s) = (self.t, self.pieces, self.s);
+        while let Some((q, j, w)) = self.stack.pop() {
+            let range = pieces.range(q);
+            let (base, m) = (range.start, range.len());
+            // Corner index of chain position c (j + 1 + c < 2m).
+            let chain = |c: usize| {
+                let k = j + 1 + c;
+                base + if k >= m { k - m } else { k }
+            };
+            let point = |c: usize| t.p(pieces.vertex[chain(c)]);
+            // Chain positions 0 (the right end) to m - 1 (the left end). Among
+            // the corners between them, the first on or left of the right
+            // ray and the first strictly left of the left ray. (The ends
+            // themselves may sit on the rays, out of that order.)
+            let lo = partition(1, m - 1, |c| {
+                orient(s, w.right, point(c)) != Orientation::Right
+            });
+            let hi = partition(lo, m - 1, |c| {
+                orient(s, w.left, point(c)) == Orientation::Left
+            });
+            for c in lo..hi {
+                let k = chain(c);
+                visit(pieces.vertex[k], pieces.face[k]);
+            }
+            for c in lo - 1..hi {
+                let right = if c >= lo { point(c) } else { w.right };
+                let left = if c + 1 < hi { point(c + 1) } else { w.left };
+                if orient(s, right, left) != Orientation::Left {
+                    continue;
+                }
+                let (next, e) = pieces.across[chain(c)];
+                if next != NONE {
+                    self.stack.push((next, e as usize, Window { right, left }));
+                }
+            }
+        }
+    }
+}
+
+/// The first index in `from..to` where `pred` holds (`to` if none), `pred`
+/// being false then true along the range.
+fn partition(from: usize, to: usize, pred: impl Fn(usize) -> bool) -> usize {
+    let (mut lo, mut hi) = (from, to);
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        if pred(mid) {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    lo
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::seeded;
+
+    /// Twice the signed area of a ring.
+    fn area2(points: &[Point]) -> f64 {
+        (0..points.len())
+            .map(|i| {
+                let (a, b) = (points[i], points[(i + 1) % points.len()]);
+                a.x * b.y - a.y * b.x
+            })
+            .sum()
+    }
+
+    /// Every piece is convex (no corner turns right), the pieces cover the
+    /// free faces' area, and the edges across match in both directions.
+    fn check(domain: &crate::Domain) {
+        let t = domain.triangulation();
+        let pieces = ConvexPieces::build(t);
+        let mut area = 0.0;
+        for p in 0..pieces.len() as u32 {
+            let pts: Vec<Point> = pieces.corners(p).map(|(v, _)| t.p(v)).collect();
+            let m = pts.len();
+            for k in 0..m {
+                assert_ne!(
+                    orient(pts[k], pts[(k + 1) % m], pts[(k + 2) % m]),
+                    Orientation::Right,
+                    "piece {p} turns right at corner {}",
+                    (k + 1) % m
+                );
+                if let Some((q, j)) = pieces.across(p, k) {
+                    assert_eq!(pieces.across(q, j), Some((p, k)));
+                }
+            }
+            area += area2(&pts);
+        }
+        let free: f64 = t
+            .triangles()
+            .filter(|(_, c)| *c == crate::FaceClass::Free)
+            .map(|(tri, _)| area2(&tri))
+            .sum();
+        assert!((area - free).abs() <= 1e-9 * free, "{area} vs {free}");
+    }
+
+    #[test]
+    fn pieces_are_convex_and_tile_free_space() {
+        check(&seeded::octagon_field(400, 5).unwrap());
+        for frame in [seeded::Frame::Square, seeded::Frame::Round] {
+            check(&seeded::squares_on_circle(200, frame).unwrap());
+        }
+    }
+}
