@@ -438,14 +438,21 @@ fn first_face(t: &Triangulation, v: u32, sector: u32) -> u32 {
 /// corner lies on one side of the line. A passable pinch point allows every
 /// direction.
 pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
-    if t.pinch[u as usize] && t.pinch_points == crate::PinchPoints::Passable {
-        return true;
-    }
-    let s = t.sector_at(u, f);
-    if s == NONE {
-        return true;
-    }
-    let Some([start, end]) = t.sector_edges(u, s) else {
+    let bounds = if t.pinch[u as usize] {
+        if t.pinch_points == crate::PinchPoints::Passable {
+            return true;
+        }
+        let s = t.sector_at(u, f);
+        if s == NONE {
+            return true;
+        }
+        t.sector_edges(u, s)
+    } else {
+        // One free sector: its bounds without a search of the fan for `f`
+        // (a vertex may have thousands of faces).
+        Some(t.sector_bounds[u as usize]).filter(|b| b[0] != NONE)
+    };
+    let Some([start, end]) = bounds else {
         return true;
     };
     let (pu, pw) = (t.p(u), t.p(w));
