@@ -67,7 +67,8 @@ pub use inflate::{
 pub use rings::{DomainError, Meeting, RingId, RingRole};
 pub use shortest_path::{
     distances_batch, distances_batch_with, polyline_length, Endpoint, MeshEngine, Path, QueryError,
-    QueryPair, ShortestPathEngine, VisibilityEngine, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
+    QueryPair, ShortestPathEngine, VisibilityEngine, HEURISTIC_MARGIN, ONE_TO_MANY_MIN_TARGETS,
+    ROOT_PRUNE_TOLERANCE,
 };
 pub use snap::{nearest_on_segment, Obstacle, Snap, SnapError, SNAP_NUDGE_ULPS};
 pub use triangulation::{FaceClass, PinchPoints, PointLocation, Triangulation};

@@ -335,17 +335,15 @@ fn an_obstacle_corner_touching_the_boundary_keeps_its_vertex_on_both_loops() {
     assert_eq!(d.locate(p(1.0, -5.9)), PointLocation::Blocked);
 }
 
-/// Known bug (found by the overlay fuzz target after 189,000 runs): three
-/// sheared triangles whose edges are collinear only up to rounding leave a
-/// sliver (a crossing point 1.5e-15 from a vertex) in the merged hole, and
-/// the mesh engine's path around the separate triangle's apex is lost: it
-/// answers 68.5419 where the visibility engine's 68.3789 path is valid and
-/// shorter. The goal is the centroid of a needle triangle (about 1e-15
-/// wide) of free space at the sliver; goals beside it ((-1.12, 5),
-/// (-1.15, 12), (-2, 9.67)) agree, as does the triangle alone. Left for the
-/// search rewrite of the speed issue; run with `--ignored`.
+/// Found by the overlay fuzz target after 189,000 runs: three sheared
+/// triangles whose edges are collinear only up to rounding leave a sliver
+/// (a crossing point 1.5e-15 from a vertex) in the merged hole, and the
+/// goal is the centroid of a needle triangle (about 1e-15 wide) of free
+/// space at it. The mesh engine answered 68.5419 where the visibility
+/// engine's 68.3789 path is valid and shorter: its goal heuristic, rounding
+/// the goal off the needle's edge, went through an end of the interval and
+/// stopped the search early ([`crate::HEURISTIC_MARGIN`]).
 #[test]
-#[ignore = "known bug: the mesh engine loses a path next to a sliver"]
 fn engines_agree_next_to_a_sliver_of_the_overlay() {
     let room = rect(-40.0, -40.0, 40.0, 40.0);
     let shape = |cx: f64, cy: f64, w: f64, h: f64, tri: bool| {

@@ -697,8 +697,23 @@ fn clip(ray: Ray, px: Point, py: Point) -> Point {
     px + (py - px) * u
 }
 
+/// Margin of the goal heuristic's one discrete decision, whether the
+/// segment from the root to the (reflected) goal meets the interval: a
+/// crossing parameter within this margin of [0, 1], or segments closer to
+/// parallel than this sine, count as meeting. Meeting gives the straight
+/// distance, a lower bound on every path through the interval, so the
+/// margin can only weaken the heuristic. Without it, rounding next to a
+/// sliver (a goal 1e-16 from the interval's line) sent the heuristic to an
+/// interval end, 6 units too high, and the search stopped before the
+/// shorter path (`overlay::tests::engines_agree_next_to_a_sliver_of_the_overlay`).
+/// A search-order tolerance only: no geometric decision depends on it.
+pub const HEURISTIC_MARGIN: f64 = 1e-6;
+
 /// Shortest distance from `root` to `goal` through the segment [l, r]
 /// (Polyanya's heuristic): reflect the goal when it lies on the root's side.
+/// Never above the true distance through the interval: where the
+/// floating-point crossing test is within [`HEURISTIC_MARGIN`] of its
+/// decision it answers the straight distance.
 fn through_interval(root: Point, l: Point, r: Point, goal: Point) -> f64 {
     let e = r - l;
     let side = |p: Point| e.x * (p.y - l.y) - e.y * (p.x - l.x);
@@ -715,15 +730,19 @@ fn through_interval(root: Point, l: Point, r: Point, goal: Point) -> f64 {
     } else {
         goal
     };
-    // Does segment root→goal meet [l, r]?
+    // Does segment root→goal meet [l, r]? (The straight distance to the
+    // reflected goal is a lower bound in any case; only the answer through
+    // an end may be too high, so doubt counts as meeting.)
     let d = goal - root;
     let den = d.x * e.y - d.y * e.x;
-    if den != 0.0 {
-        let u = ((l.x - root.x) * e.y - (l.y - root.y) * e.x) / den;
-        let v = ((l.x - root.x) * d.y - (l.y - root.y) * d.x) / den;
-        if (0.0..=1.0).contains(&u) && (0.0..=1.0).contains(&v) {
-            return d.norm();
-        }
+    if den * den <= HEURISTIC_MARGIN * HEURISTIC_MARGIN * d.norm_squared() * e.norm_squared() {
+        return d.norm();
+    }
+    let u = ((l.x - root.x) * e.y - (l.y - root.y) * e.x) / den;
+    let v = ((l.x - root.x) * d.y - (l.y - root.y) * d.x) / den;
+    let within = |t: f64| (-HEURISTIC_MARGIN..=1.0 + HEURISTIC_MARGIN).contains(&t);
+    if within(u) && within(v) {
+        return d.norm();
     }
     let via = |p: Point| (p - root).norm() + (goal - p).norm();
     via(l).min(via(r))
@@ -993,6 +1012,42 @@ impl ShortestPathEngine for MeshEngine {
             .zip(reachable)
             .map(|(b, r)| if r && b.is_finite() { Some(b) } else { None })
             .collect())
+    }
+}
+
+#[cfg(test)]
+mod heuristic_tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// A goal on the interval (up to the rounding of its coordinates) is
+        /// reached through it at the straight distance: the heuristic is
+        /// never above that, whatever side rounding puts the goal on.
+        #[test]
+        fn the_goal_heuristic_is_not_above_the_straight_distance_for_a_goal_on_the_interval(
+            root in (-50.0f64..50.0, -50.0f64..50.0),
+            l in (-50.0f64..50.0, -50.0f64..50.0),
+            r in (-50.0f64..50.0, -50.0f64..50.0),
+            t in 0.0f64..1.0,
+        ) {
+            let (root, l, r) = (Point::new(root.0, root.1), Point::new(l.0, l.1), Point::new(r.0, r.1));
+            let goal = l + (r - l) * t;
+            let straight = (goal - root).norm();
+            let h = through_interval(root, l, r, goal);
+            prop_assert!(h <= straight * (1.0 + 1e-12), "{h} > {straight}");
+        }
+    }
+
+    #[test]
+    fn the_goal_heuristic_is_not_above_the_straight_distance_at_the_sliver() {
+        // The node that lost the path: the needle's free edge, the goal
+        // 1e-16 beside it.
+        let root = Point::new(-35.22680412371134, -13.0);
+        let (l, r) = (Point::new(-1.164948453608249, 15.0), Point::new(-1.0, -1.0));
+        let goal = Point::new(-1.1099656357388323, 9.666666666666666);
+        let h = through_interval(root, l, r, goal);
+        assert!(h <= (goal - root).norm() * (1.0 + 1e-12), "{h}");
     }
 }
 

@@ -10,7 +10,9 @@
 pub(crate) mod mesh_engine;
 mod visibility_engine;
 
-pub use mesh_engine::{MeshEngine, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE};
+pub use mesh_engine::{
+    MeshEngine, HEURISTIC_MARGIN, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
+};
 pub use visibility_engine::VisibilityEngine;
 
 use crate::triangulation::PointLocation;
