@@ -238,11 +238,17 @@ fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseEr
                         prop_assert_eq!(v.length, straight);
                     } else {
                         // A blocked pair's path bends; its length may round
-                        // to the straight one (a corner cut by 1e-16 is still
-                        // a wall: (10, 2) to (3.5, 4.6) past (5, 4)).
+                        // to the straight one or a few ulps below it (a
+                        // corner cut by 1e-16 is still a wall: (10, 2) to
+                        // (3.5, 4.6) past (5, 4); (11, 8.333...) to (-1, 11)
+                        // past (8, 9), one ulp below).
+                        let rounding = 4.0 * f64::EPSILON * straight;
                         prop_assert!(
-                            m.points.len() > 2 && m.length >= straight,
-                            "a blocked pair's path must bend and be no shorter than straight"
+                            m.points.len() > 2 && m.length >= straight - rounding,
+                            "a blocked pair's path must bend and be no shorter than straight: \
+                             {a:?} -> {b:?}, {:?} of length {} (straight {straight})",
+                            m.points,
+                            m.length
                         );
                     }
                     dist[i][j] = Some(m.length);
@@ -336,6 +342,29 @@ proptest! {
     fn invariants_hold_in_combs_of_dead_ends((d, vertices) in comb_domain(), seed in any::<u64>()) {
         let mut pts = free_points(&d, seed, 5);
         pts.extend(vertices.iter().map(|&v| d.triangulation().vertex(v)));
+        check_invariants_at(d, pts)?;
+    }
+
+    /// Points on the edges between free triangles (where the mesh
+    /// search's intervals lie, so a goal there sits on an interval's line):
+    /// a point a third of the way along some edges, and random points.
+    #[test]
+    fn invariants_hold_for_points_on_triangle_edges(d in grid_domain(), seed in any::<u64>()) {
+        let mut pts = free_points(&d, seed, 3);
+        let free: Vec<[Point; 3]> = d
+            .triangulation()
+            .triangles()
+            .filter(|(_, c)| *c == trackability_geometry::FaceClass::Free)
+            .map(|(t, _)| t)
+            .collect();
+        let step = (free.len() / 4).max(1);
+        for (k, tri) in free.iter().step_by(step).enumerate() {
+            let (a, b) = (tri[k % 3], tri[(k + 1) % 3]);
+            let p = a + (b - a) / 3.0;
+            if d.contains(p) {
+                pts.push(p);
+            }
+        }
         check_invariants_at(d, pts)?;
     }
 
