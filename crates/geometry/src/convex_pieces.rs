@@ -314,9 +314,12 @@ impl<'a> PieceWalk<'a> {
                 visit(pieces.vertex[k], pieces.face[k]);
             }
             for c in lo - 1..hi {
-                let right = if c >= lo { point(c) } else { w.right };
-                let left = if c + 1 < hi { point(c + 1) } else { w.left };
-                if orient(s, right, left) != Orientation::Left {
+                let (at_corner_r, at_corner_l) = (c >= lo, c + 1 < hi);
+                let right = if at_corner_r { point(c) } else { w.right };
+                let left = if at_corner_l { point(c + 1) } else { w.left };
+                // The window itself is never empty; a part bounded by a corner
+                // is when the corner sits on the other bound's ray.
+                if (at_corner_r || at_corner_l) && orient(s, right, left) != Orientation::Left {
                     continue;
                 }
                 let (next, e) = pieces.across[chain(c)];
