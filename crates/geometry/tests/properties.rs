@@ -345,6 +345,25 @@ proptest! {
         check_invariants_at(d, pts)?;
     }
 
+    /// Closed pinch points (no path through a corner where obstacles
+    /// touch): both engines, and the visibility graph's sectors. A point at
+    /// a pinch point itself is left out: it belongs to all its sectors, so
+    /// distances through it need not obey the triangle inequality.
+    #[test]
+    fn invariants_hold_among_grid_obstacles_with_closed_pinch_points(d in grid_domain(), seed in any::<u64>()) {
+        let closed = Domain::from_polygons_with(
+            d.polygons().to_vec(),
+            trackability_geometry::PinchPoints::Closed,
+        )
+        .expect("the same rings");
+        let t = closed.triangulation();
+        let pts = free_points(&closed, seed, 6)
+            .into_iter()
+            .filter(|&p| t.vertex_at(p).is_none_or(|v| !t.is_pinch(v)))
+            .collect();
+        check_invariants_at(closed, pts)?;
+    }
+
     /// Points on the edges between free triangles (where the mesh
     /// search's intervals lie, so a goal there sits on an interval's line):
     /// a point a third of the way along some edges, and random points.
