@@ -33,10 +33,13 @@ pub(crate) struct ConvexPieces {
 }
 
 impl ConvexPieces {
-    /// Merges the free faces of `t` into convex pieces.
+    /// Merges the free faces of `t` into convex pieces, in time linear in
+    /// the triangulation's size (a vertex's angle in a piece is kept per run
+    /// of its fan, so a vertex of high degree costs nothing extra).
     pub(crate) fn build(t: &Triangulation) -> Self {
         let n = t.tri.len();
         let mut root: Vec<u32> = (0..n as u32).collect();
+        let mut runs = FanRuns::new(t);
         for f in 0..n as u32 {
             if !t.is_free(f) {
                 continue;
@@ -50,12 +53,16 @@ impl ConvexPieces {
                 if a == b {
                     continue;
                 }
+                // The edge u -> w with f on its left: f's slot at u and g's at
+                // w follow the edge counterclockwise.
                 let tri = t.tri[f as usize];
                 let (u, w) = (tri[i], tri[(i + 1) % 3]);
-                if convex_after_merge(t, &mut root, u, w, [a, b])
-                    && convex_after_merge(t, &mut root, w, u, [a, b])
-                {
+                let at_u = runs.slot_of[f as usize][i];
+                let at_w = runs.slot_of[g as usize][t.local(g, w)];
+                if runs.convex_if_joined(t, u, at_u) && runs.convex_if_joined(t, w, at_w) {
                     root[b as usize] = a;
+                    runs.join(u, at_u);
+                    runs.join(w, at_w);
                 }
             }
         }
@@ -195,41 +202,96 @@ fn find(root: &mut [u32], mut f: u32) -> u32 {
     f
 }
 
-/// Whether the union of pieces `[a, b]` is convex at vertex `v`, where they
-/// meet along the edge from `v` to `w` (`a`'s face on its left): the run of
-/// `v`'s fan faces in either piece spans at most pi.
-fn convex_after_merge(t: &Triangulation, root: &mut [u32], v: u32, w: u32, ab: [u32; 2]) -> bool {
-    let fan = t.fan(v);
-    let m = fan.len();
-    let Some(k) = fan.iter().position(|e| e.target == w) else {
-        return false;
-    };
-    let mut inside = |f: u32| t.is_free(f) && ab.contains(&find(root, f));
-    // Counterclockwise from the edge: fan[k].face is left of v -> w.
-    let mut ccw = k;
-    for _ in 0..m {
-        if !inside(fan[ccw].face) {
-            break;
+/// The runs of each vertex's fan that lie in one piece: a union-find over
+/// fan slots (slot `k` of vertex v: its face between out-edges `k` and
+/// `k + 1`), each run knowing its first and last slot counterclockwise.
+/// Since a piece is a convex polygon whose triangles have their corners on
+/// its boundary, the faces it has at a vertex are one run, joined across
+/// exactly the edges at that vertex it was merged across.
+struct FanRuns {
+    /// Where each vertex's slots start in the flat arrays.
+    offset: Vec<u32>,
+    /// Per face and local corner: the face's slot in that corner's fan.
+    slot_of: Vec<[u32; 3]>,
+    parent: Vec<u32>,
+    /// Per run root: its first and last slot (local to the vertex).
+    first: Vec<u32>,
+    last: Vec<u32>,
+}
+
+impl FanRuns {
+    fn new(t: &Triangulation) -> Self {
+        let nv = t.num_vertices();
+        let mut offset = Vec::with_capacity(nv + 1);
+        let mut total = 0u32;
+        let mut slot_of = vec![[NONE; 3]; t.tri.len()];
+        let mut first = Vec::new();
+        for v in 0..nv as u32 {
+            offset.push(total);
+            for (k, e) in t.fan(v).iter().enumerate() {
+                if e.face != NONE && (e.face as usize) < slot_of.len() {
+                    slot_of[e.face as usize][t.local(e.face, v)] = k as u32;
+                }
+                first.push(k as u32);
+            }
+            total += t.fan(v).len() as u32;
         }
-        ccw = (ccw + 1) % m;
-    }
-    // Clockwise: fan[k - 1].face is right of v -> w.
-    let mut cw = k;
-    for _ in 0..m {
-        let before = (cw + m - 1) % m;
-        if !inside(fan[before].face) {
-            break;
+        offset.push(total);
+        Self {
+            offset,
+            slot_of,
+            parent: (0..total).collect(),
+            last: first.clone(),
+            first,
         }
-        cw = before;
     }
-    if ccw == k || cw == k {
-        // A side of the edge outside the union, or a union all round `v`:
-        // neither happens for an edge between two pieces at a domain vertex.
-        return false;
+
+    fn root(&mut self, mut i: u32) -> u32 {
+        while self.parent[i as usize] != i {
+            let up = self.parent[self.parent[i as usize] as usize];
+            self.parent[i as usize] = up;
+            i = up;
+        }
+        i
     }
-    // The union's angle at v runs counterclockwise from the out-edge to
-    // fan[cw].target to the out-edge to fan[ccw].target.
-    orient(t.p(v), t.p(fan[cw].target), t.p(fan[ccw].target)) != Orientation::Right
+
+    /// The runs at `v` on either side of the out-edge after slot `k - 1`
+    /// (slot `k` counterclockwise of it, `k - 1` clockwise): their roots.
+    fn sides(&mut self, v: u32, k: u32) -> (u32, u32) {
+        let (o, m) = (
+            self.offset[v as usize],
+            self.offset[v as usize + 1] - self.offset[v as usize],
+        );
+        let before = if k == 0 { m - 1 } else { k - 1 };
+        (self.root(o + k), self.root(o + before))
+    }
+
+    /// Whether joining the run of slot `k` at `v` with the run clockwise of
+    /// it keeps the angle at `v` at most pi (and short of a full turn).
+    fn convex_if_joined(&mut self, t: &Triangulation, v: u32, k: u32) -> bool {
+        let (ccw_run, cw_run) = self.sides(v, k);
+        let fan = t.fan(v);
+        let m = fan.len() as u32;
+        let (from, to) = (
+            self.first[cw_run as usize],
+            (self.last[ccw_run as usize] + 1) % m,
+        );
+        if ccw_run == cw_run || to == from {
+            return false;
+        }
+        orient(
+            t.p(v),
+            t.p(fan[from as usize].target),
+            t.p(fan[to as usize].target),
+        ) != Orientation::Right
+    }
+
+    /// Joins the run of slot `k` at `v` with the run clockwise of it.
+    fn join(&mut self, v: u32, k: u32) {
+        let (ccw_run, cw_run) = self.sides(v, k);
+        self.parent[ccw_run as usize] = cw_run;
+        self.last[cw_run as usize] = self.last[ccw_run as usize];
+    }
 }
 
 /// A window of directions from an apex: between the ray apex→`right` and
@@ -389,6 +451,30 @@ mod tests {
             .map(|(tri, _)| area2(&tri))
             .sum();
         assert!((area - free).abs() <= 1e-9 * free, "{area} vs {free}");
+    }
+
+    /// A convex room is one piece, however its triangulation fans out
+    /// (its cocircular corners give vertices of high degree), and the
+    /// inside of a ring of squares facing its centre is one piece too.
+    #[test]
+    fn a_convex_room_and_the_inside_of_a_ring_are_one_piece_each() {
+        let n = 3000;
+        let room: Vec<Point> = (0..n)
+            .map(|k| {
+                let a = k as f64 / n as f64 * std::f64::consts::TAU;
+                Point::new(100.0 * a.cos(), 100.0 * a.sin())
+            })
+            .collect();
+        let d = crate::Domain::new(room, Vec::new()).unwrap();
+        let pieces = ConvexPieces::build(d.triangulation());
+        assert_eq!(pieces.len(), 1);
+        assert_eq!(pieces.corners(0).count(), n);
+        let ring = seeded::squares_on_circle(400, seeded::Frame::Round).unwrap();
+        let pieces = ConvexPieces::build(ring.triangulation());
+        let biggest = (0..pieces.len() as u32)
+            .map(|p| pieces.corners(p).count())
+            .max();
+        assert_eq!(biggest, Some(200), "two inner corners per square");
     }
 
     #[test]
