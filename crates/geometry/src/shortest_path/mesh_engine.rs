@@ -1039,6 +1039,19 @@ mod heuristic_tests {
         }
     }
 
+    /// At the margin's edge: a root-goal segment that misses the interval
+    /// by twice the margin (in the interval's parameter) goes through its
+    /// end; one that misses by half the margin counts as meeting it.
+    #[test]
+    fn the_goal_heuristic_goes_through_an_end_only_beyond_its_margin() {
+        let (root, goal) = (Point::new(0.0, 0.0), Point::new(2.0, 0.0));
+        let interval_from = |y0: f64| (Point::new(1.0, y0), Point::new(1.0, 1.0));
+        let (l, r) = interval_from(2.0 * HEURISTIC_MARGIN);
+        assert!(through_interval(root, l, r, goal) > 2.0);
+        let (l, r) = interval_from(0.5 * HEURISTIC_MARGIN);
+        assert_eq!(through_interval(root, l, r, goal), 2.0);
+    }
+
     #[test]
     fn the_goal_heuristic_is_not_above_the_straight_distance_at_the_sliver() {
         // The node that lost the path: the needle's free edge, the goal
