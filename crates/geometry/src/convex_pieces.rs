@@ -11,7 +11,7 @@
 //! directions by binary search.
 
 use crate::predicates::{orient, Orientation};
-use crate::triangulation::{Triangulation, NONE};
+use crate::triangulation::{find_root, Triangulation, NONE};
 use crate::Point;
 
 /// The convex pieces of a triangulation's free space.
@@ -49,7 +49,7 @@ impl ConvexPieces {
                 if g < f || !t.is_free(g) {
                     continue;
                 }
-                let (a, b) = (find(&mut root, f), find(&mut root, g));
+                let (a, b) = (find_root(&mut root, f), find_root(&mut root, g));
                 if a == b {
                     continue;
                 }
@@ -78,7 +78,7 @@ impl ConvexPieces {
         let mut id_of_root = vec![NONE; n];
         for f in 0..n as u32 {
             if t.is_free(f) {
-                let r = find(root, f) as usize;
+                let r = find_root(root, f) as usize;
                 if id_of_root[r] == NONE {
                     id_of_root[r] = count;
                     count += 1;
@@ -180,9 +180,10 @@ impl ConvexPieces {
         self.start[p as usize] as usize..self.start[p as usize + 1] as usize
     }
 
-    /// Corner `k` (taken modulo the piece's size) of piece `p`.
+    /// Corner `k` (below twice the piece's size, taken round) of piece `p`.
     fn corner(&self, p: u32, k: usize) -> usize {
-        self.start[p as usize] as usize + k % self.size(p)
+        let r = self.range(p);
+        wrapped(r.start, r.len(), k)
     }
 
     /// The piece across the edge from corner `k` of piece `p` and the index
@@ -191,15 +192,6 @@ impl ConvexPieces {
         let (q, j) = self.across[self.corner(p, k)];
         (q != NONE).then_some((q, j as usize))
     }
-}
-
-fn find(root: &mut [u32], mut f: u32) -> u32 {
-    while root[f as usize] != f {
-        let up = root[root[f as usize] as usize];
-        root[f as usize] = up;
-        f = up;
-    }
-    f
 }
 
 /// The runs of each vertex's fan that lie in one piece: a union-find over
@@ -229,7 +221,7 @@ impl FanRuns {
         for v in 0..nv as u32 {
             offset.push(total);
             for (k, e) in t.fan(v).iter().enumerate() {
-                if e.face != NONE && (e.face as usize) < slot_of.len() {
+                if t.is_free(e.face) {
                     slot_of[e.face as usize][t.local(e.face, v)] = k as u32;
                 }
                 first.push(k as u32);
@@ -246,15 +238,6 @@ impl FanRuns {
         }
     }
 
-    fn root(&mut self, mut i: u32) -> u32 {
-        while self.parent[i as usize] != i {
-            let up = self.parent[self.parent[i as usize] as usize];
-            self.parent[i as usize] = up;
-            i = up;
-        }
-        i
-    }
-
     /// The runs at `v` on either side of the out-edge after slot `k - 1`
     /// (slot `k` counterclockwise of it, `k - 1` clockwise): their roots.
     fn sides(&mut self, v: u32, k: u32) -> (u32, u32) {
@@ -263,7 +246,10 @@ impl FanRuns {
             self.offset[v as usize + 1] - self.offset[v as usize],
         );
         let before = if k == 0 { m - 1 } else { k - 1 };
-        (self.root(o + k), self.root(o + before))
+        (
+            find_root(&mut self.parent, o + k),
+            find_root(&mut self.parent, o + before),
+        )
     }
 
     /// Whether joining the run of slot `k` at `v` with the run clockwise of
@@ -356,10 +342,7 @@ impl<'a> PieceWalk<'a> {
             let range = pieces.range(q);
             let (base, m) = (range.start, range.len());
             // Corner index of chain position c (j + 1 + c < 2m).
-            let chain = |c: usize| {
-                let k = j + 1 + c;
-                base + if k >= m { k - m } else { k }
-            };
+            let chain = |c: usize| wrapped(base, m, j + 1 + c);
             let point = |c: usize| t.p(pieces.vertex[chain(c)]);
             // Chain positions 0 (the right end) to m - 1 (the left end). Among
             // the corners between them, the first on or left of the right
@@ -391,6 +374,13 @@ impl<'a> PieceWalk<'a> {
             }
         }
     }
+}
+
+/// Corner `k` of the piece whose `m` corners start at `base`, for `k` below
+/// `2m` (no division on the walk's hot path).
+#[inline]
+fn wrapped(base: usize, m: usize, k: usize) -> usize {
+    base + if k >= m { k - m } else { k }
 }
 
 /// The first index in `from..to` where `pred` holds (`to` if none), `pred`

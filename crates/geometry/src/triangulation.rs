@@ -439,13 +439,7 @@ impl Triangulation {
     fn build_components(&mut self) {
         let n = self.tri.len();
         let mut parent: Vec<u32> = (0..n as u32).collect();
-        fn find(p: &mut [u32], mut x: u32) -> u32 {
-            while p[x as usize] != x {
-                p[x as usize] = p[p[x as usize] as usize];
-                x = p[x as usize];
-            }
-            x
-        }
+        let find = find_root;
         let union = |p: &mut Vec<u32>, a: u32, b: u32| {
             let (ra, rb) = (find(p, a), find(p, b));
             if ra != rb {
@@ -844,6 +838,16 @@ impl Triangulation {
 /// Vertex fans from the flat face arrays (sequential memory, no DCEL walk):
 /// per vertex its out-edges counterclockwise with the face on the left of
 /// each (0 for the outer face, at convex-hull vertices).
+/// The root of `x` in a union-find forest given by `parent` (a root is its
+/// own parent), halving the path on the way.
+pub(crate) fn find_root(parent: &mut [u32], mut x: u32) -> u32 {
+    while parent[x as usize] != x {
+        parent[x as usize] = parent[parent[x as usize] as usize];
+        x = parent[x as usize];
+    }
+    x
+}
+
 fn fans_from_faces(nv: usize, tri: &[[u32; 3]]) -> (Vec<u32>, Vec<FanEntry>) {
     // Each inner face f with corner v gives the entry (v -> tri[i+1], f),
     // followed counterclockwise by the out-edge v -> tri[i+2].
