@@ -28,7 +28,7 @@ queries = np.column_stack(
     [rng.uniform(x0, x1, 1000), rng.uniform(y0, y1, 1000), rng.uniform(x0, x1, 1000), rng.uniform(y0, y1, 1000)]
 )
 lengths, statuses = domain.distances(queries)
-ok = np.array([s == "ok" for s in statuses])
+ok = statuses == "ok"
 print(f"{ok.sum()} of {len(statuses)} random queries have a path; mean length {lengths[ok].mean():.3f}")
 
 # A robot of radius 0.5 sees a smaller free space.

@@ -1,7 +1,7 @@
 //! numpy input checked at the door: an array of the wrong dtype or shape
 //! is a ValueError naming the shape expected and what was given.
 
-use numpy::PyReadonlyArray2;
+use numpy::{IntoPyArray, PyArray1, PyFixedUnicode, PyReadonlyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
@@ -30,4 +30,40 @@ pub(crate) fn float_rows<'py>(
         )));
     }
     Ok(a)
+}
+
+/// The width of a word array's strings: the longest word the package
+/// answers with, "unreachable".
+const WORD: usize = 11;
+
+/// A numpy string array of status or location words (dtype `<U11`).
+pub(crate) type Words<'py> = Bound<'py, PyArray1<PyFixedUnicode<WORD>>>;
+
+/// Status and location words as a numpy string array, so that
+/// `statuses == "ok"` is one vectorised comparison.
+pub(crate) fn word_array<'py>(
+    py: Python<'py>,
+    words: impl Iterator<Item = &'static str>,
+) -> Words<'py> {
+    let fixed = |w: &str| {
+        debug_assert!(w.len() <= WORD, "{w:?} longer than {WORD}");
+        let mut u = [0; WORD];
+        for (c, b) in u.iter_mut().zip(w.bytes()) {
+            *c = b.into();
+        }
+        PyFixedUnicode(u)
+    };
+    // The few distinct words encoded once each.
+    let mut seen: Vec<(&'static str, PyFixedUnicode<WORD>)> = Vec::new();
+    let rows: Vec<PyFixedUnicode<WORD>> = words
+        .map(|w| match seen.iter().find(|(s, _)| std::ptr::eq(*s, w)) {
+            Some(&(_, u)) => u,
+            None => {
+                let u = fixed(w);
+                seen.push((w, u));
+                u
+            }
+        })
+        .collect();
+    rows.into_pyarray(py)
 }

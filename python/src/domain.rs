@@ -7,7 +7,7 @@ use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
-use pyo3::types::{PyDict, PyList, PyString};
+use pyo3::types::PyDict;
 
 use trackability_geometry::io::{self, geojson_format, ReadOptions};
 use trackability_geometry::{
@@ -15,7 +15,7 @@ use trackability_geometry::{
     ShortestPathEngine, VisibilityEngine,
 };
 
-use crate::arrays::float_rows;
+use crate::arrays::{float_rows, word_array, Words};
 use crate::{format_error, inflate_error, load_error, location_name, query_error, QueryError};
 
 /// A shortest path: its length and waypoints.
@@ -244,15 +244,15 @@ impl Domain {
     /// The distances of the rows (sx, sy, tx, ty) of an (n, 4) float64
     /// array, in parallel with the GIL released: (lengths, statuses), the
     /// lengths a float64 array (NaN unless the status is "ok"), the
-    /// statuses "ok", "unreachable", "blocked" or "outside" as the command
-    /// line's `distances` writes them.
+    /// statuses a string array (dtype `<U11`) of "ok", "unreachable",
+    /// "blocked" or "outside" as the command line's `distances` writes them.
     #[pyo3(signature = (queries, engine="mesh"))]
     fn distances<'py>(
         &self,
         py: Python<'py>,
         queries: &Bound<'py, PyAny>,
         engine: &str,
-    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Bound<'py, PyList>)> {
+    ) -> PyResult<(Bound<'py, PyArray1<f64>>, Words<'py>)> {
         let queries = float_rows(queries, "queries", 4, "sx, sy, tx, ty")?;
         let q = queries.as_array();
         let e = self.engine(engine)?;
@@ -265,23 +265,8 @@ impl Domain {
         };
         let rows = query_rows(q);
         let answers = py.allow_threads(|| distances_batch_with(e, &rows, answer));
-        // One Python string per status word, shared by every row.
-        let mut seen: Vec<(&'static str, Bound<'py, PyString>)> = Vec::new();
-        let mut string = |w: &'static str| match seen.iter().find(|(s, _)| std::ptr::eq(*s, w)) {
-            Some((_, p)) => p.clone(),
-            None => {
-                let p = PyString::intern(py, w);
-                seen.push((w, p.clone()));
-                p
-            }
-        };
-        let mut lengths = Vec::with_capacity(answers.len());
-        let mut words = Vec::with_capacity(answers.len());
-        for (l, w) in answers {
-            lengths.push(l);
-            words.push(string(w));
-        }
-        let statuses = PyList::new(py, words)?;
+        let lengths: Vec<f64> = answers.iter().map(|&(l, _)| l).collect();
+        let statuses = word_array(py, answers.iter().map(|&(_, w)| w));
         Ok((lengths.into_pyarray(py), statuses))
     }
 
@@ -311,12 +296,14 @@ impl Domain {
         }))
     }
 
-    /// Where each row (x, y) of an (n, 2) float64 array lies: "free",
-    /// "boundary", "blocked" (inside an obstacle) or "outside".
-    fn locate(&self, points: &Bound<'_, PyAny>) -> PyResult<Vec<&'static str>> {
+    /// Where each row (x, y) of an (n, 2) float64 array lies, as a string
+    /// array (dtype `<U11`): "free", "boundary", "blocked" (inside an
+    /// obstacle) or "outside".
+    fn locate<'py>(&self, py: Python<'py>, points: &Bound<'py, PyAny>) -> PyResult<Words<'py>> {
         let points = float_rows(points, "points", 2, "x, y")?;
         let p = points.as_array();
-        p.rows()
+        let names = p
+            .rows()
             .into_iter()
             .map(|r| {
                 self.inner
@@ -324,7 +311,8 @@ impl Domain {
                     .map(location_name)
                     .map_err(|e| QueryError::new_err(format!("({}, {}): {e}", r[0], r[1])))
             })
-            .collect()
+            .collect::<PyResult<Vec<_>>>()?;
+        Ok(word_array(py, names.into_iter()))
     }
 
     /// The free point nearest to `p` and its distance: ((x, y), distance).

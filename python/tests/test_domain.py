@@ -29,7 +29,10 @@ def test_distances_are_batched_with_statuses_in_order():
     d = tr.Domain.from_wkt(SQUARE)
     q = np.array([[1, 1, 1, 4], [5, 5, 1, 1], [-3, 5, 1, 1], [1, 5, 9, 5]], dtype=np.float64)
     lengths, statuses = d.distances(q)
-    assert statuses == ["ok", "blocked", "outside", "ok"]
+    assert statuses.dtype == np.dtype("<U11") and statuses.shape == (4,)
+    assert statuses.tolist() == ["ok", "blocked", "outside", "ok"]
+    # A string array: the usual numpy selection, no loop over rows.
+    np.testing.assert_array_equal(lengths[statuses == "ok"], lengths[[0, 3]])
     assert lengths[0] == 3.0 and math.isnan(lengths[1]) and math.isnan(lengths[2])
     assert lengths[3] == d.shortest_path((1, 5), (9, 5)).length  # to the bit
     with pytest.raises(ValueError, match=r"expected an \(n, 4\) float64 array .* got 3 columns"):
@@ -43,7 +46,7 @@ def test_distances_read_arrays_that_are_not_c_contiguous_as_the_same_rows():
     for view in [np.asfortranarray(q), np.repeat(q, 2, axis=0)[::2]]:
         assert not view.flags["C_CONTIGUOUS"]
         lengths, statuses = d.distances(view)
-        assert statuses == expected[1]
+        np.testing.assert_array_equal(statuses, expected[1])
         np.testing.assert_array_equal(lengths, expected[0])
     seconds = d._batch_seconds(q, 3)
     assert len(seconds) == 3 and all(s > 0 for s in seconds)
@@ -67,7 +70,9 @@ def test_arrays_of_another_dtype_or_shape_are_value_errors_naming_the_shape():
 def test_locate_and_nearest_free_point():
     d = tr.Domain.from_wkt(SQUARE)
     pts = np.array([[1.0, 1.0], [5.0, 5.0], [4.0, 5.0], [20.0, 0.0]])
-    assert d.locate(pts) == ["free", "blocked", "boundary", "outside"]
+    where = d.locate(pts)
+    assert where.dtype == np.dtype("<U11")
+    assert where.tolist() == ["free", "blocked", "boundary", "outside"]
     (x, y), dist = d.nearest_free_point((4.5, 5.0))
     assert (x, y) == (4.0, 5.0) and dist == 0.5
 
@@ -91,7 +96,7 @@ def test_geojson_dicts_geo_interface_and_back():
             self.__geo_interface__ = g
 
     d = tr.from_shapely(Shape(square), obstacles=[Shape(block)])
-    assert d.locate(np.array([[5.0, 5.0]])) == ["blocked"]
+    assert d.locate(np.array([[5.0, 5.0]])).tolist() == ["blocked"]
     again = tr.from_geojson(json.loads(d.to_geojson()))
     assert again.num_vertices == d.num_vertices
     with pytest.raises(TypeError, match="Polygon or MultiPolygon"):
@@ -115,7 +120,7 @@ def test_errors_carry_their_place():
 def test_a_robot_radius_keeps_clearance():
     d = tr.Domain.from_wkt(SQUARE)
     r = d.inflate(0.5)
-    assert r.locate(np.array([[3.7, 5.0], [3.4, 5.0]])) == ["blocked", "free"]
+    assert r.locate(np.array([[3.7, 5.0], [3.4, 5.0]])).tolist() == ["blocked", "free"]
     p = r.shortest_path((1, 5), (9, 5))
     assert p.length > d.shortest_path((1, 5), (9, 5)).length
     with pytest.raises(ValueError, match="finite number >= 0"):

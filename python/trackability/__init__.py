@@ -11,8 +11,10 @@ games are played there with every rule checked at every step.
 >>> round(d.shortest_path((1, 5), (9, 5)).length, 6)
 8.324555
 >>> lengths, statuses = d.distances(np.array([[1.0, 1.0, 1.0, 4.0], [5.0, 5.0, 1.0, 1.0]]))
->>> float(lengths[0]), statuses
+>>> float(lengths[0]), statuses.tolist()
 (3.0, ['ok', 'blocked'])
+>>> int((statuses == "ok").sum())
+1
 """
 
 from __future__ import annotations

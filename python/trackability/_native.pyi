@@ -62,12 +62,14 @@ class Domain:
     ) -> Optional[Path]: ...
     def distances(
         self, queries: npt.NDArray[np.float64], engine: Engine = "mesh"
-    ) -> Tuple[npt.NDArray[np.float64], List[Status]]: ...
+    ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.str_]]:
+        """(lengths, statuses): statuses a `<U11` array of Status words."""
     def _batch_seconds(
         self, queries: npt.NDArray[np.float64], rounds: int, engine: Engine = "mesh"
     ) -> List[float]:
         """Benchmark hook: seconds of each round of the Rust batch alone."""
-    def locate(self, points: npt.NDArray[np.float64]) -> List[Location]: ...
+    def locate(self, points: npt.NDArray[np.float64]) -> npt.NDArray[np.str_]:
+        """A `<U11` array of Location words, one per row."""
     def nearest_free_point(self, p: Tuple[float, float]) -> Tuple[Tuple[float, float], float]: ...
 
 GadgetKind = Literal[
