@@ -5,6 +5,7 @@ errors as the package's exceptions with their places."""
 import json
 import math
 import pathlib
+import subprocess
 
 import numpy as np
 import pytest
@@ -151,7 +152,6 @@ def test_reproduce_quick_returns_the_rows_of_the_command_line():
 
 
 def test_play_returns_the_trajectory_and_the_summary_of_the_command_line(cli):
-    import subprocess
     import tempfile
 
     g = tr.play("greedy", "tangent", "relative", lambda_=3.0, time=5.0)
@@ -176,3 +176,35 @@ def test_play_returns_the_trajectory_and_the_summary_of_the_command_line(cli):
         tr.play("nobody")
     with pytest.raises(tr.TrackabilityError, match="geodesic needs obstacles"):
         tr.play(sensor="geodesic")
+
+
+@pytest.mark.parametrize("name", ["demo.wkt", "map.poly", "map.mesh", "rooms.map",
+                                  "lab.yaml", "buildings.geojson"])
+def test_distances_and_paths_are_the_command_lines(cli, tmp_path, name):
+    """Every shipped domain: `Domain.distances` gives the command line's
+    `distances` rows (lengths to the bit, statuses word for word) for both
+    engines, and `shortest_path` its `path --json` waypoints."""
+    path = ROOT / "examples" / "data" / name
+    d = tr.Domain.from_file(path)
+    (x0, y0), (x1, y1) = d.bounds
+    q = np.random.default_rng(7).uniform([x0, y0, x0, y0], [x1, y1, x1, y1], (60, 4))
+    csv = tmp_path / "q.csv"
+    csv.write_text("sx,sy,tx,ty\n" + "".join(",".join(map(repr, r.tolist())) + "\n" for r in q))
+    for engine in ["mesh", "visibility"]:
+        out = subprocess.run([str(cli), "distances", "--domain", str(path), "--queries",
+                              str(csv), "--engine", engine],
+                             check=True, capture_output=True, text=True).stdout
+        rows = [line.split(",") for line in out.splitlines()[1:]]
+        lengths, statuses = d.distances(q, engine=engine)
+        assert statuses.tolist() == [r[5] for r in rows], (name, engine)
+        assert [float(r[4]) if r[4] else None for r in rows] == [
+            float(l) if s == "ok" else None for l, s in zip(lengths, statuses)], (name, engine)
+    found = [r.tolist() for r, s in zip(q, statuses) if s == "ok"][:5]
+    assert found, name
+    for sx, sy, tx, ty in found:
+        out = subprocess.run([str(cli), "path", "--domain", str(path), "--from", f"{sx!r},{sy!r}",
+                              "--to", f"{tx!r},{ty!r}", "--json"],
+                             capture_output=True, text=True)
+        assert out.returncode == 0, out.stderr
+        p, j = d.shortest_path((sx, sy), (tx, ty)), json.loads(out.stdout)
+        assert j["length"] == p.length and j["points"] == p.points.tolist(), name
