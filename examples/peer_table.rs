@@ -1,7 +1,9 @@
 //! The benchmark table against the `polyanya` crate: for every public map
 //! (TRACKABILITY_DATA), the same seeded queries are answered by our mesh
-//! engine and by polyanya 0.18, each in its own process, alternately, and
-//! the best of the alternations is kept. Prints a markdown table.
+//! engine and by polyanya 0.18, each in its own process, alternately
+//! (PEER_ALTERNATIONS times, default 7); a ratio is the median of the
+//! alternations' ratios, pair by pair, a time the median of its side.
+//! Prints a markdown table.
 //!
 //! Run through `bash benches/peer-table.sh` (it builds both sides first).
 
@@ -24,7 +26,10 @@ fn main() {
         .ok()
         .and_then(|s| s.parse().ok())
         .unwrap_or(200);
-    let alternations = 3;
+    let alternations: usize = std::env::var("PEER_ALTERNATIONS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(7);
     println!("| map | vertices | build ours/theirs | query ours/theirs | ours per query | theirs per query | peak MiB ours / theirs | max rel. length diff | disagreements |");
     println!("|---|---|---|---|---|---|---|---|---|");
     for map in MAPS
@@ -38,25 +43,27 @@ fn main() {
         let qfile = std::env::temp_dir().join("trackability-peer-queries.csv");
         std::fs::write(&qfile, queries_csv(&pts)).expect("temp file writable");
         let (p, q) = (path.to_str().unwrap_or(""), qfile.to_str().unwrap_or(""));
-        let (mut best_o, mut best_t): (Option<serde_json::Value>, Option<serde_json::Value>) =
-            (None, None);
-        let better = |a: &Option<serde_json::Value>, b: &serde_json::Value| {
-            a.as_ref()
-                .is_none_or(|a| a["query_s"].as_f64() > b["query_s"].as_f64())
-        };
+        // Pair by pair: each alternation's ratios, so that a drift of
+        // the machine's speed falls on both sides of a pair.
+        let mut pairs: Vec<(serde_json::Value, serde_json::Value)> = Vec::new();
         for _ in 0..alternations {
-            if let Some(o) = run(&ours, &[p, q, "3"]) {
-                if better(&best_o, &o) {
-                    best_o = Some(o);
-                }
-            }
-            if let Some(t) = run(&peer, &[p, q, "3"]) {
-                if better(&best_t, &t) {
-                    best_t = Some(t);
-                }
+            if let (Some(o), Some(t)) = (run(&ours, &[p, q, "3"]), run(&peer, &[p, q, "3"])) {
+                pairs.push((o, t));
             }
         }
-        let (Some(o), Some(t)) = (best_o, best_t) else {
+        let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
+        let median = |mut v: Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+        };
+        let of = |k: &'static str| {
+            (
+                median(pairs.iter().map(|(o, t)| f(o, k) / f(t, k)).collect()),
+                median(pairs.iter().map(|(o, _)| f(o, k)).collect()),
+                median(pairs.iter().map(|(_, t)| f(t, k)).collect()),
+            )
+        };
+        let Some((o, t)) = pairs.first() else {
             println!(
                 "| {map} | {} | - | - | - | - | - | - | a side failed |",
                 domain.num_vertices()
@@ -95,20 +102,19 @@ fn main() {
                 );
             }
         }
-        let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
         let build_ratio = if map.ends_with(".mesh") {
             "(loaded)".to_string()
         } else {
-            format!("{:.2}", f(&o, "build_s") / f(&t, "build_s"))
+            format!("{:.2}", of("build_s").0)
         };
+        let (query_ratio, ours_q, theirs_q) = of("query_s");
         println!(
-            "| {map} | {} | {build_ratio} | {:.2} | {:.1} us | {:.1} us | {:.1} / {:.1} | {max_rel:.1e} | {disagree} |",
+            "| {map} | {} | {build_ratio} | {query_ratio:.2} | {:.1} us | {:.1} us | {:.1} / {:.1} | {max_rel:.1e} | {disagree} |",
             domain.num_vertices(),
-            f(&o, "query_s") / f(&t, "query_s"),
-            f(&o, "query_s") * 1e6,
-            f(&t, "query_s") * 1e6,
-            f(&o, "peak_kib") / 1024.0,
-            f(&t, "peak_kib") / 1024.0,
+            ours_q * 1e6,
+            theirs_q * 1e6,
+            f(o, "peak_kib") / 1024.0,
+            f(t, "peak_kib") / 1024.0,
         );
     }
 }

@@ -1,9 +1,12 @@
-//! Compares the two engines on seeded random queries over a domain file.
+//! Compares the two engines, and the distance oracle, on seeded random
+//! queries over a domain file (`distance`, as the game asks it).
 //!
 //! `cargo run --release -p trackability-geometry --example compare_engines -- FILE [QUERIES]`
 use std::sync::Arc;
 use std::time::Instant;
-use trackability_geometry::{io, MeshEngine, ShortestPathEngine, VisibilityEngine};
+use trackability_geometry::{
+    io, DistanceOracle, MeshEngine, ShortestPathEngine, VisibilityEngine, DEFAULT_MEMORY_BUDGET,
+};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
@@ -27,8 +30,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         vis.graph().num_edges(),
         t1.elapsed()
     );
+    let t2 = Instant::now();
+    let oracle = DistanceOracle::build(domain.clone(), DEFAULT_MEMORY_BUDGET)?;
+    println!(
+        "distance oracle: {} nodes, {:.1} MiB of tables in {:?}",
+        oracle.graph().num_nodes(),
+        oracle.table_bytes() as f64 / (1 << 20) as f64,
+        t2.elapsed()
+    );
     let pts = domain.random_free_points(2 * n, 0x2545_f491);
-    let (mut worst, mut tm, mut tv) = (0.0f64, 0.0, 0.0);
+    let (mut worst, mut tm, mut tv, mut to) = (0.0f64, 0.0, 0.0, 0.0);
     for q in pts.chunks(2) {
         let a = Instant::now();
         let m = mesh.shortest_path(q[0], q[1])?;
@@ -36,6 +47,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let b = Instant::now();
         let v = vis.shortest_path(q[0], q[1])?;
         tv += b.elapsed().as_secs_f64();
+        let c = Instant::now();
+        let o = oracle.distance(q[0], q[1])?;
+        to += c.elapsed().as_secs_f64();
+        if o.is_some() != v.is_some()
+            || o.zip(v.as_ref())
+                .is_some_and(|(o, v)| (o - v.length).abs() > 1e-9 * v.length.max(1.0))
+        {
+            println!(
+                "ORACLE DISAGREES {:?} -> {:?}: oracle {o:?} vis {:?}",
+                q[0],
+                q[1],
+                v.as_ref().map(|p| p.length)
+            );
+        }
         match (m, v) {
             (Some(m), Some(v)) => {
                 let rel = (m.length - v.length).abs() / v.length.max(1e-300);
@@ -57,6 +82,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ),
         }
     }
-    println!("{n} queries: worst relative difference {worst:e}; mesh {:.1} us/query, visibility {:.1} us/query", tm / n as f64 * 1e6, tv / n as f64 * 1e6);
+    let us = |t: f64| t / n as f64 * 1e6;
+    println!(
+        "{n} queries: worst relative difference {worst:e}; mesh {:.1} us/query, visibility {:.1} us/query, oracle distance {:.1} us/query",
+        us(tm),
+        us(tv),
+        us(to)
+    );
     Ok(())
 }

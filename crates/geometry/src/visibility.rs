@@ -438,6 +438,11 @@ fn first_face(t: &Triangulation, v: u32, sector: u32) -> u32 {
 /// corner lies on one side of the line. A passable pinch point allows every
 /// direction.
 pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
+    tangent_towards(t, u, f, t.p(w))
+}
+
+/// As [`tangent_at`], for the segment from `u` to any point `pw`.
+pub(crate) fn tangent_towards(t: &Triangulation, u: u32, f: u32, pw: Point) -> bool {
     let bounds = if t.pinch[u as usize] {
         if t.pinch_points == crate::PinchPoints::Passable {
             return true;
@@ -455,7 +460,7 @@ pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
     let Some([start, end]) = bounds else {
         return true;
     };
-    let (pu, pw) = (t.p(u), t.p(w));
+    let pu = t.p(u);
     let a = orient(pw, pu, t.p(start));
     let b = orient(pw, pu, t.p(end));
     !(a == Orientation::Left && b == Orientation::Right
@@ -490,15 +495,17 @@ pub fn naive_visibility_edges(domain: &Domain) -> Vec<(usize, usize)> {
 }
 
 /// Graph nodes visible from `s` (for queries), deduplicated, with their
-/// vertex ids.
+/// vertex ids, in the order of the nodes. With `tangent_only`, only the
+/// nodes at which a taut path from `s` may bend ([`tangent_towards`]): the
+/// first turn of a shortest path from `s` is at one of them.
 pub(crate) fn visible_nodes(
     g: &VisibilityGraph,
     t: &Triangulation,
     s: Point,
     anchor: Anchor,
+    tangent_only: bool,
 ) -> Vec<(NodeIndex, u32)> {
     let mut out = Vec::new();
-    let mut seen = std::collections::HashSet::new();
     expand_visible(
         t,
         &g.pieces,
@@ -506,15 +513,15 @@ pub(crate) fn visible_nodes(
         anchor,
         |_| true,
         |w, f| {
-            if t.turning[w as usize] {
+            if t.turning[w as usize] && (!tangent_only || tangent_towards(t, w, f, s)) {
                 if let Some(n) = g.node_for(t, w, f) {
-                    if seen.insert(n) {
-                        out.push((n, w));
-                    }
+                    out.push((n, w));
                 }
             }
         },
     );
+    out.sort_unstable();
+    out.dedup();
     out
 }
 

@@ -9,7 +9,10 @@ use petgraph::algo::dijkstra;
 use proptest::prelude::*;
 use std::sync::Arc;
 use trackability_geometry::testing::{naive_visibility_edges, visible_vertices_two_ways};
-use trackability_geometry::{Domain, MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
+use trackability_geometry::{
+    DistanceOracle, Domain, MeshEngine, Path, Point, ShortestPathEngine, VisibilityEngine,
+    DEFAULT_MEMORY_BUDGET,
+};
 
 /// Star-shaped or convex holes, one per cell of a grid (so disjoint).
 fn star_domain() -> impl Strategy<Value = Domain> {
@@ -91,6 +94,40 @@ fn grid_domain() -> impl Strategy<Value = Domain> {
             }
         }
         Domain::new(outer, holes).expect("grid obstacles form a valid domain")
+    })
+}
+
+/// Thin walls: slanted needles of width 1e-6 to 1e-2 (the thin walls
+/// through a cell that a label stored per cell must not see past), one per
+/// row of a 20 x 20 room, each from a random x to another, with gaps
+/// between them and at the room's sides.
+fn thin_wall_domain() -> impl Strategy<Value = Domain> {
+    let wall = (0.5f64..9.0, 1.0f64..10.0, -0.6f64..0.6, -6i32..-1);
+    prop::collection::vec(wall, 2..6).prop_map(|walls| {
+        let outer = vec![
+            Point::new(0.0, 0.0),
+            Point::new(20.0, 0.0),
+            Point::new(20.0, 20.0),
+            Point::new(0.0, 20.0),
+        ];
+        let rows = walls.len() as f64;
+        let holes = walls
+            .iter()
+            .enumerate()
+            .map(|(i, &(x, len, slope, exp))| {
+                let y = 20.0 * (i as f64 + 0.5) / rows;
+                let width = 10f64.powi(exp);
+                let (x0, x1) = (x, x + len);
+                let (y0, y1) = (y, y + slope);
+                vec![
+                    Point::new(x0, y0),
+                    Point::new(x1, y1),
+                    Point::new(x1, y1 + width),
+                    Point::new(x0, y0 + width),
+                ]
+            })
+            .collect();
+        Domain::new(outer, holes).expect("thin walls in their own rows form a valid domain")
     })
 }
 
@@ -202,6 +239,7 @@ fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseEr
     let domain = Arc::new(domain);
     let mesh = MeshEngine::new(domain.clone());
     let vis = VisibilityEngine::new(domain.clone());
+    let oracle = DistanceOracle::build(domain.clone(), DEFAULT_MEMORY_BUDGET).unwrap();
     let n = pts.len();
     let mut dist = vec![vec![None; n]; n];
     for i in 0..n {
@@ -209,6 +247,7 @@ fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseEr
             let (a, b) = (pts[i], pts[j]);
             let m = mesh.shortest_path(a, b).unwrap();
             let v = vis.shortest_path(a, b).unwrap();
+            check_oracle(&domain, &oracle, a, b, v.as_ref())?;
             // `distance` (which the mesh engine answers without building the
             // path) is the path's length to the bit.
             prop_assert_eq!(mesh.distance(a, b).unwrap(), m.as_ref().map(|p| p.length));
@@ -316,6 +355,43 @@ fn check_pieces_see_as_triangles(domain: &Domain, seed: u64) -> Result<(), TestC
 }
 
 /// 128 cases by default; `PROPTEST_CASES=N` for a longer hunt.
+/// The oracle against the visibility engine's path `v` from a to b: the
+/// same reachability, lengths to 1e-9, its path in free space from a to b,
+/// and its `distance` (the table's sum) the path's length to rounding.
+fn check_oracle(
+    domain: &Domain,
+    oracle: &DistanceOracle,
+    a: Point,
+    b: Point,
+    v: Option<&Path>,
+) -> Result<(), TestCaseError> {
+    let o = oracle.shortest_path(a, b).unwrap();
+    let od = oracle.distance(a, b).unwrap();
+    match (&o, v) {
+        (Some(o), Some(v)) => {
+            let tol = 1e-9 * v.length.max(1.0);
+            prop_assert!(
+                (o.length - v.length).abs() <= tol,
+                "oracle disagrees {a:?}->{b:?}: {} vs {}",
+                o.length,
+                v.length
+            );
+            let od = od.expect("a distance where there is a path");
+            prop_assert!((od - o.length).abs() <= 1e-12 * o.length.max(1.0));
+            prop_assert_eq!((o.start(), o.goal()), (a, b));
+            for w in o.points.windows(2) {
+                prop_assert!(
+                    domain.sight(w[0], w[1]).is_visible(),
+                    "oracle's segment {w:?} leaves free space"
+                );
+            }
+        }
+        (None, None) => prop_assert!(od.is_none()),
+        _ => prop_assert!(false, "oracle's reachability differs for {a:?}->{b:?}"),
+    }
+    Ok(())
+}
+
 fn cases() -> u32 {
     std::env::var("PROPTEST_CASES")
         .ok()
@@ -328,6 +404,13 @@ proptest! {
 
     #[test]
     fn invariants_hold_among_star_shaped_holes(d in star_domain(), seed in any::<u64>()) {
+        check_invariants(d, seed)?;
+    }
+
+    /// Thin walls: the oracle's pairs through a wall's ends, and the
+    /// sight tests beside walls a millionth wide.
+    #[test]
+    fn invariants_hold_beside_thin_walls(d in thin_wall_domain(), seed in any::<u64>()) {
         check_invariants(d, seed)?;
     }
 

@@ -1,5 +1,6 @@
 //! Exact Euclidean shortest paths in a domain: two independent engines
-//! behind one trait.
+//! behind one trait, and a distance oracle (tables built once) behind the
+//! same trait.
 //!
 //! "Exact" means exact combinatorics (every decision an exact predicate on
 //! input points) with lengths as sums of `f64` square roots. Both engines
@@ -8,11 +9,13 @@
 //! space is an `Err`.
 
 pub(crate) mod mesh_engine;
+mod oracle;
 mod visibility_engine;
 
 pub use mesh_engine::{
     MeshEngine, HEURISTIC_MARGIN, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
 };
+pub use oracle::{DistanceOracle, OracleError, DEFAULT_MEMORY_BUDGET};
 pub use visibility_engine::VisibilityEngine;
 
 use crate::triangulation::PointLocation;

@@ -34,7 +34,7 @@ impl VisibilityEngine {
 
     fn endpoints_visible(&self, p: Point, anchor: Anchor) -> Vec<(usize, f64)> {
         let t = self.domain.triangulation();
-        visible_nodes(&self.graph, t, p, anchor)
+        visible_nodes(&self.graph, t, p, anchor, false)
             .into_iter()
             .map(|(n, v)| (n.index(), (t.vertex(v as usize) - p).norm()))
             .collect()

@@ -1,0 +1,391 @@
+//! The distance oracle: every shortest length between turning vertices
+//! computed once, so that a query is two visibility expansions and a
+//! minimum over pairs.
+//!
+//! Why it is exact: a shortest path between two points that do not see each
+//! other bends only at turning vertices, and every maximal straight part of
+//! it is a visibility-graph edge. So it is `s → u ⇝ v → t` with `u` seen
+//! from `s`, `v` seen from `t` and `u ⇝ v` a shortest path in the graph:
+//! its length is `|s u| + D(u, v) + |v t|` for the table `D` of the graph's
+//! all-pairs shortest lengths, and every such sum is the length of a path
+//! in free space, so the least of them over the pairs is the distance.
+
+use super::{anchor_endpoint, Endpoint, MinKey, Path, QueryError, ShortestPathEngine};
+use crate::triangulation::Anchor;
+use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
+use crate::{Domain, Point};
+use petgraph::visit::EdgeRef;
+use std::collections::BinaryHeap;
+use std::sync::Arc;
+
+/// The default memory budget of [`DistanceOracle::build`]: 1 GiB.
+pub const DEFAULT_MEMORY_BUDGET: u64 = 1 << 30;
+
+/// The bytes the tables take per ordered pair of graph nodes: a length
+/// (`f64`) and the next node on the way (`u32`).
+const BYTES_PER_PAIR: u64 = 12;
+
+/// "No node": the entry of a pair in different components.
+const NO_NODE: u32 = u32::MAX;
+
+/// Why an oracle was not built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+pub enum OracleError {
+    /// The tables would exceed the memory budget.
+    #[error("the distance oracle needs {needed} bytes for {nodes} turning-vertex nodes ({BYTES_PER_PAIR} bytes per pair), more than its memory budget of {budget} bytes")]
+    OverBudget {
+        /// The bytes the tables would take.
+        needed: u64,
+        /// The budget given.
+        budget: u64,
+        /// The visibility graph's nodes.
+        nodes: usize,
+    },
+}
+
+/// Exact shortest paths from a table of all-pairs shortest lengths between
+/// the turning vertices (Dijkstra from every node of the visibility graph),
+/// with the start and goal joined to the vertices they see. Builds in
+/// O(n (m + n log n)) time and 12 n² bytes for n nodes and m edges of the
+/// graph; a query costs two visibility expansions and one table lookup per
+/// pair of vertices seen from the start and the goal.
+#[derive(Debug, Clone)]
+pub struct DistanceOracle {
+    domain: Arc<Domain>,
+    graph: VisibilityGraph,
+    /// Nodes of the graph.
+    n: usize,
+    /// `length[u * n + v]`: the shortest length from node u to node v
+    /// (infinite in different components).
+    length: Vec<f64>,
+    /// `next[u * n + v]`: the node after u on a shortest way from u to v
+    /// (v itself for an edge, u for u = v, [`NO_NODE`] if none).
+    next: Vec<u32>,
+}
+
+impl DistanceOracle {
+    /// Builds the visibility graph and its tables within `memory_budget`
+    /// bytes (for the tables; [`DEFAULT_MEMORY_BUDGET`] is the usual one).
+    ///
+    /// # Errors
+    /// [`OracleError::OverBudget`] when the tables would not fit, said
+    /// before they are allocated.
+    pub fn build(domain: Arc<Domain>, memory_budget: u64) -> Result<Self, OracleError> {
+        let graph = VisibilityGraph::build(&domain);
+        let n = graph.num_nodes();
+        let needed = (n as u64)
+            .saturating_mul(n as u64)
+            .saturating_mul(BYTES_PER_PAIR);
+        if needed > memory_budget {
+            return Err(OracleError::OverBudget {
+                needed,
+                budget: memory_budget,
+                nodes: n,
+            });
+        }
+        let adjacency = Adjacency::of(&graph);
+        let mut length = vec![f64::INFINITY; n * n];
+        let mut next = vec![NO_NODE; n * n];
+        {
+            use rayon::prelude::*;
+            length
+                .par_chunks_mut(n.max(1))
+                .zip(next.par_chunks_mut(n.max(1)))
+                .enumerate()
+                .for_each(|(u, (row, hops))| adjacency.single_source(u, row, hops));
+        }
+        Ok(Self {
+            domain,
+            graph,
+            n,
+            length,
+            next,
+        })
+    }
+
+    /// The visibility graph the tables are over.
+    pub fn graph(&self) -> &VisibilityGraph {
+        &self.graph
+    }
+
+    /// The bytes of the tables (the memory the budget bounds).
+    pub fn table_bytes(&self) -> u64 {
+        (self.n as u64) * (self.n as u64) * BYTES_PER_PAIR
+    }
+
+    /// The graph nodes seen from `p` (at `anchor`) and their distances.
+    fn seen(&self, p: Point, anchor: Anchor) -> Vec<(u32, f64)> {
+        let t = self.domain.triangulation();
+        visible_nodes(&self.graph, t, p, anchor, true)
+            .into_iter()
+            .map(|(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
+            .collect()
+    }
+
+    /// The least `|s u| + D(u, v) + |v t|` over the pairs, with its pair.
+    fn best_pair(&self, from: &[(u32, f64)], to: &[(u32, f64)]) -> Option<(f64, u32, u32)> {
+        let mut best: Option<(f64, u32, u32)> = None;
+        for &(u, du) in from {
+            let row = &self.length[u as usize * self.n..][..self.n];
+            for &(v, dv) in to {
+                let l = du + row[v as usize] + dv;
+                if l < best.map_or(f64::INFINITY, |b| b.0) {
+                    best = Some((l, u, v));
+                }
+            }
+        }
+        best
+    }
+
+    /// The points of the graph's shortest way from node u to node v.
+    fn way(&self, mut u: u32, v: u32, out: &mut Vec<Point>) {
+        let t = self.domain.triangulation();
+        let at = |node: u32| {
+            t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(node as usize)] as usize)
+        };
+        out.push(at(u));
+        while u != v {
+            u = self.next[u as usize * self.n + v as usize];
+            out.push(at(u));
+        }
+    }
+}
+
+/// The graph's edges in flat arrays (compressed rows): node u's
+/// neighbours are `to[start[u]..start[u + 1]]`, at lengths `len[..]`.
+struct Adjacency {
+    start: Vec<u32>,
+    to: Vec<u32>,
+    len: Vec<f64>,
+}
+
+impl Adjacency {
+    fn of(graph: &VisibilityGraph) -> Self {
+        let g = &graph.graph;
+        let n = g.node_count();
+        let mut degree = vec![0u32; n + 1];
+        for e in g.edge_references() {
+            degree[e.source().index() + 1] += 1;
+            degree[e.target().index() + 1] += 1;
+        }
+        for i in 0..n {
+            degree[i + 1] += degree[i];
+        }
+        let start = degree;
+        let mut fill = start.clone();
+        let m = start[n] as usize;
+        let (mut to, mut len) = (vec![0u32; m], vec![0.0f64; m]);
+        for e in g.edge_references() {
+            let (a, b) = (e.source().index(), e.target().index());
+            for (x, y) in [(a, b), (b, a)] {
+                let k = fill[x] as usize;
+                to[k] = y as u32;
+                len[k] = *e.weight();
+                fill[x] += 1;
+            }
+        }
+        Self { start, to, len }
+    }
+
+    /// Dijkstra from node `u` over the whole graph: `row[v]` the shortest
+    /// length to v, `hops[v]` the first node after u on the way.
+    fn single_source(&self, u: usize, row: &mut [f64], hops: &mut [u32]) {
+        let mut heap = BinaryHeap::new();
+        row[u] = 0.0;
+        hops[u] = u as u32;
+        heap.push(MinKey(0.0, u as u32));
+        while let Some(MinKey(d, v)) = heap.pop() {
+            let v = v as usize;
+            if d > row[v] {
+                continue;
+            }
+            let edges = self.start[v] as usize..self.start[v + 1] as usize;
+            for (&w, &l) in self.to[edges.clone()].iter().zip(&self.len[edges]) {
+                let (w, nd) = (w as usize, d + l);
+                if nd < row[w] {
+                    row[w] = nd;
+                    // The first hop: w itself when leaving u, else v's.
+                    hops[w] = if v == u { w as u32 } else { hops[v] };
+                    heap.push(MinKey(nd, w as u32));
+                }
+            }
+        }
+    }
+}
+
+impl ShortestPathEngine for DistanceOracle {
+    fn domain(&self) -> &Domain {
+        &self.domain
+    }
+
+    fn shortest_path(&self, from: Point, to: Point) -> Result<Option<Path>, QueryError> {
+        let t = self.domain.triangulation();
+        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let (to, b) = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
+        if !t.connected(a, b) {
+            return Ok(None);
+        }
+        if segment_sight(t, from, to).is_visible() {
+            return Ok(Some(Path::from_points(vec![from, to])));
+        }
+        let Some((_, u, v)) = self.best_pair(&self.seen(from, a), &self.seen(to, b)) else {
+            return Ok(None);
+        };
+        let mut points = vec![from];
+        self.way(u, v, &mut points);
+        points.push(to);
+        Ok(Some(
+            Path::from_points(points).without_collinear_waypoints(),
+        ))
+    }
+
+    fn distances_from(
+        &self,
+        from: Point,
+        targets: &[Point],
+    ) -> Result<Vec<Option<f64>>, QueryError> {
+        let t = self.domain.triangulation();
+        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let anchored = targets
+            .iter()
+            .enumerate()
+            .map(|(i, &p)| anchor_endpoint(&self.domain, p, Endpoint::Target(i)))
+            .collect::<Result<Vec<_>, _>>()?;
+        let seen = self.seen(from, a);
+        Ok(anchored
+            .into_iter()
+            .map(|(p, b)| {
+                if !t.connected(a, b) {
+                    None
+                } else if segment_sight(t, from, p).is_visible() {
+                    Some((p - from).norm())
+                } else {
+                    self.best_pair(&seen, &self.seen(p, b)).map(|(l, _, _)| l)
+                }
+            })
+            .collect())
+    }
+
+    /// The table's sum, without building the path: the same segments as
+    /// the path's length, added in another order (so equal to rounding).
+    fn distance(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
+        let t = self.domain.triangulation();
+        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
+        let (to, b) = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
+        if !t.connected(a, b) {
+            return Ok(None);
+        }
+        if segment_sight(t, from, to).is_visible() {
+            return Ok(Some((to - from).norm()));
+        }
+        Ok(self
+            .best_pair(&self.seen(from, a), &self.seen(to, b))
+            .map(|(l, _, _)| l))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::VisibilityEngine;
+
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<Point> {
+        [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+            .map(|(x, y)| Point::new(x, y))
+            .to_vec()
+    }
+
+    fn two_walls() -> Arc<Domain> {
+        Arc::new(
+            Domain::new(
+                rect(0.0, 0.0, 10.0, 10.0),
+                vec![rect(2.0, 2.0, 4.0, 8.0), rect(6.0, 1.0, 8.0, 9.0)],
+            )
+            .unwrap(),
+        )
+    }
+
+    #[test]
+    fn a_path_around_a_hole_goes_through_the_tables_way() {
+        let d = Arc::new(
+            Domain::new(rect(0.0, 0.0, 10.0, 10.0), vec![rect(4.0, 4.0, 6.0, 6.0)]).unwrap(),
+        );
+        let o = DistanceOracle::build(d, DEFAULT_MEMORY_BUDGET).unwrap();
+        let (a, b) = (Point::new(1.0, 5.0), Point::new(9.0, 5.0));
+        let path = o.shortest_path(a, b).unwrap().unwrap();
+        assert_eq!(path.points.len(), 4);
+        assert!((path.length - (2.0 * 10f64.sqrt() + 2.0)).abs() < 1e-14);
+        assert_eq!(o.distance(a, b).unwrap(), Some(path.length));
+        // A pair in sight: the straight segment, no table.
+        let c = Point::new(1.0, 1.0);
+        assert_eq!(o.distance(a, c).unwrap(), Some(4.0));
+    }
+
+    #[test]
+    fn one_source_many_targets_are_the_single_queries() {
+        let d = two_walls();
+        let (o, v) = (
+            DistanceOracle::build(d.clone(), DEFAULT_MEMORY_BUDGET).unwrap(),
+            VisibilityEngine::new(d),
+        );
+        let targets = [(9.0, 5.0), (5.0, 5.0), (1.0, 1.0), (4.0, 5.0), (0.5, 0.5)]
+            .map(|(x, y)| Point::new(x, y));
+        let src = Point::new(0.5, 0.5);
+        let many = o.distances_from(src, &targets).unwrap();
+        for (t, d) in targets.iter().zip(many) {
+            let single = v.distance(src, *t).unwrap().unwrap();
+            assert!((d.unwrap() - single).abs() <= 1e-12 * single.max(1.0));
+        }
+    }
+
+    #[test]
+    fn tables_over_the_memory_budget_are_refused_before_they_are_built() {
+        let d = two_walls();
+        let nodes = VisibilityGraph::build(&d).num_nodes();
+        let needed = (nodes * nodes * 12) as u64;
+        let err = DistanceOracle::build(d.clone(), needed - 1).unwrap_err();
+        assert_eq!(
+            err,
+            OracleError::OverBudget {
+                needed,
+                budget: needed - 1,
+                nodes
+            }
+        );
+        assert!(err.to_string().contains(&format!("needs {needed} bytes")));
+        let o = DistanceOracle::build(d, needed).unwrap();
+        assert_eq!(o.table_bytes(), needed);
+    }
+
+    #[test]
+    fn points_in_other_components_have_no_distance() {
+        use crate::PolygonWithHoles;
+        // Two rooms, each with a pillar (so that both have turning vertices
+        // and the tables hold pairs in different components).
+        let room = |x: f64| {
+            PolygonWithHoles::new(
+                rect(x, 0.0, x + 4.0, 4.0),
+                vec![rect(x + 1.5, 1.5, x + 2.5, 2.5)],
+            )
+        };
+        let d = Arc::new(Domain::from_polygons(vec![room(0.0), room(10.0)]).unwrap());
+        let o = DistanceOracle::build(d, DEFAULT_MEMORY_BUDGET).unwrap();
+        let (a, b) = (Point::new(0.5, 2.0), Point::new(13.5, 2.0));
+        assert_eq!(o.shortest_path(a, b).unwrap(), None);
+        assert_eq!(o.distance(a, b).unwrap(), None);
+        assert_eq!(o.distances_from(a, &[b]).unwrap(), vec![None]);
+        let c = Point::new(3.5, 2.0);
+        assert!(o.distance(a, c).unwrap().unwrap() > 3.0);
+    }
+
+    #[test]
+    fn points_outside_free_space_are_query_errors() {
+        let o = DistanceOracle::build(two_walls(), DEFAULT_MEMORY_BUDGET).unwrap();
+        let inside_wall = Point::new(3.0, 5.0);
+        assert!(o.shortest_path(Point::new(1.0, 1.0), inside_wall).is_err());
+        assert!(o.distance(inside_wall, Point::new(1.0, 1.0)).is_err());
+        assert!(o
+            .distances_from(Point::new(1.0, 1.0), &[Point::new(11.0, 1.0)])
+            .is_err());
+    }
+}
