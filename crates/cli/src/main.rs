@@ -47,6 +47,9 @@ enum Command {
     Fixtures(commands::fixtures::FixturesArgs),
     /// Draw a domain (triangulation, visibility graph, query paths) as SVG.
     Render(commands::render::RenderArgs),
+    /// The distance oracle's tables for a domain, saved for `--engine
+    /// oracle --index F.idx` on path and distances.
+    Index(commands::index::IndexArgs),
     /// Many games: the options of `play` as comma-separated lists, run in
     /// parallel; one CSV row per run.
     Sweep(Box<commands::sweep::SweepArgs>),
@@ -73,6 +76,7 @@ fn main() -> ExitCode {
         Command::Sweep(a) => commands::sweep::run(*a),
         Command::Render(a) => commands::render::run(a),
         Command::Fixtures(a) => commands::fixtures::run(a),
+        Command::Index(a) => commands::index::run(a),
     };
     match result {
         Ok(Outcome::Ok) => ExitCode::SUCCESS,

@@ -75,10 +75,25 @@ fn sibling(path: &Path, tag: &str) -> PathBuf {
 /// # Errors
 /// The I/O error, naming `path`.
 pub(crate) fn write_file(path: &Path, bytes: impl AsRef<[u8]>) -> Result<()> {
+    write_file_with(path, |f| f.write_all(bytes.as_ref()))
+}
+
+/// As [`write_file`], the content written by `fill` (for a file too large
+/// to hold twice, streamed through a buffer).
+///
+/// # Errors
+/// As [`write_file`].
+pub(crate) fn write_file_with(
+    path: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<()> {
     let tmp = sibling(path, "partial");
     let result = (|| -> std::io::Result<()> {
-        let mut f = std::fs::File::create(&tmp)?;
-        f.write_all(bytes.as_ref())?;
+        let mut f = std::io::BufWriter::new(std::fs::File::create(&tmp)?);
+        fill(&mut f)?;
+        let f = f
+            .into_inner()
+            .map_err(std::io::IntoInnerError::into_error)?;
         f.sync_all()?;
         std::fs::rename(&tmp, path)
     })();

@@ -1115,3 +1115,124 @@ fn render_writes_the_structures_as_geojson() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains(".svg or .geojson"));
 }
+
+#[test]
+fn index_saves_the_oracle_and_path_and_distances_read_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "d.wkt", SQUARE_WITH_HOLE);
+    let idx = dir.path().join("d.idx");
+    let (fs, is) = (f.to_str().unwrap(), idx.to_str().unwrap());
+    let o = run(&["index", "--domain", fs, "--out", is]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains("turning-vertex nodes"),
+        "{}",
+        stdout(&o)
+    );
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        2,
+        "no temporary left"
+    );
+    let expected = 2.0 * 10f64.sqrt() + 2.0;
+    let args = [
+        "path", "--domain", fs, "--from", "1,5", "--to", "9,5", "--json",
+    ];
+    for extra in [
+        &["--engine", "oracle", "--index", is][..],
+        &["--engine", "oracle"],
+    ] {
+        let o = run(&[&args[..], extra].concat());
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+        assert_eq!(v["length"].as_f64().unwrap(), expected);
+        assert_eq!(v["points"].as_array().unwrap().len(), 4);
+    }
+    let q = write(
+        dir.path(),
+        "q.csv",
+        "sx,sy,tx,ty\n1,5,9,5\n5,5,1,1\n1,1,1,4\n",
+    );
+    let o = run(&[
+        "distances",
+        "--domain",
+        fs,
+        "--queries",
+        q.to_str().unwrap(),
+        "--engine",
+        "oracle",
+        "--index",
+        is,
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert_eq!(
+        stdout(&o),
+        format!("sx,sy,tx,ty,length,status\n1.0,5.0,9.0,5.0,{expected:?},ok\n5.0,5.0,1.0,1.0,,blocked\n1.0,1.0,1.0,4.0,3.0,ok\n")
+    );
+    // The index of another domain, a budget too small, --index without the
+    // oracle: exit 2, naming the file and what is wrong.
+    let other = write(
+        dir.path(),
+        "e.wkt",
+        &SQUARE_WITH_HOLE.replace("4 4", "4.5 4"),
+    );
+    let o = run(&[
+        "path",
+        "--domain",
+        other.to_str().unwrap(),
+        "--from",
+        "1,5",
+        "--to",
+        "9,5",
+        "--engine",
+        "oracle",
+        "--index",
+        is,
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("d.idx") && stderr(&o).contains("another domain"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run(&[
+        &args[..],
+        &[
+            "--engine",
+            "oracle",
+            "--index",
+            is,
+            "--memory-budget",
+            "100",
+        ],
+    ]
+    .concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("memory budget of 100 bytes"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run(&[&args[..], &["--index", is]].concat());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("--index is read by --engine oracle only"),
+        "{}",
+        stderr(&o)
+    );
+    let o = run(&[
+        "index",
+        "--domain",
+        fs,
+        "--out",
+        is,
+        "--memory-budget",
+        "10",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("more than its memory budget of 10 bytes"),
+        "{}",
+        stderr(&o)
+    );
+}

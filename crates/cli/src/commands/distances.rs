@@ -1,7 +1,7 @@
 //! `trackability distances`: many queries from a file.
 
 use super::endpoints::snap_quietly;
-use super::{engine, EngineName};
+use super::engine;
 use crate::format::num;
 use crate::geojson_out;
 use crate::output::{stdout_bytes, write_file};
@@ -28,9 +28,8 @@ pub(crate) struct DistancesArgs {
     /// Moving AI / Polyanya scenario file.
     #[arg(long)]
     scen: Option<PathBuf>,
-    /// Shortest-path engine.
-    #[arg(long, value_enum, default_value_t = EngineName::Mesh)]
-    engine: EngineName,
+    #[command(flatten)]
+    engine: super::EngineArgs,
     /// Output file (default: stdout).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -163,7 +162,7 @@ pub(crate) fn run(a: DistancesArgs) -> Result<Outcome> {
     let queries = read_queries(&a)?;
     let input = super::load_input(&a.domain, &a.read)?;
     let t0 = Instant::now();
-    let e = engine(input.domain, a.engine);
+    let e = engine(input.domain, &a.engine)?;
     let build = t0.elapsed();
     let bar = ProgressBar::new(queries.len() as u64);
     bar.set_style(

@@ -4,6 +4,7 @@ pub(crate) mod demo;
 pub(crate) mod distances;
 mod endpoints;
 pub(crate) mod fixtures;
+pub(crate) mod index;
 pub(crate) mod obstacle_game;
 pub(crate) mod path;
 pub(crate) mod play;
@@ -14,7 +15,10 @@ pub(crate) mod sweep;
 use anyhow::{Context, Result};
 use std::path::Path;
 use std::sync::Arc;
-use trackability_geometry::{io, Domain, MeshEngine, ShortestPathEngine, VisibilityEngine};
+use trackability_geometry::{
+    io, DistanceOracle, Domain, MeshEngine, ShortestPathEngine, VisibilityEngine,
+    DEFAULT_MEMORY_BUDGET,
+};
 
 /// The shortest-path engines selectable with `--engine`.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -24,6 +28,25 @@ pub(crate) enum EngineName {
     Mesh,
     /// Visibility graph plus A* (the reference).
     Visibility,
+    /// The distance oracle: tables of the shortest lengths between turning
+    /// vertices, read from `--index` (see `trackability index`), or built
+    /// at start without one.
+    Oracle,
+}
+
+/// The engine options of `path` and `distances`.
+#[derive(clap::Args, Clone, Debug)]
+pub(crate) struct EngineArgs {
+    /// Shortest-path engine.
+    #[arg(long, value_enum, default_value_t = EngineName::Mesh)]
+    engine: EngineName,
+    /// The distance oracle's index file (`trackability index`), for
+    /// `--engine oracle`.
+    #[arg(long)]
+    index: Option<std::path::PathBuf>,
+    /// The memory the oracle's tables may take, in bytes (default 1 GiB).
+    #[arg(long, default_value_t = DEFAULT_MEMORY_BUDGET)]
+    memory_budget: u64,
 }
 
 /// The trackers' parameters, shared by play and sweep (a parameter the
@@ -186,10 +209,33 @@ pub(crate) fn load_input(path: &Path, read: &ReadArgs) -> Result<Input> {
     })
 }
 
-/// Builds the chosen engine over the domain.
-pub(crate) fn engine(domain: Arc<Domain>, name: EngineName) -> Box<dyn ShortestPathEngine + Sync> {
-    match name {
+/// Builds the chosen engine over the domain: the oracle's tables read
+/// from `--index`, or built (said on stderr) without one.
+///
+/// # Errors
+/// `--index` without `--engine oracle`; an index that cannot be read or
+/// does not fit the domain or the budget; tables over the budget.
+pub(crate) fn engine(
+    domain: Arc<Domain>,
+    a: &EngineArgs,
+) -> Result<Box<dyn ShortestPathEngine + Sync>> {
+    if a.index.is_some() && a.engine != EngineName::Oracle {
+        anyhow::bail!("--index is read by --engine oracle only");
+    }
+    Ok(match a.engine {
         EngineName::Mesh => Box::new(MeshEngine::new(domain)),
         EngineName::Visibility => Box::new(VisibilityEngine::new(domain)),
-    }
+        EngineName::Oracle => Box::new(match &a.index {
+            Some(path) => {
+                let file = std::fs::File::open(path)
+                    .with_context(|| format!("{}: cannot read", path.display()))?;
+                DistanceOracle::read_index(domain, std::io::BufReader::new(file), a.memory_budget)
+                    .with_context(|| format!("{}", path.display()))?
+            }
+            None => {
+                eprintln!("building the distance oracle's tables (no --index given)");
+                DistanceOracle::build(domain, a.memory_budget)?
+            }
+        }),
+    })
 }

@@ -1,7 +1,7 @@
 //! `trackability path`: one shortest path.
 
 use super::endpoints::{explain, snapped};
-use super::{engine, EngineName};
+use super::engine;
 use crate::format::{num, parse_point, point_json};
 use crate::output::outln;
 use crate::Outcome;
@@ -22,9 +22,8 @@ pub(crate) struct PathArgs {
     /// Goal point `X,Y`.
     #[arg(long, allow_hyphen_values = true)]
     to: String,
-    /// Shortest-path engine.
-    #[arg(long, value_enum, default_value_t = EngineName::Mesh)]
-    engine: EngineName,
+    #[command(flatten)]
+    engine: super::EngineArgs,
     /// Print only JSON on stdout (the same as `--format json`).
     #[arg(long, conflicts_with = "format")]
     json: bool,
@@ -57,7 +56,7 @@ pub(crate) fn run(a: PathArgs) -> Result<Outcome> {
     let input = super::load_input(&a.domain, &a.read)?;
     let crs = input.crs;
     let format = if a.json { PathFormat::Json } else { a.format };
-    let e = engine(input.domain, a.engine);
+    let e = engine(input.domain, &a.engine)?;
     let (from, to, moved) = if a.snap {
         let (from, df) = snapped(e.domain(), from, "start")?;
         let (to, dt) = snapped(e.domain(), to, "goal")?;

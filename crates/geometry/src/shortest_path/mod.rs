@@ -10,12 +10,14 @@
 
 pub(crate) mod mesh_engine;
 mod oracle;
+mod oracle_file;
 mod visibility_engine;
 
 pub use mesh_engine::{
     MeshEngine, HEURISTIC_MARGIN, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
 };
-pub use oracle::{DistanceOracle, OracleError, DEFAULT_MEMORY_BUDGET};
+pub use oracle::{DistanceOracle, OracleError, TableFault, DEFAULT_MEMORY_BUDGET};
+pub use oracle_file::{domain_fingerprint, IndexError, INDEX_VERSION};
 pub use visibility_engine::VisibilityEngine;
 
 use crate::triangulation::PointLocation;

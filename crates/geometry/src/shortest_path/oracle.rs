@@ -23,10 +23,10 @@ pub const DEFAULT_MEMORY_BUDGET: u64 = 1 << 30;
 
 /// The bytes the tables take per ordered pair of graph nodes: a length
 /// (`f64`) and the next node on the way (`u32`).
-const BYTES_PER_PAIR: u64 = 12;
+pub(super) const BYTES_PER_PAIR: u64 = 12;
 
 /// "No node": the entry of a pair in different components.
-const NO_NODE: u32 = u32::MAX;
+pub(super) const NO_NODE: u32 = u32::MAX;
 
 /// Why an oracle was not built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
@@ -41,6 +41,66 @@ pub enum OracleError {
         /// The visibility graph's nodes.
         nodes: usize,
     },
+    /// The tables came out without their invariants: a visibility-graph
+    /// edge so short beside the lengths around it that rounding hides it
+    /// (coordinates about 1e-16 apart relative to the domain's size).
+    #[error("the distance oracle's tables are inconsistent at ({}, {}): {}; the domain has edges too short beside its size", .0.row, .0.column, .0.reason)]
+    Inconsistent(TableFault),
+}
+
+/// Where and why the tables break an invariant ([`check_tables`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TableFault {
+    /// The row (from-node).
+    pub row: usize,
+    /// The column (to-node).
+    pub column: usize,
+    /// What is wrong.
+    pub reason: &'static str,
+}
+
+/// The tables' invariants, which a build checks and a loaded index must
+/// pass: each length non-negative or infinite, zero on the diagonal with
+/// the node itself as hop; a hop where and only where the length is
+/// finite, a node, and strictly nearer the goal than the node it leaves
+/// (so that following hops from u to v ends, at v).
+pub(super) fn check_tables(n: usize, length: &[f64], next: &[u32]) -> Result<(), TableFault> {
+    for row in 0..n {
+        for column in 0..n {
+            let (l, h) = (length[row * n + column], next[row * n + column]);
+            let fault = |reason| {
+                Err(TableFault {
+                    row,
+                    column,
+                    reason,
+                })
+            };
+            if l.is_nan() || l < 0.0 {
+                return fault("a length negative or not a number");
+            }
+            if row == column {
+                if l != 0.0 || h != row as u32 {
+                    return fault("a node's way to itself is not empty");
+                }
+                continue;
+            }
+            if (h == NO_NODE) != (l == f64::INFINITY) {
+                return fault("a hop where there is no way, or none where there is");
+            }
+            if h == NO_NODE {
+                continue;
+            }
+            if h as usize >= n {
+                return fault("a hop that is not a node");
+            }
+            // (l is finite here, and no entry is NaN: row h's is checked
+            // in its turn, and a NaN fails this test as well.)
+            if length[h as usize * n + column].partial_cmp(&l) != Some(std::cmp::Ordering::Less) {
+                return fault("a hop no nearer the goal");
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Exact shortest paths from a table of all-pairs shortest lengths between
@@ -51,16 +111,16 @@ pub enum OracleError {
 /// pair of vertices seen from the start and the goal.
 #[derive(Debug, Clone)]
 pub struct DistanceOracle {
-    domain: Arc<Domain>,
-    graph: VisibilityGraph,
+    pub(super) domain: Arc<Domain>,
+    pub(super) graph: VisibilityGraph,
     /// Nodes of the graph.
-    n: usize,
+    pub(super) n: usize,
     /// `length[u * n + v]`: the shortest length from node u to node v
     /// (infinite in different components).
-    length: Vec<f64>,
+    pub(super) length: Vec<f64>,
     /// `next[u * n + v]`: the node after u on a shortest way from u to v
     /// (v itself for an edge, u for u = v, [`NO_NODE`] if none).
-    next: Vec<u32>,
+    pub(super) next: Vec<u32>,
 }
 
 impl DistanceOracle {
@@ -71,6 +131,20 @@ impl DistanceOracle {
     /// [`OracleError::OverBudget`] when the tables would not fit, said
     /// before they are allocated.
     pub fn build(domain: Arc<Domain>, memory_budget: u64) -> Result<Self, OracleError> {
+        Self::build_observed(domain, memory_budget, &|_, _| {})
+    }
+
+    /// As [`DistanceOracle::build`], calling `progress(rows done, rows)`
+    /// as the tables' rows (one per graph node) are filled, from any thread
+    /// (first with 0 done).
+    ///
+    /// # Errors
+    /// As [`DistanceOracle::build`].
+    pub fn build_observed(
+        domain: Arc<Domain>,
+        memory_budget: u64,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<Self, OracleError> {
         let graph = VisibilityGraph::build(&domain);
         let n = graph.num_nodes();
         let needed = (n as u64)
@@ -86,21 +160,40 @@ impl DistanceOracle {
         let adjacency = Adjacency::of(&graph);
         let mut length = vec![f64::INFINITY; n * n];
         let mut next = vec![NO_NODE; n * n];
+        progress(0, n);
         {
             use rayon::prelude::*;
+            let done = std::sync::atomic::AtomicUsize::new(0);
             length
                 .par_chunks_mut(n.max(1))
                 .zip(next.par_chunks_mut(n.max(1)))
                 .enumerate()
-                .for_each(|(u, (row, hops))| adjacency.single_source(u, row, hops));
+                .for_each(|(u, (row, hops))| {
+                    adjacency.single_source(u, row, hops);
+                    let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                    if k % 64 == 0 || k == n {
+                        progress(k, n);
+                    }
+                });
         }
-        Ok(Self {
+        check_tables(n, &length, &next).map_err(OracleError::Inconsistent)?;
+        Ok(Self::from_tables(domain, graph, length, next))
+    }
+
+    /// An oracle of tables that passed [`check_tables`].
+    pub(super) fn from_tables(
+        domain: Arc<Domain>,
+        graph: VisibilityGraph,
+        length: Vec<f64>,
+        next: Vec<u32>,
+    ) -> Self {
+        Self {
+            n: graph.num_nodes(),
             domain,
             graph,
-            n,
             length,
             next,
-        })
+        }
     }
 
     /// The visibility graph the tables are over.
@@ -137,7 +230,8 @@ impl DistanceOracle {
         best
     }
 
-    /// The points of the graph's shortest way from node u to node v.
+    /// The points of the graph's shortest way from node u to node v (each
+    /// hop strictly nearer v, by [`check_tables`], so the walk ends).
     fn way(&self, mut u: u32, v: u32, out: &mut Vec<Point>) {
         let t = self.domain.triangulation();
         let at = |node: u32| {

@@ -1,0 +1,536 @@
+//! The distance oracle's index file: its tables saved once and loaded for
+//! the same domain, so that the expensive part of the build is paid once.
+//!
+//! Layout (little endian, version 1):
+//!
+//! | bytes | what |
+//! |---|---|
+//! | 8 | magic `TRKORACL` |
+//! | 4 | version (1) |
+//! | 4 | reserved, 0 |
+//! | 8 | the domain's fingerprint ([`domain_fingerprint`]) |
+//! | 8 | n, the visibility graph's nodes |
+//! | 4 n | each node's vertex id |
+//! | 8 n² | the lengths, row by row (`f64`) |
+//! | 4 n² | the first hops, row by row (`u32`, `u32::MAX` for none) |
+//! | 8 | FNV-1a checksum of every byte before it |
+//!
+//! The loader is a parser of untrusted input: it checks the header, the
+//! domain, the size against the memory budget before it allocates, the
+//! checksum, and the tables' invariants as a build checks them
+//! (`check_tables`: a length non-negative or infinite, zero on the
+//! diagonal, a hop where and only where there is a way, each hop strictly
+//! nearer the goal, so that following hops ends), and rebuilds the
+//! visibility graph from the domain to check the nodes; a file that passes
+//! them all is taken as written.
+
+use super::oracle::{check_tables, DistanceOracle, BYTES_PER_PAIR};
+use crate::visibility::VisibilityGraph;
+use crate::{Domain, PinchPoints};
+use std::io::{self, Read, Write};
+use std::sync::Arc;
+
+const MAGIC: &[u8; 8] = b"TRKORACL";
+
+/// The index file's version; a file of another version is refused.
+pub const INDEX_VERSION: u32 = 1;
+
+/// Bytes before the nodes' vertex ids.
+const HEADER_BYTES: usize = 32;
+
+/// Why an index file was not loaded.
+#[derive(Debug, thiserror::Error)]
+pub enum IndexError {
+    /// Reading failed.
+    #[error("cannot read the index: {0}")]
+    Io(#[from] io::Error),
+    /// The file does not start as an index does.
+    #[error("not a trackability index file (no TRKORACL magic)")]
+    NotAnIndex,
+    /// The file is of another version.
+    #[error("index version {found}, this build reads version {expected}: rebuild it with `trackability index`")]
+    Version {
+        /// The file's version.
+        found: u32,
+        /// The version read.
+        expected: u32,
+    },
+    /// The file was built for another domain.
+    #[error("the index was built for another domain (fingerprint {file:016x}, this domain {domain:016x}): rebuild it with `trackability index`")]
+    DomainMismatch {
+        /// The file's fingerprint.
+        file: u64,
+        /// The domain's.
+        domain: u64,
+    },
+    /// The tables would exceed the memory budget.
+    #[error("the index holds {nodes} nodes, {needed} bytes of tables, more than the memory budget of {budget} bytes")]
+    OverBudget {
+        /// The file's nodes.
+        nodes: u64,
+        /// The bytes its tables take.
+        needed: u64,
+        /// The budget given.
+        budget: u64,
+    },
+    /// The file ends early.
+    #[error("the index ends after {read} bytes, {expected} expected")]
+    Truncated {
+        /// Bytes read.
+        read: u64,
+        /// Bytes the header announces.
+        expected: u64,
+    },
+    /// Bytes follow the checksum.
+    #[error("the index has bytes after its checksum (at byte {at})")]
+    TrailingBytes {
+        /// Where they start.
+        at: u64,
+    },
+    /// The checksum does not match the content.
+    #[error("the index is corrupt: checksum {file:016x}, content {computed:016x}")]
+    Checksum {
+        /// The file's checksum.
+        file: u64,
+        /// The content's.
+        computed: u64,
+    },
+    /// The domain's visibility graph has other nodes than the file.
+    #[error("the index's nodes differ from the domain's visibility graph ({what}): rebuild it with `trackability index`")]
+    GraphMismatch {
+        /// What differs.
+        what: String,
+    },
+    /// An entry out of its range.
+    #[error("the index's entry ({row}, {column}) is invalid: {reason}")]
+    BadEntry {
+        /// The row (from-node).
+        row: usize,
+        /// The column (to-node).
+        column: usize,
+        /// What is wrong.
+        reason: &'static str,
+    },
+}
+
+/// FNV-1a over bytes, 64 bits.
+#[derive(Clone, Copy)]
+struct Fnv(u64);
+
+impl Fnv {
+    const fn new() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+
+    fn update(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+}
+
+/// A stable 64-bit fingerprint of a domain: FNV-1a over its pinch-point
+/// rule and its rings' coordinates (their bits), in order.
+pub fn domain_fingerprint(domain: &Domain) -> u64 {
+    let mut h = Fnv::new();
+    let rule = match domain.triangulation().pinch_points {
+        PinchPoints::Passable => 0u8,
+        PinchPoints::Closed => 1,
+    };
+    h.update(&[rule]);
+    let mut ring = |r: &[crate::Point]| {
+        h.update(&(r.len() as u64).to_le_bytes());
+        for p in r {
+            h.update(&p.x.to_bits().to_le_bytes());
+            h.update(&p.y.to_bits().to_le_bytes());
+        }
+    };
+    for poly in domain.polygons() {
+        ring(&poly.outer);
+        for hole in &poly.holes {
+            ring(hole);
+        }
+    }
+    h.0
+}
+
+/// A writer that checksums what passes through it.
+struct Summing<W> {
+    inner: W,
+    sum: Fnv,
+}
+
+impl<W: Write> Summing<W> {
+    fn put(&mut self, bytes: &[u8]) -> io::Result<()> {
+        self.sum.update(bytes);
+        self.inner.write_all(bytes)
+    }
+}
+
+/// A reader that checksums what passes through it and counts it.
+struct Checked<R> {
+    inner: R,
+    sum: Fnv,
+    read: u64,
+    expected: u64,
+}
+
+impl<R: Read> Checked<R> {
+    fn take(&mut self, buf: &mut [u8]) -> Result<(), IndexError> {
+        match self.inner.read_exact(buf) {
+            Ok(()) => {
+                self.sum.update(buf);
+                self.read += buf.len() as u64;
+                Ok(())
+            }
+            Err(e) if e.kind() == io::ErrorKind::UnexpectedEof => Err(IndexError::Truncated {
+                read: self.read,
+                expected: self.expected,
+            }),
+            Err(e) => Err(e.into()),
+        }
+    }
+}
+
+/// Rows read or written per chunk.
+const CHUNK_ENTRIES: usize = 1 << 16;
+
+impl DistanceOracle {
+    /// Writes the index file (see the module's documentation). Buffer `w`
+    /// (a `BufWriter`); the command line writes to a temporary name and
+    /// renames it into place.
+    ///
+    /// # Errors
+    /// The writer's.
+    pub fn write_index(&self, w: impl Write) -> io::Result<()> {
+        let mut out = Summing {
+            inner: w,
+            sum: Fnv::new(),
+        };
+        out.put(MAGIC)?;
+        out.put(&INDEX_VERSION.to_le_bytes())?;
+        out.put(&0u32.to_le_bytes())?;
+        out.put(&domain_fingerprint(&self.domain).to_le_bytes())?;
+        out.put(&(self.n as u64).to_le_bytes())?;
+        let mut buf = Vec::with_capacity(8 * CHUNK_ENTRIES);
+        for node in self.graph.graph.node_weights() {
+            out.put(&node.to_le_bytes())?;
+        }
+        for chunk in self.length.chunks(CHUNK_ENTRIES) {
+            buf.clear();
+            for l in chunk {
+                buf.extend_from_slice(&l.to_le_bytes());
+            }
+            out.put(&buf)?;
+        }
+        for chunk in self.next.chunks(CHUNK_ENTRIES) {
+            buf.clear();
+            for h in chunk {
+                buf.extend_from_slice(&h.to_le_bytes());
+            }
+            out.put(&buf)?;
+        }
+        let sum = out.sum.0;
+        out.inner.write_all(&sum.to_le_bytes())?;
+        out.inner.flush()
+    }
+
+    /// Loads an index file written by [`DistanceOracle::write_index`] for
+    /// `domain`, its tables within `memory_budget` bytes.
+    ///
+    /// # Errors
+    /// [`IndexError`]: another format, version or domain, a file over the
+    /// budget, truncated, corrupt or with entries out of range.
+    pub fn read_index(
+        domain: Arc<Domain>,
+        r: impl Read,
+        memory_budget: u64,
+    ) -> Result<Self, IndexError> {
+        let mut input = Checked {
+            inner: r,
+            sum: Fnv::new(),
+            read: 0,
+            expected: HEADER_BYTES as u64,
+        };
+        let mut header = [0u8; HEADER_BYTES];
+        input.take(&mut header[..8]).map_err(|e| match e {
+            IndexError::Truncated { .. } => IndexError::NotAnIndex,
+            e => e,
+        })?;
+        if &header[..8] != MAGIC {
+            return Err(IndexError::NotAnIndex);
+        }
+        input.take(&mut header[8..])?;
+        let word =
+            |i: usize| u32::from_le_bytes([header[i], header[i + 1], header[i + 2], header[i + 3]]);
+        let long = |i: usize| {
+            let mut b = [0u8; 8];
+            b.copy_from_slice(&header[i..i + 8]);
+            u64::from_le_bytes(b)
+        };
+        if word(8) != INDEX_VERSION {
+            return Err(IndexError::Version {
+                found: word(8),
+                expected: INDEX_VERSION,
+            });
+        }
+        let (file, own) = (long(16), domain_fingerprint(&domain));
+        if file != own {
+            return Err(IndexError::DomainMismatch { file, domain: own });
+        }
+        let nodes = long(24);
+        let needed = nodes.saturating_mul(nodes).saturating_mul(BYTES_PER_PAIR);
+        if needed > memory_budget {
+            return Err(IndexError::OverBudget {
+                nodes,
+                needed,
+                budget: memory_budget,
+            });
+        }
+        // Within the budget, so n² fits in memory (and in usize).
+        let n = nodes as usize;
+        input.expected = HEADER_BYTES as u64 + 4 * nodes + needed + 8;
+        let graph = VisibilityGraph::build(&domain);
+        if graph.num_nodes() != n {
+            return Err(IndexError::GraphMismatch {
+                what: format!("{n} nodes in the file, {} in the graph", graph.num_nodes()),
+            });
+        }
+        let mut b4 = [0u8; 4];
+        for (i, &v) in graph.graph.node_weights().enumerate() {
+            input.take(&mut b4)?;
+            let file_v = u32::from_le_bytes(b4);
+            if file_v != v {
+                return Err(IndexError::GraphMismatch {
+                    what: format!("node {i} is vertex {file_v} in the file, {v} in the graph"),
+                });
+            }
+        }
+        let mut buf = vec![0u8; 8 * CHUNK_ENTRIES];
+        let mut length = Vec::with_capacity(n * n);
+        while length.len() < n * n {
+            let k = (n * n - length.len()).min(CHUNK_ENTRIES);
+            input.take(&mut buf[..8 * k])?;
+            for b in buf[..8 * k].chunks_exact(8) {
+                let mut e = [0u8; 8];
+                e.copy_from_slice(b);
+                length.push(f64::from_le_bytes(e));
+            }
+        }
+        let mut next = Vec::with_capacity(n * n);
+        while next.len() < n * n {
+            let k = (n * n - next.len()).min(CHUNK_ENTRIES);
+            input.take(&mut buf[..4 * k])?;
+            for b in buf[..4 * k].chunks_exact(4) {
+                next.push(u32::from_le_bytes([b[0], b[1], b[2], b[3]]));
+            }
+        }
+        let computed = input.sum.0;
+        let mut b8 = [0u8; 8];
+        input.take(&mut b8)?;
+        let file_sum = u64::from_le_bytes(b8);
+        if file_sum != computed {
+            return Err(IndexError::Checksum {
+                file: file_sum,
+                computed,
+            });
+        }
+        if input.inner.read(&mut b4)? > 0 {
+            return Err(IndexError::TrailingBytes { at: input.read });
+        }
+        check_tables(n, &length, &next).map_err(|f| IndexError::BadEntry {
+            row: f.row,
+            column: f.column,
+            reason: f.reason,
+        })?;
+        Ok(Self::from_tables(domain, graph, length, next))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::oracle::NO_NODE;
+    use super::*;
+    use crate::{Point, ShortestPathEngine, DEFAULT_MEMORY_BUDGET};
+
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<Point> {
+        [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+            .map(|(x, y)| Point::new(x, y))
+            .to_vec()
+    }
+
+    fn domain(wall_x: f64) -> Arc<Domain> {
+        Arc::new(
+            Domain::new(
+                rect(0.0, 0.0, 10.0, 10.0),
+                vec![
+                    rect(wall_x, 2.0, wall_x + 2.0, 8.0),
+                    rect(6.0, 1.0, 8.0, 9.0),
+                ],
+            )
+            .unwrap(),
+        )
+    }
+
+    fn index_of(d: &Arc<Domain>) -> (DistanceOracle, Vec<u8>) {
+        let o = DistanceOracle::build(d.clone(), DEFAULT_MEMORY_BUDGET).unwrap();
+        let mut bytes = Vec::new();
+        o.write_index(&mut bytes).unwrap();
+        (o, bytes)
+    }
+
+    /// `bytes` with its checksum made right again (for edits that must be
+    /// caught by the checks after it).
+    fn resummed(mut bytes: Vec<u8>) -> Vec<u8> {
+        let end = bytes.len() - 8;
+        let mut h = Fnv::new();
+        h.update(&bytes[..end]);
+        bytes[end..].copy_from_slice(&h.0.to_le_bytes());
+        bytes
+    }
+
+    fn load(d: &Arc<Domain>, bytes: &[u8]) -> Result<DistanceOracle, IndexError> {
+        DistanceOracle::read_index(d.clone(), bytes, DEFAULT_MEMORY_BUDGET)
+    }
+
+    #[test]
+    fn an_index_loads_back_to_the_same_answers() {
+        let d = domain(2.0);
+        let (o, bytes) = index_of(&d);
+        let n = o.graph().num_nodes();
+        assert_eq!(bytes.len(), HEADER_BYTES + 4 * n + 12 * n * n + 8);
+        let back = load(&d, &bytes).unwrap();
+        assert_eq!(back.length, o.length);
+        assert_eq!(back.next, o.next);
+        let (a, b) = (Point::new(0.5, 0.5), Point::new(9.5, 9.5));
+        assert_eq!(
+            back.shortest_path(a, b).unwrap(),
+            o.shortest_path(a, b).unwrap()
+        );
+    }
+
+    #[test]
+    fn an_index_of_another_domain_version_or_format_is_refused() {
+        let d = domain(2.0);
+        let (_, bytes) = index_of(&d);
+        let other = domain(2.5);
+        assert!(matches!(
+            load(&other, &bytes),
+            Err(IndexError::DomainMismatch { .. })
+        ));
+        let mut v2 = bytes.clone();
+        v2[8] = 2;
+        let e = load(&d, &v2).unwrap_err();
+        assert!(
+            matches!(
+                e,
+                IndexError::Version {
+                    found: 2,
+                    expected: 1
+                }
+            ),
+            "{e}"
+        );
+        assert!(e.to_string().contains("rebuild it"));
+        assert!(matches!(
+            load(&d, b"PK\x03\x04 a zip"),
+            Err(IndexError::NotAnIndex)
+        ));
+        assert!(matches!(load(&d, b""), Err(IndexError::NotAnIndex)));
+    }
+
+    #[test]
+    fn an_index_over_the_budget_is_refused_before_its_tables_are_read() {
+        let d = domain(2.0);
+        let (o, bytes) = index_of(&d);
+        let e = DistanceOracle::read_index(d.clone(), &bytes[..HEADER_BYTES], o.table_bytes() - 1)
+            .unwrap_err();
+        assert!(matches!(e, IndexError::OverBudget { .. }), "{e}");
+        // A header announcing 2^32 nodes: refused by the budget, not allocated.
+        let mut huge = bytes.clone();
+        huge[24..32].copy_from_slice(&(1u64 << 32).to_le_bytes());
+        assert!(matches!(
+            load(&d, &huge),
+            Err(IndexError::OverBudget { .. })
+        ));
+    }
+
+    #[test]
+    fn a_cut_padded_or_corrupt_index_is_refused() {
+        let d = domain(2.0);
+        let (_, bytes) = index_of(&d);
+        let cut = load(&d, &bytes[..bytes.len() - 3]).unwrap_err();
+        assert!(matches!(cut, IndexError::Truncated { .. }), "{cut}");
+        let mut padded = bytes.clone();
+        padded.push(0);
+        assert!(matches!(
+            load(&d, &padded),
+            Err(IndexError::TrailingBytes { .. })
+        ));
+        let mut flipped = bytes.clone();
+        let mid = bytes.len() / 2;
+        flipped[mid] ^= 1;
+        assert!(matches!(
+            load(&d, &flipped),
+            Err(IndexError::Checksum { .. })
+        ));
+    }
+
+    #[test]
+    fn entries_out_of_range_are_refused_even_with_a_right_checksum() {
+        let d = domain(2.0);
+        let (o, bytes) = index_of(&d);
+        let n = o.graph().num_nodes();
+        let lengths = HEADER_BYTES + 4 * n;
+        let hops = lengths + 8 * n * n;
+        // A negative length, a hop to no node, a hop back (a cycle).
+        let first_pair = o.next[1..].iter().position(|&h| h != NO_NODE).unwrap() + 1;
+        for (at, value, reason) in [
+            (
+                lengths + 8 * first_pair,
+                (-1.0f64).to_le_bytes().to_vec(),
+                "negative",
+            ),
+            (
+                hops + 4 * first_pair,
+                (n as u32).to_le_bytes().to_vec(),
+                "not a node",
+            ),
+            (
+                hops + 4 * first_pair,
+                0u32.to_le_bytes().to_vec(),
+                "no nearer",
+            ),
+        ] {
+            let mut bad = bytes.clone();
+            bad[at..at + value.len()].copy_from_slice(&value);
+            let e = load(&d, &resummed(bad)).unwrap_err();
+            assert!(
+                matches!(e, IndexError::BadEntry { .. }) && e.to_string().contains(reason),
+                "{e}"
+            );
+        }
+        // Another node's vertex: the graph check.
+        let mut bad = bytes.clone();
+        bad[HEADER_BYTES..HEADER_BYTES + 4].copy_from_slice(&9999u32.to_le_bytes());
+        assert!(matches!(
+            load(&d, &resummed(bad)),
+            Err(IndexError::GraphMismatch { .. })
+        ));
+    }
+
+    #[test]
+    fn the_fingerprint_sees_every_coordinate_and_the_pinch_rule() {
+        let (a, b) = (domain(2.0), domain(2.0));
+        assert_eq!(domain_fingerprint(&a), domain_fingerprint(&b));
+        assert_ne!(
+            domain_fingerprint(&a),
+            domain_fingerprint(&domain(2.0 + 1e-12))
+        );
+        let closed = Arc::try_unwrap(b)
+            .unwrap()
+            .with_pinch_points(PinchPoints::Closed)
+            .unwrap();
+        assert_ne!(domain_fingerprint(&a), domain_fingerprint(&closed));
+    }
+}

@@ -1,0 +1,44 @@
+#![no_main]
+//! The distance oracle's index loader: no panic, no allocation beyond its
+//! budget, and an index it accepts answers queries (the walk along its
+//! hops ends). With the first byte odd, the rest gets its checksum made
+//! right first, so that the fuzzer reaches the checks behind it.
+
+use libfuzzer_sys::fuzz_target;
+use std::sync::{Arc, OnceLock};
+use trackability_geometry::{DistanceOracle, Domain, Point, ShortestPathEngine};
+
+fn domain() -> Arc<Domain> {
+    static D: OnceLock<Arc<Domain>> = OnceLock::new();
+    D.get_or_init(|| {
+        let rect = |x0: f64, y0: f64, x1: f64, y1: f64| {
+            vec![Point::new(x0, y0), Point::new(x1, y0), Point::new(x1, y1), Point::new(x0, y1)]
+        };
+        Arc::new(
+            Domain::new(rect(0.0, 0.0, 10.0, 10.0), vec![rect(2.0, 2.0, 4.0, 8.0), rect(6.0, 1.0, 8.0, 9.0)])
+                .expect("a valid domain"),
+        )
+    })
+    .clone()
+}
+
+/// FNV-1a 64, as the index's checksum.
+fn fnv(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
+}
+
+fuzz_target!(|data: &[u8]| {
+    let Some((&mode, rest)) = data.split_first() else {
+        return;
+    };
+    let mut bytes = rest.to_vec();
+    if mode & 1 == 1 && bytes.len() >= 8 {
+        let end = bytes.len() - 8;
+        let sum = fnv(&bytes[..end]);
+        bytes[end..].copy_from_slice(&sum.to_le_bytes());
+    }
+    if let Ok(o) = DistanceOracle::read_index(domain(), bytes.as_slice(), 1 << 20) {
+        let _ = o.shortest_path(Point::new(0.5, 0.5), Point::new(9.5, 9.5));
+        let _ = o.distance(Point::new(5.0, 9.5), Point::new(1.0, 0.5));
+    }
+});
