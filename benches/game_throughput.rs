@@ -46,7 +46,7 @@ fn obstacle_throughput(c: &mut Criterion) {
     use std::sync::Arc;
     use trackability::gadgets::{GadgetTree, UTrap};
     use trackability::game::obstacle::ObstacleSensor;
-    use trackability::game::reproduce::gadget_rows::play_branch;
+    use trackability::game::reproduce::gadget_rows::{play_branch_on, tree_world};
     let dt = 4e-3;
     let gadgets = Arc::new(
         GadgetTree::new(4.0, 1.0, 3)
@@ -74,9 +74,13 @@ fn obstacle_throughput(c: &mut Criterion) {
         let tracker = if u_trap { "greedy" } else { "modified-greedy" };
         let steps = (tree.horizon(dt) / dt).round() as u64;
         g.throughput(Throughput::Elements(steps));
+        // The world (its distance oracle) built once, outside the timing,
+        // as reproduce builds it once per tree for every tracker.
+        let world = tree_world(tree).expect("tables within the budget");
         g.bench_function(name, |b| {
             b.iter(|| {
-                let (o, _) = play_branch(tree, sensor, tracker, u_trap, dt).expect("rules hold");
+                let (o, _) = play_branch_on(&world, tree, sensor, tracker, u_trap, dt, 1.0)
+                    .expect("rules hold");
                 black_box(o.steps_checked)
             })
         });

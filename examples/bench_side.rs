@@ -3,12 +3,18 @@
 //! `sx,sy,tx,ty`. Prints one JSON object like the peer's: build time (file
 //! parsing excluded), mean query time, peak memory and the lengths.
 //!
-//! `cargo run --release --example bench_side -- MAP QUERIES.csv [ROUNDS] [--engine visibility]`
+//! `cargo run --release --example bench_side -- MAP QUERIES.csv [ROUNDS] [--engine visibility|oracle] [--index F.idx]`
+//!
+//! With `--engine oracle --index F.idx` the distance oracle is read from
+//! F.idx (the build time is then the load's); `--write-index F.idx` builds
+//! the oracle, writes F.idx and answers no query.
 
 use std::sync::Arc;
 use std::time::Instant;
 use trackability::geometry::io::{self, scenario};
-use trackability::geometry::{MeshEngine, ShortestPathEngine, VisibilityEngine};
+use trackability::geometry::{
+    DistanceOracle, MeshEngine, ShortestPathEngine, VisibilityEngine, DEFAULT_MEMORY_BUDGET,
+};
 
 fn peak_kib() -> u64 {
     std::fs::read_to_string("/proc/self/status")
@@ -25,7 +31,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let (map, queries) = (args.get(1).ok_or("MAP")?, args.get(2).ok_or("QUERIES")?);
     let rounds: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(3);
-    let visibility = args.iter().any(|a| a == "visibility");
+    let flag = |name: &str| {
+        args.iter()
+            .position(|a| a == name)
+            .and_then(|i| args.get(i + 1))
+    };
+    let engine_name = flag("--engine").map_or("mesh", String::as_str);
     let qs = scenario::parse_queries_csv(&std::fs::read_to_string(queries)?)?;
     let path = std::path::Path::new(map);
     let format = io::Format::from_path(path).ok_or("unknown format")?;
@@ -33,10 +44,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Build = validation, triangulation, classification (and the visibility graph).
     let t0 = Instant::now();
     let domain = Arc::new(io::parse_domain(&text, format)?);
-    let engine: Box<dyn ShortestPathEngine> = if visibility {
-        Box::new(VisibilityEngine::new(domain))
-    } else {
-        Box::new(MeshEngine::new(domain))
+    if let Some(out) = flag("--write-index") {
+        let oracle = DistanceOracle::build(domain, DEFAULT_MEMORY_BUDGET)?;
+        oracle.write_index(std::io::BufWriter::new(std::fs::File::create(out)?))?;
+        return Ok(());
+    }
+    let engine: Box<dyn ShortestPathEngine> = match (engine_name, flag("--index")) {
+        ("visibility", _) => Box::new(VisibilityEngine::new(domain)),
+        ("oracle", Some(index)) => Box::new(DistanceOracle::read_index(
+            domain,
+            std::io::BufReader::new(std::fs::File::open(index)?),
+            DEFAULT_MEMORY_BUDGET,
+        )?),
+        ("oracle", None) => Box::new(DistanceOracle::build(domain, DEFAULT_MEMORY_BUDGET)?),
+        ("mesh", _) => Box::new(MeshEngine::new(domain)),
+        (other, _) => return Err(format!("--engine {other}: mesh, visibility or oracle").into()),
     };
     let build = t0.elapsed().as_secs_f64();
     let mut lengths: Vec<Option<f64>> = Vec::new();
@@ -49,7 +71,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     let per_query = t1.elapsed().as_secs_f64() / (rounds * qs.len().max(1)) as f64;
     let doc = serde_json::json!({
-        "side": if visibility { "trackability visibility" } else { "trackability mesh" },
+        "side": format!("trackability {engine_name}"),
         "build_s": build,
         "query_s": per_query,
         "peak_kib": peak_kib(),

@@ -9,7 +9,9 @@
 //!
 //! Run through `bash benches/peer-instructions.sh` (it builds both sides
 //! first); `PEER_ONLY=900` keeps the maps whose name contains it (default:
-//! brc202d, 900, aurora and 6000, the four).
+//! brc202d, 900, aurora and 6000, the four); `PEER_ENGINE=oracle`
+//! counts the distance oracle instead of the mesh engine, read from an
+//! index file built beforehand (so its set-up column is the index's load).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -29,11 +31,12 @@ const DEFAULT_MAPS: &[&str] = &[
 
 /// The instructions callgrind counted for one run of `bin` (one round of
 /// the queries), or None (said on stderr) if the run failed.
-fn instructions(bin: &Path, map: &str, queries: &Path) -> Option<u64> {
+fn instructions(bin: &Path, map: &str, queries: &Path, extra: &[String]) -> Option<u64> {
     let out = Command::new("valgrind")
         .args(["--tool=callgrind", "--callgrind-out-file=/dev/null"])
         .arg(bin)
         .args([map, queries.to_str()?, "1"])
+        .args(extra)
         .output()
         .ok()?;
     let err = String::from_utf8_lossy(&out.stderr);
@@ -70,6 +73,7 @@ fn main() {
         "PEER_SMALL ({small}) must be below PEER_BIG ({big})"
     );
     let only = std::env::var("PEER_ONLY").ok();
+    let oracle = std::env::var("PEER_ENGINE").is_ok_and(|e| e == "oracle");
     let maps: Vec<&str> = match only.as_deref() {
         Some(o) => queries::MAPS
             .iter()
@@ -97,14 +101,40 @@ fn main() {
         std::fs::write(&qs, queries_csv(&pts[..2 * small])).expect("temp file writable");
         std::fs::write(&qb, queries_csv(&pts)).expect("temp file writable");
         let p = path.to_str().unwrap_or("");
-        let side = |bin: &Path| {
+        // PEER_ENGINE=oracle: our side is the distance oracle, read from an
+        // index built first (natively: the build is not what is counted).
+        let ours_extra: Vec<String> = if oracle {
+            let index = dir.join("trackability-peer.idx");
+            let built = Command::new(&ours)
+                .args([p, q0.to_str().unwrap_or(""), "1", "--write-index"])
+                .arg(&index)
+                .status()
+                .is_ok_and(|s| s.success());
+            if !built {
+                println!(
+                    "| {map} | {} | the index failed | | | | |",
+                    domain.num_vertices()
+                );
+                continue;
+            }
+            vec![
+                "--engine".into(),
+                "oracle".into(),
+                "--index".into(),
+                index.display().to_string(),
+            ]
+        } else {
+            Vec::new()
+        };
+        let side = |bin: &Path, extra: &[String]| {
             Some((
-                instructions(bin, p, &q0)?,
-                instructions(bin, p, &qs)?,
-                instructions(bin, p, &qb)?,
+                instructions(bin, p, &q0, extra)?,
+                instructions(bin, p, &qs, extra)?,
+                instructions(bin, p, &qb, extra)?,
             ))
         };
-        let (Some((o0, os, ob)), Some((t0, ts, tb))) = (side(&ours), side(&peer)) else {
+        let (Some((o0, os, ob)), Some((t0, ts, tb))) = (side(&ours, &ours_extra), side(&peer, &[]))
+        else {
             println!(
                 "| {map} | {} | a side failed | | | | |",
                 domain.num_vertices()

@@ -11,8 +11,8 @@ use pyo3::types::PyDict;
 
 use trackability_geometry::io::{self, geojson_format, ReadOptions};
 use trackability_geometry::{
-    distances_batch, distances_batch_with, Domain as RustDomain, MeshEngine, Point,
-    ShortestPathEngine, VisibilityEngine,
+    distances_batch, distances_batch_with, DistanceOracle, Domain as RustDomain, MeshEngine, Point,
+    ShortestPathEngine, VisibilityEngine, DEFAULT_MEMORY_BUDGET,
 };
 
 use crate::arrays::{float_rows, word_array, Words};
@@ -82,6 +82,7 @@ pub(crate) struct Domain {
     pub(crate) source: Option<String>,
     mesh: OnceLock<MeshEngine>,
     visibility: OnceLock<VisibilityEngine>,
+    oracle: OnceLock<DistanceOracle>,
 }
 
 impl Domain {
@@ -96,6 +97,7 @@ impl Domain {
             source: None,
             mesh: OnceLock::new(),
             visibility: OnceLock::new(),
+            oracle: OnceLock::new(),
         }
     }
 
@@ -107,8 +109,18 @@ impl Domain {
             "visibility" => Ok(self
                 .visibility
                 .get_or_init(|| VisibilityEngine::new(self.inner.clone()))),
+            // Built on first use, within the default memory budget (a
+            // failed build is said, and tried again on the next call).
+            "oracle" => match self.oracle.get() {
+                Some(o) => Ok(o),
+                None => {
+                    let o = DistanceOracle::build(self.inner.clone(), DEFAULT_MEMORY_BUDGET)
+                        .map_err(|e| QueryError::new_err(e.to_string()))?;
+                    Ok(self.oracle.get_or_init(|| o))
+                }
+            },
             other => Err(PyValueError::new_err(format!(
-                "engine {other:?}: expected \"mesh\" or \"visibility\""
+                "engine {other:?}: expected \"mesh\", \"visibility\" or \"oracle\""
             ))),
         }
     }

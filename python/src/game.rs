@@ -180,7 +180,8 @@ fn ground_of(on: &Bound<'_, PyAny>) -> PyResult<trackability_game::obstacle_game
             .name
             .clone()
             .unwrap_or_else(|| g.fixture.kind().to_string());
-        return Ok(Ground::of_fixture(label, g.fixture.clone()));
+        return Ground::of_fixture(label, g.fixture.clone())
+            .map_err(|e| TrackabilityError::new_err(e.to_string()));
     }
     if let Ok(d) = on.downcast::<crate::domain::Domain>() {
         let d = d.get();

@@ -24,6 +24,8 @@ def test_a_path_around_the_hole_is_exact():
     assert p.__geo_interface__["type"] == "LineString"
     v = d.shortest_path((1, 5), (9, 5), engine="visibility")
     assert abs(v.length - p.length) < 1e-9
+    o = d.shortest_path((1, 5), (9, 5), engine="oracle")
+    assert abs(o.length - p.length) < 1e-9 and o.points.shape == (4, 2)
 
 
 def test_distances_are_batched_with_statuses_in_order():
@@ -190,7 +192,7 @@ def test_distances_and_paths_are_the_command_lines(cli, tmp_path, name):
     q = np.random.default_rng(7).uniform([x0, y0, x0, y0], [x1, y1, x1, y1], (60, 4))
     csv = tmp_path / "q.csv"
     csv.write_text("sx,sy,tx,ty\n" + "".join(",".join(map(repr, r.tolist())) + "\n" for r in q))
-    for engine in ["mesh", "visibility"]:
+    for engine in ["mesh", "visibility", "oracle"]:
         out = subprocess.run([str(cli), "distances", "--domain", str(path), "--queries",
                               str(csv), "--engine", engine],
                              check=True, capture_output=True, text=True).stdout

@@ -6,7 +6,7 @@ from typing import Any, Dict, List, Literal, Optional, Tuple, Union
 import numpy as np
 import numpy.typing as npt
 
-Engine = Literal["mesh", "visibility"]
+Engine = Literal["mesh", "visibility", "oracle"]
 Status = Literal["ok", "unreachable", "blocked", "outside"]
 Location = Literal["free", "boundary", "blocked", "outside"]
 

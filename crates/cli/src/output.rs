@@ -68,9 +68,9 @@ fn sibling(path: &Path, tag: &str) -> PathBuf {
     path.with_file_name(format!(".{name}.{tag}-{}", std::process::id()))
 }
 
-/// Writes `bytes` to `path` atomically: a temporary file in the same folder,
-/// flushed to disk, then renamed over `path`. On failure the temporary file
-/// is removed and `path` is untouched.
+/// Writes `bytes` to `path` atomically: a temporary file in the same folder
+/// (made if missing), flushed to disk, then renamed over `path`. On failure
+/// the temporary file is removed and `path` is untouched.
 ///
 /// # Errors
 /// The I/O error, naming `path`.
@@ -89,6 +89,11 @@ pub(crate) fn write_file_with(
 ) -> Result<()> {
     let tmp = sibling(path, "partial");
     let result = (|| -> std::io::Result<()> {
+        // A missing folder is made, as run folders are (`--out out/x.csv`
+        // in a fresh checkout).
+        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+            std::fs::create_dir_all(dir)?;
+        }
         let mut f = std::io::BufWriter::new(std::fs::File::create(&tmp)?);
         fill(&mut f)?;
         let f = f
@@ -267,6 +272,14 @@ mod tests {
         write_file(&p, "two\n").unwrap();
         assert_eq!(std::fs::read_to_string(&p).unwrap(), "two\n");
         assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn write_file_makes_a_missing_folder() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("out").join("deeper").join("a.csv");
+        write_file(&p, "one\n").unwrap();
+        assert_eq!(std::fs::read_to_string(&p).unwrap(), "one\n");
     }
 
     #[test]

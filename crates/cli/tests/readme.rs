@@ -47,6 +47,9 @@ fn every_readme_command_runs_as_written() {
         commands.len()
     );
     let tmp = tempfile::tempdir().unwrap();
+    // Where each `--out` went, for a later command reading that file
+    // (`--index` after `index --out`).
+    let mut written = std::collections::HashMap::new();
     let mut ran = 0;
     for (i, args) in commands.iter().enumerate() {
         if matches!(args[0].as_str(), "reproduce" | "fixtures") {
@@ -56,11 +59,20 @@ fn every_readme_command_runs_as_written() {
         let mut args = args.clone();
         for k in 1..args.len() {
             if args[k - 1] == "--out" {
-                args[k] = tmp
+                // Below a folder that does not exist yet, as `out/` does
+                // not in a fresh checkout.
+                let to = tmp
                     .path()
-                    .join(format!("{i}-{}", args[k].replace('/', "_")))
+                    .join(i.to_string())
+                    .join(&args[k])
                     .display()
                     .to_string();
+                written.insert(args[k].clone(), to.clone());
+                args[k] = to;
+            } else if args[k - 1] == "--index" {
+                if let Some(to) = written.get(&args[k]) {
+                    args[k] = to.clone();
+                }
             }
         }
         let o = Command::new(env!("CARGO_BIN_EXE_trackability"))

@@ -17,7 +17,10 @@ use crate::sweep_table::{Finished, Params};
 use std::sync::Arc;
 use trackability_gadgets::catalog::{self, CatalogError, Fixture};
 use trackability_geometry::predicates::CoordinateError;
-use trackability_geometry::{Domain, Point, PointLocation};
+use trackability_geometry::{
+    DistanceOracle, Domain, MeshEngine, Point, PointLocation, ShortestPathEngine,
+    DEFAULT_MEMORY_BUDGET,
+};
 
 /// The options of the unobstructed game that an obstacle game has no use
 /// for, and why: given there, each is an error, never silently ignored.
@@ -49,6 +52,9 @@ pub enum ObstacleGameError {
     /// The fixture's name or its builder.
     #[error("--fixture: {0}")]
     Fixture(#[from] CatalogError),
+    /// The fixture's distance oracle.
+    #[error("--fixture: {0}")]
+    Oracle(#[from] trackability_geometry::OracleError),
     /// A name no target or sensor has, a target without what it needs, a
     /// bad time step.
     #[error("{0}")]
@@ -102,10 +108,14 @@ pub fn refuse_plane_options(given: impl Fn(&str) -> bool) -> Result<(), Obstacle
 }
 
 /// What the game is played on: a domain, and the fixture it is, if any.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct Ground {
     /// Free space.
     pub domain: Arc<Domain>,
+    /// The engine every game on this ground asks (built once with it): the
+    /// mesh engine for a domain file, the distance oracle for a fixture
+    /// (a gadget of a few thousand vertices, many games).
+    pub engine: Arc<dyn ShortestPathEngine + Send + Sync>,
     /// The domain as messages and summaries name it (a file, `fixture NAME`).
     pub source: String,
     /// The fixture and its name (its tree or comb sets the starts and the
@@ -113,24 +123,46 @@ pub struct Ground {
     pub fixture: Option<(String, Arc<Fixture>)>,
 }
 
+impl std::fmt::Debug for Ground {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Ground")
+            .field("domain", &self.domain)
+            .field("source", &self.source)
+            .field("fixture", &self.fixture)
+            .finish_non_exhaustive()
+    }
+}
+
 impl Ground {
     /// A plain domain, named `source`.
     pub fn domain(domain: Arc<Domain>, source: impl Into<String>) -> Self {
         Self {
+            engine: Arc::new(MeshEngine::new(domain.clone())),
             domain,
             source: source.into(),
             fixture: None,
         }
     }
 
-    /// A built fixture, named `name`.
-    pub fn of_fixture(name: impl Into<String>, fixture: Arc<Fixture>) -> Self {
+    /// A built fixture, named `name`, with its distance oracle.
+    ///
+    /// # Errors
+    /// The oracle's tables over their memory budget.
+    pub fn of_fixture(
+        name: impl Into<String>,
+        fixture: Arc<Fixture>,
+    ) -> Result<Self, ObstacleGameError> {
         let name = name.into();
-        Self {
-            domain: fixture.domain(),
+        let domain = fixture.domain();
+        Ok(Self {
+            engine: Arc::new(DistanceOracle::build(
+                domain.clone(),
+                DEFAULT_MEMORY_BUDGET,
+            )?),
+            domain,
             source: format!("fixture {name}"),
             fixture: Some((name, fixture)),
-        }
+        })
     }
 
     /// The catalog's fixture `name`, built.
@@ -138,7 +170,7 @@ impl Ground {
     /// # Errors
     /// An unknown name, a builder's error.
     pub fn fixture(name: &str) -> Result<Self, ObstacleGameError> {
-        Ok(Self::of_fixture(name, Arc::new(catalog::build(name)?)))
+        Self::of_fixture(name, Arc::new(catalog::build(name)?))
     }
 
     fn built(&self) -> Option<&Fixture> {
@@ -442,7 +474,7 @@ pub fn play(
         knowledge,
     } = setup(ground, a)?;
     let sensor = sensor_by_name(&a.sensor, lambda)?;
-    let mut world = World::new(ground.domain.clone());
+    let mut world = World::with_shared_engine(ground.domain.clone(), ground.engine.clone());
     world.knowledge = knowledge;
     let env = TrackerEnv {
         lambda,

@@ -225,3 +225,115 @@ fn the_first_phase_lasts_as_long_as_its_longest_branch() {
     // Phases of 1.25 and 1.40625, in steps of 0.3: 5 and 5.
     assert_eq!(k.phase_end_steps(0.3), vec![5, 10]);
 }
+
+/// The oracle's answers, each checked against a search from scratch by the
+/// mesh engine (lengths to 1e-9, the same reachability, the same errors).
+struct CheckedOracle {
+    oracle: trackability_geometry::DistanceOracle,
+    mesh: trackability_geometry::MeshEngine,
+    asked: std::sync::atomic::AtomicUsize,
+}
+
+impl CheckedOracle {
+    fn agree(&self, a: Option<f64>, b: Option<f64>, what: &str) {
+        self.asked
+            .fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        match (a, b) {
+            (Some(x), Some(y)) => assert!((x - y).abs() <= 1e-9 * y.max(1.0), "{what}: {x} vs {y}"),
+            (None, None) => {}
+            _ => panic!("{what}: reachability differs: {a:?} vs {b:?}"),
+        }
+    }
+}
+
+impl trackability_geometry::ShortestPathEngine for CheckedOracle {
+    fn domain(&self) -> &trackability_geometry::Domain {
+        self.oracle.domain()
+    }
+
+    fn shortest_path(
+        &self,
+        from: trackability_geometry::Point,
+        to: trackability_geometry::Point,
+    ) -> Result<Option<trackability_geometry::Path>, trackability_geometry::QueryError> {
+        let (o, m) = (
+            self.oracle.shortest_path(from, to),
+            self.mesh.shortest_path(from, to),
+        );
+        assert_eq!(o.is_ok(), m.is_ok(), "{from:?} -> {to:?}");
+        let (o, m) = (o?, m?);
+        self.agree(
+            o.as_ref().map(|p| p.length),
+            m.as_ref().map(|p| p.length),
+            "path",
+        );
+        Ok(o)
+    }
+
+    fn distances_from(
+        &self,
+        from: trackability_geometry::Point,
+        targets: &[trackability_geometry::Point],
+    ) -> Result<Vec<Option<f64>>, trackability_geometry::QueryError> {
+        let (o, m) = (
+            self.oracle.distances_from(from, targets)?,
+            self.mesh.distances_from(from, targets)?,
+        );
+        for (a, b) in o.iter().zip(&m) {
+            self.agree(*a, *b, "one to many");
+        }
+        Ok(o)
+    }
+
+    fn distance(
+        &self,
+        from: trackability_geometry::Point,
+        to: trackability_geometry::Point,
+    ) -> Result<Option<f64>, trackability_geometry::QueryError> {
+        let (o, m) = (self.oracle.distance(from, to), self.mesh.distance(from, to));
+        assert_eq!(o.is_ok(), m.is_ok(), "{from:?} -> {to:?}");
+        let (o, m) = (o?, m?);
+        self.agree(o, m, "distance");
+        Ok(o)
+    }
+}
+
+#[test]
+fn every_question_of_a_game_on_the_oracle_is_answered_as_a_search_from_scratch_answers_it() {
+    use trackability_game::reproduce::gadget_rows::play_branch_on;
+    let chain = UTrap::new(1.0, 8.0).with_traps(3).build().unwrap();
+    let net = GadgetTree::new(2.0, 1.0, 3).build().unwrap();
+    for (tree, sensor, u_trap, tracker, dt) in [
+        (
+            Arc::new(chain.tree.clone()),
+            ObstacleSensor::Euclidean { lambda: 8.0 },
+            true,
+            "greedy",
+            5e-4,
+        ),
+        (
+            Arc::new(net.tree.clone()),
+            ObstacleSensor::PathProportional { lambda: 2.0 },
+            false,
+            "modified-greedy",
+            4e-3,
+        ),
+    ] {
+        let d = tree.domain.clone();
+        let checked = Arc::new(CheckedOracle {
+            oracle: trackability_geometry::DistanceOracle::build(d.clone(), 1 << 30).unwrap(),
+            mesh: trackability_geometry::MeshEngine::new(d.clone()),
+            asked: Default::default(),
+        });
+        let world = World::with_shared_engine(d, checked.clone())
+            .with_knowledge(trackability_game::obstacle::Knowledge::of_tree(&tree));
+        let (o, _) = play_branch_on(&world, &tree, sensor, tracker, u_trap, dt, 1.0).unwrap();
+        let asked = checked.asked.load(std::sync::atomic::Ordering::Relaxed);
+        // At least the players' distance at every step.
+        assert!(
+            o.steps_checked > 1000 && asked as u64 > o.steps_checked,
+            "{asked} questions in {} steps",
+            o.steps_checked
+        );
+    }
+}

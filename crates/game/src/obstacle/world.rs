@@ -1,16 +1,21 @@
 //! What strategies among obstacles see: the domain and a shortest-path
-//! engine (any [`ShortestPathEngine`]; the mesh engine by default), and the
-//! one way players move: along the shortest path toward a goal.
+//! engine (any [`ShortestPathEngine`]: the mesh engine, or the distance
+//! oracle where many games share a domain), and the one way players move:
+//! along the shortest path toward a goal.
 
 use std::sync::Arc;
-use trackability_geometry::{Domain, MeshEngine, Path, Point, QueryError, ShortestPathEngine};
+use trackability_geometry::{
+    DistanceOracle, Domain, MeshEngine, OracleError, Path, Point, QueryError, ShortestPathEngine,
+    DEFAULT_MEMORY_BUDGET,
+};
 
 /// The state seen by strategies among obstacles.
 pub struct World {
     /// The domain.
     pub domain: Arc<Domain>,
-    /// The engine measuring geodesic distances and paths.
-    pub engine: Box<dyn ShortestPathEngine + Send + Sync>,
+    /// The engine measuring geodesic distances and paths (shared: worlds
+    /// over one domain may hold the same engine).
+    pub engine: Arc<dyn ShortestPathEngine + Send + Sync>,
     /// What the environment tells trackers beyond their observations, if
     /// anything (a gadget tree's junctions and branch ends).
     pub knowledge: Option<Knowledge>,
@@ -165,10 +170,30 @@ impl World {
         Self::with_engine(domain, Box::new(engine))
     }
 
+    /// A world measured by the distance oracle: its tables cost a build
+    /// (about a second for a 2,000-vertex gadget tree), then each question
+    /// a few microseconds where the mesh engine searches for a millisecond;
+    /// for the many games of one domain.
+    ///
+    /// # Errors
+    /// Tables over [`DEFAULT_MEMORY_BUDGET`].
+    pub fn with_oracle(domain: Arc<Domain>) -> Result<Self, OracleError> {
+        let oracle = DistanceOracle::build(domain.clone(), DEFAULT_MEMORY_BUDGET)?;
+        Ok(Self::with_shared_engine(domain, Arc::new(oracle)))
+    }
+
     /// A world measured by any engine over the same domain.
     pub fn with_engine(
         domain: Arc<Domain>,
         engine: Box<dyn ShortestPathEngine + Send + Sync>,
+    ) -> Self {
+        Self::with_shared_engine(domain, Arc::from(engine))
+    }
+
+    /// A world measured by an engine shared with other worlds.
+    pub fn with_shared_engine(
+        domain: Arc<Domain>,
+        engine: Arc<dyn ShortestPathEngine + Send + Sync>,
     ) -> Self {
         Self {
             domain,

@@ -20,7 +20,8 @@ pub const T7_LAMBDAS: [f64; 3] = [2.0, 4.0, 8.0];
 /// [`trackability_gadgets::catalog::PHASES`]).
 pub const PHASES: usize = trackability_gadgets::catalog::PHASES;
 
-/// Plays `tracker` against the branch target on a tree.
+/// Plays `tracker` against the branch target on a tree (its world built
+/// for this one game: see [`tree_world`] and [`play_branch_on`] for many).
 ///
 /// # Errors
 /// An unknown tracker; a broken rule (a bug of the target or the gadget).
@@ -48,7 +49,32 @@ pub fn play_branch_at(
     dt: f64,
     sigma: f64,
 ) -> Result<(ObstacleOutcome, BranchTarget), ReproduceError> {
-    let world = World::new(tree.domain.clone()).with_knowledge(obstacle::Knowledge::of_tree(tree));
+    play_branch_on(&tree_world(tree)?, tree, sensor, tracker, u_trap, dt, sigma)
+}
+
+/// The world of the games on a tree: measured by the distance oracle (its
+/// tables built once, shared by every game played on this world) and
+/// telling trackers the tree's junctions and branches.
+///
+/// # Errors
+/// The oracle's tables over its memory budget.
+pub fn tree_world(tree: &BranchTree) -> Result<World, ReproduceError> {
+    Ok(World::with_oracle(tree.domain.clone())?.with_knowledge(obstacle::Knowledge::of_tree(tree)))
+}
+
+/// [`play_branch_at`] in a world built by [`tree_world`] for `tree`.
+///
+/// # Errors
+/// As [`play_branch`].
+pub fn play_branch_on(
+    world: &World,
+    tree: &Arc<BranchTree>,
+    sensor: ObstacleSensor,
+    tracker: &str,
+    u_trap: bool,
+    dt: f64,
+    sigma: f64,
+) -> Result<(ObstacleOutcome, BranchTarget), ReproduceError> {
     let mut target = if u_trap {
         BranchTarget::u_trap(tree.clone(), sigma)
     } else {
@@ -71,7 +97,7 @@ pub fn play_branch_at(
         record_every: 1,
     };
     let q0 = target.start();
-    let o = obstacle::play_obstacles(&world, &cfg, &mut *tr, &mut target, tree.start, q0)?;
+    let o = obstacle::play_obstacles(world, &cfg, &mut *tr, &mut target, tree.start, q0)?;
     Ok((o, target))
 }
 
@@ -94,27 +120,36 @@ pub(crate) fn t5_rows(
     progress: &mut impl FnMut(&str),
 ) -> Result<(), ReproduceError> {
     let dt = scale.gadget_dt;
+    // Each chain and its world built once, for every tracker.
+    let mut chains = Vec::new();
+    for &l in &T5_LAMBDAS {
+        let chain = UTrap::new(1.0, l).with_traps(PHASES).build()?;
+        let tree = Arc::new(chain.tree.clone());
+        let world = tree_world(&tree)?;
+        chains.push((l, chain, tree, world));
+    }
     for tracker in obstacle::OBSTACLE_TRACKER_NAMES {
         let mut measured = Vec::new();
-        for &l in &T5_LAMBDAS {
-            let chain = UTrap::new(1.0, l).with_traps(PHASES).build()?;
-            let tree = Arc::new(chain.tree.clone());
-            let (o, _) = play_branch(
-                &tree,
+        for (l, chain, tree, world) in &chains {
+            let l = *l;
+            let (o, _) = play_branch_on(
+                world,
+                tree,
                 ObstacleSensor::Euclidean { lambda: l },
                 tracker,
                 true,
                 dt,
+                1.0,
             )?;
             let label = format!("T5-u-trap-{tracker}-lambda{l}");
             progress(&label);
-            let row = t5_row(&chain, &o, tracker, l);
+            let row = t5_row(chain, &o, tracker, l);
             out.runs
                 .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
             measured.push(row.measured);
             if *tracker == "junction-wait" {
                 out.rows
-                    .push(t5_tight_row(&tree, &o.target_phase_ends, row.measured, l));
+                    .push(t5_tight_row(tree, &o.target_phase_ends, row.measured, l));
             }
             out.rows.push(row);
         }
@@ -469,13 +504,16 @@ pub(crate) fn t7_rows(
     for &l in &T7_LAMBDAS {
         let net = GadgetTree::new(l, 1.0, PHASES).build()?;
         let tree = Arc::new(net.tree.clone());
+        let world = tree_world(&tree)?;
         for tracker in obstacle::OBSTACLE_TRACKER_NAMES {
-            let (o, _) = play_branch(
+            let (o, _) = play_branch_on(
+                &world,
                 &tree,
                 ObstacleSensor::PathProportional { lambda: l },
                 tracker,
                 false,
                 dt,
+                1.0,
             )?;
             let label = format!("T7-gadget-{tracker}-lambda{l}");
             progress(&label);

@@ -232,6 +232,9 @@ pub enum ReproduceError {
     /// A tracker that cannot be built.
     #[error(transparent)]
     Tracker(#[from] crate::strategy::TrackerError),
+    /// The distance oracle of a tree's world that cannot be built.
+    #[error(transparent)]
+    Oracle(#[from] trackability_geometry::OracleError),
     /// A strategy name that does not exist.
     #[error("unknown {what} {name:?}")]
     Unknown {
