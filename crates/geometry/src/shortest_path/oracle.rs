@@ -103,6 +103,48 @@ pub(super) fn check_tables(n: usize, length: &[f64], next: &[u32]) -> Result<(),
     Ok(())
 }
 
+/// Which oracle a cached answer belongs to: a number per oracle built or
+/// loaded (an address could be reused by the next one).
+static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+fn next_id() -> u64 {
+    NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
+}
+
+/// How many points' visible nodes a thread keeps.
+const SEEN_CACHE_POINTS: usize = 8;
+
+/// The visible nodes of the last few points asked about, keyed by the
+/// oracle's id and the point's exact bits (the same point gives the same
+/// answer, so the cache changes no result), replaced round robin.
+#[derive(Default)]
+struct SeenCache {
+    entries: Vec<((u64, u64, u64), std::rc::Rc<[(u32, f64)]>)>,
+    next: usize,
+}
+
+impl SeenCache {
+    fn get(&self, key: (u64, u64, u64)) -> Option<std::rc::Rc<[(u32, f64)]>> {
+        self.entries
+            .iter()
+            .find(|(k, _)| *k == key)
+            .map(|(_, v)| v.clone())
+    }
+
+    fn put(&mut self, key: (u64, u64, u64), seen: std::rc::Rc<[(u32, f64)]>) {
+        if self.entries.len() < SEEN_CACHE_POINTS {
+            self.entries.push((key, seen));
+        } else {
+            self.entries[self.next] = (key, seen);
+            self.next = (self.next + 1) % SEEN_CACHE_POINTS;
+        }
+    }
+}
+
+thread_local! {
+    static SEEN: std::cell::RefCell<SeenCache> = std::cell::RefCell::new(SeenCache::default());
+}
+
 /// Exact shortest paths from a table of all-pairs shortest lengths between
 /// the turning vertices (Dijkstra from every node of the visibility graph),
 /// with the start and goal joined to the vertices they see. Builds in
@@ -111,6 +153,8 @@ pub(super) fn check_tables(n: usize, length: &[f64], next: &[u32]) -> Result<(),
 /// pair of vertices seen from the start and the goal.
 #[derive(Debug, Clone)]
 pub struct DistanceOracle {
+    /// This oracle's key in the threads' caches.
+    id: u64,
     pub(super) domain: Arc<Domain>,
     pub(super) graph: VisibilityGraph,
     /// Nodes of the graph.
@@ -188,6 +232,7 @@ impl DistanceOracle {
         next: Vec<u32>,
     ) -> Self {
         Self {
+            id: next_id(),
             n: graph.num_nodes(),
             domain,
             graph,
@@ -206,13 +251,24 @@ impl DistanceOracle {
         (self.n as u64) * (self.n as u64) * BYTES_PER_PAIR
     }
 
-    /// The graph nodes seen from `p` (at `anchor`) and their distances.
-    fn seen(&self, p: Point, anchor: Anchor) -> Vec<(u32, f64)> {
-        let t = self.domain.triangulation();
-        visible_nodes(&self.graph, t, p, anchor, true)
-            .into_iter()
-            .map(|(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
-            .collect()
+    /// The graph nodes seen from `p` (at `anchor`) and their distances,
+    /// from the thread's [`SeenCache`] when `p` was among the last points
+    /// asked about (a game asks about each player's position several times
+    /// a step).
+    fn seen(&self, p: Point, anchor: Anchor) -> std::rc::Rc<[(u32, f64)]> {
+        SEEN.with(|cache| {
+            let key = (self.id, p.x.to_bits(), p.y.to_bits());
+            if let Some(hit) = cache.borrow().get(key) {
+                return hit;
+            }
+            let t = self.domain.triangulation();
+            let seen: std::rc::Rc<[(u32, f64)]> = visible_nodes(&self.graph, t, p, anchor, true)
+                .into_iter()
+                .map(|(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
+                .collect();
+            cache.borrow_mut().put(key, seen.clone());
+            seen
+        })
     }
 
     /// The least `|s u| + D(u, v) + |v t|` over the pairs, with its pair.
@@ -449,6 +505,38 @@ mod tests {
         assert!(err.to_string().contains(&format!("needs {needed} bytes")));
         let o = DistanceOracle::build(d, needed).unwrap();
         assert_eq!(o.table_bytes(), needed);
+    }
+
+    #[test]
+    fn the_seen_cache_keeps_oracles_apart() {
+        // The same points asked of two oracles in turn, over domains where
+        // they see different vertices: each answers for its own domain.
+        let (a, b) = (Point::new(1.0, 5.0), Point::new(9.0, 5.0));
+        let hole = |x0: f64| {
+            Arc::new(
+                Domain::new(
+                    rect(0.0, 0.0, 10.0, 10.0),
+                    vec![rect(x0, 3.0, x0 + 2.0, 7.0)],
+                )
+                .unwrap(),
+            )
+        };
+        let (d1, d2) = (hole(4.0), hole(3.0));
+        let (o1, o2) = (
+            DistanceOracle::build(d1.clone(), DEFAULT_MEMORY_BUDGET).unwrap(),
+            DistanceOracle::build(d2.clone(), DEFAULT_MEMORY_BUDGET).unwrap(),
+        );
+        let (v1, v2) = (VisibilityEngine::new(d1), VisibilityEngine::new(d2));
+        for _ in 0..3 {
+            for (o, v) in [(&o1, &v1), (&o2, &v2)] {
+                let (x, y) = (
+                    o.distance(a, b).unwrap().unwrap(),
+                    v.distance(a, b).unwrap().unwrap(),
+                );
+                assert!((x - y).abs() < 1e-12, "{x} vs {y}");
+            }
+        }
+        assert_ne!(o1.distance(a, b).unwrap(), o2.distance(a, b).unwrap());
     }
 
     #[test]
