@@ -114,24 +114,30 @@ fn next_id() -> u64 {
 /// How many points' visible nodes a thread keeps.
 const SEEN_CACHE_POINTS: usize = 8;
 
+/// The oracle's id and a point's bits: a [`SeenCache`] key.
+type SeenKey = (u64, u64, u64);
+
+/// Graph nodes seen from a point, with their distances from it.
+type Seen = std::rc::Rc<[(u32, f64)]>;
+
 /// The visible nodes of the last few points asked about, keyed by the
 /// oracle's id and the point's exact bits (the same point gives the same
 /// answer, so the cache changes no result), replaced round robin.
 #[derive(Default)]
 struct SeenCache {
-    entries: Vec<((u64, u64, u64), std::rc::Rc<[(u32, f64)]>)>,
+    entries: Vec<(SeenKey, Seen)>,
     next: usize,
 }
 
 impl SeenCache {
-    fn get(&self, key: (u64, u64, u64)) -> Option<std::rc::Rc<[(u32, f64)]>> {
+    fn get(&self, key: SeenKey) -> Option<Seen> {
         self.entries
             .iter()
             .find(|(k, _)| *k == key)
             .map(|(_, v)| v.clone())
     }
 
-    fn put(&mut self, key: (u64, u64, u64), seen: std::rc::Rc<[(u32, f64)]>) {
+    fn put(&mut self, key: SeenKey, seen: Seen) {
         if self.entries.len() < SEEN_CACHE_POINTS {
             self.entries.push((key, seen));
         } else {
@@ -255,14 +261,14 @@ impl DistanceOracle {
     /// from the thread's [`SeenCache`] when `p` was among the last points
     /// asked about (a game asks about each player's position several times
     /// a step).
-    fn seen(&self, p: Point, anchor: Anchor) -> std::rc::Rc<[(u32, f64)]> {
+    fn seen(&self, p: Point, anchor: Anchor) -> Seen {
         SEEN.with(|cache| {
             let key = (self.id, p.x.to_bits(), p.y.to_bits());
             if let Some(hit) = cache.borrow().get(key) {
                 return hit;
             }
             let t = self.domain.triangulation();
-            let seen: std::rc::Rc<[(u32, f64)]> = visible_nodes(&self.graph, t, p, anchor, true)
+            let seen: Seen = visible_nodes(&self.graph, t, p, anchor, true)
                 .into_iter()
                 .map(|(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
                 .collect();
