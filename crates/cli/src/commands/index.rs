@@ -1,7 +1,6 @@
 //! `trackability index`: the distance oracle's tables, built once and
 //! saved for `--engine oracle --index`.
 
-use crate::format::num;
 use crate::output::{outln, write_file_with};
 use crate::Outcome;
 use anyhow::{Context, Result};
@@ -49,11 +48,10 @@ pub(crate) fn run(a: IndexArgs) -> Result<Outcome> {
     let built = t0.elapsed().as_secs_f64();
     write_file_with(&a.out, |w| oracle.write_index(w))?;
     outln!(
-        "{}: {} turning-vertex nodes, {} MiB of tables, built in {} s",
+        "{}: {} turning-vertex nodes, {:.1} MiB of tables, built in {built:.2} s",
         a.out.display(),
         oracle.graph().num_nodes(),
-        num(oracle.table_bytes() as f64 / f64::from(1u32 << 20)),
-        num(built)
+        oracle.table_bytes() as f64 / f64::from(1u32 << 20),
     )?;
     Ok(Outcome::Ok)
 }

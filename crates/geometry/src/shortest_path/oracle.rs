@@ -48,7 +48,9 @@ pub enum OracleError {
     Inconsistent(TableFault),
 }
 
-/// Where and why the tables break an invariant ([`check_tables`]).
+/// Where and why the tables break an invariant: each length non-negative
+/// or infinite, zero on the diagonal, a hop where and only where there is
+/// a way, each hop strictly nearer the goal.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TableFault {
     /// The row (from-node).
