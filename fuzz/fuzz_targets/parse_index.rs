@@ -1,12 +1,13 @@
 #![no_main]
 //! The distance oracle's index loader: no panic, no allocation beyond its
 //! budget, and an index it accepts answers queries (the walk along its
-//! hops ends). With the first byte odd, the rest gets its checksum made
-//! right first, so that the fuzzer reaches the checks behind it.
+//! hops ends). The first byte's bit 1 writes the domain's fingerprint into
+//! the header and bit 0 makes the checksum right, so that the fuzzer
+//! reaches the checks behind them.
 
 use libfuzzer_sys::fuzz_target;
 use std::sync::{Arc, OnceLock};
-use trackability_geometry::{DistanceOracle, Domain, Point, ShortestPathEngine};
+use trackability_geometry::{domain_fingerprint, DistanceOracle, Domain, Point, ShortestPathEngine};
 
 fn domain() -> Arc<Domain> {
     static D: OnceLock<Arc<Domain>> = OnceLock::new();
@@ -32,6 +33,9 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let mut bytes = rest.to_vec();
+    if mode & 2 == 2 && bytes.len() >= 24 {
+        bytes[16..24].copy_from_slice(&domain_fingerprint(&domain()).to_le_bytes());
+    }
     if mode & 1 == 1 && bytes.len() >= 8 {
         let end = bytes.len() - 8;
         let sum = fnv(&bytes[..end]);

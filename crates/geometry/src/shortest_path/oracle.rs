@@ -10,12 +10,11 @@
 //! all-pairs shortest lengths, and every such sum is the length of a path
 //! in free space, so the least of them over the pairs is the distance.
 
-use super::{anchor_endpoint, Endpoint, MinKey, Path, QueryError, ShortestPathEngine};
+use super::{anchor_endpoint, Endpoint, Path, QueryError, ShortestPathEngine};
 use crate::triangulation::Anchor;
 use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
 use crate::{Domain, Point};
 use petgraph::visit::EdgeRef;
-use std::collections::BinaryHeap;
 use std::sync::Arc;
 
 /// The default memory budget of [`DistanceOracle::build`]: 1 GiB.
@@ -348,15 +347,12 @@ impl Adjacency {
     /// Dijkstra from node `u` over the whole graph: `row[v]` the shortest
     /// length to v, `hops[v]` the first node after u on the way.
     fn single_source(&self, u: usize, row: &mut [f64], hops: &mut [u32]) {
-        let mut heap = BinaryHeap::new();
+        let mut heap = NodeHeap::new(row.len());
         row[u] = 0.0;
         hops[u] = u as u32;
-        heap.push(MinKey(0.0, u as u32));
-        while let Some(MinKey(d, v)) = heap.pop() {
-            let v = v as usize;
-            if d > row[v] {
-                continue;
-            }
+        heap.push_or_lower(u as u32, row);
+        while let Some(v) = heap.pop(row) {
+            let (v, d) = (v as usize, row[v as usize]);
             let edges = self.start[v] as usize..self.start[v + 1] as usize;
             for (&w, &l) in self.to[edges.clone()].iter().zip(&self.len[edges]) {
                 let (w, nd) = (w as usize, d + l);
@@ -364,10 +360,94 @@ impl Adjacency {
                     row[w] = nd;
                     // The first hop: w itself when leaving u, else v's.
                     hops[w] = if v == u { w as u32 } else { hops[v] };
-                    heap.push(MinKey(nd, w as u32));
+                    heap.push_or_lower(w as u32, row);
                 }
             }
         }
+    }
+}
+
+/// A binary min-heap of nodes keyed by their tentative lengths (the row
+/// being filled), each node in it at most once: a shorter length moves
+/// its node up (decrease-key) instead of adding an entry, so a source's
+/// Dijkstra pops each node once. A dense visibility graph (70 edges per
+/// node in a gadget tree) otherwise pushes and pops every relaxation.
+struct NodeHeap {
+    heap: Vec<u32>,
+    /// Each node's index in `heap` (`NO_NODE`: not in it).
+    at: Vec<u32>,
+}
+
+impl NodeHeap {
+    fn new(n: usize) -> Self {
+        Self {
+            heap: Vec::new(),
+            at: vec![NO_NODE; n],
+        }
+    }
+
+    /// Adds `v`, or moves it up after its key was lowered.
+    fn push_or_lower(&mut self, v: u32, key: &[f64]) {
+        let i = match self.at[v as usize] {
+            NO_NODE => {
+                self.heap.push(v);
+                self.heap.len() - 1
+            }
+            i => i as usize,
+        };
+        self.up(i, key);
+    }
+
+    /// Removes and returns the node of least key.
+    fn pop(&mut self, key: &[f64]) -> Option<u32> {
+        let top = *self.heap.first()?;
+        let last = self.heap.pop()?;
+        self.at[top as usize] = NO_NODE;
+        if !self.heap.is_empty() {
+            self.heap[0] = last;
+            self.down(0, key);
+        }
+        Some(top)
+    }
+
+    fn up(&mut self, mut i: usize, key: &[f64]) {
+        let v = self.heap[i];
+        while i > 0 {
+            let parent = (i - 1) / 2;
+            let p = self.heap[parent];
+            if key[p as usize] <= key[v as usize] {
+                break;
+            }
+            self.heap[i] = p;
+            self.at[p as usize] = i as u32;
+            i = parent;
+        }
+        self.heap[i] = v;
+        self.at[v as usize] = i as u32;
+    }
+
+    fn down(&mut self, mut i: usize, key: &[f64]) {
+        let v = self.heap[i];
+        let n = self.heap.len();
+        loop {
+            let mut child = 2 * i + 1;
+            if child >= n {
+                break;
+            }
+            if child + 1 < n && key[self.heap[child + 1] as usize] < key[self.heap[child] as usize]
+            {
+                child += 1;
+            }
+            let c = self.heap[child];
+            if key[v as usize] <= key[c as usize] {
+                break;
+            }
+            self.heap[i] = c;
+            self.at[c as usize] = i as u32;
+            i = child;
+        }
+        self.heap[i] = v;
+        self.at[v as usize] = i as u32;
     }
 }
 
@@ -513,6 +593,35 @@ mod tests {
         assert!(err.to_string().contains(&format!("needs {needed} bytes")));
         let o = DistanceOracle::build(d, needed).unwrap();
         assert_eq!(o.table_bytes(), needed);
+    }
+
+    proptest::proptest! {
+        /// The node heap pops every node pushed once, in the order of its
+        /// final key, however often keys were lowered in between.
+        #[test]
+        fn the_node_heap_pops_in_key_order(
+            steps in proptest::collection::vec((0u32..40, 0.0f64..100.0), 1..200),
+        ) {
+            let mut key = vec![f64::INFINITY; 40];
+            let mut heap = NodeHeap::new(40);
+            for (v, k) in steps {
+                if k < key[v as usize] {
+                    key[v as usize] = k;
+                    heap.push_or_lower(v, &key);
+                }
+            }
+            let mut popped = Vec::new();
+            while let Some(v) = heap.pop(&key) {
+                popped.push(v);
+            }
+            let mut expected: Vec<u32> = (0..40).filter(|&v| key[v as usize].is_finite()).collect();
+            expected.sort_by(|a, b| key[*a as usize].total_cmp(&key[*b as usize]));
+            let keys = |vs: &[u32]| vs.iter().map(|&v| key[v as usize]).collect::<Vec<_>>();
+            proptest::prop_assert_eq!(keys(&popped), keys(&expected));
+            popped.sort_unstable();
+            expected.sort_unstable();
+            proptest::prop_assert_eq!(popped, expected);
+        }
     }
 
     #[test]
