@@ -49,19 +49,30 @@ def cargo(*args: str) -> str:
     return out.stdout
 
 
-def bench_distances(map_path: pathlib.Path, n: int, rounds: int, alternations: int) -> dict:
+def seeded_queries(map_path: pathlib.Path, n: int):
+    """The domain and n seeded queries across its bounding box (the same
+    for every measurement of a map)."""
     d = tr.Domain.from_file(map_path)
     (x0, y0), (x1, y1) = d.bounds
     rng = np.random.default_rng(0)
-    q = rng.uniform([x0, y0, x0, y0], [x1, y1, x1, y1], (n, 4))
+    return d, rng.uniform([x0, y0, x0, y0], [x1, y1, x1, y1], (n, 4))
+
+
+def write_queries_csv(q, csv: pathlib.Path) -> None:
+    """The queries as the Rust side reads them (shortest round-trip reprs)."""
+    with open(csv, "w") as f:
+        f.write("sx,sy,tx,ty\n")
+        for r in q:
+            f.write(",".join(repr(float(v)) for v in r) + "\n")
+
+
+def bench_distances(map_path: pathlib.Path, n: int, rounds: int, alternations: int) -> dict:
+    d, q = seeded_queries(map_path, n)
     d.distances(q)  # warm-up: the engine is built on first use
     py_times, rust_times, py_min, rust_min, py_all, inproc = [], [], [], [], [], []
     with tempfile.TemporaryDirectory() as tmp:
         csv = pathlib.Path(tmp) / "q.csv"
-        with open(csv, "w") as f:
-            f.write("sx,sy,tx,ty\n")
-            for r in q:
-                f.write(",".join(repr(float(v)) for v in r) + "\n")
+        write_queries_csv(q, csv)
         # The two sides alternate, `alternations` times each, so that a
         # change of the machine's load or clock falls on both.
         for _ in range(alternations):
@@ -94,7 +105,8 @@ def bench_distances(map_path: pathlib.Path, n: int, rounds: int, alternations: i
 
 
 # The Python side of the instruction count: the domain, the same seeded
-# queries as `bench_distances`, a warm-up batch, then `rounds` batches.
+# queries as `seeded_queries` (repeated here: it runs as its own process),
+# a warm-up batch, then `rounds` batches.
 PYTHON_SIDE = """
 import sys, numpy as np, trackability as tr
 d = tr.Domain.from_file(sys.argv[1])
@@ -119,18 +131,12 @@ def callgrind(command: list) -> int:
 
 
 def count_distances(map_path: pathlib.Path, n: int) -> dict:
-    d = tr.Domain.from_file(map_path)
-    (x0, y0), (x1, y1) = d.bounds
-    rng = np.random.default_rng(0)
-    q = rng.uniform([x0, y0, x0, y0], [x1, y1, x1, y1], (n, 4))
+    _, q = seeded_queries(map_path, n)
     cargo("build", "-q", "--release", "--example", "batch_side")
     rust_bin = str(ROOT / "target" / "release" / "examples" / "batch_side")
     with tempfile.TemporaryDirectory() as tmp:
         csv = pathlib.Path(tmp) / "q.csv"
-        with open(csv, "w") as f:
-            f.write("sx,sy,tx,ty\n")
-            for r in q:
-                f.write(",".join(repr(float(v)) for v in r) + "\n")
+        write_queries_csv(q, csv)
         # batch_side's rounds are timed after its own warm-up batch.
         rust = [callgrind([rust_bin, str(map_path), str(csv), str(k)]) for k in (1, 11)]
         py = [callgrind([sys.executable, "-c", PYTHON_SIDE, str(map_path), str(n), str(k)])

@@ -1,7 +1,17 @@
-//! Shapes the unit tests share: axis-parallel squares, and a room with
-//! squares on a grid (one per cell, as a proptest draws them).
+//! Shapes the unit tests share: axis-parallel rectangles and squares, and
+//! a room with squares on a grid (one per cell, as a proptest draws them).
 
 use crate::{Domain, Point};
+
+/// The rectangle [x0, x1] x [y0, y1], counterclockwise.
+pub(crate) fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<Point> {
+    vec![
+        Point::new(x0, y0),
+        Point::new(x1, y0),
+        Point::new(x1, y1),
+        Point::new(x0, y1),
+    ]
+}
 
 /// The square with lower-left corner (x, y) and side s, counterclockwise.
 pub(crate) fn square(x: f64, y: f64, s: f64) -> Vec<Point> {

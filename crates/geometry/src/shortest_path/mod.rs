@@ -331,6 +331,25 @@ pub(crate) fn anchor_endpoint(
     Ok((p, anchor))
 }
 
+/// A query point checked and anchored.
+pub(crate) type Anchored = (Point, crate::triangulation::Anchor);
+
+/// The source and the targets of a one-to-many query, checked and anchored
+/// (a target's error names its index).
+pub(crate) fn anchor_source_and_targets(
+    domain: &Domain,
+    from: Point,
+    targets: &[Point],
+) -> Result<(Anchored, Vec<Anchored>), QueryError> {
+    let source = anchor_endpoint(domain, from, Endpoint::Start)?;
+    let anchored = targets
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| anchor_endpoint(domain, p, Endpoint::Target(i)))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok((source, anchored))
+}
+
 /// A fast hasher for small integer keys (FxHash's multiply-rotate).
 #[derive(Default, Clone, Copy)]
 pub(crate) struct FxHasher(u64);

@@ -10,7 +10,9 @@
 //! all-pairs shortest lengths, and every such sum is the length of a path
 //! in free space, so the least of them over the pairs is the distance.
 
-use super::{anchor_endpoint, Endpoint, Path, QueryError, ShortestPathEngine};
+use super::{
+    anchor_endpoint, anchor_source_and_targets, Endpoint, Path, QueryError, ShortestPathEngine,
+};
 use crate::triangulation::Anchor;
 use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
 use crate::{Domain, Point};
@@ -483,12 +485,7 @@ impl ShortestPathEngine for DistanceOracle {
         targets: &[Point],
     ) -> Result<Vec<Option<f64>>, QueryError> {
         let t = self.domain.triangulation();
-        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let anchored = targets
-            .iter()
-            .enumerate()
-            .map(|(i, &p)| anchor_endpoint(&self.domain, p, Endpoint::Target(i)))
-            .collect::<Result<Vec<_>, _>>()?;
+        let ((from, a), anchored) = anchor_source_and_targets(&self.domain, from, targets)?;
         let seen = self.seen(from, a);
         Ok(anchored
             .into_iter()
@@ -525,13 +522,8 @@ impl ShortestPathEngine for DistanceOracle {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::test_shapes::rect;
     use crate::VisibilityEngine;
-
-    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<Point> {
-        [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
-            .map(|(x, y)| Point::new(x, y))
-            .to_vec()
-    }
 
     fn two_walls() -> Arc<Domain> {
         Arc::new(

@@ -351,13 +351,8 @@ impl DistanceOracle {
 mod tests {
     use super::super::oracle::NO_NODE;
     use super::*;
+    use crate::test_shapes::rect;
     use crate::{Point, ShortestPathEngine, DEFAULT_MEMORY_BUDGET};
-
-    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Vec<Point> {
-        [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
-            .map(|(x, y)| Point::new(x, y))
-            .to_vec()
-    }
 
     fn domain(wall_x: f64) -> Arc<Domain> {
         Arc::new(

@@ -1,6 +1,9 @@
 //! The reference engine: the visibility graph plus A*.
 
-use super::{anchor_endpoint, Endpoint, MinKey, Path, QueryError, ShortestPathEngine};
+use super::{
+    anchor_endpoint, anchor_source_and_targets, Endpoint, MinKey, Path, QueryError,
+    ShortestPathEngine,
+};
 use crate::triangulation::Anchor;
 use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
 use crate::{Domain, Point};
@@ -143,12 +146,7 @@ impl ShortestPathEngine for VisibilityEngine {
         targets: &[Point],
     ) -> Result<Vec<Option<f64>>, QueryError> {
         let t = self.domain.triangulation();
-        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let anchored = targets
-            .iter()
-            .enumerate()
-            .map(|(i, &p)| anchor_endpoint(&self.domain, p, Endpoint::Target(i)))
-            .collect::<Result<Vec<_>, _>>()?;
+        let ((from, a), anchored) = anchor_source_and_targets(&self.domain, from, targets)?;
         // Dijkstra from the source over the whole graph.
         let g = &self.graph.graph;
         let n = g.node_count();
