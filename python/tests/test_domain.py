@@ -146,7 +146,7 @@ def test_the_quickstart_example_runs():
 
 def test_reproduce_quick_returns_the_rows_of_the_command_line():
     rows = tr.reproduce(quick=True)
-    assert len(rows) == 178
+    assert len(rows) == 199
     assert {"id", "setting", "tracker", "target", "lambda", "sigma", "measured", "bound",
             "tolerance", "kind", "holds"} <= set(rows[0])
     assert all(r["holds"] for r in rows), [r["id"] for r in rows if not r["holds"]]

@@ -287,7 +287,7 @@ fn reproduce_quick_json_has_the_contract_keys_and_every_row_holds() {
     ]);
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     // Not a terminal: a progress line per finished run, with the total.
-    let total = "142";
+    let total = "163";
     assert!(
         stderr(&o).contains(&format!("reproduce: run 1/{total} done: T1-"))
             && stderr(&o).contains(&format!("reproduce: run {total}/{total} done")),

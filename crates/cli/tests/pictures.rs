@@ -232,6 +232,8 @@ fn play_and_reproduce_write_svg_pictures() {
         "T6 measured",
         "T7 measured",
         "T7 lower bound",
+        "T7-tight measured",
+        "T7-tight lower bound",
     ] {
         assert!(t.contains(series), "rates_vs_lambda.svg lacks {series}");
     }

@@ -343,12 +343,9 @@ fn segment_distance(a: Point, b: Point, p: Point) -> f64 {
 
 /// What the tree builder needs to know of each ribbon.
 pub(crate) struct TreePlan {
-    /// d0.
-    pub d0: f64,
-    /// Number of phases.
-    pub phases: usize,
-    /// d_{i+1} from d_i.
-    pub next_d: Box<dyn Fn(f64) -> f64>,
+    /// The design distance d_i of each depth i (d_0 first; one per phase,
+    /// from [`design_distances`]).
+    pub distances: Vec<f64>,
     /// The ribbon of a phase with design distance d (its length included).
     pub shape: Box<dyn Fn(f64) -> RibbonShape>,
     /// Half-width of the start corridor.
@@ -437,27 +434,53 @@ pub(crate) fn tune_end(
     Ok((x, path))
 }
 
-/// Lays out, unites and tunes a tree, in passes: each measures how much
-/// shorter than their centerlines the paths to q_a and q_b are (the
-/// corridors' width lets them cut corners) and the next lengthens the side
-/// corridors' last turns by that much, so that the tuned end points, where
-/// the next ribbons start, lie at the centers of their junctions.
-pub(crate) fn build_tree(plan: &TreePlan) -> Result<BranchTree, GadgetError> {
-    let ribbons = (1usize << plan.phases.min(30)) - 1;
-    if plan.phases == 0 {
+/// The design distances of a tree of `phases` phases: d0, then each from
+/// the last by `next` (in that order, so the values are the same on every
+/// platform), after `phases` is checked.
+///
+/// # Errors
+/// `phases` 0 or more than a tree of [`MAX_RIBBONS`] ribbons holds.
+pub(crate) fn design_distances(
+    d0: f64,
+    phases: usize,
+    next: impl Fn(f64) -> f64,
+) -> Result<Vec<f64>, GadgetError> {
+    check_phases(phases)?;
+    let mut out = vec![d0];
+    while out.len() < phases {
+        out.push(next(out[out.len() - 1]));
+    }
+    Ok(out)
+}
+
+/// The number of ribbons of a tree of `phases` phases, or a typed error
+/// when it has none or more than [`MAX_RIBBONS`].
+fn check_phases(phases: usize) -> Result<usize, GadgetError> {
+    if phases == 0 {
         return Err(GadgetError::Parameter {
             name: "k",
             value: 0.0,
             why: "at least one phase is needed",
         });
     }
+    let ribbons = (1usize << phases.min(30)) - 1;
     if ribbons > MAX_RIBBONS {
         return Err(GadgetError::Parameter {
             name: "k",
-            value: plan.phases as f64,
+            value: phases as f64,
             why: "too deep: 2^k - 1 ribbons would not fit in memory (at most 4095, k <= 12)",
         });
     }
+    Ok(ribbons)
+}
+
+/// Lays out, unites and tunes a tree, in passes: each measures how much
+/// shorter than their centerlines the paths to q_a and q_b are (the
+/// corridors' width lets them cut corners) and the next lengthens the side
+/// corridors' last turns by that much, so that the tuned end points, where
+/// the next ribbons start, lie at the centers of their junctions.
+pub(crate) fn build_tree(plan: &TreePlan) -> Result<BranchTree, GadgetError> {
+    let ribbons = check_phases(plan.distances.len())?;
     check_size(plan)?;
     // Lengthen the side corridors' last turns by what the measured paths
     // fall short, until the tuned ends sit at their junctions' centers
@@ -494,12 +517,10 @@ pub const MAX_GADGET_VERTICES: usize = trackability_geometry::io::DEFAULT_MAX_VE
 /// [`MAX_GADGET_VERTICES`] vertices (every rung a quadrilateral, a few
 /// dozen more per ribbon), counted before anything is allocated.
 fn check_size(plan: &TreePlan) -> Result<(), GadgetError> {
-    let mut d = plan.d0;
     let mut vertices = 0.0;
-    for depth in 0..plan.phases {
+    for (depth, &d) in plan.distances.iter().enumerate() {
         let shape = (plan.shape)(d);
         vertices += 2f64.powi(depth as i32) * (4.0 * shape.rung_count() + 64.0);
-        d = (plan.next_d)(d);
     }
     if vertices.is_nan() || vertices > MAX_GADGET_VERTICES as f64 {
         return Err(GadgetError::TooLarge {
@@ -515,12 +536,8 @@ fn check_size(plan: &TreePlan) -> Result<(), GadgetError> {
 /// depth >= 1 runs before its bend, so that the subtrees of two siblings
 /// clear each other.
 fn legs(plan: &TreePlan) -> Result<Vec<f64>, GadgetError> {
-    let k = plan.phases;
-    let mut ds = vec![plan.d0];
-    for i in 1..k {
-        ds.push((plan.next_d)(ds[i - 1]));
-    }
-    let shapes: Vec<RibbonShape> = ds.iter().map(|&d| (plan.shape)(d)).collect();
+    let k = plan.distances.len();
+    let shapes: Vec<RibbonShape> = plan.distances.iter().map(|&d| (plan.shape)(d)).collect();
     // A ribbon's half-height about its body's centerline: the side
     // corridor, then the inner side's bump (sep more) or the end turn (its
     // length, the room to tune it and what the tuning adds, about a dozen
@@ -551,6 +568,7 @@ fn legs(plan: &TreePlan) -> Result<Vec<f64>, GadgetError> {
 
 fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, GadgetError> {
     let legs = legs(plan)?;
+    let d0 = plan.distances[0];
     // Layout, parents first: the first ribbon heads east; every child turns
     // a quarter at its junction (left at q_a, right at q_b) and bends back
     // east after its leg, so that all bodies run east and the tree spreads
@@ -565,8 +583,8 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
     };
     let mut placed: Vec<Placed> = vec![Placed {
         depth: 0,
-        d: plan.d0,
-        shape: shape_of(0, 0, plan.d0, None),
+        d: d0,
+        shape: shape_of(0, 0, d0, None),
         frame: Frame {
             origin: Point::origin(),
             heading: Heading::East,
@@ -576,9 +594,9 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
     }];
     let mut i = 0;
     while i < placed.len() {
-        if placed[i].depth + 1 < plan.phases {
+        if placed[i].depth + 1 < plan.distances.len() {
             let depth = placed[i].depth + 1;
-            let d = (plan.next_d)(placed[i].d);
+            let d = plan.distances[depth];
             let [qa, qb, _] = placed[i].shape.ends();
             let f = placed[i].frame;
             let last = placed[i].shape.final_heading(&f);
@@ -614,7 +632,7 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
         }
         i += 1;
     }
-    let start = Point::new(-plan.d0, 0.0);
+    let start = Point::new(-d0, 0.0);
     let start_piece = thick(start, Point::origin(), plan.start_half_width, true);
     let mut pieces = vec![start_piece.clone()];
     // Per box (0: the start corridor, k >= 1: the ribbon placed[k - 1]) the
@@ -714,7 +732,7 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
     Ok(BranchTree {
         domain,
         start,
-        d0: plan.d0,
+        d0,
         branches,
     })
 }

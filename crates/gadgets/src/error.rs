@@ -127,7 +127,10 @@ impl std::fmt::Display for Property {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.write_str(match self {
             Self::P1Prefix => "P1 fails: a prefix is longer than its arc length",
-            Self::P2Reports => "P2 fails: a report is farther than d/lambda from the target",
+            Self::P2Reports => {
+                "P2 fails: a report may be farther than d/lambda from the target (the sampled \
+                 maximum plus what the distance can rise between samples)"
+            }
             Self::P3Growth => {
                 "P3 fails: a point within d/lambda of Q(t_i) is close to both q_a and q_b"
             }

@@ -9,7 +9,8 @@
 //!   junction, with or without rungs between them;
 //! - [`BranchTree`]: trees of ribbons laid out in one domain, tuned;
 //! - [`PhaseGadget`] and [`GadgetTree`]: the phase gadget of the Lemma and
-//!   the gadget tree, certified (P1 to P4);
+//!   the gadget tree, certified (P1 to P4); [`CertifiedTree`]: the tree
+//!   whose design follows its certified growth (T7-tight);
 //! - [`UTrap`]: the U-trap chain of the Euclidean-error lower bound;
 //! - [`Intersection`]: three ports at pairwise distance 2 delta;
 //! - [`DecoyComb`]: the decoy comb, on which ModifiedGreedy's upper bound
@@ -30,6 +31,7 @@ mod error;
 mod intersection;
 mod phase;
 pub mod ribbon;
+mod tight;
 mod utrap;
 
 pub use branching::{
@@ -41,7 +43,8 @@ pub use comb::{Comb, DecoyComb, Tooth};
 pub use error::{GadgetError, Property};
 pub use intersection::{Intersection, IntersectionCertificate, IntersectionGadget};
 pub use phase::{
-    max_delta, max_delta_for, GadgetNetwork, GadgetTree, PhaseCertificate, PhaseGadget,
-    DEFAULT_DELTA_FRACTION, DEFAULT_RUNG, JUNCTION_SLACK, MEASURE_TOLERANCE,
+    max_delta, max_delta_for, GadgetNetwork, GadgetTree, Growth, PhaseCertificate, PhaseGadget,
+    DEFAULT_DELTA_FRACTION, DEFAULT_RUNG, JUNCTION_SLACK, MEASURE_TOLERANCE, P2_SAMPLES,
 };
+pub use tight::{CertifiedTree, DESIGN_PASSES, RUNG_STEP};
 pub use utrap::{guaranteed_rate, UTrap, UTrapCertificate, UTrapChain, GUARANTEED_RATE};

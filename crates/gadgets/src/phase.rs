@@ -24,7 +24,7 @@
 //! all of this on the domain it built ([`PhaseCertificate`]) and fails if a
 //! property does not hold.
 
-use crate::branching::{build_tree, BranchTree, End, TreePlan, LENGTH_TOLERANCE};
+use crate::branching::{build_tree, design_distances, BranchTree, End, TreePlan, LENGTH_TOLERANCE};
 use crate::ribbon::{RibbonShape, Rungs};
 use crate::{GadgetError, Property};
 use trackability_geometry::{MeshEngine, Point, ShortestPathEngine, VisibilityEngine};
@@ -50,12 +50,20 @@ pub struct PhaseCertificate {
     pub prefix_error: f64,
     /// (P2) The largest d(x_c(l), x_a(l)) or d(x_c(l), x_b(l)), over d/lambda.
     pub report_ratio: f64,
-    /// (P3) The smallest max(d(p, q_a), d(p, q_b)) - d (1 + 1/(2 lambda)) over
-    /// the sampled points p within d/lambda of Q(t_i).
+    /// (P2, certified) An upper bound on the true maximum of P2 over every
+    /// l: `report_ratio` plus L/n over d/lambda, n + 1 the evenly spaced
+    /// samples ([`P2_SAMPLES`]): l -> d(x_c(l), x_a(l)) is 2-Lipschitz (both
+    /// points move at unit speed) and every l is within L/(2n) of a sample.
+    pub certified_report_ratio: f64,
+    /// The design distance this phase must reach, d_(i+1): d (1 + 1/(2
+    /// lambda)) for the paper's trees ([`Growth::Paper`]).
+    pub goal: f64,
+    /// (P3) The smallest max(d(p, q_a), d(p, q_b)) - `goal` over the
+    /// sampled points p within d/lambda of Q(t_i).
     pub growth_margin: f64,
     /// (P3, certified) A lower bound on the true minimum of P3 over every
     /// point within d/lambda of Q(t_i): the smallest max(d(p, q_a), d(p,
-    /// q_b)) - d (1 + 1/(2 lambda)) over the covering samples
+    /// q_b)) - `goal` over the covering samples
     /// ([`crate::BranchTree::covering_samples`]) within d/lambda +
     /// `covering_radius`, less `covering_radius` (max(d_a, d_b) is
     /// 1-Lipschitz in p). At least 0: P3 is proved; negative: P3 rests on
@@ -71,6 +79,18 @@ pub struct PhaseCertificate {
     /// Points sampled for P1 to P4.
     pub samples: usize,
 }
+
+impl PhaseCertificate {
+    /// The certified growth g_i of this phase: the proved lower bound on
+    /// max(d(p, q_a), d(p, q_b)) - d over the tracker's positions p at the
+    /// phase's end (`goal` + the certified P3 margin - d).
+    pub fn certified_growth(&self) -> f64 {
+        self.goal + self.certified_growth_margin - self.d
+    }
+}
+
+/// The evenly spaced intervals P2 samples along the paths (n + 1 points).
+pub const P2_SAMPLES: usize = 256;
 
 /// The tolerance of P1 and P4 (relative to the path length): the
 /// engines' rounding.
@@ -95,6 +115,13 @@ pub struct GadgetNetwork {
     pub delta: f64,
     /// One certificate per gadget, in the order of `tree.branches`.
     pub certificates: Vec<PhaseCertificate>,
+    /// The effective rung as a fraction of d/lambda.
+    pub rung: f64,
+    /// How the design distances grow.
+    pub growth: Growth,
+    /// The design distances d_0 .. d_k (k + 1 values: d_(i+1) is the goal of
+    /// phase i).
+    pub design: Vec<f64>,
 }
 
 impl GadgetNetwork {
@@ -113,6 +140,36 @@ impl GadgetNetwork {
             .iter()
             .map(|c| c.certified_growth_margin)
             .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The certified growth g_i of each phase: the least
+    /// [`PhaseCertificate::certified_growth`] over the gadgets of depth i.
+    pub fn certified_growths(&self) -> Vec<f64> {
+        let mut out = vec![f64::INFINITY; self.tree.phases()];
+        for c in &self.certificates {
+            out[c.depth] = out[c.depth].min(c.certified_growth());
+        }
+        out
+    }
+
+    /// The certified rate: min over phases i of g_i / ((1 + 1/lambda) d_i),
+    /// the growth over the phase's design duration (the T7-tight bound;
+    /// at least 1/(2 + 2 lambda) wherever the paper's trees certify).
+    pub fn certified_rate(&self) -> f64 {
+        let duration = 1.0 + 1.0 / self.lambda;
+        self.certified_growths()
+            .iter()
+            .zip(&self.design)
+            .map(|(g, d)| g / (duration * d))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// The largest certified P2 ratio over the gadgets.
+    pub fn certified_report_ratio(&self) -> f64 {
+        self.certificates
+            .iter()
+            .map(|c| c.certified_report_ratio)
+            .fold(0.0, f64::max)
     }
 
     /// The largest P2 ratio over the gadgets.
@@ -187,7 +244,8 @@ impl PhaseGadget {
 }
 
 /// Builder of the tree of gadgets for (lambda, d0, k): the tracker's start,
-/// then k phases, 2^k - 1 gadgets, d_(i+1) = d_i (1 + 1/(2 lambda)).
+/// then k phases, 2^k - 1 gadgets, d_(i+1) = d_i (1 + 1/(2 lambda)) (or as
+/// certified: [`CertifiedTree`](crate::CertifiedTree)).
 ///
 /// The layout (see [`BranchTree`](crate::BranchTree)) holds k = 4 for lambda 2 and 4
 /// (15 gadgets, 2780 and 4524 vertices, 1 and 3 s) and k = 5 for lambda 8
@@ -196,11 +254,23 @@ impl PhaseGadget {
 /// [`GadgetError::Layout`].
 #[derive(Clone, Copy, Debug)]
 pub struct GadgetTree {
-    lambda: f64,
-    d0: f64,
-    phases: usize,
-    delta: Option<f64>,
-    rung: f64,
+    pub(crate) lambda: f64,
+    pub(crate) d0: f64,
+    pub(crate) phases: usize,
+    pub(crate) delta: Option<f64>,
+    pub(crate) rung: Option<f64>,
+}
+
+/// How the design distances of a gadget tree grow from phase to phase.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Growth {
+    /// The paper's: d_(i+1) = d_i (1 + 1/(2 lambda)), rungs of
+    /// [`DEFAULT_RUNG`] d/lambda (rows T7 and T7-invariant).
+    Paper,
+    /// As certified (row T7-tight): a rung as long as the certificate admits
+    /// and d_(i+1) = d_i + g_i, g_i the certified growth of phase i
+    /// ([`CertifiedTree`](crate::CertifiedTree)).
+    Certified,
 }
 
 /// The default corridor half-width, as a fraction of [`max_delta`].
@@ -291,7 +361,7 @@ impl GadgetTree {
             d0,
             phases: k,
             delta: None,
-            rung: DEFAULT_RUNG,
+            rung: None,
         }
     }
 
@@ -301,7 +371,7 @@ impl GadgetTree {
     /// the reports fall too far from the target and P2 fails. The
     /// certificate, not this setter, decides.
     pub fn with_rung(mut self, fraction: f64) -> Self {
-        self.rung = fraction;
+        self.rung = Some(fraction);
         self
     }
 
@@ -318,11 +388,31 @@ impl GadgetTree {
     /// delta <= 0 or too large for the gadget), a layout that does not fit,
     /// or a property that does not hold.
     pub fn build(self) -> Result<GadgetNetwork, GadgetError> {
+        let rung = self.rung.unwrap_or(DEFAULT_RUNG);
+        self.build_designed(rung, self.paper_design()?, Growth::Paper)
+    }
+
+    /// The paper's design distances d_0 .. d_k: d_(i+1) = d_i (1 + 1/(2
+    /// lambda)).
+    pub(crate) fn paper_design(&self) -> Result<Vec<f64>, GadgetError> {
         check_lambda(self.lambda)?;
         check_positive("d0", self.d0)?;
+        let growth = 1.0 + 0.5 / self.lambda;
+        design_distances(self.d0, self.phases + 1, |d| d * growth)
+    }
+
+    /// Builds and certifies the tree with effective rung `rung` d/lambda
+    /// and design distances `design` (d_0 .. d_k, k = the tree's phases,
+    /// from [`GadgetTree::paper_design`] or grown from it), which grow as
+    /// `growth` says.
+    pub(crate) fn build_designed(
+        &self,
+        rung: f64,
+        design: Vec<f64>,
+        growth: Growth,
+    ) -> Result<GadgetNetwork, GadgetError> {
         let lambda = self.lambda;
-        check_positive("rung", self.rung)?;
-        let rung = self.rung;
+        check_positive("rung", rung)?;
         let limit = max_delta_for(lambda, self.d0, rung);
         let delta = self.delta.unwrap_or(DEFAULT_DELTA_FRACTION * limit);
         check_positive("delta", delta)?;
@@ -336,19 +426,20 @@ impl GadgetTree {
             });
         }
         let plan = TreePlan {
-            d0: self.d0,
-            phases: self.phases,
-            next_d: Box::new(move |d| d * (1.0 + 0.5 / lambda)),
+            distances: design[..self.phases].to_vec(),
             shape: Box::new(move |d| gadget_shape(lambda, d, delta, rung)),
             start_half_width: delta,
         };
         let tree = build_tree(&plan)?;
-        let certificates = certify(&tree, lambda, delta)?;
+        let certificates = certify(&tree, lambda, delta, &design[1..])?;
         Ok(GadgetNetwork {
             tree,
             lambda,
             delta,
             certificates,
+            rung,
+            growth,
+            design,
         })
     }
 }
@@ -362,6 +453,7 @@ fn certify(
     tree: &BranchTree,
     lambda: f64,
     delta: f64,
+    goals: &[f64],
 ) -> Result<Vec<PhaseCertificate>, GadgetError> {
     let mesh = MeshEngine::new(tree.domain.clone());
     let vis = VisibilityEngine::new(tree.domain.clone());
@@ -426,7 +518,7 @@ fn certify(
             .map(|(d, s)| (d - s).abs())
             .fold(0.0, f64::max);
         // P2: the report on c stays within d/lambda of a and b.
-        let n = 256;
+        let n = P2_SAMPLES;
         let mut worst: f64 = 0.0;
         for j in 0..=n {
             let l = length * j as f64 / n as f64;
@@ -436,12 +528,13 @@ fn certify(
             }
         }
         let report_ratio = worst / reach;
+        let certified_report_ratio = (worst + length / n as f64) / reach;
         // P3: wherever the tracker can be at the phase's end.
         let near = tree.near_root_samples(index, reach);
         let dr = many(b.root, &near)?;
         let da = many(b.ends[0], &near)?;
         let db = many(b.ends[1], &near)?;
-        let goal = d * (1.0 + 0.5 / lambda);
+        let goal = goals[b.depth];
         let mut growth_margin = f64::INFINITY;
         let mut samples = prefix_pts.len() + 2 * (n + 1);
         for k in 0..near.len() {
@@ -490,6 +583,8 @@ fn certify(
             lengths_visibility,
             prefix_error,
             report_ratio,
+            certified_report_ratio,
+            goal,
             growth_margin,
             certified_growth_margin,
             covering_radius,
@@ -508,8 +603,8 @@ fn certify(
         if prefix_error > tol {
             return fail(Property::P1Prefix, prefix_error, tol);
         }
-        if report_ratio > 1.0 {
-            return fail(Property::P2Reports, report_ratio, 1.0);
+        if certified_report_ratio > 1.0 {
+            return fail(Property::P2Reports, certified_report_ratio, 1.0);
         }
         if growth_margin < 0.0 {
             return fail(Property::P3Growth, growth_margin, 0.0);

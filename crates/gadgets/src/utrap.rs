@@ -26,7 +26,7 @@
 //! The trap's shape sets the rate: longer traps (larger rho) approach rate
 //! 1 against the tracker that waits at the junction, the best response.
 
-use crate::branching::{build_tree, BranchTree, End, TreePlan};
+use crate::branching::{build_tree, design_distances, BranchTree, End, TreePlan};
 use crate::phase::{check_lambda, check_positive};
 use crate::ribbon::RibbonShape;
 use crate::{GadgetError, Property};
@@ -158,9 +158,7 @@ impl UTrap {
         }
         let half_width = width / 16.0;
         let plan = TreePlan {
-            d0: self.d0,
-            phases: self.traps,
-            next_d: Box::new(move |d| rho * d),
+            distances: design_distances(self.d0, self.traps, |d| rho * d)?,
             shape: Box::new(move |d| RibbonShape {
                 length: rho * d,
                 sep: width,

@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)]
 
 use proptest::prelude::*;
-use trackability_gadgets::{max_delta, JUNCTION_SLACK};
+use trackability_gadgets::{max_delta, CertifiedTree, DEFAULT_RUNG, JUNCTION_SLACK};
 use trackability_gadgets::{End, GadgetError, GadgetTree, PhaseGadget, UTrap};
 use trackability_geometry::{MeshEngine, ShortestPathEngine};
 
@@ -95,6 +95,38 @@ proptest! {
             prop_assert!(c.entry_error >= -JUNCTION_SLACK * c.delta - 1e-9, "{c:?}");
         }
         prop_assert!(g.tree.branches[1].shape.bend.is_some());
+    }
+}
+
+proptest! {
+    // Certified trees of two phases (3 cases: each searches the rung and
+    // builds three times).
+    #![proptest_config(ProptestConfig { cases: (cases() / 8).max(1), ..ProptestConfig::default() })]
+
+    #[test]
+    fn certified_trees_follow_their_certificate_and_beat_the_paper(
+        lambda in 1.5f64..10.0,
+        d0 in 0.5f64..3.0,
+    ) {
+        let g = CertifiedTree::new(lambda, d0, 2).build().unwrap();
+        prop_assert!(g.certified_report_ratio() <= 1.0);
+        prop_assert!(g.rung >= DEFAULT_RUNG && g.rung <= 1.0, "{}", g.rung);
+        let growths = g.certified_growths();
+        for (i, gi) in growths.iter().enumerate() {
+            // The design follows the certified growth (to what one more
+            // pass would move it) and the certified margins are the
+            // mismatch left.
+            let step = g.design[i + 1] - g.design[i];
+            prop_assert!((step - gi).abs() <= 1e-3 * gi, "depth {i}: {step} against {gi}");
+        }
+        for c in &g.certificates {
+            prop_assert!(c.report_ratio <= c.certified_report_ratio, "{c:?}");
+            prop_assert!(c.certified_growth_margin <= c.growth_margin, "{c:?}");
+            prop_assert!(c.certified_growth_margin >= -1e-3 * c.d / lambda, "{c:?}");
+        }
+        let paper = 1.0 / (2.0 + 2.0 * lambda);
+        prop_assert!(g.certified_rate() > 1.2 * paper, "{} against {paper}", g.certified_rate());
+        prop_assert!(g.certified_rate() < 2.0 * paper);
     }
 }
 

@@ -149,7 +149,8 @@ fn write_out(dest: &Path, report: &Report) -> Result<()> {
     Ok(())
 }
 
-/// rates_vs_lambda.svg (T1 and T2 measured against both bounds, log-log),
+/// rates_vs_lambda.svg (T1, T2, T6, T7 and T7-tight measured against
+/// their bounds, log-log),
 /// sigma_vs_lambda.svg (sigma* and sigma_low), and the T2 greedy run at
 /// lambda 2 as game.svg and replay.html.
 fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
@@ -243,6 +244,30 @@ fn write_pictures(dir: &std::path::Path, report: &Report) -> Result<()> {
                 .map(|&l| (l, bound(l)))
                 .collect(),
             color,
+            markers: false,
+        });
+    }
+    // T7-tight: the certified tree's bound is a row's value per lambda
+    // (from its certificate), not a formula.
+    let tight = |value: fn(&trackability_game::reproduce::Row) -> f64| -> Vec<(f64, f64)> {
+        report
+            .rows
+            .iter()
+            .filter(|r| r.id == "T7-tight" && r.tracker == "modified-greedy")
+            .filter_map(|r| r.lambda.map(|l| (l, value(r))))
+            .collect()
+    };
+    if !tight(|r| r.measured).is_empty() {
+        series.push(plots::Series {
+            label: "T7-tight measured (gadget target vs ModifiedGreedy, certified tree)".into(),
+            points: tight(|r| r.measured),
+            color: palette::PURPLE,
+            markers: true,
+        });
+        series.push(plots::Series {
+            label: "T7-tight lower bound, certified min g_i/((1 + 1/lambda) d_i)".into(),
+            points: tight(|r| r.bound),
+            color: palette::PURPLE,
             markers: false,
         });
     }

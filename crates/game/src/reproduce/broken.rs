@@ -8,6 +8,7 @@
 
 use super::gadget_rows::{
     play_branch_at, play_decoy, t5_row, t5_spread_row, t5_tight_row, t6_row, t7_rows_of,
+    t7_tight_row_of,
 };
 use super::plane_rows::{
     rote_row_of, run_game, spread_row, t1_row, t2_row, t3_row, t4_row, PhaseClaim, RunStats,
@@ -168,6 +169,8 @@ fn t7_and_its_invariant_fail_on_a_tree_claimed_for_another_lambda() {
         .all(|r| r.holds()));
     let mut lie = net.clone();
     lie.lambda = 2.0;
+    // The design a lambda 2 tree would have: d_(i+1) = d_i (1 + 1/4).
+    lie.design = vec![1.0, 1.25, 1.5625];
     for row in t7_rows_of(&lie, &o, "greedy", 2.0, 4e-3) {
         assert!(!row.holds(), "{row:?}");
     }
@@ -178,6 +181,34 @@ fn t7_and_its_invariant_fail_on_a_tree_claimed_for_another_lambda() {
             crate::obstacle::ObstacleViolation::SensorBound { .. }
         ))
     ));
+}
+
+/// T7-tight's broken variant is a certificate that claims half as much
+/// growth again as it proved (and a design that follows the claim): the
+/// game, played on the real tree, grows only as certified.
+#[test]
+fn t7_tight_fails_on_a_certificate_that_claims_more_growth() {
+    let lambda = 4.0;
+    let net = trackability_gadgets::CertifiedTree::new(lambda, 1.0, 2)
+        .build()
+        .unwrap();
+    let tree = Arc::new(net.tree.clone());
+    let sensor = ObstacleSensor::PathProportional { lambda };
+    let (o, _) = play_branch_at(&tree, sensor, "greedy", false, 4e-3, 1.0).unwrap();
+    let row = t7_tight_row_of(&net, &o, "greedy", lambda, 4e-3);
+    assert!(row.holds(), "{row:?}");
+    let mut lie = net.clone();
+    for (i, g) in net.certified_growths().iter().enumerate() {
+        lie.design[i + 1] = lie.design[i] + 1.5 * g;
+    }
+    for c in &mut lie.certificates {
+        let claimed = 1.5 * c.certified_growth();
+        c.goal = lie.design[c.depth + 1];
+        c.certified_growth_margin = c.d + claimed - c.goal;
+    }
+    let row = t7_tight_row_of(&lie, &o, "greedy", lambda, 4e-3);
+    assert!(row.bound > 1.3 * net.certified_rate(), "{row:?}");
+    assert!(!row.holds(), "{row:?}");
 }
 
 #[test]

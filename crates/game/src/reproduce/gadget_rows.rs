@@ -1,7 +1,7 @@
 //! The rows of `reproduce` played on the gadgets: T5, T5-tight and
 //! T5-spread (U-trap chain, Euclidean error), T6 against the decoy and the
-//! gadget target, T7 and T7-invariant (gadget tree, geodesic error), every
-//! obstacle tracker on every tree.
+//! gadget target, T7 and T7-invariant (gadget tree, geodesic error) and
+//! T7-tight (the certified tree), every obstacle tracker on every tree.
 
 use super::rows::{Kind, Report, ReproduceError, Row, Run, Scale};
 use crate::bounds;
@@ -10,7 +10,7 @@ use crate::decoy_target::DecoyTarget;
 use crate::obstacle::{self, ObstacleConfig, ObstacleOutcome, ObstacleSensor, World};
 use std::sync::Arc;
 use trackability_gadgets::DecoyComb;
-use trackability_gadgets::{BranchTree, GadgetTree, UTrap};
+use trackability_gadgets::{BranchTree, CertifiedTree, GadgetTree, UTrap};
 
 /// The precisions of the T5 rows.
 pub const T5_LAMBDAS: [f64; 3] = [2.0, 8.0, 32.0];
@@ -379,7 +379,8 @@ pub(crate) fn t6_decoy_rows(
 }
 
 /// What the gadget tree's certificate guarantees at each phase end: the
-/// design distance d_(k+1) = d0 (1 + 1/(2 lambda))^(k+1) less a deficit
+/// design distance d_(k+1) (d0 (1 + 1/(2 lambda))^(k+1) on the paper's
+/// trees, d_k + g_k on the certified ones) less a deficit
 /// carried from phase to phase. A phase loses at most its measured entry
 /// slack (P4: a path may enter a gadget shorter than through Q(t_i)) and
 /// the target's rest at its end (it walks its path, then stands until the
@@ -389,9 +390,8 @@ pub(crate) fn t6_decoy_rows(
 /// P3 margin - deficit - loss. Returns (d_(k+1), deficit_(k+1)) per phase.
 fn t7_guarantee(net: &trackability_gadgets::GadgetNetwork, dt: f64) -> Vec<(f64, f64)> {
     let tree = &net.tree;
-    let growth = 1.0 + 0.5 / net.lambda;
     let mut out = Vec::new();
-    let (mut design, mut deficit) = (tree.d0, 0.0f64);
+    let mut deficit = 0.0f64;
     for (depth, steps) in tree.phase_steps(dt).into_iter().enumerate() {
         let at = || {
             tree.branches
@@ -411,10 +411,34 @@ fn t7_guarantee(net: &trackability_gadgets::GadgetNetwork, dt: f64) -> Vec<(f64,
             .map(|(_, c)| c.certified_growth_margin)
             .fold(f64::INFINITY, f64::min);
         deficit = (deficit + entry + rest - margin).max(0.0);
-        design *= growth;
-        out.push((design, deficit));
+        out.push((net.design[depth + 1], deficit));
     }
     out
+}
+
+/// The cumulative statistic of a game on a gadget tree: min over the
+/// target's phase ends t_k of (D(t_k) - D(0))/t_k, and its tolerance
+/// against `bound`: the certificate guarantees (d_(k+1) - deficit - d0)/t_k
+/// with t_k as played (rounded up to whole steps), so the tolerance is the
+/// most that falls below the bound.
+fn cumulative_rate(
+    net: &trackability_gadgets::GadgetNetwork,
+    o: &ObstacleOutcome,
+    dt: f64,
+    bound: f64,
+) -> (f64, f64) {
+    let d0 = net.tree.d0;
+    let ends = &o.target_phase_ends;
+    let measured = ends
+        .iter()
+        .map(|&(t, d)| (d - d0) / t)
+        .fold(f64::INFINITY, f64::min);
+    let tolerance = ends
+        .iter()
+        .zip(&t7_guarantee(net, dt))
+        .map(|(&(t, _), &(design, deficit))| (bound - (design - deficit - d0) / t).max(0.0))
+        .fold(0.0, f64::max);
+    (measured, tolerance)
 }
 
 /// The T7 and T7-invariant rows of one run on a gadget tree.
@@ -429,16 +453,7 @@ pub(crate) fn t7_rows_of(
     let bound = bounds::gadget_rate(l);
     let ends = &o.target_phase_ends;
     let guarantee = t7_guarantee(net, dt);
-    // Cumulative: (D(t_k) - D(0))/t_k against 1/(2 + 2 lambda); the
-    // certificate guarantees (d_(k+1) - deficit - d0)/t_k with t_k
-    // as played (rounded up to whole steps: below the bound by
-    // the tolerance).
-    let cumulative: Vec<f64> = ends.iter().map(|&(t, d)| (d - tree.d0) / t).collect();
-    let tolerance = ends
-        .iter()
-        .zip(&guarantee)
-        .map(|(&(t, _), &(design, deficit))| (bound - (design - deficit - tree.d0) / t).max(0.0))
-        .fold(0.0, f64::max);
+    let (measured, tolerance) = cumulative_rate(net, o, dt, bound);
     let invariant = ends
         .iter()
         .zip(&guarantee)
@@ -484,17 +499,61 @@ pub(crate) fn t7_rows_of(
         target: "gadget".into(),
         lambda: Some(l),
         sigma: 1.0,
-        measured: cumulative.iter().copied().fold(f64::INFINITY, f64::min),
+        measured,
         bound,
         tolerance,
         kind: Kind::Lower,
-        phases: Some(cumulative.len()),
+        phases: Some(phases),
         scale: bound,
     };
     [invariant_row, t7_row]
 }
 
-/// T6 against the gadget target, T7, and both slopes.
+/// The T7-tight row of one run on a certified tree ([`CertifiedTree`]):
+/// as T7, against the tree's certified rate min g_i / ((1 + 1/lambda) d_i).
+pub(crate) fn t7_tight_row_of(
+    net: &trackability_gadgets::GadgetNetwork,
+    o: &ObstacleOutcome,
+    tracker: &str,
+    l: f64,
+    dt: f64,
+) -> Row {
+    let bound = net.certified_rate();
+    let (measured, tolerance) = cumulative_rate(net, o, dt, bound);
+    let growths: Vec<String> = net
+        .certified_growths()
+        .iter()
+        .zip(&net.design)
+        .map(|(g, d)| format!("{:.3}", g * l / d))
+        .collect();
+    Row {
+        id: "T7-tight",
+        setting: format!(
+            "certified gadget tree ({} phases, rungs {:.2} d/lambda: the certificate holds, one \
+             step of 0.01 longer it fails; certified P2 max {:.3}; design d_(i+1) = d_i + g_i, certified growths g_i = \
+             [{}] d_i/lambda), geodesic error: as T7, against min over phases of g_i/((1 + \
+             1/lambda) d_i) from the certificate (the paper's bound is 1/(2 + 2 lambda), the \
+             construction's limit 1/(1 + lambda)); tolerance as T7's",
+            net.tree.phases(),
+            net.rung,
+            net.certified_report_ratio(),
+            growths.join(", ")
+        ),
+        tracker: tracker.into(),
+        target: "gadget".into(),
+        lambda: Some(l),
+        sigma: 1.0,
+        measured,
+        bound,
+        tolerance,
+        kind: Kind::Lower,
+        phases: Some(o.target_phase_ends.len()),
+        scale: bound,
+    }
+}
+
+/// T6 against the gadget target, T7 and T7-invariant, on the paper's tree
+/// of each lambda.
 pub(crate) fn t7_rows(
     scale: &Scale,
     out: &mut Report,
@@ -503,29 +562,71 @@ pub(crate) fn t7_rows(
     let dt = scale.gadget_dt;
     for &l in &T7_LAMBDAS {
         let net = GadgetTree::new(l, 1.0, PHASES).build()?;
-        let tree = Arc::new(net.tree.clone());
-        let world = tree_world(&tree)?;
-        for tracker in obstacle::OBSTACLE_TRACKER_NAMES {
-            let (o, _) = play_branch_on(
-                &world,
-                &tree,
-                ObstacleSensor::PathProportional { lambda: l },
-                tracker,
-                false,
-                dt,
-                1.0,
-            )?;
-            let label = format!("T7-gadget-{tracker}-lambda{l}");
-            progress(&label);
-            if *tracker == "modified-greedy" {
-                let where_ = format!("gadget tree ({} phases)", tree.phases());
-                out.rows
-                    .push(t6_row(&where_, "gadget", l, &o.tracker_phase_starts, dt));
+        games_on_tree(&net, dt, "T7-gadget", out, progress, |tracker, o, rows| {
+            if tracker == "modified-greedy" {
+                let where_ = format!("gadget tree ({} phases)", net.tree.phases());
+                rows.push(t6_row(&where_, "gadget", l, &o.tracker_phase_starts, dt));
             }
-            out.runs
-                .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
-            out.rows.extend(t7_rows_of(&net, &o, tracker, l, dt));
-        }
+            rows.extend(t7_rows_of(&net, o, tracker, l, dt));
+        })?;
+    }
+    Ok(())
+}
+
+/// T7-tight: every tracker on the certified tree of each lambda
+/// ([`Scale::tight_phases`] phases).
+pub(crate) fn t7_tight_rows(
+    scale: &Scale,
+    out: &mut Report,
+    progress: &mut impl FnMut(&str),
+) -> Result<(), ReproduceError> {
+    let dt = scale.gadget_dt;
+    for &l in &T7_LAMBDAS {
+        let net = CertifiedTree::new(l, 1.0, scale.tight_phases).build()?;
+        games_on_tree(
+            &net,
+            dt,
+            "T7-tight-gadget",
+            out,
+            progress,
+            |tracker, o, rows| {
+                rows.push(t7_tight_row_of(&net, o, tracker, l, dt));
+            },
+        )?;
+    }
+    Ok(())
+}
+
+/// Plays every obstacle tracker against the gadget target on `net`'s tree
+/// (one world for all games) under geodesic error of the net's lambda,
+/// keeps each run as `{prefix}-{tracker}-lambda{l}` and lets `rows` add
+/// its rows.
+fn games_on_tree(
+    net: &trackability_gadgets::GadgetNetwork,
+    dt: f64,
+    prefix: &str,
+    out: &mut Report,
+    progress: &mut impl FnMut(&str),
+    mut rows: impl FnMut(&str, &ObstacleOutcome, &mut Vec<Row>),
+) -> Result<(), ReproduceError> {
+    let l = net.lambda;
+    let tree = Arc::new(net.tree.clone());
+    let world = tree_world(&tree)?;
+    for tracker in obstacle::OBSTACLE_TRACKER_NAMES {
+        let (o, _) = play_branch_on(
+            &world,
+            &tree,
+            ObstacleSensor::PathProportional { lambda: l },
+            tracker,
+            false,
+            dt,
+            1.0,
+        )?;
+        let label = format!("{prefix}-{tracker}-lambda{l}");
+        progress(&label);
+        out.runs
+            .push(record(label, &o, &tree.domain, o.target_phase_ends.clone()));
+        rows(tracker, &o, &mut out.rows);
     }
     Ok(())
 }

@@ -129,7 +129,7 @@ fn t6_rows(
 /// How many runs [`reproduce`] plays (and calls `progress` for), in the
 /// quick and the full run alike: for progress bars with a total. A test
 /// checks it against both runs.
-pub const PLANNED_RUNS: usize = 142;
+pub const PLANNED_RUNS: usize = 163;
 
 /// Measures every row. `progress` is called after each run with its label
 /// ([`PLANNED_RUNS`] times).
@@ -160,6 +160,7 @@ pub fn reproduce(scale: Scale, mut progress: impl FnMut(&str)) -> Result<Report,
     t6_rows(&scale, &mut out, &mut progress)?;
     gadget_rows::t6_decoy_rows(&scale, &mut out, &mut progress)?;
     gadget_rows::t7_rows(&scale, &mut out, &mut progress)?;
+    gadget_rows::t7_tight_rows(&scale, &mut out, &mut progress)?;
     out.rows.push(slope_row(
         "T6-slope",
         "the T6 rows against the decoy target (the bound's worst case): slope of log(rate) on log(lambda)",

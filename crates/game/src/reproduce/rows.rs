@@ -27,6 +27,7 @@ pub const ROW_IDS: &[&str] = &[
     "T6",
     "T7",
     "T7-invariant",
+    "T7-tight",
     "T6-slope",
     "T7-slope",
 ];
@@ -173,6 +174,9 @@ pub struct Scale {
     pub obstacle_horizon: f64,
     /// Time step of the runs on the gadgets (T5, T7).
     pub gadget_dt: f64,
+    /// Phases of the certified trees (T7-tight): each is built three times
+    /// to let its design follow its certificate.
+    pub tight_phases: usize,
 }
 
 impl Scale {
@@ -187,6 +191,7 @@ impl Scale {
             dt: 0.01,
             obstacle_horizon: 15.0,
             gadget_dt: 4e-3,
+            tight_phases: 2,
         }
     }
     /// The full run.
@@ -200,6 +205,7 @@ impl Scale {
             dt: 0.005,
             obstacle_horizon: 40.0,
             gadget_dt: 1e-3,
+            tight_phases: 3,
         }
     }
 }
