@@ -2,7 +2,8 @@
 # Instruction counts against the polyanya crate (README, "Benchmarks"):
 # builds both sides in release mode, then runs each under callgrind with
 # PEER_SMALL (200) and PEER_BIG (2000) seeded queries per map. Needs
-# valgrind; PEER_ONLY=NAME keeps the maps whose name contains NAME.
+# valgrind; PEER_ONLY=NAME keeps the maps whose name contains NAME;
+# PEER_ENGINE=oracle [PEER_BUDGET=BYTES] counts the distance oracle.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "valgrind not found (Debian: apt-get install valgrind)" >&2; exit 1; }

@@ -7,7 +7,9 @@
 //!
 //! With `--engine oracle --index F.idx` the distance oracle is read from
 //! F.idx (the build time is then the load's); `--write-index F.idx` builds
-//! the oracle, writes F.idx and answers no query.
+//! the oracle, writes F.idx and answers no query; `--memory-budget B`
+//! (bytes, default 1 GiB) bounds the oracle built or read (below its
+//! tables' size it builds hub labels).
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -37,6 +39,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .and_then(|i| args.get(i + 1))
     };
     let engine_name = flag("--engine").map_or("mesh", String::as_str);
+    let budget: u64 = match flag("--memory-budget") {
+        Some(b) => b.parse()?,
+        None => DEFAULT_MEMORY_BUDGET,
+    };
     let qs = scenario::parse_queries_csv(&std::fs::read_to_string(queries)?)?;
     let path = std::path::Path::new(map);
     let format = io::Format::from_path(path).ok_or("unknown format")?;
@@ -45,7 +51,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t0 = Instant::now();
     let domain = Arc::new(io::parse_domain(&text, format)?);
     if let Some(out) = flag("--write-index") {
-        let oracle = DistanceOracle::build(domain, DEFAULT_MEMORY_BUDGET)?;
+        let oracle = DistanceOracle::build(domain, budget)?;
         oracle.write_index(std::io::BufWriter::new(std::fs::File::create(out)?))?;
         return Ok(());
     }
@@ -54,9 +60,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("oracle", Some(index)) => Box::new(DistanceOracle::read_index(
             domain,
             std::io::BufReader::new(std::fs::File::open(index)?),
-            DEFAULT_MEMORY_BUDGET,
+            budget,
         )?),
-        ("oracle", None) => Box::new(DistanceOracle::build(domain, DEFAULT_MEMORY_BUDGET)?),
+        ("oracle", None) => Box::new(DistanceOracle::build(domain, budget)?),
         ("mesh", _) => Box::new(MeshEngine::new(domain)),
         (other, _) => return Err(format!("--engine {other}: mesh, visibility or oracle").into()),
     };

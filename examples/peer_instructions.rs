@@ -11,7 +11,9 @@
 //! first); `PEER_ONLY=900` keeps the maps whose name contains it (default:
 //! brc202d, 900, aurora and 6000, the four); `PEER_ENGINE=oracle`
 //! counts the distance oracle instead of the mesh engine, read from an
-//! index file built beforehand (so its set-up column is the index's load).
+//! index file built beforehand (so its set-up column is the index's load),
+//! within `PEER_BUDGET` bytes (default 1 GiB; below the tables' size the
+//! oracle holds hub labels).
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -105,8 +107,16 @@ fn main() {
         // index built first (natively: the build is not what is counted).
         let ours_extra: Vec<String> = if oracle {
             let index = dir.join("trackability-peer.idx");
+            let budget = std::env::var("PEER_BUDGET").unwrap_or_else(|_| (1u64 << 30).to_string());
             let built = Command::new(&ours)
-                .args([p, q0.to_str().unwrap_or(""), "1", "--write-index"])
+                .args([
+                    p,
+                    q0.to_str().unwrap_or(""),
+                    "1",
+                    "--memory-budget",
+                    &budget,
+                ])
+                .arg("--write-index")
                 .arg(&index)
                 .status()
                 .is_ok_and(|s| s.success());
@@ -122,6 +132,8 @@ fn main() {
                 "oracle".into(),
                 "--index".into(),
                 index.display().to_string(),
+                "--memory-budget".into(),
+                budget,
             ]
         } else {
             Vec::new()

@@ -1,9 +1,11 @@
 #![no_main]
 //! The distance oracle's index loader: no panic, no allocation beyond its
 //! budget, and an index it accepts answers queries (the walk along its
-//! hops ends). The first byte's bit 1 writes the domain's fingerprint into
-//! the header and bit 0 makes the checksum right, so that the fuzzer
-//! reaches the checks behind them.
+//! hops or toward its hubs ends). The first byte's bit 1 writes the
+//! domain's fingerprint into the header and bit 0 makes the checksum
+//! right, so that the fuzzer reaches the checks behind them; bit 2 (bit 3)
+//! starts from a valid index of the domain in the hub-label (table)
+//! layout, the rest of the input XOR-ed onto its first bytes.
 
 use libfuzzer_sys::fuzz_target;
 use std::sync::{Arc, OnceLock};
@@ -23,6 +25,28 @@ fn domain() -> Arc<Domain> {
     .clone()
 }
 
+/// A valid index of the domain in the hub-label layout, or in the table one.
+fn valid(labels: bool) -> &'static [u8] {
+    static L: OnceLock<Vec<u8>> = OnceLock::new();
+    static T: OnceLock<Vec<u8>> = OnceLock::new();
+    let build = |labels: bool| {
+        let o = if labels {
+            DistanceOracle::build_labels(domain(), 1 << 20, &|_, _| {})
+        } else {
+            DistanceOracle::build(domain(), 1 << 20)
+        }
+        .expect("the domain's oracle");
+        let mut bytes = Vec::new();
+        o.write_index(&mut bytes).expect("written to memory");
+        bytes
+    };
+    if labels {
+        L.get_or_init(|| build(true))
+    } else {
+        T.get_or_init(|| build(false))
+    }
+}
+
 /// FNV-1a 64, as the index's checksum.
 fn fnv(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
@@ -32,7 +56,15 @@ fuzz_target!(|data: &[u8]| {
     let Some((&mode, rest)) = data.split_first() else {
         return;
     };
-    let mut bytes = rest.to_vec();
+    let mut bytes = if mode & 12 == 0 {
+        rest.to_vec()
+    } else {
+        let mut base = valid(mode & 4 == 4).to_vec();
+        for (b, x) in base.iter_mut().zip(rest) {
+            *b ^= x;
+        }
+        base
+    };
     if mode & 2 == 2 && bytes.len() >= 24 {
         bytes[16..24].copy_from_slice(&domain_fingerprint(&domain()).to_le_bytes());
     }

@@ -1231,8 +1231,110 @@ fn index_saves_the_oracle_and_path_and_distances_read_it() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(
-        stderr(&o).contains("more than its memory budget of 10 bytes"),
+        stderr(&o).contains("passed the memory budget of 10 bytes"),
         "{}",
         stderr(&o)
     );
+}
+
+#[test]
+fn below_the_tables_size_the_index_holds_hub_labels_with_the_same_answers() {
+    // A square with a 6 x 6 grid of square holes: 144 turning vertices,
+    // 249 KB of tables.
+    let mut holes = String::new();
+    for i in 0..6 {
+        for j in 0..6 {
+            let (x, y) = (1.0 + 3.0 * i as f64, 1.0 + 3.0 * j as f64);
+            holes.push_str(&format!(
+                ",({x} {y},{} {y},{} {},{x} {},{x} {y})",
+                x + 1.0,
+                x + 1.0,
+                y + 1.0,
+                y + 1.0
+            ));
+        }
+    }
+    let wkt = format!("POLYGON((0 0,19 0,19 19,0 19,0 0){holes})");
+    let dir = tempfile::tempdir().unwrap();
+    let f = write(dir.path(), "grid.wkt", &wkt);
+    let idx = dir.path().join("grid.idx");
+    let (fs, is) = (f.to_str().unwrap(), idx.to_str().unwrap());
+    let budget = "100000";
+    let o = run(&[
+        "index",
+        "--domain",
+        fs,
+        "--out",
+        is,
+        "--memory-budget",
+        budget,
+    ]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(stdout(&o).contains("of hub labels"), "{}", stdout(&o));
+    let q = write(
+        dir.path(),
+        "q.csv",
+        "sx,sy,tx,ty\n0.5,0.5,18.5,18.5\n2.5,0.2,15.5,17.5\n0.2,18.8,18.8,0.2\n",
+    );
+    let distances = |extra: &[&str]| {
+        let o = run(&[
+            &[
+                "distances",
+                "--domain",
+                fs,
+                "--queries",
+                q.to_str().unwrap(),
+            ][..],
+            extra,
+        ]
+        .concat());
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        stdout(&o)
+    };
+    let labels = distances(&[
+        "--engine",
+        "oracle",
+        "--index",
+        is,
+        "--memory-budget",
+        budget,
+    ]);
+    let visibility = distances(&["--engine", "visibility"]);
+    let lengths = |csv: &str| -> Vec<f64> {
+        csv.lines()
+            .skip(1)
+            .map(|l| l.split(',').nth(4).unwrap().parse().unwrap())
+            .collect()
+    };
+    for (a, b) in lengths(&labels).iter().zip(lengths(&visibility)) {
+        assert!((a - b).abs() <= 1e-9 * b, "{labels} against {visibility}");
+    }
+    // The tables' index is refused under that budget; the labels' under a
+    // smaller one.
+    let tables = dir.path().join("tables.idx");
+    let o = run(&["index", "--domain", fs, "--out", tables.to_str().unwrap()]);
+    assert!(stdout(&o).contains("of all-pairs tables"), "{}", stdout(&o));
+    for (index, budget) in [(tables.to_str().unwrap(), budget), (is, "5000")] {
+        let o = run(&[
+            "path",
+            "--domain",
+            fs,
+            "--from",
+            "0.5,0.5",
+            "--to",
+            "18.5,18.5",
+            "--engine",
+            "oracle",
+            "--index",
+            index,
+            "--memory-budget",
+            budget,
+        ]);
+        assert_eq!(o.status.code(), Some(2));
+        assert!(
+            stderr(&o).contains("more than the memory budget"),
+            "{}",
+            stderr(&o)
+        );
+    }
 }

@@ -10,8 +10,8 @@ use proptest::prelude::*;
 use std::sync::Arc;
 use trackability_geometry::testing::{naive_visibility_edges, visible_vertices_two_ways};
 use trackability_geometry::{
-    DistanceOracle, Domain, MeshEngine, Path, Point, ShortestPathEngine, VisibilityEngine,
-    DEFAULT_MEMORY_BUDGET,
+    DistanceOracle, Domain, MeshEngine, OracleLayout, Path, Point, ShortestPathEngine,
+    VisibilityEngine, DEFAULT_MEMORY_BUDGET,
 };
 
 /// Star-shaped or convex holes, one per cell of a grid (so disjoint).
@@ -240,6 +240,11 @@ fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseEr
     let mesh = MeshEngine::new(domain.clone());
     let vis = VisibilityEngine::new(domain.clone());
     let oracle = DistanceOracle::build(domain.clone(), DEFAULT_MEMORY_BUDGET).unwrap();
+    // The same oracle in its other layout, hub labels (what a budget below
+    // the tables' size builds).
+    let labels =
+        DistanceOracle::build_labels(domain.clone(), DEFAULT_MEMORY_BUDGET, &|_, _| {}).unwrap();
+    prop_assert_eq!(labels.layout(), OracleLayout::HubLabels);
     let n = pts.len();
     let mut dist = vec![vec![None; n]; n];
     for i in 0..n {
@@ -248,6 +253,7 @@ fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseEr
             let m = mesh.shortest_path(a, b).unwrap();
             let v = vis.shortest_path(a, b).unwrap();
             check_oracle(&domain, &oracle, a, b, v.as_ref())?;
+            check_oracle(&domain, &labels, a, b, v.as_ref())?;
             // `distance` (which the mesh engine answers without building the
             // path) is the path's length to the bit.
             prop_assert_eq!(mesh.distance(a, b).unwrap(), m.as_ref().map(|p| p.length));

@@ -44,7 +44,8 @@ pub(crate) struct EngineArgs {
     /// `--engine oracle`.
     #[arg(long)]
     index: Option<std::path::PathBuf>,
-    /// The memory the oracle's tables may take, in bytes (default 1 GiB).
+    /// The memory the oracle may take, in bytes (default 1 GiB): its
+    /// all-pairs tables where they fit, else hub labels.
     #[arg(long, default_value_t = DEFAULT_MEMORY_BUDGET)]
     memory_budget: u64,
 }
@@ -214,7 +215,7 @@ pub(crate) fn load_input(path: &Path, read: &ReadArgs) -> Result<Input> {
 ///
 /// # Errors
 /// `--index` without `--engine oracle`; an index that cannot be read or
-/// does not fit the domain or the budget; tables over the budget.
+/// does not fit the domain or the budget; an oracle over the budget.
 pub(crate) fn engine(
     domain: Arc<Domain>,
     a: &EngineArgs,

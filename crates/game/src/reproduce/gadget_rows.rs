@@ -526,16 +526,24 @@ pub(crate) fn t7_tight_row_of(
         .zip(&net.design)
         .map(|(g, d)| format!("{:.3}", g * l / d))
         .collect();
+    let rung = if net.rung >= 1.0 {
+        "a full d/lambda, the Lemma's limit".to_string()
+    } else {
+        format!(
+            "{:.2} d/lambda: it certifies, {} d/lambda longer fails",
+            net.rung,
+            trackability_gadgets::RUNG_STEP
+        )
+    };
     Row {
         id: "T7-tight",
         setting: format!(
-            "certified gadget tree ({} phases, rungs {:.2} d/lambda: the certificate holds, one \
-             step of 0.01 longer it fails; certified P2 max {:.3}; design d_(i+1) = d_i + g_i, certified growths g_i = \
-             [{}] d_i/lambda), geodesic error: as T7, against min over phases of g_i/((1 + \
-             1/lambda) d_i) from the certificate (the paper's bound is 1/(2 + 2 lambda), the \
-             construction's limit 1/(1 + lambda)); tolerance as T7's",
+            "certified gadget tree ({} phases, rungs {rung}; certified P2 max {:.3}; design \
+             d_(i+1) = d_i + g_i, certified growths g_i = [{}] d_i/lambda), geodesic error: as \
+             T7, against min over phases of g_i/((1 + 1/lambda) d_i) from the certificate (the \
+             paper's bound is 1/(2 + 2 lambda), the construction's limit 1/(1 + lambda)); \
+             tolerance as T7's",
             net.tree.phases(),
-            net.rung,
             net.certified_report_ratio(),
             growths.join(", ")
         ),

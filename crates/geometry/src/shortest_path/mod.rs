@@ -8,6 +8,7 @@
 //! components of free space) is `Ok(None)`, an endpoint outside closed free
 //! space is an `Err`.
 
+mod hub_labels;
 pub(crate) mod mesh_engine;
 mod oracle;
 mod oracle_file;
@@ -16,7 +17,7 @@ mod visibility_engine;
 pub use mesh_engine::{
     MeshEngine, HEURISTIC_MARGIN, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
 };
-pub use oracle::{DistanceOracle, OracleError, TableFault, DEFAULT_MEMORY_BUDGET};
+pub use oracle::{DistanceOracle, OracleError, OracleLayout, TableFault, DEFAULT_MEMORY_BUDGET};
 pub use oracle_file::{domain_fingerprint, IndexError, INDEX_VERSION};
 pub use visibility_engine::VisibilityEngine;
 

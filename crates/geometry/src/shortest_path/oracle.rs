@@ -9,7 +9,13 @@
 //! its length is `|s u| + D(u, v) + |v t|` for the table `D` of the graph's
 //! all-pairs shortest lengths, and every such sum is the length of a path
 //! in free space, so the least of them over the pairs is the distance.
+//!
+//! Two layouts hold `D`: the all-pairs tables (12 bytes per ordered pair,
+//! one lookup per pair of a query), and, when they do not fit the memory
+//! budget, hub labels ([`super::hub_labels`]: 16 bytes per entry, a query
+//! the entries of the seen nodes' labels), which give the same minimum.
 
+use super::hub_labels::{check_labels, Best, HubLabels, LabelFault};
 use super::{
     anchor_endpoint, anchor_source_and_targets, Endpoint, Path, QueryError, ShortestPathEngine,
 };
@@ -32,8 +38,9 @@ pub(super) const NO_NODE: u32 = u32::MAX;
 /// Why an oracle was not built.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
 pub enum OracleError {
-    /// The tables would exceed the memory budget.
-    #[error("the distance oracle needs {needed} bytes for {nodes} turning-vertex nodes ({BYTES_PER_PAIR} bytes per pair), more than its memory budget of {budget} bytes")]
+    /// Neither layout fits the memory budget: the tables would exceed it,
+    /// and the hub labels passed it while they were built.
+    #[error("the distance oracle needs {needed} bytes of tables for {nodes} turning-vertex nodes ({BYTES_PER_PAIR} bytes per pair), and its hub labels passed the memory budget of {budget} bytes after {label_entries} entries")]
     OverBudget {
         /// The bytes the tables would take.
         needed: u64,
@@ -41,12 +48,58 @@ pub enum OracleError {
         budget: u64,
         /// The visibility graph's nodes.
         nodes: usize,
+        /// The label entries made when the labels passed the budget.
+        label_entries: u64,
     },
     /// The tables came out without their invariants: a visibility-graph
     /// edge so short beside the lengths around it that rounding hides it
     /// (coordinates about 1e-16 apart relative to the domain's size).
     #[error("the distance oracle's tables are inconsistent at ({}, {}): {}; the domain has edges too short beside its size", .0.row, .0.column, .0.reason)]
     Inconsistent(TableFault),
+    /// The hub labels came out without their invariants (as
+    /// [`OracleError::Inconsistent`] for the tables).
+    #[error("the distance oracle's hub labels are inconsistent at node {node}, entry {entry}: {reason}; the domain has edges too short beside its size")]
+    InconsistentLabels {
+        /// The node.
+        node: usize,
+        /// The entry of its label.
+        entry: usize,
+        /// What is wrong.
+        reason: &'static str,
+    },
+}
+
+/// How an oracle holds the graph's shortest lengths.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OracleLayout {
+    /// All-pairs tables: 12 bytes per ordered pair of nodes, the fastest
+    /// queries.
+    Tables,
+    /// Hub labels: 16 bytes per label entry, for graphs whose tables do
+    /// not fit the budget; queries scan the seen nodes' labels.
+    HubLabels,
+}
+
+/// The lengths and ways of an oracle, in one of its layouts.
+#[derive(Debug, Clone)]
+pub(super) enum Store {
+    /// `length[u * n + v]`: the shortest length from node u to node v
+    /// (infinite in different components); `next[u * n + v]`: the node
+    /// after u on a shortest way from u to v (v itself for an edge, u for
+    /// u = v, [`NO_NODE`] if none).
+    Tables { length: Vec<f64>, next: Vec<u32> },
+    /// Hub labels.
+    Labels(HubLabels),
+}
+
+impl From<LabelFault> for OracleError {
+    fn from(f: LabelFault) -> Self {
+        OracleError::InconsistentLabels {
+            node: f.node,
+            entry: f.entry,
+            reason: f.reason,
+        }
+    }
 }
 
 /// Where and why the tables break an invariant: each length non-negative
@@ -168,28 +221,26 @@ pub struct DistanceOracle {
     pub(super) graph: VisibilityGraph,
     /// Nodes of the graph.
     pub(super) n: usize,
-    /// `length[u * n + v]`: the shortest length from node u to node v
-    /// (infinite in different components).
-    pub(super) length: Vec<f64>,
-    /// `next[u * n + v]`: the node after u on a shortest way from u to v
-    /// (v itself for an edge, u for u = v, [`NO_NODE`] if none).
-    pub(super) next: Vec<u32>,
+    /// The lengths and ways.
+    pub(super) store: Store,
 }
 
 impl DistanceOracle {
     /// Builds the visibility graph and its tables within `memory_budget`
-    /// bytes (for the tables; [`DEFAULT_MEMORY_BUDGET`] is the usual one).
+    /// bytes ([`DEFAULT_MEMORY_BUDGET`] is the usual one): the all-pairs
+    /// tables if they fit, else hub labels if they do.
     ///
     /// # Errors
-    /// [`OracleError::OverBudget`] when the tables would not fit, said
-    /// before they are allocated.
+    /// [`OracleError::OverBudget`] when neither fits (the tables' size is
+    /// known before they are allocated; the labels stop when they pass the
+    /// budget).
     pub fn build(domain: Arc<Domain>, memory_budget: u64) -> Result<Self, OracleError> {
         Self::build_observed(domain, memory_budget, &|_, _| {})
     }
 
-    /// As [`DistanceOracle::build`], calling `progress(rows done, rows)`
-    /// as the tables' rows (one per graph node) are filled, from any thread
-    /// (first with 0 done).
+    /// As [`DistanceOracle::build`], calling `progress(done, total)` as the
+    /// tables' rows or the labels' hubs (one per graph node) are done, from
+    /// any thread (first with 0 done).
     ///
     /// # Errors
     /// As [`DistanceOracle::build`].
@@ -200,53 +251,62 @@ impl DistanceOracle {
     ) -> Result<Self, OracleError> {
         let graph = VisibilityGraph::build(&domain);
         let n = graph.num_nodes();
-        let needed = (n as u64)
-            .saturating_mul(n as u64)
-            .saturating_mul(BYTES_PER_PAIR);
-        if needed > memory_budget {
-            return Err(OracleError::OverBudget {
-                needed,
-                budget: memory_budget,
-                nodes: n,
-            });
+        let needed = tables_bytes(n);
+        if needed <= memory_budget {
+            let (length, next) = build_tables(&Adjacency::of(&graph), progress);
+            check_tables(n, &length, &next).map_err(OracleError::Inconsistent)?;
+            return Ok(Self::from_store(
+                domain,
+                graph,
+                Store::Tables { length, next },
+            ));
         }
-        let adjacency = Adjacency::of(&graph);
-        let mut length = vec![f64::INFINITY; n * n];
-        let mut next = vec![NO_NODE; n * n];
-        progress(0, n);
-        {
-            use rayon::prelude::*;
-            let done = std::sync::atomic::AtomicUsize::new(0);
-            length
-                .par_chunks_mut(n.max(1))
-                .zip(next.par_chunks_mut(n.max(1)))
-                .enumerate()
-                .for_each(|(u, (row, hops))| {
-                    adjacency.single_source(u, row, hops);
-                    let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                    if k % 64 == 0 || k == n {
-                        progress(k, n);
-                    }
-                });
-        }
-        check_tables(n, &length, &next).map_err(OracleError::Inconsistent)?;
-        Ok(Self::from_tables(domain, graph, length, next))
+        Self::labels_of(domain, graph, memory_budget, progress)
     }
 
-    /// An oracle of tables that passed [`check_tables`].
-    pub(super) fn from_tables(
+    /// Builds the oracle in the hub-label layout whatever the tables would
+    /// take (to compare the layouts on one domain).
+    ///
+    /// # Errors
+    /// [`OracleError::OverBudget`] when the labels pass the budget.
+    pub fn build_labels(
+        domain: Arc<Domain>,
+        memory_budget: u64,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<Self, OracleError> {
+        let graph = VisibilityGraph::build(&domain);
+        Self::labels_of(domain, graph, memory_budget, progress)
+    }
+
+    fn labels_of(
         domain: Arc<Domain>,
         graph: VisibilityGraph,
-        length: Vec<f64>,
-        next: Vec<u32>,
-    ) -> Self {
+        memory_budget: u64,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<Self, OracleError> {
+        let n = graph.num_nodes();
+        let labels =
+            HubLabels::build(&Adjacency::of(&graph), memory_budget, progress).map_err(|e| {
+                OracleError::OverBudget {
+                    needed: tables_bytes(n),
+                    budget: memory_budget,
+                    nodes: n,
+                    label_entries: e.entries,
+                }
+            })?;
+        check_labels(&labels)?;
+        Ok(Self::from_store(domain, graph, Store::Labels(labels)))
+    }
+
+    /// An oracle of a store that passed its check ([`check_tables`] or
+    /// [`check_labels`]).
+    pub(super) fn from_store(domain: Arc<Domain>, graph: VisibilityGraph, store: Store) -> Self {
         Self {
             id: next_id(),
             n: graph.num_nodes(),
             domain,
             graph,
-            length,
-            next,
+            store,
         }
     }
 
@@ -255,9 +315,20 @@ impl DistanceOracle {
         &self.graph
     }
 
-    /// The bytes of the tables (the memory the budget bounds).
+    /// The layout of its lengths.
+    pub fn layout(&self) -> OracleLayout {
+        match self.store {
+            Store::Tables { .. } => OracleLayout::Tables,
+            Store::Labels(_) => OracleLayout::HubLabels,
+        }
+    }
+
+    /// The bytes of its tables or labels (the memory the budget bounds).
     pub fn table_bytes(&self) -> u64 {
-        (self.n as u64) * (self.n as u64) * BYTES_PER_PAIR
+        match &self.store {
+            Store::Tables { .. } => tables_bytes(self.n),
+            Store::Labels(l) => l.bytes(),
+        }
     }
 
     /// The graph nodes seen from `p` (at `anchor`) and their distances,
@@ -281,45 +352,96 @@ impl DistanceOracle {
     }
 
     /// The least `|s u| + D(u, v) + |v t|` over the pairs, with its pair.
-    fn best_pair(&self, from: &[(u32, f64)], to: &[(u32, f64)]) -> Option<(f64, u32, u32)> {
-        let mut best: Option<(f64, u32, u32)> = None;
+    fn best_pair(&self, from: &[(u32, f64)], to: &[(u32, f64)]) -> Option<Best> {
+        let (length, _) = match &self.store {
+            Store::Tables { length, next } => (length, next),
+            Store::Labels(labels) => return labels.best(from, to),
+        };
+        let mut best: Option<Best> = None;
         for &(u, du) in from {
-            let row = &self.length[u as usize * self.n..][..self.n];
+            let row = &length[u as usize * self.n..][..self.n];
             for &(v, dv) in to {
                 let l = du + row[v as usize] + dv;
-                if l < best.map_or(f64::INFINITY, |b| b.0) {
-                    best = Some((l, u, v));
+                if l < best.map_or(f64::INFINITY, |b| b.length) {
+                    best = Some(Best {
+                        length: l,
+                        u,
+                        v,
+                        hub: NO_NODE,
+                    });
                 }
             }
         }
         best
     }
 
-    /// The points of the graph's shortest way from node u to node v (each
-    /// hop strictly nearer v, by [`check_tables`], so the walk ends).
-    fn way(&self, mut u: u32, v: u32, out: &mut Vec<Point>) {
+    /// The points of the graph's shortest way of `best` (each hop strictly
+    /// nearer its goal, by [`check_tables`] or [`check_labels`], so the
+    /// walk ends).
+    fn way(&self, best: &Best, out: &mut Vec<Point>) {
         let t = self.domain.triangulation();
         let at = |node: u32| {
             t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(node as usize)] as usize)
         };
-        out.push(at(u));
-        while u != v {
-            u = self.next[u as usize * self.n + v as usize];
-            out.push(at(u));
+        let mut nodes = Vec::new();
+        match &self.store {
+            Store::Tables { next, .. } => {
+                let (mut u, v) = (best.u, best.v);
+                nodes.push(u);
+                while u != v {
+                    u = next[u as usize * self.n + v as usize];
+                    nodes.push(u);
+                }
+            }
+            Store::Labels(labels) => labels.way(best, &mut nodes),
         }
+        out.extend(nodes.into_iter().map(at));
     }
+}
+
+/// The bytes of the all-pairs tables of `n` nodes.
+fn tables_bytes(n: usize) -> u64 {
+    (n as u64)
+        .saturating_mul(n as u64)
+        .saturating_mul(BYTES_PER_PAIR)
+}
+
+/// Dijkstra from every node, in parallel: the lengths and first hops, row
+/// by row.
+fn build_tables(
+    adjacency: &Adjacency,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> (Vec<f64>, Vec<u32>) {
+    use rayon::prelude::*;
+    let n = adjacency.start.len() - 1;
+    let mut length = vec![f64::INFINITY; n * n];
+    let mut next = vec![NO_NODE; n * n];
+    progress(0, n);
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    length
+        .par_chunks_mut(n.max(1))
+        .zip(next.par_chunks_mut(n.max(1)))
+        .enumerate()
+        .for_each(|(u, (row, hops))| {
+            adjacency.single_source(u, row, hops);
+            let k = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            if k % 64 == 0 || k == n {
+                progress(k, n);
+            }
+        });
+    (length, next)
 }
 
 /// The graph's edges in flat arrays (compressed rows): node u's
 /// neighbours are `to[start[u]..start[u + 1]]`, at lengths `len[..]`.
-struct Adjacency {
-    start: Vec<u32>,
-    to: Vec<u32>,
-    len: Vec<f64>,
+pub(super) struct Adjacency {
+    pub(super) start: Vec<u32>,
+    pub(super) to: Vec<u32>,
+    pub(super) len: Vec<f64>,
 }
 
 impl Adjacency {
-    fn of(graph: &VisibilityGraph) -> Self {
+    pub(super) fn of(graph: &VisibilityGraph) -> Self {
         let g = &graph.graph;
         let n = g.node_count();
         let mut degree = vec![0u32; n + 1];
@@ -374,14 +496,14 @@ impl Adjacency {
 /// its node up (decrease-key) instead of adding an entry, so a source's
 /// Dijkstra pops each node once. A dense visibility graph (70 edges per
 /// node in a gadget tree) otherwise pushes and pops every relaxation.
-struct NodeHeap {
+pub(super) struct NodeHeap {
     heap: Vec<u32>,
     /// Each node's index in `heap` (`NO_NODE`: not in it).
     at: Vec<u32>,
 }
 
 impl NodeHeap {
-    fn new(n: usize) -> Self {
+    pub(super) fn new(n: usize) -> Self {
         Self {
             heap: Vec::new(),
             at: vec![NO_NODE; n],
@@ -389,7 +511,7 @@ impl NodeHeap {
     }
 
     /// Adds `v`, or moves it up after its key was lowered.
-    fn push_or_lower(&mut self, v: u32, key: &[f64]) {
+    pub(super) fn push_or_lower(&mut self, v: u32, key: &[f64]) {
         let i = match self.at[v as usize] {
             NO_NODE => {
                 self.heap.push(v);
@@ -401,7 +523,7 @@ impl NodeHeap {
     }
 
     /// Removes and returns the node of least key.
-    fn pop(&mut self, key: &[f64]) -> Option<u32> {
+    pub(super) fn pop(&mut self, key: &[f64]) -> Option<u32> {
         let top = *self.heap.first()?;
         let last = self.heap.pop()?;
         self.at[top as usize] = NO_NODE;
@@ -468,11 +590,11 @@ impl ShortestPathEngine for DistanceOracle {
         if segment_sight(t, from, to).is_visible() {
             return Ok(Some(Path::from_points(vec![from, to])));
         }
-        let Some((_, u, v)) = self.best_pair(&self.seen(from, a), &self.seen(to, b)) else {
+        let Some(best) = self.best_pair(&self.seen(from, a), &self.seen(to, b)) else {
             return Ok(None);
         };
         let mut points = vec![from];
-        self.way(u, v, &mut points);
+        self.way(&best, &mut points);
         points.push(to);
         Ok(Some(
             Path::from_points(points).without_collinear_waypoints(),
@@ -495,7 +617,7 @@ impl ShortestPathEngine for DistanceOracle {
                 } else if segment_sight(t, from, p).is_visible() {
                     Some((p - from).norm())
                 } else {
-                    self.best_pair(&seen, &self.seen(p, b)).map(|(l, _, _)| l)
+                    self.best_pair(&seen, &self.seen(p, b)).map(|b| b.length)
                 }
             })
             .collect())
@@ -515,7 +637,7 @@ impl ShortestPathEngine for DistanceOracle {
         }
         Ok(self
             .best_pair(&self.seen(from, a), &self.seen(to, b))
-            .map(|(l, _, _)| l))
+            .map(|b| b.length))
     }
 }
 
@@ -573,18 +695,20 @@ mod tests {
         let d = two_walls();
         let nodes = VisibilityGraph::build(&d).num_nodes();
         let needed = (nodes * nodes * 12) as u64;
-        let err = DistanceOracle::build(d.clone(), needed - 1).unwrap_err();
-        assert_eq!(
-            err,
-            OracleError::OverBudget {
-                needed,
-                budget: needed - 1,
-                nodes
-            }
+        let err = DistanceOracle::build(d.clone(), 100).unwrap_err();
+        assert!(
+            matches!(err, OracleError::OverBudget { needed: n, budget: 100, nodes: k, .. }
+                if n == needed && k == nodes),
+            "{err:?}"
         );
         assert!(err.to_string().contains(&format!("needs {needed} bytes")));
-        let o = DistanceOracle::build(d, needed).unwrap();
+        let o = DistanceOracle::build(d.clone(), needed).unwrap();
         assert_eq!(o.table_bytes(), needed);
+        assert_eq!(o.layout(), OracleLayout::Tables);
+        // Below the tables' size: the labels, within the budget.
+        let o = DistanceOracle::build(d, needed - 1).unwrap();
+        assert_eq!(o.layout(), OracleLayout::HubLabels);
+        assert!(o.table_bytes() <= needed - 1);
     }
 
     proptest::proptest! {

@@ -1,30 +1,37 @@
 //! The distance oracle's index file: its tables saved once and loaded for
 //! the same domain, so that the expensive part of the build is paid once.
 //!
-//! Layout (little endian, version 1):
+//! Layout (little endian, version 2):
 //!
 //! | bytes | what |
 //! |---|---|
 //! | 8 | magic `TRKORACL` |
-//! | 4 | version (1) |
-//! | 4 | reserved, 0 |
+//! | 4 | version (2) |
+//! | 4 | layout: 0 all-pairs tables, 1 hub labels |
 //! | 8 | the domain's fingerprint ([`domain_fingerprint`]) |
 //! | 8 | n, the visibility graph's nodes |
 //! | 4 n | each node's vertex id |
+//! | then, tables: | |
 //! | 8 n² | the lengths, row by row (`f64`) |
 //! | 4 n² | the first hops, row by row (`u32`, `u32::MAX` for none) |
+//! | or, labels: | |
+//! | 8 | E, the label entries |
+//! | 4 n | the nodes in hub order |
+//! | 8 (n + 1) | where each node's entries start (`u64`) |
+//! | 4 E, 8 E, 4 E | the entries' hub ranks, lengths and next nodes |
 //! | 8 | FNV-1a checksum of every byte before it |
 //!
 //! The loader is a parser of untrusted input: it checks the header, the
 //! domain, the size against the memory budget before it allocates, the
-//! checksum, and the tables' invariants as a build checks them
-//! (`check_tables`: a length non-negative or infinite, zero on the
-//! diagonal, a hop where and only where there is a way, each hop strictly
-//! nearer the goal, so that following hops ends), and rebuilds the
-//! visibility graph from the domain to check the nodes; a file that passes
-//! them all is taken as written.
+//! checksum, and the invariants a build checks (`check_tables`: a length
+//! non-negative or infinite, zero on the diagonal, a hop where and only
+//! where there is a way, each hop strictly nearer the goal, so that
+//! following hops ends; `check_labels`: likewise for the labels), and
+//! rebuilds the visibility graph from the domain to check the nodes; a
+//! file that passes them all is taken as written.
 
-use super::oracle::{check_tables, DistanceOracle, BYTES_PER_PAIR};
+use super::hub_labels::{check_labels, HubLabels, BYTES_PER_ENTRY};
+use super::oracle::{check_tables, DistanceOracle, Store, BYTES_PER_PAIR};
 use crate::visibility::VisibilityGraph;
 use crate::{Domain, PinchPoints};
 use std::io::{self, Read, Write};
@@ -33,7 +40,12 @@ use std::sync::Arc;
 const MAGIC: &[u8; 8] = b"TRKORACL";
 
 /// The index file's version; a file of another version is refused.
-pub const INDEX_VERSION: u32 = 1;
+pub const INDEX_VERSION: u32 = 2;
+
+/// The layout word of an index of all-pairs tables.
+const LAYOUT_TABLES: u32 = 0;
+/// The layout word of an index of hub labels.
+const LAYOUT_LABELS: u32 = 1;
 
 /// Bytes before the nodes' vertex ids.
 const HEADER_BYTES: usize = 32;
@@ -55,6 +67,12 @@ pub enum IndexError {
         /// The version read.
         expected: u32,
     },
+    /// The layout word is neither tables nor labels.
+    #[error("the index's layout is {found}, neither tables (0) nor hub labels (1)")]
+    Layout {
+        /// The file's layout word.
+        found: u32,
+    },
     /// The file was built for another domain.
     #[error("the index was built for another domain (fingerprint {file:016x}, this domain {domain:016x}): rebuild it with `trackability index`")]
     DomainMismatch {
@@ -63,8 +81,8 @@ pub enum IndexError {
         /// The domain's.
         domain: u64,
     },
-    /// The tables would exceed the memory budget.
-    #[error("the index holds {nodes} nodes, {needed} bytes of tables, more than the memory budget of {budget} bytes")]
+    /// The tables or labels would exceed the memory budget.
+    #[error("the index holds {nodes} nodes, {needed} bytes of tables or labels, more than the memory budget of {budget} bytes")]
     OverBudget {
         /// The file's nodes.
         nodes: u64,
@@ -101,7 +119,8 @@ pub enum IndexError {
         /// What differs.
         what: String,
     },
-    /// An entry out of its range.
+    /// An entry out of its range (tables: its row and column; labels: its
+    /// node and its place in the node's label).
     #[error("the index's entry ({row}, {column}) is invalid: {reason}")]
     BadEntry {
         /// The row (from-node).
@@ -209,26 +228,29 @@ impl DistanceOracle {
         };
         out.put(MAGIC)?;
         out.put(&INDEX_VERSION.to_le_bytes())?;
-        out.put(&0u32.to_le_bytes())?;
+        let layout = match self.store {
+            Store::Tables { .. } => LAYOUT_TABLES,
+            Store::Labels(_) => LAYOUT_LABELS,
+        };
+        out.put(&layout.to_le_bytes())?;
         out.put(&domain_fingerprint(&self.domain).to_le_bytes())?;
         out.put(&(self.n as u64).to_le_bytes())?;
-        let mut buf = Vec::with_capacity(8 * CHUNK_ENTRIES);
         for node in self.graph.graph.node_weights() {
             out.put(&node.to_le_bytes())?;
         }
-        for chunk in self.length.chunks(CHUNK_ENTRIES) {
-            buf.clear();
-            for l in chunk {
-                buf.extend_from_slice(&l.to_le_bytes());
+        match &self.store {
+            Store::Tables { length, next } => {
+                put_all(&mut out, length, |l| l.to_le_bytes())?;
+                put_all(&mut out, next, |h| h.to_le_bytes())?;
             }
-            out.put(&buf)?;
-        }
-        for chunk in self.next.chunks(CHUNK_ENTRIES) {
-            buf.clear();
-            for h in chunk {
-                buf.extend_from_slice(&h.to_le_bytes());
+            Store::Labels(l) => {
+                out.put(&(l.hub.len() as u64).to_le_bytes())?;
+                put_all(&mut out, &l.order, |v| v.to_le_bytes())?;
+                put_all(&mut out, &l.start, |v| v.to_le_bytes())?;
+                put_all(&mut out, &l.hub, |v| v.to_le_bytes())?;
+                put_all(&mut out, &l.length, |v| v.to_le_bytes())?;
+                put_all(&mut out, &l.toward, |v| v.to_le_bytes())?;
             }
-            out.put(&buf)?;
         }
         let sum = out.sum.0;
         out.inner.write_all(&sum.to_le_bytes())?;
@@ -279,17 +301,28 @@ impl DistanceOracle {
             return Err(IndexError::DomainMismatch { file, domain: own });
         }
         let nodes = long(24);
-        let needed = nodes.saturating_mul(nodes).saturating_mul(BYTES_PER_PAIR);
-        if needed > memory_budget {
-            return Err(IndexError::OverBudget {
+        let layout = word(12);
+        if layout != LAYOUT_TABLES && layout != LAYOUT_LABELS {
+            return Err(IndexError::Layout { found: layout });
+        }
+        let over = |needed: u64| {
+            (needed > memory_budget).then_some(IndexError::OverBudget {
                 nodes,
                 needed,
                 budget: memory_budget,
-            });
+            })
+        };
+        let tables = nodes.saturating_mul(nodes).saturating_mul(BYTES_PER_PAIR);
+        if layout == LAYOUT_TABLES {
+            if let Some(e) = over(tables) {
+                return Err(e);
+            }
+        } else if let Some(e) = over(nodes.saturating_mul(12).saturating_add(8)) {
+            return Err(e);
         }
-        // Within the budget, so n² fits in memory (and in usize).
+        // Within the budget, so n (and for tables n²) fits in memory.
         let n = nodes as usize;
-        input.expected = HEADER_BYTES as u64 + 4 * nodes + needed + 8;
+        input.expected = HEADER_BYTES as u64 + 4 * nodes + 8;
         let graph = VisibilityGraph::build(&domain);
         if graph.num_nodes() != n {
             return Err(IndexError::GraphMismatch {
@@ -306,25 +339,32 @@ impl DistanceOracle {
                 });
             }
         }
-        let mut buf = vec![0u8; 8 * CHUNK_ENTRIES];
-        let mut length = Vec::with_capacity(n * n);
-        while length.len() < n * n {
-            let k = (n * n - length.len()).min(CHUNK_ENTRIES);
-            input.take(&mut buf[..8 * k])?;
-            for b in buf[..8 * k].chunks_exact(8) {
-                let mut e = [0u8; 8];
-                e.copy_from_slice(b);
-                length.push(f64::from_le_bytes(e));
+        let store = if layout == LAYOUT_TABLES {
+            input.expected += tables;
+            let length = take_all(&mut input, n * n, f64::from_le_bytes)?;
+            let next = take_all(&mut input, n * n, u32::from_le_bytes)?;
+            Store::Tables { length, next }
+        } else {
+            input.expected += 8;
+            let mut b8 = [0u8; 8];
+            input.take(&mut b8)?;
+            let entries = u64::from_le_bytes(b8);
+            let needed = entries
+                .saturating_mul(BYTES_PER_ENTRY)
+                .saturating_add(12 * nodes + 8);
+            if let Some(e) = over(needed) {
+                return Err(e);
             }
-        }
-        let mut next = Vec::with_capacity(n * n);
-        while next.len() < n * n {
-            let k = (n * n - next.len()).min(CHUNK_ENTRIES);
-            input.take(&mut buf[..4 * k])?;
-            for b in buf[..4 * k].chunks_exact(4) {
-                next.push(u32::from_le_bytes([b[0], b[1], b[2], b[3]]));
-            }
-        }
+            input.expected += needed;
+            let e = entries as usize;
+            Store::Labels(HubLabels {
+                order: take_all(&mut input, n, u32::from_le_bytes)?,
+                start: take_all(&mut input, n + 1, u64::from_le_bytes)?,
+                hub: take_all(&mut input, e, u32::from_le_bytes)?,
+                length: take_all(&mut input, e, f64::from_le_bytes)?,
+                toward: take_all(&mut input, e, u32::from_le_bytes)?,
+            })
+        };
         let computed = input.sum.0;
         let mut b8 = [0u8; 8];
         input.take(&mut b8)?;
@@ -338,13 +378,61 @@ impl DistanceOracle {
         if input.inner.read(&mut b4)? > 0 {
             return Err(IndexError::TrailingBytes { at: input.read });
         }
-        check_tables(n, &length, &next).map_err(|f| IndexError::BadEntry {
-            row: f.row,
-            column: f.column,
-            reason: f.reason,
-        })?;
-        Ok(Self::from_tables(domain, graph, length, next))
+        match &store {
+            Store::Tables { length, next } => {
+                check_tables(n, length, next).map_err(|f| IndexError::BadEntry {
+                    row: f.row,
+                    column: f.column,
+                    reason: f.reason,
+                })?
+            }
+            Store::Labels(l) => check_labels(l).map_err(|f| IndexError::BadEntry {
+                row: f.node,
+                column: f.entry,
+                reason: f.reason,
+            })?,
+        }
+        Ok(Self::from_store(domain, graph, store))
     }
+}
+
+/// Writes `items` little endian, in chunks of [`CHUNK_ENTRIES`].
+fn put_all<W: Write, T: Copy, const B: usize>(
+    out: &mut Summing<W>,
+    items: &[T],
+    bytes: impl Fn(T) -> [u8; B],
+) -> io::Result<()> {
+    let mut buf = Vec::with_capacity(B * CHUNK_ENTRIES.min(items.len()));
+    for chunk in items.chunks(CHUNK_ENTRIES) {
+        buf.clear();
+        for &x in chunk {
+            buf.extend_from_slice(&bytes(x));
+        }
+        out.put(&buf)?;
+    }
+    Ok(())
+}
+
+/// Reads `count` little-endian items of `B` bytes, in chunks of
+/// [`CHUNK_ENTRIES`] (the count is within the memory budget, checked
+/// before).
+fn take_all<R: Read, T, const B: usize>(
+    input: &mut Checked<R>,
+    count: usize,
+    from: impl Fn([u8; B]) -> T,
+) -> Result<Vec<T>, IndexError> {
+    let mut buf = vec![0u8; B * CHUNK_ENTRIES.min(count.max(1))];
+    let mut out = Vec::with_capacity(count);
+    while out.len() < count {
+        let k = (count - out.len()).min(CHUNK_ENTRIES);
+        input.take(&mut buf[..B * k])?;
+        for b in buf[..B * k].chunks_exact(B) {
+            let mut e = [0u8; B];
+            e.copy_from_slice(b);
+            out.push(from(e));
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]
@@ -352,6 +440,7 @@ mod tests {
     use super::super::oracle::NO_NODE;
     use super::*;
     use crate::test_shapes::rect;
+    use crate::OracleLayout;
     use crate::{Point, ShortestPathEngine, DEFAULT_MEMORY_BUDGET};
 
     fn domain(wall_x: f64) -> Arc<Domain> {
@@ -368,10 +457,26 @@ mod tests {
     }
 
     fn index_of(d: &Arc<Domain>) -> (DistanceOracle, Vec<u8>) {
-        let o = DistanceOracle::build(d.clone(), DEFAULT_MEMORY_BUDGET).unwrap();
+        bytes_of(DistanceOracle::build(d.clone(), DEFAULT_MEMORY_BUDGET).unwrap())
+    }
+
+    fn labels_index_of(d: &Arc<Domain>) -> (DistanceOracle, Vec<u8>) {
+        bytes_of(
+            DistanceOracle::build_labels(d.clone(), DEFAULT_MEMORY_BUDGET, &|_, _| {}).unwrap(),
+        )
+    }
+
+    fn bytes_of(o: DistanceOracle) -> (DistanceOracle, Vec<u8>) {
         let mut bytes = Vec::new();
         o.write_index(&mut bytes).unwrap();
         (o, bytes)
+    }
+
+    fn tables(o: &DistanceOracle) -> (&[f64], &[u32]) {
+        match &o.store {
+            Store::Tables { length, next } => (length, next),
+            Store::Labels(_) => panic!("not tables"),
+        }
     }
 
     /// `bytes` with its checksum made right again (for edits that must be
@@ -395,13 +500,88 @@ mod tests {
         let n = o.graph().num_nodes();
         assert_eq!(bytes.len(), HEADER_BYTES + 4 * n + 12 * n * n + 8);
         let back = load(&d, &bytes).unwrap();
-        assert_eq!(back.length, o.length);
-        assert_eq!(back.next, o.next);
+        assert_eq!(tables(&back), tables(&o));
         let (a, b) = (Point::new(0.5, 0.5), Point::new(9.5, 9.5));
         assert_eq!(
             back.shortest_path(a, b).unwrap(),
             o.shortest_path(a, b).unwrap()
         );
+    }
+
+    #[test]
+    fn a_labels_index_loads_back_to_the_same_labels_and_answers() {
+        let d = domain(2.0);
+        let (o, bytes) = labels_index_of(&d);
+        let Store::Labels(l) = &o.store else {
+            panic!("not labels")
+        };
+        let (n, e) = (l.order.len(), l.hub.len());
+        assert_eq!(
+            bytes.len(),
+            HEADER_BYTES + 4 * n + 8 + 12 * n + 8 + 16 * e + 8
+        );
+        let back = load(&d, &bytes).unwrap();
+        assert_eq!(back.layout(), OracleLayout::HubLabels);
+        let Store::Labels(bl) = &back.store else {
+            panic!("not labels")
+        };
+        assert_eq!(bl, l);
+        let (a, b) = (Point::new(0.5, 0.5), Point::new(9.5, 9.5));
+        assert_eq!(
+            back.shortest_path(a, b).unwrap(),
+            o.shortest_path(a, b).unwrap()
+        );
+        // Over the budget: refused from the entry count, before the entries.
+        let e = DistanceOracle::read_index(d.clone(), &bytes[..], o.table_bytes() - 1).unwrap_err();
+        assert!(matches!(e, IndexError::OverBudget { .. }), "{e}");
+        let mut layout = bytes.clone();
+        layout[12] = 7;
+        assert!(matches!(
+            load(&d, &layout),
+            Err(IndexError::Layout { found: 7 })
+        ));
+    }
+
+    #[test]
+    fn labels_out_of_range_are_refused_even_with_a_right_checksum() {
+        let d = domain(2.0);
+        let (o, bytes) = labels_index_of(&d);
+        let Store::Labels(l) = &o.store else {
+            panic!("not labels")
+        };
+        let (n, e) = (l.order.len(), l.hub.len());
+        let order = HEADER_BYTES + 4 * n + 8;
+        let start = order + 4 * n;
+        let hubs = start + 8 * (n + 1);
+        let lengths = hubs + 4 * e;
+        let toward = lengths + 8 * e;
+        // The first entry that is not a node's own, and its node.
+        let node_of = |k: usize| (l.start.partition_point(|&s| s <= k as u64) - 1) as u32;
+        let k = (0..e).find(|&k| l.toward[k] != node_of(k)).unwrap();
+        for (at, value, reason) in [
+            (order, (n as u32).to_le_bytes().to_vec(), "permutation"),
+            (start + 8, u64::MAX.to_le_bytes().to_vec(), "ranges"),
+            (hubs + 4 * k, (n as u32).to_le_bytes().to_vec(), "rank"),
+            (
+                lengths + 8 * k,
+                (-1.0f64).to_le_bytes().to_vec(),
+                "positive",
+            ),
+            (toward + 4 * k, node_of(k).to_le_bytes().to_vec(), "nearer"),
+            (
+                toward + 4 * k,
+                (n as u32).to_le_bytes().to_vec(),
+                "not a node",
+            ),
+        ] {
+            let mut bad = bytes.clone();
+            bad[at..at + value.len()].copy_from_slice(&value);
+            let err = load(&d, &resummed(bad)).unwrap_err();
+            assert!(
+                matches!(err, IndexError::BadEntry { .. }) && err.to_string().contains(reason),
+                "{reason}: {err}"
+            );
+        }
     }
 
     #[test]
@@ -413,15 +593,15 @@ mod tests {
             load(&other, &bytes),
             Err(IndexError::DomainMismatch { .. })
         ));
-        let mut v2 = bytes.clone();
-        v2[8] = 2;
-        let e = load(&d, &v2).unwrap_err();
+        let mut v1 = bytes.clone();
+        v1[8] = 1;
+        let e = load(&d, &v1).unwrap_err();
         assert!(
             matches!(
                 e,
                 IndexError::Version {
-                    found: 2,
-                    expected: 1
+                    found: 1,
+                    expected: 2
                 }
             ),
             "{e}"
@@ -479,7 +659,11 @@ mod tests {
         let lengths = HEADER_BYTES + 4 * n;
         let hops = lengths + 8 * n * n;
         // A negative length, a hop to no node, a hop back (a cycle).
-        let first_pair = o.next[1..].iter().position(|&h| h != NO_NODE).unwrap() + 1;
+        let first_pair = tables(&o).1[1..]
+            .iter()
+            .position(|&h| h != NO_NODE)
+            .unwrap()
+            + 1;
         for (at, value, reason) in [
             (
                 lengths + 8 * first_pair,

@@ -1,0 +1,356 @@
+//! Hub labels over the visibility graph: the distance oracle's layout when
+//! the all-pairs tables do not fit its memory budget.
+//!
+//! Every node u keeps a label, a list of (hub h, D(u, h), the node after u
+//! on a shortest way to h), such that any two nodes u, v share a hub on a
+//! shortest way between them: D(u, v) = min over the common hubs h of
+//! D(u, h) + D(h, v) (the 2-hop cover property). The labels come from
+//! pruned Dijkstra searches (pruned landmark labeling, Akiba, Iwata and
+//! Yoshida 2013): hubs are taken in order of falling degree, and the
+//! search from hub h adds h to the label of each node v it settles at
+//! length d unless the labels built so far already give D(h, v) <= d; it
+//! stops expanding there. Cover: a shortest way from u to v has a first
+//! hub h in the order among its nodes; the search from h is never pruned
+//! along that way (a shorter or equal answer would need a hub before h on
+//! a way as short), so h lands in both labels with the exact lengths.
+//!
+//! A query over the nodes seen from s and from t is then the least
+//! `|s u| + D(u, h) + D(h, v) + |v t|` over hubs h in the labels of u and
+//! of v: the same minimum as the tables' `|s u| + D(u, v) + |v t|`, by
+//! the cover property. Memory: 16 bytes per entry; time: the entries of
+//! the labels of the seen nodes, instead of one lookup per pair.
+
+use super::oracle::{Adjacency, NodeHeap, NO_NODE};
+
+/// Bytes per label entry: the hub (`u32`), the length (`f64`), the next
+/// node toward the hub (`u32`).
+pub(super) const BYTES_PER_ENTRY: u64 = 16;
+
+/// The labels in flat arrays: node u's entries are `start[u]..start[u +
+/// 1]`, hubs by rank in increasing order.
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct HubLabels {
+    /// The nodes in hub order (rank -> node).
+    pub(super) order: Vec<u32>,
+    /// Where each node's entries start (n + 1 values).
+    pub(super) start: Vec<u64>,
+    /// Each entry's hub, by its rank.
+    pub(super) hub: Vec<u32>,
+    /// Each entry's shortest length from the node to the hub.
+    pub(super) length: Vec<f64>,
+    /// Each entry's next node toward the hub (the node itself at its own
+    /// hub entry).
+    pub(super) toward: Vec<u32>,
+}
+
+/// The labels passed the budget while they were built.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct OverBudget {
+    /// Entries made when the budget was passed.
+    pub(super) entries: u64,
+}
+
+/// The least `|s u| + D(u, v) + |v t|` found, and where: u, v and (for
+/// labels) the hub's rank on the way.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Best {
+    pub(super) length: f64,
+    pub(super) u: u32,
+    pub(super) v: u32,
+    pub(super) hub: u32,
+}
+
+/// Per-thread scratch of a query: the best `|s u| + D(u, h)` per hub rank,
+/// valid where its stamp is the query's.
+#[derive(Default)]
+struct Scratch {
+    value: Vec<f64>,
+    from: Vec<u32>,
+    stamp: Vec<u32>,
+    now: u32,
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+}
+
+impl HubLabels {
+    /// Builds the labels of the graph `adjacency`, refusing to pass
+    /// `budget` bytes (fixed arrays included); `progress(hubs done, n)`
+    /// after each 64 hubs.
+    pub(super) fn build(
+        adjacency: &Adjacency,
+        budget: u64,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<Self, OverBudget> {
+        let n = adjacency.start.len() - 1;
+        let fixed = 4 * n as u64 + 8 * (n as u64 + 1);
+        let mut order: Vec<u32> = (0..n as u32).collect();
+        let degree = |v: u32| adjacency.start[v as usize + 1] - adjacency.start[v as usize];
+        order.sort_by_key(|&v| (std::cmp::Reverse(degree(v)), v));
+        let mut labels: Vec<Vec<(u32, f64, u32)>> = vec![Vec::new(); n];
+        let mut entries = 0u64;
+        let mut hub_length = vec![f64::INFINITY; n];
+        let mut dist = vec![f64::INFINITY; n];
+        let mut parent = vec![NO_NODE; n];
+        let mut touched: Vec<u32> = Vec::new();
+        let mut heap = NodeHeap::new(n);
+        progress(0, n);
+        for (rank, &h) in order.iter().enumerate() {
+            for &(r, l, _) in &labels[h as usize] {
+                hub_length[r as usize] = l;
+            }
+            dist[h as usize] = 0.0;
+            parent[h as usize] = h;
+            touched.push(h);
+            heap.push_or_lower(h, &dist);
+            while let Some(v) = heap.pop(&dist) {
+                let d = dist[v as usize];
+                let known = labels[v as usize]
+                    .iter()
+                    .map(|&(r, l, _)| hub_length[r as usize] + l)
+                    .fold(f64::INFINITY, f64::min);
+                if known <= d {
+                    continue;
+                }
+                labels[v as usize].push((rank as u32, d, parent[v as usize]));
+                entries += 1;
+                if fixed + entries * BYTES_PER_ENTRY > budget {
+                    return Err(OverBudget { entries });
+                }
+                let edges =
+                    adjacency.start[v as usize] as usize..adjacency.start[v as usize + 1] as usize;
+                for (&w, &l) in adjacency.to[edges.clone()]
+                    .iter()
+                    .zip(&adjacency.len[edges])
+                {
+                    let nd = d + l;
+                    if nd < dist[w as usize] {
+                        if dist[w as usize] == f64::INFINITY {
+                            touched.push(w);
+                        }
+                        dist[w as usize] = nd;
+                        parent[w as usize] = v;
+                        heap.push_or_lower(w, &dist);
+                    }
+                }
+            }
+            for &t in &touched {
+                dist[t as usize] = f64::INFINITY;
+                parent[t as usize] = NO_NODE;
+            }
+            touched.clear();
+            for &(r, _, _) in &labels[h as usize] {
+                hub_length[r as usize] = f64::INFINITY;
+            }
+            if (rank + 1) % 64 == 0 || rank + 1 == n {
+                progress(rank + 1, n);
+            }
+        }
+        let mut out = Self {
+            order,
+            start: Vec::with_capacity(n + 1),
+            hub: Vec::with_capacity(entries as usize),
+            length: Vec::with_capacity(entries as usize),
+            toward: Vec::with_capacity(entries as usize),
+        };
+        out.start.push(0);
+        for label in labels {
+            for (r, l, t) in label {
+                out.hub.push(r);
+                out.length.push(l);
+                out.toward.push(t);
+            }
+            out.start.push(out.hub.len() as u64);
+        }
+        Ok(out)
+    }
+
+    /// The nodes.
+    pub(super) fn nodes(&self) -> usize {
+        self.order.len()
+    }
+
+    /// The bytes the labels take.
+    pub(super) fn bytes(&self) -> u64 {
+        let n = self.nodes() as u64;
+        4 * n + 8 * (n + 1) + BYTES_PER_ENTRY * self.hub.len() as u64
+    }
+
+    fn entries_of(&self, u: u32) -> std::ops::Range<usize> {
+        self.start[u as usize] as usize..self.start[u as usize + 1] as usize
+    }
+
+    /// The least `|s u| + D(u, h) + D(h, v) + |v t|` over the nodes u seen
+    /// from s (`from`: node, |s u|), v seen from t (`to`) and the hubs h of
+    /// both labels.
+    pub(super) fn best(&self, from: &[(u32, f64)], to: &[(u32, f64)]) -> Option<Best> {
+        SCRATCH.with(|scratch| {
+            let mut s = scratch.borrow_mut();
+            let n = self.nodes();
+            if s.value.len() < n {
+                s.value.resize(n, f64::INFINITY);
+                s.from.resize(n, NO_NODE);
+                s.stamp.resize(n, 0);
+            }
+            s.now = s.now.wrapping_add(1);
+            if s.now == 0 {
+                s.stamp.iter_mut().for_each(|x| *x = 0);
+                s.now = 1;
+            }
+            let now = s.now;
+            for &(u, du) in from {
+                for k in self.entries_of(u) {
+                    let (h, l) = (self.hub[k] as usize, du + self.length[k]);
+                    if s.stamp[h] != now || l < s.value[h] {
+                        s.stamp[h] = now;
+                        s.value[h] = l;
+                        s.from[h] = u;
+                    }
+                }
+            }
+            let mut best: Option<Best> = None;
+            for &(v, dv) in to {
+                for k in self.entries_of(v) {
+                    let h = self.hub[k] as usize;
+                    if s.stamp[h] != now {
+                        continue;
+                    }
+                    let l = s.value[h] + self.length[k] + dv;
+                    if l < best.map_or(f64::INFINITY, |b| b.length) {
+                        best = Some(Best {
+                            length: l,
+                            u: s.from[h],
+                            v,
+                            hub: h as u32,
+                        });
+                    }
+                }
+            }
+            best
+        })
+    }
+
+    /// The entry of hub `rank` in node u's label.
+    fn entry(&self, u: u32, rank: u32) -> Option<usize> {
+        let range = self.entries_of(u);
+        let at = self.hub[range.clone()].binary_search(&rank).ok()?;
+        Some(range.start + at)
+    }
+
+    /// Appends the nodes of a shortest way from u to the hub of rank
+    /// `rank` (both included), following `toward` (strictly nearer the hub
+    /// at every step, by [`check_labels`], so the walk ends).
+    fn way_to_hub(&self, mut u: u32, rank: u32, out: &mut Vec<u32>) {
+        let hub = self.order[rank as usize];
+        out.push(u);
+        while u != hub {
+            match self.entry(u, rank) {
+                Some(k) => u = self.toward[k],
+                // Unreachable for checked labels: every node on a hub's
+                // way carries the hub.
+                None => return,
+            }
+            out.push(u);
+        }
+    }
+
+    /// The nodes of the way of `best`: from u to its hub, then to v.
+    pub(super) fn way(&self, best: &Best, out: &mut Vec<u32>) {
+        self.way_to_hub(best.u, best.hub, out);
+        let mut back = Vec::new();
+        self.way_to_hub(best.v, best.hub, &mut back);
+        back.pop();
+        out.extend(back.into_iter().rev());
+    }
+}
+
+/// Where and why labels break an invariant.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) struct LabelFault {
+    /// The node.
+    pub(super) node: usize,
+    /// The entry's index in the node's label.
+    pub(super) entry: usize,
+    /// What is wrong.
+    pub(super) reason: &'static str,
+}
+
+/// The labels' invariants, which a loaded index must pass: the order a
+/// permutation of the nodes; entry ranges increasing and within the
+/// arrays; hubs by strictly increasing rank; each node its own hub at
+/// length 0 (toward itself); every other entry's length finite and
+/// positive, and its next node carrying the same hub strictly nearer (so
+/// that walking toward a hub ends, at the hub).
+pub(super) fn check_labels(l: &HubLabels) -> Result<(), LabelFault> {
+    let n = l.order.len();
+    let whole = |reason| {
+        Err(LabelFault {
+            node: 0,
+            entry: 0,
+            reason,
+        })
+    };
+    let mut seen = vec![false; n];
+    for &v in &l.order {
+        if v as usize >= n || std::mem::replace(&mut seen[v as usize], true) {
+            return whole("the hub order is not a permutation of the nodes");
+        }
+    }
+    let total = l.hub.len() as u64;
+    if l.start.len() != n + 1
+        || l.start[0] != 0
+        || l.start[n] != total
+        || l.length.len() != l.hub.len()
+        || l.toward.len() != l.hub.len()
+        || l.start.windows(2).any(|w| w[0] > w[1])
+    {
+        return whole("the label ranges do not cover the entries in order");
+    }
+    let mut rank = vec![0u32; n];
+    for (r, &v) in l.order.iter().enumerate() {
+        rank[v as usize] = r as u32;
+    }
+    for u in 0..n as u32 {
+        let range = l.entries_of(u);
+        let mut own = false;
+        for (i, k) in range.clone().enumerate() {
+            let fault = |reason| {
+                Err(LabelFault {
+                    node: u as usize,
+                    entry: i,
+                    reason,
+                })
+            };
+            let (h, len, t) = (l.hub[k], l.length[k], l.toward[k]);
+            if h as usize >= n || (i > 0 && l.hub[k - 1] >= h) {
+                return fault("hubs not by strictly increasing rank");
+            }
+            if t as usize >= n {
+                return fault("a next node that is not a node");
+            }
+            if h == rank[u as usize] {
+                if len != 0.0 || t != u {
+                    return fault("a node's entry for itself is not empty");
+                }
+                own = true;
+                continue;
+            }
+            if !(len.is_finite() && len > 0.0) {
+                return fault("a length not finite and positive");
+            }
+            match l.entry(t, h) {
+                Some(j) if l.length[j] < len => {}
+                _ => return fault("a next node that does not carry the hub nearer"),
+            }
+        }
+        if !own {
+            return Err(LabelFault {
+                node: u as usize,
+                entry: range.len(),
+                reason: "a node without its own entry",
+            });
+        }
+    }
+    Ok(())
+}
