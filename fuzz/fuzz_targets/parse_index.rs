@@ -9,7 +9,9 @@
 
 use libfuzzer_sys::fuzz_target;
 use std::sync::{Arc, OnceLock};
-use trackability_geometry::{domain_fingerprint, DistanceOracle, Domain, Point, ShortestPathEngine};
+use trackability_geometry::{
+    domain_fingerprint, index_checksum, DistanceOracle, Domain, Point, ShortestPathEngine,
+};
 
 fn domain() -> Arc<Domain> {
     static D: OnceLock<Arc<Domain>> = OnceLock::new();
@@ -47,11 +49,6 @@ fn valid(labels: bool) -> &'static [u8] {
     }
 }
 
-/// FNV-1a 64, as the index's checksum.
-fn fnv(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3))
-}
-
 fuzz_target!(|data: &[u8]| {
     let Some((&mode, rest)) = data.split_first() else {
         return;
@@ -70,7 +67,7 @@ fuzz_target!(|data: &[u8]| {
     }
     if mode & 1 == 1 && bytes.len() >= 8 {
         let end = bytes.len() - 8;
-        let sum = fnv(&bytes[..end]);
+        let sum = index_checksum(&bytes[..end]);
         bytes[end..].copy_from_slice(&sum.to_le_bytes());
     }
     if let Ok(o) = DistanceOracle::read_index(domain(), bytes.as_slice(), 1 << 20) {

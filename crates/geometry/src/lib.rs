@@ -66,10 +66,10 @@ pub use inflate::{
 };
 pub use rings::{DomainError, Meeting, RingId, RingRole};
 pub use shortest_path::{
-    distances_batch, distances_batch_with, domain_fingerprint, polyline_length, DistanceOracle,
-    Endpoint, IndexError, MeshEngine, OracleError, OracleLayout, Path, QueryError, QueryPair,
-    ShortestPathEngine, TableFault, VisibilityEngine, DEFAULT_MEMORY_BUDGET, HEURISTIC_MARGIN,
-    INDEX_VERSION, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
+    distances_batch, distances_batch_with, domain_fingerprint, index_checksum, polyline_length,
+    DistanceOracle, Endpoint, IndexError, MeshEngine, OracleError, OracleLayout, Path, QueryError,
+    QueryPair, ShortestPathEngine, TableFault, VisibilityEngine, DEFAULT_MEMORY_BUDGET,
+    HEURISTIC_MARGIN, INDEX_VERSION, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
 };
 pub use snap::{nearest_on_segment, Obstacle, Snap, SnapError, SNAP_NUDGE_ULPS};
 pub use triangulation::{FaceClass, PinchPoints, PointLocation, Triangulation};

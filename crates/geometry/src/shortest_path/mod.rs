@@ -18,7 +18,7 @@ pub use mesh_engine::{
     MeshEngine, HEURISTIC_MARGIN, ONE_TO_MANY_MIN_TARGETS, ROOT_PRUNE_TOLERANCE,
 };
 pub use oracle::{DistanceOracle, OracleError, OracleLayout, TableFault, DEFAULT_MEMORY_BUDGET};
-pub use oracle_file::{domain_fingerprint, IndexError, INDEX_VERSION};
+pub use oracle_file::{domain_fingerprint, index_checksum, IndexError, INDEX_VERSION};
 pub use visibility_engine::VisibilityEngine;
 
 use crate::triangulation::PointLocation;
@@ -334,6 +334,33 @@ pub(crate) fn anchor_endpoint(
 
 /// A query point checked and anchored.
 pub(crate) type Anchored = (Point, crate::triangulation::Anchor);
+
+/// What a point-to-point query comes to before any search: the two ends
+/// in different components, in sight of each other, or a search between
+/// the anchored ends.
+pub(crate) enum Opening {
+    /// No path: the ends lie in different components of free space.
+    Apart,
+    /// The straight segment between the (normalized) ends.
+    Straight(Point, Point),
+    /// A search is needed from the first to the second.
+    Search(Anchored, Anchored),
+}
+
+/// Checks and anchors both ends of a query and sorts it into an
+/// [`Opening`] (the visibility engine and the oracle open every query so).
+pub(crate) fn open_query(domain: &Domain, from: Point, to: Point) -> Result<Opening, QueryError> {
+    let t = domain.triangulation();
+    let (from, a) = anchor_endpoint(domain, from, Endpoint::Start)?;
+    let (to, b) = anchor_endpoint(domain, to, Endpoint::Goal)?;
+    Ok(if !t.connected(a, b) {
+        Opening::Apart
+    } else if crate::visibility::segment_sight(t, from, to).is_visible() {
+        Opening::Straight(from, to)
+    } else {
+        Opening::Search((from, a), (to, b))
+    })
+}
 
 /// The source and the targets of a one-to-many query, checked and anchored
 /// (a target's error names its index).

@@ -16,9 +16,7 @@
 //! the entries of the seen nodes' labels), which give the same minimum.
 
 use super::hub_labels::{check_labels, Best, HubLabels, LabelFault};
-use super::{
-    anchor_endpoint, anchor_source_and_targets, Endpoint, Path, QueryError, ShortestPathEngine,
-};
+use super::{anchor_source_and_targets, open_query, Opening, Path, QueryError, ShortestPathEngine};
 use crate::triangulation::Anchor;
 use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
 use crate::{Domain, Point};
@@ -121,39 +119,50 @@ pub struct TableFault {
 /// finite, a node, and strictly nearer the goal than the node it leaves
 /// (so that following hops from u to v ends, at v).
 pub(super) fn check_tables(n: usize, length: &[f64], next: &[u32]) -> Result<(), TableFault> {
-    for row in 0..n {
-        for column in 0..n {
-            let (l, h) = (length[row * n + column], next[row * n + column]);
-            let fault = |reason| {
-                Err(TableFault {
-                    row,
-                    column,
-                    reason,
-                })
-            };
-            if l.is_nan() || l < 0.0 {
-                return fault("a length negative or not a number");
+    use rayon::prelude::*;
+    // Rows in parallel (each reads other rows at random: the pass is
+    // bound by memory, not arithmetic); the first fault by row order.
+    (0..n)
+        .into_par_iter()
+        .map(|row| check_row(n, length, next, row))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect()
+}
+
+/// [`check_tables`] for one row.
+fn check_row(n: usize, length: &[f64], next: &[u32], row: usize) -> Result<(), TableFault> {
+    for column in 0..n {
+        let (l, h) = (length[row * n + column], next[row * n + column]);
+        let fault = |reason| {
+            Err(TableFault {
+                row,
+                column,
+                reason,
+            })
+        };
+        if l.is_nan() || l < 0.0 {
+            return fault("a length negative or not a number");
+        }
+        if row == column {
+            if l != 0.0 || h != row as u32 {
+                return fault("a node's way to itself is not empty");
             }
-            if row == column {
-                if l != 0.0 || h != row as u32 {
-                    return fault("a node's way to itself is not empty");
-                }
-                continue;
-            }
-            if (h == NO_NODE) != (l == f64::INFINITY) {
-                return fault("a hop where there is no way, or none where there is");
-            }
-            if h == NO_NODE {
-                continue;
-            }
-            if h as usize >= n {
-                return fault("a hop that is not a node");
-            }
-            // (l is finite here, and no entry is NaN: row h's is checked
-            // in its turn, and a NaN fails this test as well.)
-            if length[h as usize * n + column].partial_cmp(&l) != Some(std::cmp::Ordering::Less) {
-                return fault("a hop no nearer the goal");
-            }
+            continue;
+        }
+        if (h == NO_NODE) != (l == f64::INFINITY) {
+            return fault("a hop where there is no way, or none where there is");
+        }
+        if h == NO_NODE {
+            continue;
+        }
+        if h as usize >= n {
+            return fault("a hop that is not a node");
+        }
+        // (l is finite here, and no entry is NaN: row h's is checked in
+        // its turn, and a NaN fails this test as well.)
+        if length[h as usize * n + column].partial_cmp(&l) != Some(std::cmp::Ordering::Less) {
+            return fault("a hop no nearer the goal");
         }
     }
     Ok(())
@@ -581,15 +590,11 @@ impl ShortestPathEngine for DistanceOracle {
     }
 
     fn shortest_path(&self, from: Point, to: Point) -> Result<Option<Path>, QueryError> {
-        let t = self.domain.triangulation();
-        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let (to, b) = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
-        if !t.connected(a, b) {
-            return Ok(None);
-        }
-        if segment_sight(t, from, to).is_visible() {
-            return Ok(Some(Path::from_points(vec![from, to])));
-        }
+        let ((from, a), (to, b)) = match open_query(&self.domain, from, to)? {
+            Opening::Apart => return Ok(None),
+            Opening::Straight(from, to) => return Ok(Some(Path::from_points(vec![from, to]))),
+            Opening::Search(from, to) => (from, to),
+        };
         let Some(best) = self.best_pair(&self.seen(from, a), &self.seen(to, b)) else {
             return Ok(None);
         };
@@ -626,15 +631,11 @@ impl ShortestPathEngine for DistanceOracle {
     /// The table's sum, without building the path: the same segments as
     /// the path's length, added in another order (so equal to rounding).
     fn distance(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
-        let t = self.domain.triangulation();
-        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let (to, b) = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
-        if !t.connected(a, b) {
-            return Ok(None);
-        }
-        if segment_sight(t, from, to).is_visible() {
-            return Ok(Some((to - from).norm()));
-        }
+        let ((from, a), (to, b)) = match open_query(&self.domain, from, to)? {
+            Opening::Apart => return Ok(None),
+            Opening::Straight(from, to) => return Ok(Some((to - from).norm())),
+            Opening::Search(from, to) => (from, to),
+        };
         Ok(self
             .best_pair(&self.seen(from, a), &self.seen(to, b))
             .map(|b| b.length))
@@ -708,7 +709,7 @@ mod tests {
         // Below the tables' size: the labels, within the budget.
         let o = DistanceOracle::build(d, needed - 1).unwrap();
         assert_eq!(o.layout(), OracleLayout::HubLabels);
-        assert!(o.table_bytes() <= needed - 1);
+        assert!(o.table_bytes() < needed);
     }
 
     proptest::proptest! {

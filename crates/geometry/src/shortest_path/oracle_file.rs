@@ -19,7 +19,7 @@
 //! | 4 n | the nodes in hub order |
 //! | 8 (n + 1) | where each node's entries start (`u64`) |
 //! | 4 E, 8 E, 4 E | the entries' hub ranks, lengths and next nodes |
-//! | 8 | FNV-1a checksum of every byte before it |
+//! | 8 | checksum of every byte before it ([`index_checksum`]) |
 //!
 //! The loader is a parser of untrusted input: it checks the header, the
 //! domain, the size against the memory budget before it allocates, the
@@ -132,20 +132,88 @@ pub enum IndexError {
     },
 }
 
-/// FNV-1a over bytes, 64 bits.
+const FNV_OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
+const FNV_PRIME: u64 = 0x0100_0000_01b3;
+
+/// FNV-1a over bytes, 64 bits (the domain's fingerprint).
 #[derive(Clone, Copy)]
 struct Fnv(u64);
 
 impl Fnv {
     const fn new() -> Self {
-        Self(0xcbf2_9ce4_8422_2325)
+        Self(FNV_OFFSET)
     }
 
     fn update(&mut self, bytes: &[u8]) {
         for &b in bytes {
-            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(FNV_PRIME);
         }
     }
+}
+
+/// The index's checksum: FNV-1a's step over 64-bit little-endian words,
+/// the bytes in groups of eight and the last group padded with zeros (a
+/// multiplication per eight bytes, not per byte: the checksum of a 600 MiB
+/// index was most of its load). Each step is a bijection of the running
+/// value, so a change of any one word changes the sum.
+#[derive(Clone, Copy)]
+struct WordSum {
+    h: u64,
+    pending: [u8; 8],
+    len: usize,
+}
+
+impl WordSum {
+    const fn new() -> Self {
+        Self {
+            h: FNV_OFFSET,
+            pending: [0; 8],
+            len: 0,
+        }
+    }
+
+    fn mix(h: u64, word: [u8; 8]) -> u64 {
+        (h ^ u64::from_le_bytes(word)).wrapping_mul(FNV_PRIME)
+    }
+
+    fn update(&mut self, mut bytes: &[u8]) {
+        if self.len > 0 {
+            let k = (8 - self.len).min(bytes.len());
+            self.pending[self.len..self.len + k].copy_from_slice(&bytes[..k]);
+            self.len += k;
+            bytes = &bytes[k..];
+            if self.len < 8 {
+                return;
+            }
+            self.h = Self::mix(self.h, self.pending);
+            self.len = 0;
+        }
+        let mut words = bytes.chunks_exact(8);
+        for w in &mut words {
+            let mut word = [0u8; 8];
+            word.copy_from_slice(w);
+            self.h = Self::mix(self.h, word);
+        }
+        let rest = words.remainder();
+        self.pending[..rest.len()].copy_from_slice(rest);
+        self.len = rest.len();
+    }
+
+    fn value(&self) -> u64 {
+        if self.len == 0 {
+            return self.h;
+        }
+        let mut word = [0u8; 8];
+        word[..self.len].copy_from_slice(&self.pending[..self.len]);
+        Self::mix(self.h, word)
+    }
+}
+
+/// The checksum an index file ends with, of the bytes before it.
+pub fn index_checksum(bytes: &[u8]) -> u64 {
+    let mut s = WordSum::new();
+    s.update(bytes);
+    s.value()
 }
 
 /// A stable 64-bit fingerprint of a domain: FNV-1a over its pinch-point
@@ -176,7 +244,7 @@ pub fn domain_fingerprint(domain: &Domain) -> u64 {
 /// A writer that checksums what passes through it.
 struct Summing<W> {
     inner: W,
-    sum: Fnv,
+    sum: WordSum,
 }
 
 impl<W: Write> Summing<W> {
@@ -189,7 +257,7 @@ impl<W: Write> Summing<W> {
 /// A reader that checksums what passes through it and counts it.
 struct Checked<R> {
     inner: R,
-    sum: Fnv,
+    sum: WordSum,
     read: u64,
     expected: u64,
 }
@@ -224,7 +292,7 @@ impl DistanceOracle {
     pub fn write_index(&self, w: impl Write) -> io::Result<()> {
         let mut out = Summing {
             inner: w,
-            sum: Fnv::new(),
+            sum: WordSum::new(),
         };
         out.put(MAGIC)?;
         out.put(&INDEX_VERSION.to_le_bytes())?;
@@ -252,7 +320,7 @@ impl DistanceOracle {
                 put_all(&mut out, &l.toward, |v| v.to_le_bytes())?;
             }
         }
-        let sum = out.sum.0;
+        let sum = out.sum.value();
         out.inner.write_all(&sum.to_le_bytes())?;
         out.inner.flush()
     }
@@ -270,7 +338,7 @@ impl DistanceOracle {
     ) -> Result<Self, IndexError> {
         let mut input = Checked {
             inner: r,
-            sum: Fnv::new(),
+            sum: WordSum::new(),
             read: 0,
             expected: HEADER_BYTES as u64,
         };
@@ -365,7 +433,7 @@ impl DistanceOracle {
                 toward: take_all(&mut input, e, u32::from_le_bytes)?,
             })
         };
-        let computed = input.sum.0;
+        let computed = input.sum.value();
         let mut b8 = [0u8; 8];
         input.take(&mut b8)?;
         let file_sum = u64::from_le_bytes(b8);
@@ -483,9 +551,8 @@ mod tests {
     /// caught by the checks after it).
     fn resummed(mut bytes: Vec<u8>) -> Vec<u8> {
         let end = bytes.len() - 8;
-        let mut h = Fnv::new();
-        h.update(&bytes[..end]);
-        bytes[end..].copy_from_slice(&h.0.to_le_bytes());
+        let sum = index_checksum(&bytes[..end]);
+        bytes[end..].copy_from_slice(&sum.to_le_bytes());
         bytes
     }
 
@@ -696,6 +763,33 @@ mod tests {
             load(&d, &resummed(bad)),
             Err(IndexError::GraphMismatch { .. })
         ));
+    }
+
+    proptest::proptest! {
+        /// The checksum does not depend on how the bytes are cut into
+        /// pieces (the writer and the reader feed it in chunks of their
+        /// own), and a change of one byte changes it.
+        #[test]
+        fn the_checksum_is_the_same_however_the_bytes_arrive(
+            bytes in proptest::collection::vec(proptest::prelude::any::<u8>(), 0..80),
+            cuts in proptest::collection::vec(0usize..80, 0..6),
+            flip in 0usize..80,
+        ) {
+            let mut s = WordSum::new();
+            let mut at = 0;
+            let mut cuts: Vec<usize> = cuts.into_iter().filter(|&c| c <= bytes.len()).collect();
+            cuts.sort_unstable();
+            for c in cuts.into_iter().chain([bytes.len()]) {
+                s.update(&bytes[at..c]);
+                at = c;
+            }
+            proptest::prop_assert_eq!(s.value(), index_checksum(&bytes));
+            if flip < bytes.len() {
+                let mut other = bytes.clone();
+                other[flip] ^= 0x80;
+                proptest::prop_assert_ne!(index_checksum(&other), index_checksum(&bytes));
+            }
+        }
     }
 
     #[test]

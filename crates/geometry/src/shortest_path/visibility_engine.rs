@@ -1,8 +1,7 @@
 //! The reference engine: the visibility graph plus A*.
 
 use super::{
-    anchor_endpoint, anchor_source_and_targets, Endpoint, MinKey, Path, QueryError,
-    ShortestPathEngine,
+    anchor_source_and_targets, open_query, MinKey, Opening, Path, QueryError, ShortestPathEngine,
 };
 use crate::triangulation::Anchor;
 use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
@@ -115,20 +114,17 @@ impl ShortestPathEngine for VisibilityEngine {
     }
 
     fn shortest_path(&self, from: Point, to: Point) -> Result<Option<Path>, QueryError> {
-        let t = self.domain.triangulation();
-        let (from, a) = anchor_endpoint(&self.domain, from, Endpoint::Start)?;
-        let (to, b) = anchor_endpoint(&self.domain, to, Endpoint::Goal)?;
-        if !t.connected(a, b) {
-            return Ok(None);
-        }
-        if segment_sight(t, from, to).is_visible() {
-            return Ok(Some(Path::from_points(vec![from, to])));
-        }
+        let ((from, a), (to, b)) = match open_query(&self.domain, from, to)? {
+            Opening::Apart => return Ok(None),
+            Opening::Straight(from, to) => return Ok(Some(Path::from_points(vec![from, to]))),
+            Opening::Search(from, to) => (from, to),
+        };
         let start_links = self.endpoints_visible(from, a);
         let goal_links = self.endpoints_visible(to, b);
         let Some((_, seq)) = self.search(&start_links, &goal_links, to) else {
             return Ok(None);
         };
+        let t = self.domain.triangulation();
         let mut points = vec![from];
         points.extend(
             seq.iter()
