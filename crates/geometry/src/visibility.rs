@@ -84,6 +84,16 @@ pub(crate) fn segment_sight(t: &Triangulation, a: Point, b: Point) -> Sight {
     let Ok(anchor_b) = t.anchor(b) else {
         return Sight::Blocked;
     };
+    segment_sight_anchored(t, (a, anchor_a), (b, anchor_b))
+}
+
+/// [`segment_sight`] of two points whose anchors are known (a query's
+/// ends, located once).
+pub(crate) fn segment_sight_anchored(
+    t: &Triangulation,
+    (a, anchor_a): (Point, Anchor),
+    (b, anchor_b): (Point, Anchor),
+) -> Sight {
     let mut grazing = on_boundary(t, anchor_a) || on_boundary(t, anchor_b);
     if a == b {
         return if grazing {

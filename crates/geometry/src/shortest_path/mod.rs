@@ -314,12 +314,27 @@ pub(crate) fn anchor_endpoint(
     p: Point,
     endpoint: Endpoint,
 ) -> Result<(Point, crate::triangulation::Anchor), QueryError> {
+    let p = checked_point(p, endpoint)?;
+    Ok((p, locate_endpoint(domain, p, endpoint)?))
+}
+
+/// A query endpoint's coordinates checked, signed zeros normalized.
+pub(crate) fn checked_point(p: Point, endpoint: Endpoint) -> Result<Point, QueryError> {
     crate::predicates::validate_point(p).map_err(|reason| QueryError::BadCoordinate {
         endpoint,
         point: p,
         reason,
     })?;
-    let p = crate::predicates::normalize_point(p);
+    Ok(crate::predicates::normalize_point(p))
+}
+
+/// The anchor of a checked endpoint, or the error if it is not in closed
+/// free space.
+pub(crate) fn locate_endpoint(
+    domain: &Domain,
+    p: Point,
+    endpoint: Endpoint,
+) -> Result<crate::triangulation::Anchor, QueryError> {
     let anchor =
         domain
             .triangulation()
@@ -329,7 +344,7 @@ pub(crate) fn anchor_endpoint(
                 point: p,
                 location,
             })?;
-    Ok((p, anchor))
+    Ok(anchor)
 }
 
 /// A query point checked and anchored.
@@ -350,16 +365,23 @@ pub(crate) enum Opening {
 /// Checks and anchors both ends of a query and sorts it into an
 /// [`Opening`] (the visibility engine and the oracle open every query so).
 pub(crate) fn open_query(domain: &Domain, from: Point, to: Point) -> Result<Opening, QueryError> {
+    Ok(open_anchored(
+        domain,
+        anchor_endpoint(domain, from, Endpoint::Start)?,
+        anchor_endpoint(domain, to, Endpoint::Goal)?,
+    ))
+}
+
+/// [`open_query`] of two ends anchored already.
+pub(crate) fn open_anchored(domain: &Domain, from: Anchored, to: Anchored) -> Opening {
     let t = domain.triangulation();
-    let (from, a) = anchor_endpoint(domain, from, Endpoint::Start)?;
-    let (to, b) = anchor_endpoint(domain, to, Endpoint::Goal)?;
-    Ok(if !t.connected(a, b) {
+    if !t.connected(from.1, to.1) {
         Opening::Apart
-    } else if crate::visibility::segment_sight(t, from, to).is_visible() {
-        Opening::Straight(from, to)
+    } else if crate::visibility::segment_sight_anchored(t, from, to).is_visible() {
+        Opening::Straight(from.0, to.0)
     } else {
-        Opening::Search((from, a), (to, b))
-    })
+        Opening::Search(from, to)
+    }
 }
 
 /// The source and the targets of a one-to-many query, checked and anchored

@@ -16,7 +16,12 @@
 //! the entries of the seen nodes' labels), which give the same minimum.
 
 use super::hub_labels::{check_labels, Best, HubLabels, LabelFault};
-use super::{anchor_source_and_targets, open_query, Opening, Path, QueryError, ShortestPathEngine};
+#[cfg(doc)]
+use super::open_query;
+use super::{
+    anchor_source_and_targets, checked_point, locate_endpoint, open_anchored, Endpoint, Opening,
+    Path, QueryError, ShortestPathEngine,
+};
 use crate::triangulation::Anchor;
 use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
 use crate::{Domain, Point};
@@ -176,7 +181,7 @@ fn next_id() -> u64 {
     NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
-/// How many points' visible nodes a thread keeps.
+/// How many points' anchors and visible nodes a thread keeps.
 const SEEN_CACHE_POINTS: usize = 8;
 
 /// The oracle's id and a point's bits: a [`SeenCache`] key.
@@ -185,28 +190,40 @@ type SeenKey = (u64, u64, u64);
 /// Graph nodes seen from a point, with their distances from it.
 type Seen = std::rc::Rc<[(u32, f64)]>;
 
-/// The visible nodes of the last few points asked about, keyed by the
-/// oracle's id and the point's exact bits (the same point gives the same
-/// answer, so the cache changes no result), replaced round robin.
+/// What a thread knows of a point it was asked about: its anchor and,
+/// once a search needed them, its visible nodes.
+#[derive(Clone)]
+struct Known {
+    anchor: Anchor,
+    seen: Option<Seen>,
+}
+
+/// The anchors and visible nodes of the last few points asked about,
+/// keyed by the oracle's id and the point's exact bits (the same point
+/// gives the same answer, so the cache changes no result), replaced round
+/// robin. A game asks about each player's position several times a step.
 #[derive(Default)]
 struct SeenCache {
-    entries: Vec<(SeenKey, Seen)>,
+    entries: Vec<(SeenKey, Known)>,
     next: usize,
 }
 
 impl SeenCache {
-    fn get(&self, key: SeenKey) -> Option<Seen> {
+    fn get(&self, key: SeenKey) -> Option<Known> {
         self.entries
             .iter()
             .find(|(k, _)| *k == key)
             .map(|(_, v)| v.clone())
     }
 
-    fn put(&mut self, key: SeenKey, seen: Seen) {
-        if self.entries.len() < SEEN_CACHE_POINTS {
-            self.entries.push((key, seen));
+    /// Stores `known` for `key`, in place if the key is kept already.
+    fn put(&mut self, key: SeenKey, known: Known) {
+        if let Some(e) = self.entries.iter_mut().find(|(k, _)| *k == key) {
+            e.1 = known;
+        } else if self.entries.len() < SEEN_CACHE_POINTS {
+            self.entries.push((key, known));
         } else {
-            self.entries[self.next] = (key, seen);
+            self.entries[self.next] = (key, known);
             self.next = (self.next + 1) % SEEN_CACHE_POINTS;
         }
     }
@@ -340,34 +357,86 @@ impl DistanceOracle {
         }
     }
 
-    /// The graph nodes seen from `p` (at `anchor`) and their distances,
-    /// from the thread's [`SeenCache`] when `p` was among the last points
-    /// asked about (a game asks about each player's position several times
-    /// a step).
-    fn seen(&self, p: Point, anchor: Anchor) -> Seen {
-        SEEN.with(|cache| {
-            let key = (self.id, p.x.to_bits(), p.y.to_bits());
-            if let Some(hit) = cache.borrow().get(key) {
-                return hit;
-            }
-            let t = self.domain.triangulation();
-            let seen: Seen = visible_nodes(&self.graph, t, p, anchor, true)
-                .into_iter()
-                .map(|(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
-                .collect();
-            cache.borrow_mut().put(key, seen.clone());
-            seen
-        })
+    fn key(&self, p: Point) -> SeenKey {
+        (self.id, p.x.to_bits(), p.y.to_bits())
     }
 
-    /// The least `|s u| + D(u, v) + |v t|` over the pairs, with its pair.
-    fn best_pair(&self, from: &[(u32, f64)], to: &[(u32, f64)]) -> Option<Best> {
-        let (length, _) = match &self.store {
-            Store::Tables { length, next } => (length, next),
+    /// A query endpoint checked and anchored, its anchor from the thread's
+    /// [`SeenCache`] when `p` was among the last points asked about.
+    fn anchored(&self, p: Point, endpoint: Endpoint) -> Result<(Point, Anchor), QueryError> {
+        let p = checked_point(p, endpoint)?;
+        let key = self.key(p);
+        if let Some(known) = SEEN.with(|cache| cache.borrow().get(key)) {
+            return Ok((p, known.anchor));
+        }
+        let anchor = locate_endpoint(&self.domain, p, endpoint)?;
+        SEEN.with(|cache| cache.borrow_mut().put(key, Known { anchor, seen: None }));
+        Ok((p, anchor))
+    }
+
+    /// Both ends of a query anchored ([`DistanceOracle::anchored`]) and
+    /// sorted as [`open_query`] sorts them.
+    fn open(&self, from: Point, to: Point) -> Result<Opening, QueryError> {
+        Ok(open_anchored(
+            &self.domain,
+            self.anchored(from, Endpoint::Start)?,
+            self.anchored(to, Endpoint::Goal)?,
+        ))
+    }
+
+    /// The graph nodes seen from `p` (at `anchor`) and their distances,
+    /// from the thread's [`SeenCache`] when `p` was among the last points
+    /// asked about.
+    fn seen(&self, p: Point, anchor: Anchor) -> Seen {
+        let key = self.key(p);
+        if let Some(Known {
+            seen: Some(seen), ..
+        }) = SEEN.with(|cache| cache.borrow().get(key))
+        {
+            return seen;
+        }
+        let t = self.domain.triangulation();
+        let seen: Seen = visible_nodes(&self.graph, t, p, anchor, true)
+            .into_iter()
+            .map(|(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
+            .collect();
+        SEEN.with(|cache| {
+            cache.borrow_mut().put(
+                key,
+                Known {
+                    anchor,
+                    seen: Some(seen.clone()),
+                },
+            )
+        });
+        seen
+    }
+
+    /// The least `|s u| + D(u, v) + |v t|` over the pairs, with its pair
+    /// (`goal` is t). With the tables, the nodes u are taken in the order
+    /// of `|s u| + |u t|`, a lower bound on every sum through u (D(u, v) +
+    /// |v t| >= |u t|), and the scan stops at the first u whose bound
+    /// reaches the best sum found: the rest cannot beat it.
+    fn best_pair(&self, from: &[(u32, f64)], to: &[(u32, f64)], goal: Point) -> Option<Best> {
+        let length = match &self.store {
+            Store::Tables { length, .. } => length,
             Store::Labels(labels) => return labels.best(from, to),
         };
+        let t = self.domain.triangulation();
+        let mut order: Vec<(f64, u32, f64)> = from
+            .iter()
+            .map(|&(u, du)| {
+                let at = t
+                    .vertex(self.graph.graph[petgraph::graph::NodeIndex::new(u as usize)] as usize);
+                (du + (goal - at).norm(), u, du)
+            })
+            .collect();
+        order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
         let mut best: Option<Best> = None;
-        for &(u, du) in from {
+        for &(bound, u, du) in &order {
+            if bound >= best.map_or(f64::INFINITY, |b| b.length) {
+                break;
+            }
             let row = &length[u as usize * self.n..][..self.n];
             for &(v, dv) in to {
                 let l = du + row[v as usize] + dv;
@@ -590,12 +659,12 @@ impl ShortestPathEngine for DistanceOracle {
     }
 
     fn shortest_path(&self, from: Point, to: Point) -> Result<Option<Path>, QueryError> {
-        let ((from, a), (to, b)) = match open_query(&self.domain, from, to)? {
+        let ((from, a), (to, b)) = match self.open(from, to)? {
             Opening::Apart => return Ok(None),
             Opening::Straight(from, to) => return Ok(Some(Path::from_points(vec![from, to]))),
             Opening::Search(from, to) => (from, to),
         };
-        let Some(best) = self.best_pair(&self.seen(from, a), &self.seen(to, b)) else {
+        let Some(best) = self.best_pair(&self.seen(from, a), &self.seen(to, b), to) else {
             return Ok(None);
         };
         let mut points = vec![from];
@@ -622,7 +691,7 @@ impl ShortestPathEngine for DistanceOracle {
                 } else if segment_sight(t, from, p).is_visible() {
                     Some((p - from).norm())
                 } else {
-                    self.best_pair(&seen, &self.seen(p, b)).map(|b| b.length)
+                    self.best_pair(&seen, &self.seen(p, b), p).map(|b| b.length)
                 }
             })
             .collect())
@@ -631,13 +700,13 @@ impl ShortestPathEngine for DistanceOracle {
     /// The table's sum, without building the path: the same segments as
     /// the path's length, added in another order (so equal to rounding).
     fn distance(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
-        let ((from, a), (to, b)) = match open_query(&self.domain, from, to)? {
+        let ((from, a), (to, b)) = match self.open(from, to)? {
             Opening::Apart => return Ok(None),
             Opening::Straight(from, to) => return Ok(Some((to - from).norm())),
             Opening::Search(from, to) => (from, to),
         };
         Ok(self
-            .best_pair(&self.seen(from, a), &self.seen(to, b))
+            .best_pair(&self.seen(from, a), &self.seen(to, b), to)
             .map(|b| b.length))
     }
 }
