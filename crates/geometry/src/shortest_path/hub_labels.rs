@@ -77,7 +77,9 @@ thread_local! {
 impl HubLabels {
     /// Builds the labels of the graph `adjacency`, refusing to pass
     /// `budget` bytes (fixed arrays included); `progress(hubs done, n)`
-    /// after each 64 hubs.
+    /// after each 64 hubs. The budget bounds the labels kept: while they
+    /// grow, each node's list may hold up to twice its entries' room, and
+    /// the search's arrays take 28 bytes per node more.
     pub(super) fn build(
         adjacency: &Adjacency,
         budget: u64,
