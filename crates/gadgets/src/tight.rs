@@ -175,10 +175,9 @@ mod tests {
         assert!(net.certified_report_ratio() <= 1.0);
         // The design follows the certified growth: d_(i+1) - d_i = g_i,
         // to what one more pass would change.
-        let g = net.certified_growths();
-        for i in 0..2 {
-            let step = net.design[i + 1] - net.design[i];
-            assert!((step - g[i]).abs() <= 1e-3 * g[i], "{step} {}", g[i]);
+        for (g, d) in net.certified_growths().iter().zip(net.design.windows(2)) {
+            let step = d[1] - d[0];
+            assert!((step - g).abs() <= 1e-3 * g, "{step} {g}");
         }
         let paper = 1.0 / (2.0 + 2.0 * 4.0);
         assert!(
