@@ -9,10 +9,14 @@
 //! Yoshida 2013): hubs are taken in order of falling degree, and the
 //! search from hub h adds h to the label of each node v it settles at
 //! length d unless the labels built so far already give D(h, v) <= d; it
-//! stops expanding there. Cover: a shortest way from u to v has a first
-//! hub h in the order among its nodes; the search from h is never pruned
-//! along that way (a shorter or equal answer would need a hub before h on
-//! a way as short), so h lands in both labels with the exact lengths.
+//! stops expanding there. Cover: among the nodes of all shortest ways
+//! from u to v, take the one earliest in the order, h, on such a way W.
+//! The search from h is not pruned at any node w of W: that would need an
+//! earlier hub h' with D(h, h') + D(h', w) = D(h, w), and replacing W's
+//! part from h to w by a way through h' gives a shortest way from u to v
+//! through h', earlier than h. So h lands in the labels of u and of v with
+//! the exact lengths (up to rounding: a sum that rounds equal prunes as an
+//! exact tie would, through a hub whose sum is as short).
 //!
 //! A query over the nodes seen from s and from t is then the least
 //! `|s u| + D(u, h) + D(h, v) + |v t|` over hubs h in the labels of u and
