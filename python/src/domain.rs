@@ -5,11 +5,11 @@ use std::sync::{Arc, OnceLock};
 
 use numpy::ndarray::Array2;
 use numpy::{IntoPyArray, PyArray1, PyArray2};
-use pyo3::exceptions::PyValueError;
+use pyo3::exceptions::{PyOSError, PyValueError};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 
-use trackability_geometry::io::{self, geojson_format, ReadOptions};
+use trackability_geometry::io::{self, geojson_format, write_atomically, ReadOptions};
 use trackability_geometry::{
     distances_batch, distances_batch_with, DistanceOracle, Domain as RustDomain, MeshEngine, Point,
     ShortestPathEngine, VisibilityEngine, DEFAULT_MEMORY_BUDGET,
@@ -233,6 +233,66 @@ impl Domain {
     fn bounds(&self) -> ((f64, f64), (f64, f64)) {
         let (lo, hi) = self.inner.bounding_box();
         ((lo.x, lo.y), (hi.x, hi.y))
+    }
+
+    /// Writes the distance oracle's index file to `path`, as the command
+    /// `trackability index` does: the oracle this domain built for
+    /// `engine="oracle"` if it fits `memory_budget`, else one built now
+    /// within it (all-pairs tables where they fit, else hub labels). The
+    /// file is written whole or not at all. Raises QueryError when the
+    /// oracle does not fit the budget, OSError when the file cannot be
+    /// written.
+    #[pyo3(signature = (path, *, memory_budget=DEFAULT_MEMORY_BUDGET))]
+    fn write_index(
+        &self,
+        py: Python<'_>,
+        path: std::path::PathBuf,
+        memory_budget: u64,
+    ) -> PyResult<()> {
+        py.allow_threads(|| {
+            let built;
+            let oracle = match self.oracle.get() {
+                Some(o) if o.table_bytes() <= memory_budget => o,
+                _ => {
+                    built = DistanceOracle::build(self.inner.clone(), memory_budget)
+                        .map_err(|e| QueryError::new_err(e.to_string()))?;
+                    &built
+                }
+            };
+            write_atomically(&path, |w| oracle.write_index(w))
+                .map_err(|e| PyOSError::new_err(format!("{}: cannot write: {e}", path.display())))
+        })
+    }
+
+    /// This domain with the distance oracle read from the index file at
+    /// `path` (written by `write_index` or `trackability index` for this
+    /// domain), within `memory_budget` bytes: `engine="oracle"` then
+    /// answers from it. Raises QueryError for an index of another domain,
+    /// version or layout, over the budget, truncated or corrupt (the
+    /// message says which), OSError when the file cannot be read.
+    #[pyo3(signature = (path, *, memory_budget=DEFAULT_MEMORY_BUDGET))]
+    fn with_index(
+        &self,
+        py: Python<'_>,
+        path: std::path::PathBuf,
+        memory_budget: u64,
+    ) -> PyResult<Self> {
+        let oracle = py.allow_threads(|| {
+            let file = std::fs::File::open(&path)
+                .map_err(|e| PyOSError::new_err(format!("{}: cannot read: {e}", path.display())))?;
+            DistanceOracle::read_index(
+                self.inner.clone(),
+                std::io::BufReader::new(file),
+                memory_budget,
+            )
+            .map_err(|e| QueryError::new_err(format!("{}: {e}", path.display())))
+        })?;
+        let out = Self {
+            source: self.source.clone(),
+            ..Self::of_arc(self.inner.clone())
+        };
+        let _ = out.oracle.set(oracle);
+        Ok(out)
     }
 
     /// The shortest path from `a` to `b` ((x, y) pairs), or None when they

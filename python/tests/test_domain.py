@@ -210,3 +210,39 @@ def test_distances_and_paths_are_the_command_lines(cli, tmp_path, name):
         assert out.returncode == 0, out.stderr
         p, j = d.shortest_path((sx, sy), (tx, ty)), json.loads(out.stdout)
         assert j["length"] == p.length and j["points"] == p.points.tolist(), name
+
+
+def test_an_index_file_round_trips_and_reads_the_command_lines(cli, tmp_path):
+    """`write_index` writes what `trackability index` reads and the other
+    way round; `with_index` answers as the oracle built in memory; below
+    the tables' size the index holds hub labels with the same answers; an
+    index of another domain or over the budget is a QueryError."""
+    holes = "".join(f",({x} {y},{x + 1} {y},{x + 1} {y + 1},{x} {y + 1},{x} {y})"
+                    for x in range(1, 19, 3) for y in range(1, 19, 3))
+    wkt = f"POLYGON((0 0,19 0,19 19,0 19,0 0){holes})"
+    src = tmp_path / "grid.wkt"
+    src.write_text(wkt)
+    d = tr.Domain.from_wkt(wkt)
+    q = np.random.default_rng(3).uniform(0.1, 18.9, (200, 4))
+    expected, statuses = d.distances(q, engine="oracle")
+    ok = statuses == "ok"
+    for budget in [1 << 30, 100_000]:
+        ours = tmp_path / f"ours-{budget}.idx"
+        d.write_index(ours, memory_budget=budget)
+        lengths, st = tr.Domain.from_wkt(wkt).with_index(ours, memory_budget=budget).distances(
+            q, engine="oracle")
+        assert (st == statuses).all()
+        assert np.allclose(lengths[ok], expected[ok], rtol=1e-12, atol=0)
+        theirs = tmp_path / f"theirs-{budget}.idx"
+        subprocess.run([str(cli), "index", "--domain", str(src), "--out", str(theirs),
+                        "--memory-budget", str(budget)], check=True, capture_output=True)
+        assert theirs.read_bytes() == ours.read_bytes()
+    with pytest.raises(tr.QueryError, match="another domain"):
+        tr.Domain.from_wkt(SQUARE).with_index(tmp_path / "ours-100000.idx")
+    with pytest.raises(tr.QueryError, match="memory budget"):
+        d.with_index(tmp_path / f"ours-{1 << 30}.idx", memory_budget=100_000)
+    with pytest.raises(tr.QueryError, match="memory budget"):
+        tr.Domain.from_wkt(wkt).write_index(tmp_path / "x.idx", memory_budget=1000)
+    assert not (tmp_path / "x.idx").exists()
+    with pytest.raises(OSError):
+        d.with_index(tmp_path / "missing.idx")

@@ -71,6 +71,14 @@ class Domain:
     def locate(self, points: npt.NDArray[np.float64]) -> npt.NDArray[np.str_]:
         """A `<U11` array of Location words, one per row."""
     def nearest_free_point(self, p: Tuple[float, float]) -> Tuple[Tuple[float, float], float]: ...
+    def write_index(
+        self, path: Union[str, PathLike[str]], *, memory_budget: int = 1 << 30
+    ) -> None:
+        """Writes the distance oracle's index file (tables, or hub labels under a small budget)."""
+    def with_index(
+        self, path: Union[str, PathLike[str]], *, memory_budget: int = 1 << 30
+    ) -> Domain:
+        """This domain with `engine="oracle"` answering from the index file at `path`."""
 
 GadgetKind = Literal[
     "channel", "intersection", "u-trap-chain", "phase-gadget", "gadget-tree", "decoy-comb"

@@ -15,6 +15,7 @@ use anyhow::{bail, Context, Result};
 use std::fmt;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use trackability_geometry::io::sibling_path;
 
 /// Standard output was closed by its reader (`trackability ... | head`):
 /// the command stops quietly, as Unix tools do.
@@ -60,14 +61,6 @@ pub(crate) fn stdout_bytes(bytes: &[u8]) -> Result<()> {
     }
 }
 
-/// A name beside `path` for a temporary file or folder of this process.
-fn sibling(path: &Path, tag: &str) -> PathBuf {
-    let name = path
-        .file_name()
-        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
-    path.with_file_name(format!(".{name}.{tag}-{}", std::process::id()))
-}
-
 /// Writes `bytes` to `path` atomically: a temporary file in the same folder
 /// (made if missing), flushed to disk, then renamed over `path`. On failure
 /// the temporary file is removed and `path` is untouched.
@@ -87,27 +80,10 @@ pub(crate) fn write_file_with(
     path: &Path,
     fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
 ) -> Result<()> {
-    let tmp = sibling(path, "partial");
-    let result = (|| -> std::io::Result<()> {
-        // A missing folder is made, as run folders are (`--out out/x.csv`
-        // in a fresh checkout).
-        if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-            std::fs::create_dir_all(dir)?;
-        }
-        let mut f = std::io::BufWriter::new(std::fs::File::create(&tmp)?);
-        fill(&mut f)?;
-        let f = f
-            .into_inner()
-            .map_err(std::io::IntoInnerError::into_error)?;
-        f.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
-        // Best effort: the temporary file may not exist.
-        let _ = std::fs::remove_file(&tmp);
-        return Err(anyhow::Error::new(e).context(format!("{}: cannot write", path.display())));
-    }
-    Ok(())
+    // A missing folder is made, as run folders are (`--out out/x.csv` in a
+    // fresh checkout).
+    trackability_geometry::io::write_atomically(path, fill)
+        .map_err(|e| anyhow::Error::new(e).context(format!("{}: cannot write", path.display())))
 }
 
 /// Files that mark a folder as one of this tool's run folders (a previous
@@ -152,7 +128,7 @@ impl RunFolder {
             std::fs::create_dir_all(parent)
                 .with_context(|| format!("{}: cannot create", parent.display()))?;
         }
-        let staging = sibling(dest, "staging");
+        let staging = sibling_path(dest, "staging");
         if staging.exists() {
             std::fs::remove_dir_all(&staging)
                 .with_context(|| format!("{}: cannot remove", staging.display()))?;
@@ -191,7 +167,7 @@ impl RunFolder {
     /// A rename failed; the destination then holds the previous run (or
     /// nothing, if there was none).
     pub(crate) fn commit(mut self) -> Result<PathBuf> {
-        let old = sibling(&self.dest, "previous");
+        let old = sibling_path(&self.dest, "previous");
         if self.dest.exists() {
             std::fs::rename(&self.dest, &old)
                 .with_context(|| format!("{}: cannot replace", self.dest.display()))?;

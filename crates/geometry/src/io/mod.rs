@@ -11,6 +11,7 @@
 //! Scenario files (`.scen`, Moving AI and Polyanya) are read by [`scenario`].
 //! Every error names the place: a line, a feature, a ring or a vertex.
 
+mod atomic;
 pub mod geojson_format;
 pub mod grid_map;
 pub mod mesh;
@@ -22,6 +23,7 @@ pub mod scenario;
 mod tokens;
 pub mod wkt_format;
 
+pub use atomic::{sibling_path, write_atomically};
 pub use origins::{ObstacleSource, Origins};
 
 use crate::{Domain, DomainError};
