@@ -2,35 +2,7 @@
 //! T7-tight): a rung as long as the certificate admits, and design distances
 //! that follow the certified growth instead of the paper's d/(2 lambda).
 //!
-//! A phase from design distance d_i ends, wherever the tracker is, at
-//! least g_i farther from the target than d_i, g_i the certified growth
-//! ([`PhaseCertificate::certified_growth`]); the proof's induction then
-//! holds with d_(i+1) = d_i + g_i, and a phase lasts (1 + 1/lambda) d_i, so
-//! the target's cumulative rate is at least min g_i / ((1 + 1/lambda) d_i)
-//! ([`GadgetNetwork::certified_rate`]). The rung r costs its length in
-//! growth (g is about r less the corners the corridors cut), and P2 caps r:
-//! the reports on c fall a rung, plus what a bend adds on its outer side,
-//! from the target on a or b.
-//!
-//! 1. **The rung**: an effective rung on a grid of [`RUNG_STEP`] d/lambda,
-//!    from [`DEFAULT_RUNG`] up to a full d/lambda (the Lemma's range), with
-//!    which the tree with the paper's design certifies while the next
-//!    longer one fails (P2's bound being certified:
-//!    [`PhaseCertificate::certified_report_ratio`]), found by bisection
-//!    between the two ends; a full d/lambda if that certifies. P2 depends
-//!    on where the bends fall, so the whole tree is searched, not one
-//!    gadget, and it is not monotone in the rung to the last grid step: the
-//!    bisection's rung is one that certifies next to one that fails, not
-//!    always the longest that would. If the tree does not certify with it
-//!    once its design grows, the next shorter rung of the grid.
-//! 2. **The design**: the paper's distances first; then each pass sets
-//!    d_(i+1) = d_i (1 + g_i / d_i) with the relative growths g_i / d_i the
-//!    last build certified, and builds again ([`DESIGN_PASSES`] builds in
-//!    all: the geometry scales with d but for the corridors' fixed width, so
-//!    the relative growth settles at once). What mismatch is left is
-//!    measured, not assumed away: the final build certifies P3 against the
-//!    final design, and a design above the certified growth would show as a
-//!    negative certified margin, which the rows carry as a deficit.
+//! (How, and why it is sound: [`CertifiedTree`].)
 
 use crate::phase::{GadgetNetwork, GadgetTree, Growth, DEFAULT_RUNG};
 use crate::GadgetError;
@@ -46,8 +18,37 @@ pub const DESIGN_PASSES: usize = 3;
 
 /// Builder of a gadget tree for (lambda, d0, k) whose design follows its
 /// certificate ([`Growth::Certified`]): the gadgets of [`GadgetTree`] with
-/// a rung as long as the certificate admits (see the module's doc) and
-/// d_(i+1) = d_i + g_i.
+/// a rung as long as the certificate admits and d_(i+1) = d_i + g_i.
+///
+/// A phase from design distance d_i ends, wherever the tracker is, at
+/// least g_i farther from the target than d_i, g_i the certified growth
+/// ([`PhaseCertificate::certified_growth`]); the proof's induction then
+/// holds with d_(i+1) = d_i + g_i, and a phase lasts (1 + 1/lambda) d_i, so
+/// the target's cumulative rate is at least min g_i / ((1 + 1/lambda) d_i)
+/// ([`GadgetNetwork::certified_rate`]). The rung r costs its length in
+/// growth (g is about r less the corners the corridors cut), and P2 caps r:
+/// the reports on c fall a rung, plus what a bend adds on its outer side,
+/// from the target on a or b.
+///
+/// 1. **The rung**: an effective rung on a grid of [`RUNG_STEP`] d/lambda,
+///    from [`DEFAULT_RUNG`] up to a full d/lambda (the Lemma's range), with
+///    which the tree with the paper's design certifies while the next
+///    longer one fails (P2's bound being certified:
+///    [`PhaseCertificate::certified_report_ratio`]), found by bisection
+///    between the two ends; a full d/lambda if that certifies. P2 depends
+///    on where the bends fall, so the whole tree is searched, not one
+///    gadget, and it is not monotone in the rung to the last grid step: the
+///    bisection's rung is one that certifies next to one that fails, not
+///    always the longest that would. If the tree does not certify with it
+///    once its design grows, the next shorter rung of the grid.
+/// 2. **The design**: the paper's distances first; then each pass sets
+///    d_(i+1) = d_i (1 + g_i / d_i) with the relative growths g_i / d_i the
+///    last build certified, and builds again ([`DESIGN_PASSES`] builds in
+///    all: the geometry scales with d but for the corridors' fixed width, so
+///    the relative growth settles at once). What mismatch is left is
+///    measured, not assumed away: the final build certifies P3 against the
+///    final design, and a design above the certified growth would show as a
+///    negative certified margin, which the rows carry as a deficit.
 ///
 /// ```
 /// # fn main() -> Result<(), trackability_gadgets::GadgetError> {
