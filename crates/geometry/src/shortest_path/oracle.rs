@@ -238,7 +238,11 @@ thread_local! {
 /// with the start and goal joined to the vertices they see. Builds in
 /// O(n (m + n log n)) time and 12 n² bytes for n nodes and m edges of the
 /// graph; a query costs two visibility expansions and one table lookup per
-/// pair of vertices seen from the start and the goal.
+/// pair of vertices seen from the start and the goal. Where the tables
+/// would pass the memory budget it holds hub labels instead
+/// ([`OracleLayout::HubLabels`]: pruned landmark labeling, 16 bytes per
+/// label entry, every pair of nodes sharing a hub on a shortest way), with
+/// the same answers and queries that scan the seen vertices' labels.
 #[derive(Debug, Clone)]
 pub struct DistanceOracle {
     /// This oracle's key in the threads' caches.
