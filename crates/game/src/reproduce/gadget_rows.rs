@@ -416,17 +416,20 @@ fn t7_guarantee(net: &trackability_gadgets::GadgetNetwork, dt: f64) -> Vec<(f64,
     out
 }
 
-/// The cumulative statistic of a game on a gadget tree: min over the
-/// target's phase ends t_k of (D(t_k) - D(0))/t_k, and its tolerance
-/// against `bound`: the certificate guarantees (d_(k+1) - deficit - d0)/t_k
-/// with t_k as played (rounded up to whole steps), so the tolerance is the
-/// most that falls below the bound.
-fn cumulative_rate(
+/// A row of the cumulative statistic of a game on a gadget tree (T7,
+/// T7-tight): min over the target's phase ends t_k of (D(t_k) - D(0))/t_k,
+/// lower, against `bound`; its tolerance the most the certificate's
+/// guarantee (d_(k+1) - deficit - d0)/t_k, with t_k as played (rounded up
+/// to whole steps), falls below the bound.
+fn cumulative_row(
+    id: &'static str,
+    setting: String,
     net: &trackability_gadgets::GadgetNetwork,
     o: &ObstacleOutcome,
+    tracker: &str,
     dt: f64,
     bound: f64,
-) -> (f64, f64) {
+) -> Row {
     let d0 = net.tree.d0;
     let ends = &o.target_phase_ends;
     let measured = ends
@@ -438,7 +441,20 @@ fn cumulative_rate(
         .zip(&t7_guarantee(net, dt))
         .map(|(&(t, _), &(design, deficit))| (bound - (design - deficit - d0) / t).max(0.0))
         .fold(0.0, f64::max);
-    (measured, tolerance)
+    Row {
+        id,
+        setting,
+        tracker: tracker.into(),
+        target: "gadget".into(),
+        lambda: Some(net.lambda),
+        sigma: 1.0,
+        measured,
+        bound,
+        tolerance,
+        kind: Kind::Lower,
+        phases: Some(ends.len()),
+        scale: bound,
+    }
 }
 
 /// The T7 and T7-invariant rows of one run on a gadget tree.
@@ -453,7 +469,6 @@ pub(crate) fn t7_rows_of(
     let bound = bounds::gadget_rate(l);
     let ends = &o.target_phase_ends;
     let guarantee = t7_guarantee(net, dt);
-    let (measured, tolerance) = cumulative_rate(net, o, dt, bound);
     let invariant = ends
         .iter()
         .zip(&guarantee)
@@ -481,31 +496,19 @@ pub(crate) fn t7_rows_of(
         phases: Some(phases),
         scale: tree.d0 / (2.0 * l),
     };
-    let t7_row = Row {
-        id: "T7",
-        setting: format!(
-            "gadget tree ({} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e} \
-             sampled, {:.2e} certified), geodesic error: min over phase ends t_k of (D(t_k) - \
-             D(0))/t_k (the theorem is cumulative); tolerance = max over k of the bound less the \
-             certificate's guarantee (d_k - deficit_k - d0)/t_k at the phase ends as played, \
-             with the certified P3 margin",
-            tree.phases(),
-            2.0 * net.delta,
-            net.report_ratio(),
-            net.growth_margin(),
-            net.certified_growth_margin()
-        ),
-        tracker: tracker.into(),
-        target: "gadget".into(),
-        lambda: Some(l),
-        sigma: 1.0,
-        measured,
-        bound,
-        tolerance,
-        kind: Kind::Lower,
-        phases: Some(phases),
-        scale: bound,
-    };
+    let setting = format!(
+        "gadget tree ({} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e} \
+         sampled, {:.2e} certified), geodesic error: min over phase ends t_k of (D(t_k) - \
+         D(0))/t_k (the theorem is cumulative); tolerance = max over k of the bound less the \
+         certificate's guarantee (d_k - deficit_k - d0)/t_k at the phase ends as played, \
+         with the certified P3 margin",
+        tree.phases(),
+        2.0 * net.delta,
+        net.report_ratio(),
+        net.growth_margin(),
+        net.certified_growth_margin()
+    );
+    let t7_row = cumulative_row("T7", setting, net, o, tracker, dt, bound);
     [invariant_row, t7_row]
 }
 
@@ -519,7 +522,6 @@ pub(crate) fn t7_tight_row_of(
     dt: f64,
 ) -> Row {
     let bound = net.certified_rate();
-    let (measured, tolerance) = cumulative_rate(net, o, dt, bound);
     let growths: Vec<String> = net
         .certified_growths()
         .iter()
@@ -535,29 +537,17 @@ pub(crate) fn t7_tight_row_of(
             trackability_gadgets::RUNG_STEP
         )
     };
-    Row {
-        id: "T7-tight",
-        setting: format!(
-            "certified gadget tree ({} phases, rungs {rung}; certified P2 max {:.3}; design \
-             d_(i+1) = d_i + g_i, certified growths g_i = [{}] d_i/lambda), geodesic error: as \
-             T7, against min over phases of g_i/((1 + 1/lambda) d_i) from the certificate (the \
-             paper's bound is 1/(2 + 2 lambda), the construction's limit 1/(1 + lambda)); \
-             tolerance as T7's",
-            net.tree.phases(),
-            net.certified_report_ratio(),
-            growths.join(", ")
-        ),
-        tracker: tracker.into(),
-        target: "gadget".into(),
-        lambda: Some(l),
-        sigma: 1.0,
-        measured,
-        bound,
-        tolerance,
-        kind: Kind::Lower,
-        phases: Some(o.target_phase_ends.len()),
-        scale: bound,
-    }
+    let setting = format!(
+        "certified gadget tree ({} phases, rungs {rung}; certified P2 max {:.3}; design \
+         d_(i+1) = d_i + g_i, certified growths g_i = [{}] d_i/lambda), geodesic error: as \
+         T7, against min over phases of g_i/((1 + 1/lambda) d_i) from the certificate (the \
+         paper's bound is 1/(2 + 2 lambda), the construction's limit 1/(1 + lambda)); \
+         tolerance as T7's",
+        net.tree.phases(),
+        net.certified_report_ratio(),
+        growths.join(", ")
+    );
+    cumulative_row("T7-tight", setting, net, o, tracker, dt, bound)
 }
 
 /// T6 against the gadget target, T7 and T7-invariant, on the paper's tree

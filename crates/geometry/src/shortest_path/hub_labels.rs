@@ -28,7 +28,17 @@ use super::oracle::{Adjacency, NodeHeap, NO_NODE};
 
 /// Bytes per label entry: the hub (`u32`), the length (`f64`), the next
 /// node toward the hub (`u32`).
-pub(super) const BYTES_PER_ENTRY: u64 = 16;
+const BYTES_PER_ENTRY: u64 = 16;
+
+/// The bytes of the labels of `nodes` nodes with `entries` entries in all:
+/// the hub order (4 per node), the label ranges (8 per node, and 8) and the
+/// entries.
+pub(super) fn labels_bytes(nodes: u64, entries: u64) -> u64 {
+    nodes
+        .saturating_mul(12)
+        .saturating_add(8)
+        .saturating_add(entries.saturating_mul(BYTES_PER_ENTRY))
+}
 
 /// The labels in flat arrays: node u's entries are `start[u]..start[u +
 /// 1]`, hubs by rank in increasing order.
@@ -90,7 +100,6 @@ impl HubLabels {
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<Self, OverBudget> {
         let n = adjacency.start.len() - 1;
-        let fixed = 4 * n as u64 + 8 * (n as u64 + 1);
         let mut order: Vec<u32> = (0..n as u32).collect();
         let degree = |v: u32| adjacency.start[v as usize + 1] - adjacency.start[v as usize];
         order.sort_by_key(|&v| (std::cmp::Reverse(degree(v)), v));
@@ -121,7 +130,7 @@ impl HubLabels {
                 }
                 labels[v as usize].push((rank as u32, d, parent[v as usize]));
                 entries += 1;
-                if fixed + entries * BYTES_PER_ENTRY > budget {
+                if labels_bytes(n as u64, entries) > budget {
                     return Err(OverBudget { entries });
                 }
                 let edges =
@@ -179,8 +188,7 @@ impl HubLabels {
 
     /// The bytes the labels take.
     pub(super) fn bytes(&self) -> u64 {
-        let n = self.nodes() as u64;
-        4 * n + 8 * (n + 1) + BYTES_PER_ENTRY * self.hub.len() as u64
+        labels_bytes(self.nodes() as u64, self.hub.len() as u64)
     }
 
     fn entries_of(&self, u: u32) -> std::ops::Range<usize> {

@@ -33,7 +33,7 @@ pub const DEFAULT_MEMORY_BUDGET: u64 = 1 << 30;
 
 /// The bytes the tables take per ordered pair of graph nodes: a length
 /// (`f64`) and the next node on the way (`u32`).
-pub(super) const BYTES_PER_PAIR: u64 = 12;
+const BYTES_PER_PAIR: u64 = 12;
 
 /// "No node": the entry of a pair in different components.
 pub(super) const NO_NODE: u32 = u32::MAX;
@@ -281,7 +281,7 @@ impl DistanceOracle {
     ) -> Result<Self, OracleError> {
         let graph = VisibilityGraph::build(&domain);
         let n = graph.num_nodes();
-        let needed = tables_bytes(n);
+        let needed = tables_bytes(n as u64);
         if needed <= memory_budget {
             let (length, next) = build_tables(&Adjacency::of(&graph), progress);
             check_tables(n, &length, &next).map_err(OracleError::Inconsistent)?;
@@ -318,7 +318,7 @@ impl DistanceOracle {
         let labels =
             HubLabels::build(&Adjacency::of(&graph), memory_budget, progress).map_err(|e| {
                 OracleError::OverBudget {
-                    needed: tables_bytes(n),
+                    needed: tables_bytes(n as u64),
                     budget: memory_budget,
                     nodes: n,
                     label_entries: e.entries,
@@ -356,7 +356,7 @@ impl DistanceOracle {
     /// The bytes of its tables or labels (the memory the budget bounds).
     pub fn table_bytes(&self) -> u64 {
         match &self.store {
-            Store::Tables { .. } => tables_bytes(self.n),
+            Store::Tables { .. } => tables_bytes(self.n as u64),
             Store::Labels(l) => l.bytes(),
         }
     }
@@ -482,10 +482,8 @@ impl DistanceOracle {
 }
 
 /// The bytes of the all-pairs tables of `n` nodes.
-fn tables_bytes(n: usize) -> u64 {
-    (n as u64)
-        .saturating_mul(n as u64)
-        .saturating_mul(BYTES_PER_PAIR)
+pub(super) fn tables_bytes(n: u64) -> u64 {
+    n.saturating_mul(n).saturating_mul(BYTES_PER_PAIR)
 }
 
 /// Dijkstra from every node, in parallel: the lengths and first hops, row

@@ -30,8 +30,8 @@
 //! rebuilds the visibility graph from the domain to check the nodes; a
 //! file that passes them all is taken as written.
 
-use super::hub_labels::{check_labels, HubLabels, BYTES_PER_ENTRY};
-use super::oracle::{check_tables, DistanceOracle, Store, BYTES_PER_PAIR};
+use super::hub_labels::{check_labels, labels_bytes, HubLabels};
+use super::oracle::{check_tables, tables_bytes, DistanceOracle, Store};
 use crate::visibility::VisibilityGraph;
 use crate::{Domain, PinchPoints};
 use std::io::{self, Read, Write};
@@ -380,12 +380,12 @@ impl DistanceOracle {
                 budget: memory_budget,
             })
         };
-        let tables = nodes.saturating_mul(nodes).saturating_mul(BYTES_PER_PAIR);
+        let tables = tables_bytes(nodes);
         if layout == LAYOUT_TABLES {
             if let Some(e) = over(tables) {
                 return Err(e);
             }
-        } else if let Some(e) = over(nodes.saturating_mul(12).saturating_add(8)) {
+        } else if let Some(e) = over(labels_bytes(nodes, 0)) {
             return Err(e);
         }
         // Within the budget, so n (and for tables n²) fits in memory.
@@ -417,9 +417,7 @@ impl DistanceOracle {
             let mut b8 = [0u8; 8];
             input.take(&mut b8)?;
             let entries = u64::from_le_bytes(b8);
-            let needed = entries
-                .saturating_mul(BYTES_PER_ENTRY)
-                .saturating_add(12 * nodes + 8);
+            let needed = labels_bytes(nodes, entries);
             if let Some(e) = over(needed) {
                 return Err(e);
             }
