@@ -448,15 +448,88 @@ fn query(e: trackability_geometry::QueryError) -> GadgetError {
     GadgetError::query("a gadget's distances")(e)
 }
 
-/// Measures P1 to P4 on every gadget of the tree.
+/// Measures P1 to P4 on every gadget of the tree (the gadgets in
+/// parallel: each certificate is measured on its own, so the results are
+/// the same on any number of threads).
 fn certify(
     tree: &BranchTree,
     lambda: f64,
     delta: f64,
     goals: &[f64],
 ) -> Result<Vec<PhaseCertificate>, GadgetError> {
+    use rayon::prelude::*;
     let mesh = MeshEngine::new(tree.domain.clone());
     let vis = VisibilityEngine::new(tree.domain.clone());
+    // P4's distances from the start, to every gadget's probes in one sweep
+    // (a sweep per gadget would cover the tree once per gadget).
+    let probes: Vec<Vec<Point>> = tree
+        .branches
+        .iter()
+        .map(|b| prefix_points(b).0.into_iter().step_by(4).collect())
+        .collect();
+    let all: Vec<Point> = probes.iter().flatten().copied().collect();
+    let mut from_start = mesh
+        .distances_from(tree.start, &all)
+        .map_err(query)?
+        .into_iter()
+        .map(|d| d.ok_or_else(|| GadgetError::unreachable("a sample of a gadget")))
+        .collect::<Result<Vec<f64>, GadgetError>>()?
+        .into_iter();
+    let from_start: Vec<Vec<f64>> = probes
+        .iter()
+        .map(|p| from_start.by_ref().take(p.len()).collect())
+        .collect();
+    let engines = Engines {
+        mesh: &mesh,
+        vis: &vis,
+    };
+    (0..tree.branches.len())
+        .into_par_iter()
+        .map(|index| {
+            certify_one(
+                tree,
+                &engines,
+                index,
+                &from_start[index],
+                (lambda, delta),
+                goals,
+            )
+        })
+        .collect()
+}
+
+/// The points P1 checks on a gadget's three paths (64 along each, the
+/// ends included) and their arc lengths.
+fn prefix_points(b: &crate::branching::Branch) -> (Vec<Point>, Vec<f64>) {
+    let m = 64;
+    let mut pts = Vec::new();
+    let mut arc = Vec::new();
+    for path in &b.paths {
+        for j in 1..=m {
+            let s = path.length * j as f64 / m as f64;
+            pts.push(path.point_at(s));
+            arc.push(s);
+        }
+    }
+    (pts, arc)
+}
+
+/// The engines every gadget's certificate is measured with.
+struct Engines<'a> {
+    mesh: &'a MeshEngine,
+    vis: &'a VisibilityEngine,
+}
+
+/// Measures P1 to P4 on gadget `index` of the tree.
+fn certify_one(
+    tree: &BranchTree,
+    engines: &Engines<'_>,
+    index: usize,
+    from_start: &[f64],
+    (lambda, delta): (f64, f64),
+    goals: &[f64],
+) -> Result<PhaseCertificate, GadgetError> {
+    let (mesh, vis) = (engines.mesh, engines.vis);
     let dist = |a: Point, b: Point| -> Result<f64, GadgetError> {
         mesh.distance(a, b)
             .map_err(query)?
@@ -470,155 +543,143 @@ fn certify(
             .collect()
     };
     let d_start_root0 = tree.d0;
-    let mut out = Vec::new();
-    for (index, b) in tree.branches.iter().enumerate() {
-        let (d, length) = (b.d, b.length);
-        let reach = d / lambda;
-        let mut lengths_visibility = [0.0; 3];
-        for (k, end) in b.ends.iter().enumerate() {
-            lengths_visibility[k] = vis
-                .distance(b.root, *end)
-                .map_err(query)?
-                .ok_or_else(|| GadgetError::unreachable("an end of a gadget"))?;
-        }
-        let lengths_mesh = [b.paths[0].length, b.paths[1].length, b.paths[2].length];
-        for (k, (m, v)) in lengths_mesh.iter().zip(&lengths_visibility).enumerate() {
-            let name = ["q_a", "q_b", "q_c"][k];
-            if (m - length).abs() > LENGTH_TOLERANCE * length
-                || (v - length).abs() > LENGTH_TOLERANCE * length
-            {
-                let _ = name;
-                return Err(GadgetError::Certificate {
-                    depth: b.depth,
-                    property: Property::BranchLength,
-                    measured: if (m - length).abs() >= (v - length).abs() {
-                        *m
-                    } else {
-                        *v
-                    },
-                    limit: length,
-                });
-            }
-        }
-        // P1: prefixes are shortest paths.
-        let m = 64;
-        let mut prefix_pts = Vec::new();
-        let mut prefix_s = Vec::new();
-        for path in &b.paths {
-            for j in 1..=m {
-                let s = path.length * j as f64 / m as f64;
-                prefix_pts.push(path.point_at(s));
-                prefix_s.push(s);
-            }
-        }
-        let from_root = many(b.root, &prefix_pts)?;
-        let prefix_error = from_root
-            .iter()
-            .zip(&prefix_s)
-            .map(|(d, s)| (d - s).abs())
-            .fold(0.0, f64::max);
-        // P2: the report on c stays within d/lambda of a and b.
-        let n = P2_SAMPLES;
-        let mut worst: f64 = 0.0;
-        for j in 0..=n {
-            let l = length * j as f64 / n as f64;
-            let xc = b.path(End::C).point_at(l);
-            for end in [End::A, End::B] {
-                worst = worst.max(dist(xc, b.path(end).point_at(l))?);
-            }
-        }
-        let report_ratio = worst / reach;
-        let certified_report_ratio = (worst + length / n as f64) / reach;
-        // P3: wherever the tracker can be at the phase's end.
-        let near = tree.near_root_samples(index, reach);
-        let dr = many(b.root, &near)?;
-        let da = many(b.ends[0], &near)?;
-        let db = many(b.ends[1], &near)?;
-        let goal = goals[b.depth];
-        let mut growth_margin = f64::INFINITY;
-        let mut samples = prefix_pts.len() + 2 * (n + 1);
-        for k in 0..near.len() {
-            if dr[k] <= reach {
-                samples += 1;
-                growth_margin = growth_margin.min(da[k].max(db[k]) - goal);
-            }
-        }
-        // P3 certified: the samples cover every reachable point within the
-        // covering radius; the minimum over the samples that can be nearest
-        // to one of them, less the radius.
-        let (cover, covering_radius) = tree.covering_samples(index, reach);
-        let (cr, ca, cb) = (
-            many(b.root, &cover)?,
-            many(b.ends[0], &cover)?,
-            many(b.ends[1], &cover)?,
-        );
-        let certified_growth_margin = cr
-            .iter()
-            .zip(ca.iter().zip(&cb))
-            .filter(|(r, _)| **r <= reach + covering_radius)
-            .map(|(_, (a, b))| a.max(*b) - goal)
-            .fold(f64::INFINITY, f64::min)
-            - covering_radius;
-        // P4: entered only through the root.
-        let d_root = if b.depth == 0 {
-            d_start_root0
-        } else {
-            dist(tree.start, b.root)?
-        };
-        let probe: Vec<Point> = prefix_pts.iter().step_by(4).copied().collect();
-        let probe_root: Vec<f64> = from_root.iter().step_by(4).copied().collect();
-        let from_start = many(tree.start, &probe)?;
-        let entry_error = from_start
-            .iter()
-            .zip(&probe_root)
-            .map(|(s, r)| s - d_root - r)
-            .fold(f64::INFINITY, f64::min);
-        let cert = PhaseCertificate {
-            depth: b.depth,
-            lambda,
-            d,
-            delta,
-            length,
-            lengths_mesh,
-            lengths_visibility,
-            prefix_error,
-            report_ratio,
-            certified_report_ratio,
-            goal,
-            growth_margin,
-            certified_growth_margin,
-            covering_radius,
-            entry_error,
-            samples,
-        };
-        let tol = MEASURE_TOLERANCE * (length + d_root);
-        let fail = |property: Property, measured: f64, limit: f64| {
-            Err(GadgetError::Certificate {
-                depth: b.depth,
-                property,
-                measured,
-                limit,
-            })
-        };
-        if prefix_error > tol {
-            return fail(Property::P1Prefix, prefix_error, tol);
-        }
-        if certified_report_ratio > 1.0 {
-            return fail(Property::P2Reports, certified_report_ratio, 1.0);
-        }
-        if growth_margin < 0.0 {
-            return fail(Property::P3Growth, growth_margin, 0.0);
-        }
-        if entry_error < -tol - JUNCTION_SLACK * delta {
-            return fail(
-                Property::P4Entry,
-                entry_error,
-                -tol - JUNCTION_SLACK * delta,
-            );
-        }
-        out.push(cert);
+    let b = &tree.branches[index];
+    let (d, length) = (b.d, b.length);
+    let reach = d / lambda;
+    let mut lengths_visibility = [0.0; 3];
+    for (k, end) in b.ends.iter().enumerate() {
+        lengths_visibility[k] = vis
+            .distance(b.root, *end)
+            .map_err(query)?
+            .ok_or_else(|| GadgetError::unreachable("an end of a gadget"))?;
     }
-    Ok(out)
+    let lengths_mesh = [b.paths[0].length, b.paths[1].length, b.paths[2].length];
+    for (k, (m, v)) in lengths_mesh.iter().zip(&lengths_visibility).enumerate() {
+        let name = ["q_a", "q_b", "q_c"][k];
+        if (m - length).abs() > LENGTH_TOLERANCE * length
+            || (v - length).abs() > LENGTH_TOLERANCE * length
+        {
+            let _ = name;
+            return Err(GadgetError::Certificate {
+                depth: b.depth,
+                property: Property::BranchLength,
+                measured: if (m - length).abs() >= (v - length).abs() {
+                    *m
+                } else {
+                    *v
+                },
+                limit: length,
+            });
+        }
+    }
+    // P1: prefixes are shortest paths.
+    let (prefix_pts, prefix_s) = prefix_points(b);
+    let from_root = many(b.root, &prefix_pts)?;
+    let prefix_error = from_root
+        .iter()
+        .zip(&prefix_s)
+        .map(|(d, s)| (d - s).abs())
+        .fold(0.0, f64::max);
+    // P2: the report on c stays within d/lambda of a and b.
+    let n = P2_SAMPLES;
+    let mut worst: f64 = 0.0;
+    for j in 0..=n {
+        let l = length * j as f64 / n as f64;
+        let xc = b.path(End::C).point_at(l);
+        for end in [End::A, End::B] {
+            worst = worst.max(dist(xc, b.path(end).point_at(l))?);
+        }
+    }
+    let report_ratio = worst / reach;
+    let certified_report_ratio = (worst + length / n as f64) / reach;
+    // P3: wherever the tracker can be at the phase's end.
+    let near = tree.near_root_samples(index, reach);
+    let dr = many(b.root, &near)?;
+    let da = many(b.ends[0], &near)?;
+    let db = many(b.ends[1], &near)?;
+    let goal = goals[b.depth];
+    let mut growth_margin = f64::INFINITY;
+    let mut samples = prefix_pts.len() + 2 * (n + 1);
+    for k in 0..near.len() {
+        if dr[k] <= reach {
+            samples += 1;
+            growth_margin = growth_margin.min(da[k].max(db[k]) - goal);
+        }
+    }
+    // P3 certified: the samples cover every reachable point within the
+    // covering radius; the minimum over the samples that can be nearest
+    // to one of them, less the radius.
+    let (cover, covering_radius) = tree.covering_samples(index, reach);
+    let (cr, ca, cb) = (
+        many(b.root, &cover)?,
+        many(b.ends[0], &cover)?,
+        many(b.ends[1], &cover)?,
+    );
+    let certified_growth_margin = cr
+        .iter()
+        .zip(ca.iter().zip(&cb))
+        .filter(|(r, _)| **r <= reach + covering_radius)
+        .map(|(_, (a, b))| a.max(*b) - goal)
+        .fold(f64::INFINITY, f64::min)
+        - covering_radius;
+    // P4: entered only through the root.
+    let d_root = if b.depth == 0 {
+        d_start_root0
+    } else {
+        dist(tree.start, b.root)?
+    };
+    // The probes are every fourth point of P1 (their distances from the
+    // start measured for all gadgets at once by `certify`).
+    let probe_root: Vec<f64> = from_root.iter().step_by(4).copied().collect();
+    let entry_error = from_start
+        .iter()
+        .zip(&probe_root)
+        .map(|(s, r)| s - d_root - r)
+        .fold(f64::INFINITY, f64::min);
+    let cert = PhaseCertificate {
+        depth: b.depth,
+        lambda,
+        d,
+        delta,
+        length,
+        lengths_mesh,
+        lengths_visibility,
+        prefix_error,
+        report_ratio,
+        certified_report_ratio,
+        goal,
+        growth_margin,
+        certified_growth_margin,
+        covering_radius,
+        entry_error,
+        samples,
+    };
+    let tol = MEASURE_TOLERANCE * (length + d_root);
+    let fail = |property: Property, measured: f64, limit: f64| {
+        Err(GadgetError::Certificate {
+            depth: b.depth,
+            property,
+            measured,
+            limit,
+        })
+    };
+    if prefix_error > tol {
+        return fail(Property::P1Prefix, prefix_error, tol);
+    }
+    if certified_report_ratio > 1.0 {
+        return fail(Property::P2Reports, certified_report_ratio, 1.0);
+    }
+    if growth_margin < 0.0 {
+        return fail(Property::P3Growth, growth_margin, 0.0);
+    }
+    if entry_error < -tol - JUNCTION_SLACK * delta {
+        return fail(
+            Property::P4Entry,
+            entry_error,
+            -tol - JUNCTION_SLACK * delta,
+        );
+    }
+    Ok(cert)
 }
 
 #[cfg(test)]
