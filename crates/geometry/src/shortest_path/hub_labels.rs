@@ -6,7 +6,8 @@
 //! shortest way between them: D(u, v) = min over the common hubs h of
 //! D(u, h) + D(h, v) (the 2-hop cover property). The labels come from
 //! pruned Dijkstra searches (pruned landmark labeling, Akiba, Iwata and
-//! Yoshida 2013): hubs are taken in order of falling degree, and the
+//! Yoshida 2013): hubs are taken in order of falling coverage of sampled
+//! shortest-path trees ([`hub_order`]), and the
 //! search from hub h adds h to the label of each node v it settles at
 //! length d unless the labels built so far already give D(h, v) <= d; it
 //! stops expanding there. Cover: among the nodes of all shortest ways
@@ -100,9 +101,7 @@ impl HubLabels {
         progress: &(dyn Fn(usize, usize) + Sync),
     ) -> Result<Self, OverBudget> {
         let n = adjacency.start.len() - 1;
-        let mut order: Vec<u32> = (0..n as u32).collect();
-        let degree = |v: u32| adjacency.start[v as usize + 1] - adjacency.start[v as usize];
-        order.sort_by_key(|&v| (std::cmp::Reverse(degree(v)), v));
+        let order = hub_order(adjacency);
         let mut labels: Vec<Vec<(u32, f64, u32)>> = vec![Vec::new(); n];
         let mut entries = 0u64;
         let mut hub_length = vec![f64::INFINITY; n];
@@ -288,6 +287,83 @@ pub(super) struct LabelFault {
     pub(super) entry: usize,
     /// What is wrong.
     pub(super) reason: &'static str,
+}
+
+/// How many shortest-path trees [`hub_order`] samples.
+pub(super) const ORDER_SAMPLES: usize = 32;
+
+/// The hub order: nodes by falling coverage, the number of (sampled root,
+/// node) pairs whose shortest way passes through the node, counted on the
+/// full shortest-path trees of [`ORDER_SAMPLES`] roots spread evenly over
+/// the node ids (a node's subtree size in each tree; ties by falling
+/// degree, then id). A node that many shortest ways pass, such as a
+/// junction of corridors, is a hub that covers many pairs, and taking it
+/// early prunes the later searches; falling degree alone takes the nodes
+/// of long straight corridors first, which see many nodes but cover few
+/// ways. Any order gives exact labels (the cover argument above); the
+/// order decides their size.
+fn hub_order(adjacency: &Adjacency) -> Vec<u32> {
+    use rayon::prelude::*;
+    let n = adjacency.start.len() - 1;
+    let roots: Vec<u32> = (0..ORDER_SAMPLES.min(n))
+        .map(|i| (i * n / ORDER_SAMPLES.min(n)) as u32)
+        .collect();
+    let coverage = roots
+        .par_iter()
+        .map(|&root| subtree_sizes(adjacency, root))
+        .reduce(
+            || vec![0u64; n],
+            |mut a, b| {
+                a.iter_mut().zip(&b).for_each(|(x, y)| *x += y);
+                a
+            },
+        );
+    let degree = |v: u32| adjacency.start[v as usize + 1] - adjacency.start[v as usize];
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    order.sort_by_key(|&v| {
+        (
+            std::cmp::Reverse(coverage[v as usize]),
+            std::cmp::Reverse(degree(v)),
+            v,
+        )
+    });
+    order
+}
+
+/// Each node's subtree size in the shortest-path tree of `root` (0 for
+/// nodes it does not reach).
+fn subtree_sizes(adjacency: &Adjacency, root: u32) -> Vec<u64> {
+    let n = adjacency.start.len() - 1;
+    let mut dist = vec![f64::INFINITY; n];
+    let mut parent = vec![NO_NODE; n];
+    let mut settled: Vec<u32> = Vec::new();
+    let mut heap = NodeHeap::new(n);
+    dist[root as usize] = 0.0;
+    heap.push_or_lower(root, &dist);
+    while let Some(v) = heap.pop(&dist) {
+        settled.push(v);
+        let d = dist[v as usize];
+        let edges = adjacency.start[v as usize] as usize..adjacency.start[v as usize + 1] as usize;
+        for (&w, &l) in adjacency.to[edges.clone()]
+            .iter()
+            .zip(&adjacency.len[edges])
+        {
+            if d + l < dist[w as usize] {
+                dist[w as usize] = d + l;
+                parent[w as usize] = v;
+                heap.push_or_lower(w, &dist);
+            }
+        }
+    }
+    let mut size = vec![0u64; n];
+    for &v in settled.iter().rev() {
+        size[v as usize] += 1;
+        if v != root {
+            let p = parent[v as usize] as usize;
+            size[p] += size[v as usize];
+        }
+    }
+    size
 }
 
 /// The labels' invariants, which a loaded index must pass: the order a
