@@ -7,15 +7,26 @@ use std::time::Instant;
 use trackability_gadgets::{GadgetTree, UTrap};
 
 fn main() {
+    // The deepest tree to build (default 6; `-- 7` for the next).
+    let deepest: usize = match std::env::args().nth(1).map(|a| a.parse()) {
+        None => 6,
+        Some(Ok(k)) => k,
+        Some(Err(e)) => {
+            eprintln!("error: the deepest tree must be a whole number: {e}");
+            std::process::exit(2);
+        }
+    };
     for lambda in [2.0, 4.0, 8.0] {
-        for k in 1..=5 {
+        for k in 1..=deepest {
             let t = Instant::now();
             match GadgetTree::new(lambda, 1.0, k).build() {
                 Ok(g) => println!(
-                    "tree lambda {lambda} k {k}: {} gadgets, {} vertices, {:.2} s; P2 max {:.4}, P3 min margin {:.4} d0/lambda sampled, {:.4} certified, P4 min {:.2e}, length error {:.1e}",
+                    "tree lambda {lambda} k {k}: {} gadgets, {} vertices, {:.2} s ({} straight depths, sep d/({} lambda)); P2 max {:.4}, P3 min margin {:.4} d0/lambda sampled, {:.4} certified, P4 min {:.2e}, length error {:.1e}",
                     g.tree.branches.len(),
                     g.tree.vertex_count(),
                     t.elapsed().as_secs_f64(),
+                    g.tree.straight_depths,
+                    g.sep_divisor,
                     g.report_ratio(),
                     g.growth_margin() * lambda,
                     g.certified_growth_margin() * lambda,

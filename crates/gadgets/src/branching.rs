@@ -9,13 +9,19 @@
 //! every body runs east and the tree spreads like a drawing of a binary
 //! tree: the legs are as long as the subtrees below need to clear each
 //! other (twice the half-height of a child's subtree, which doubles per
-//! level). The branches never rejoin. The builder checks that no two
+//! level). The branches never rejoin. The legs grow like 2^k sep while the
+//! ribbons are about d long (sep ~ d/lambda), so for deeper trees the first
+//! depths run straight instead ([`MAX_STRAIGHT_DEPTHS`]): depth 1's ribbons
+//! part north and south of the first ribbon's end without a bend, and only
+//! the depths below spread, each half of the tree in its own half-plane,
+//! so the doubling starts one level lower. The builder checks that no two
 //! ribbons other than a parent and its child come near each other, and
-//! that every leg fits its ribbon; where not, the tree is too deep for this
-//! layout at these parameters and the build fails with
-//! [`GadgetError::Layout`] (for the gadget tree: k = 4 at lambda 2 and 4,
-//! k = 5 at lambda 8; the legs grow like 2^k sep while the ribbons are
-//! about d long, and sep ~ d/lambda).
+//! that every leg fits its ribbon, and takes the first layout that passes;
+//! where none does, the tree is too deep at these parameters and the build
+//! fails with [`GadgetError::Layout`] or [`GadgetError::Crowded`]. For the
+//! gadget tree (which may also narrow its ribbons, see
+//! [`crate::SEP_DIVISORS`]): k = 6 fits at lambda 2, 4 and 8,
+//! k = 7 at lambda 4 and 8.
 //!
 //! After the union of all pieces is a [`Domain`], the builder measures and
 //! tunes: it moves every end point along its dead end (by a secant
@@ -101,6 +107,18 @@ impl Branch {
 }
 
 /// A tree of ribbons in one domain, with the tracker's start.
+///
+/// Layout: the first ribbon runs east from the start corridor; a child
+/// leaves its parent's end at a quarter turn (north from q_a, south from
+/// q_b), runs a leg and bends back to its parent's heading, so the tree
+/// spreads like a drawing of a binary tree, the legs as long as the
+/// subtrees below need to clear each other (they double per level). Where
+/// the legs would not fit their ribbons, or subtrees would come too near,
+/// the first [`BranchTree::straight_depths`] depths (at most
+/// [`MAX_STRAIGHT_DEPTHS`]) run straight on without a bend instead, so
+/// that each half of the tree spreads in its own half-plane and the
+/// doubling starts lower. Only a parent and its child ever touch; the
+/// builder checks it, and refuses a tree no layout holds.
 #[derive(Clone, Debug)]
 pub struct BranchTree {
     /// Free space.
@@ -111,6 +129,10 @@ pub struct BranchTree {
     pub d0: f64,
     /// The ribbons, parents before children (index 0 is the first phase).
     pub branches: Vec<Branch>,
+    /// How many depths below the first ribbon run straight on from their
+    /// parent's end instead of spreading (0 for a tree that fits the
+    /// drawing of a binary tree; see [`MAX_STRAIGHT_DEPTHS`]).
+    pub straight_depths: usize,
 }
 
 impl BranchTree {
@@ -487,7 +509,8 @@ pub(crate) fn build_tree(plan: &TreePlan) -> Result<BranchTree, GadgetError> {
     // (each pass moves the children, whose junctions change the corners
     // near the ends a little: a fixed-point iteration).
     let mut adjust = vec![[0.0; 2]; ribbons];
-    let mut tree = build_pass(plan, &adjust)?;
+    let (straight, legs, placement) = layout(plan, &adjust)?;
+    let mut tree = tune(plan, placement, straight)?;
     for _ in 0..4 {
         let mut worst: f64 = 0.0;
         for (i, b) in tree.branches.iter().enumerate() {
@@ -503,7 +526,7 @@ pub(crate) fn build_tree(plan: &TreePlan) -> Result<BranchTree, GadgetError> {
         if worst <= 0.01 * plan.start_half_width {
             break;
         }
-        tree = build_pass(plan, &adjust)?;
+        tree = tune(plan, place(plan, &legs, &adjust)?, straight)?;
     }
     Ok(tree)
 }
@@ -531,11 +554,56 @@ fn check_size(plan: &TreePlan) -> Result<(), GadgetError> {
     Ok(())
 }
 
-/// The half-height of the subtree below each depth (the room its ribbons
-/// and their descendants take on either side of its body) and the leg each
-/// depth >= 1 runs before its bend, so that the subtrees of two siblings
-/// clear each other.
-fn legs(plan: &TreePlan) -> Result<Vec<f64>, GadgetError> {
+/// The most depths (after the first ribbon) whose ribbons run straight on
+/// from their parent's end instead of spreading (see [`BranchTree`]): two
+/// such depths cross the spreading axis twice, a third would lead the
+/// subtrees back towards the first ribbon.
+pub const MAX_STRAIGHT_DEPTHS: usize = 2;
+
+/// How the ribbons of each depth leave their parent's end: `None` (depth 0
+/// and the straight depths) runs on without a bend, `Some(leg)` runs `leg`
+/// at a quarter turn and bends back to the parent's heading.
+pub(crate) type Legs = Vec<Option<f64>>;
+
+/// The layout of a tree: its legs and where every ribbon lies.
+///
+/// The first layout tried spreads every depth >= 1 (the drawing of a binary
+/// tree, see the module doc): subtrees stack along one axis, so the legs
+/// double per depth. Where they do not fit their ribbons, or subtrees come
+/// too near each other, depths 1 .. s run straight for the least s <=
+/// [`MAX_STRAIGHT_DEPTHS`] that fits: depth 1's two ribbons then part in
+/// opposite directions (north and south of the first ribbon's end), depth
+/// 2's (with s = 2) west and east of theirs, and only the depths below s
+/// spread, each subtree in the half-plane its straight ribbons led it to. A
+/// tree that fits without straight depths is laid out as it always was.
+///
+/// # Errors
+/// The error of the last layout tried ([`GadgetError::Layout`] or
+/// [`GadgetError::Crowded`]) when none fits.
+fn layout(
+    plan: &TreePlan,
+    turn_adjust: &[[f64; 2]],
+) -> Result<(usize, Legs, Placement), GadgetError> {
+    let mut last = None;
+    for straight in 0..=MAX_STRAIGHT_DEPTHS.min(plan.distances.len().saturating_sub(1)) {
+        let tried = legs(plan, straight).and_then(|legs| {
+            let placement = place(plan, &legs, turn_adjust)?;
+            Ok((straight, legs, placement))
+        });
+        match tried {
+            Ok(found) => return Ok(found),
+            Err(e) => last = Some(e),
+        }
+    }
+    Err(last.expect("at least one layout is tried"))
+}
+
+/// The legs of the spreading depths below `straight` straight ones: from
+/// the half-height of the subtree below each depth (the room its ribbons
+/// and their descendants take on either side of its body), the leg each
+/// spreading depth runs before its bend, so that the subtrees of two
+/// siblings clear each other.
+fn legs(plan: &TreePlan, straight: usize) -> Result<Legs, GadgetError> {
     let k = plan.distances.len();
     let shapes: Vec<RibbonShape> = plan.distances.iter().map(|&d| (plan.shape)(d)).collect();
     // A ribbon's half-height about its body's centerline: the side
@@ -546,8 +614,8 @@ fn legs(plan: &TreePlan) -> Result<Vec<f64>, GadgetError> {
         s.sep + s.sep.max(s.turn + s.end_room + 16.0 * s.half_width) + 4.0 * s.half_width
     };
     let mut ext = half(&shapes[k - 1]);
-    let mut v = vec![0.0; k];
-    for i in (1..k).rev() {
+    let mut v = vec![None; k];
+    for i in (straight + 1..k).rev() {
         let (parent, child) = (&shapes[i - 1], &shapes[i]);
         let gap = parent.sep;
         // Siblings' bodies lie sep + turn + leg above and below the parent's.
@@ -559,15 +627,26 @@ fn legs(plan: &TreePlan) -> Result<Vec<f64>, GadgetError> {
                 leg_available: child.max_leg(),
             });
         }
-        v[i] = leg;
+        v[i] = Some(leg);
         ext += parent.sep + parent.turn + leg;
         ext = ext.max(half(parent));
     }
     Ok(v)
 }
 
-fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, GadgetError> {
-    let legs = legs(plan)?;
+/// Where every ribbon of a tree lies, and the convex pieces of its free
+/// space.
+pub(crate) struct Placement {
+    placed: Vec<Placed>,
+    pieces: Vec<Vec<Point>>,
+}
+
+/// Places every ribbon with `legs` (parents first) and checks that only a
+/// parent and its child come near each other.
+///
+/// # Errors
+/// [`GadgetError::Crowded`] naming the depths of two ribbons that do.
+fn place(plan: &TreePlan, legs: &Legs, turn_adjust: &[[f64; 2]]) -> Result<Placement, GadgetError> {
     let d0 = plan.distances[0];
     // Layout, parents first: the first ribbon heads east; every child turns
     // a quarter at its junction (left at q_a, right at q_b) and bends back
@@ -612,15 +691,7 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
                 placed.push(Placed {
                     depth,
                     d,
-                    shape: shape_of(
-                        index,
-                        depth,
-                        d,
-                        Some(Bend {
-                            at: legs[depth],
-                            left,
-                        }),
-                    ),
+                    shape: shape_of(index, depth, d, legs[depth].map(|at| Bend { at, left })),
                     frame: Frame {
                         origin: f.at(x, y),
                         heading,
@@ -681,6 +752,19 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
             }
         }
     }
+    Ok(Placement { placed, pieces })
+}
+
+/// Unites a placement's pieces into one domain and tunes every end point
+/// along its dead end until its path is as long as prescribed.
+fn tune(
+    plan: &TreePlan,
+    placement: Placement,
+    straight_depths: usize,
+) -> Result<BranchTree, GadgetError> {
+    let Placement { placed, pieces } = placement;
+    let d0 = plan.distances[0];
+    let start = Point::new(-d0, 0.0);
     let domain = Arc::new(union_domain(&pieces)?);
     let engine = MeshEngine::new(domain.clone());
     let mut branches: Vec<Branch> = Vec::with_capacity(placed.len());
@@ -734,5 +818,6 @@ fn build_pass(plan: &TreePlan, turn_adjust: &[[f64; 2]]) -> Result<BranchTree, G
         start,
         d0,
         branches,
+        straight_depths,
     })
 }

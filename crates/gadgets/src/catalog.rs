@@ -12,9 +12,9 @@ use serde_json::{json, Map, Value};
 use std::sync::Arc;
 use trackability_geometry::{Domain, MeshEngine, Path, Point, QueryError, ShortestPathEngine};
 
-/// The phases of the U-trap chains and gadget trees the catalog names
-/// (and `reproduce` plays): the layout holds 4 at lambda 2 and 4, 5 at
-/// lambda 8; deeper trees wait for a faster obstacle game.
+/// The traps of the U-trap chains the catalog names (and `reproduce`
+/// plays); `reproduce --quick` also plays gadget trees of this depth (the
+/// full run six phases). A gadget tree's name gives its own depth.
 pub const PHASES: usize = 3;
 
 /// Every fixture's name, in the order written.
@@ -30,6 +30,7 @@ pub const NAMES: &[&str] = &[
     "gadget-tree-k3-lambda2",
     "gadget-tree-k3-lambda4",
     "gadget-tree-k4-lambda2",
+    "gadget-tree-k6-lambda2",
     "decoy-comb-lambda4",
 ];
 

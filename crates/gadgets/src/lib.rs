@@ -36,7 +36,7 @@ mod utrap;
 
 pub use branching::{
     phase_steps, Branch, BranchTree, End, COVER_PIECES, COVER_SAMPLES, LENGTH_TOLERANCE,
-    MAX_GADGET_VERTICES, MAX_RIBBONS,
+    MAX_GADGET_VERTICES, MAX_RIBBONS, MAX_STRAIGHT_DEPTHS,
 };
 pub use channel::{Channel, ChannelCertificate, ChannelGadget};
 pub use comb::{Comb, DecoyComb, Tooth};
@@ -45,6 +45,7 @@ pub use intersection::{Intersection, IntersectionCertificate, IntersectionGadget
 pub use phase::{
     max_delta, max_delta_for, GadgetNetwork, GadgetTree, Growth, PhaseCertificate, PhaseGadget,
     DEFAULT_DELTA_FRACTION, DEFAULT_RUNG, JUNCTION_SLACK, MEASURE_TOLERANCE, P2_SAMPLES,
+    SEP_DIVISORS,
 };
 pub use tight::{CertifiedTree, DESIGN_PASSES, RUNG_STEP};
 pub use utrap::{guaranteed_rate, UTrap, UTrapCertificate, UTrapChain, GUARANTEED_RATE};

@@ -3,7 +3,8 @@
 //! A phase gadget for (lambda, d, delta) is a ribbon with rungs (see
 //! [`crate::ribbon`]): corridors a, c, b of length L = (1 + 1/lambda) d
 //! leave the junction Q(t_i), c in the middle and a, b at distance sep =
-//! d/(12 lambda) on either side, joined to c by rungs slanting backwards
+//! d/(12 lambda) on either side (d/(24 lambda) in trees too deep for the
+//! wider ribbons: [`SEP_DIVISORS`]), joined to c by rungs slanting backwards
 //! whose effective length is r = 0.7 d/lambda. Then, on the centerlines,
 //!
 //! - the point at arc length l on a is within r of the point at l on c
@@ -122,6 +123,9 @@ pub struct GadgetNetwork {
     /// The design distances d_0 .. d_k (k + 1 values: d_(i+1) is the goal of
     /// phase i).
     pub design: Vec<f64>,
+    /// The ribbons' separation as a divisor of d/lambda: sep = d/(divisor
+    /// lambda), one of [`SEP_DIVISORS`].
+    pub sep_divisor: f64,
 }
 
 impl GadgetNetwork {
@@ -247,11 +251,12 @@ impl PhaseGadget {
 /// then k phases, 2^k - 1 gadgets, d_(i+1) = d_i (1 + 1/(2 lambda)) (or as
 /// certified: [`CertifiedTree`](crate::CertifiedTree)).
 ///
-/// The layout (see [`BranchTree`](crate::BranchTree)) holds k = 4 for lambda 2 and 4
-/// (15 gadgets, 2780 and 4524 vertices, 1 and 3 s) and k = 5 for lambda 8
-/// (31 gadgets, 17,084 vertices, 40 s); deeper, the legs that keep the
-/// subtrees apart outgrow the ribbons and the build fails with
-/// [`GadgetError::Layout`].
+/// The layout (see [`BranchTree`](crate::BranchTree)) holds k = 6 for lambda 2, 4
+/// and 8 (63 gadgets; 10,588, 19,364 and 34,916 vertices; built and
+/// certified in 5, 8 and 18 s on two cores; lambda 2 with the narrower
+/// ribbons of [`SEP_DIVISORS`]) and k = 7 for lambda 4 and 8; deeper, the
+/// legs that keep the subtrees apart outgrow the ribbons and the build
+/// fails with [`GadgetError::Layout`] or [`GadgetError::Crowded`].
 #[derive(Clone, Copy, Debug)]
 pub struct GadgetTree {
     pub(crate) lambda: f64,
@@ -306,11 +311,20 @@ pub(crate) fn check_lambda(lambda: f64) -> Result<(), GadgetError> {
     }
 }
 
-/// The ribbon of a phase gadget: sep = d/(12 lambda), so that a bend's
-/// outer side, where the report may fall 2 sep farther, stays within the
-/// bound.
-fn gadget_shape(lambda: f64, d: f64, delta: f64, rung: f64) -> RibbonShape {
-    let sep = d / (12.0 * lambda);
+/// The separations a gadget tree's ribbons may have, as divisors of
+/// d/lambda (sep = d/(divisor lambda)), in the order tried: the first whose
+/// layout fits (see the branching module's layout) is built. d/(12 lambda)
+/// keeps a bend's outer side, where the report may fall 2 sep farther,
+/// within the bound with the margin the module doc states; the narrower
+/// d/(24 lambda) halves the ribbons' height (and that excess), so deeper
+/// trees fit (lambda 2 at k = 6), at the price of a narrower delta (the
+/// rungs are flatter). The certificate measures either.
+pub const SEP_DIVISORS: [f64; 2] = [12.0, 24.0];
+
+/// The ribbon of a phase gadget: sep = d/(`divisor` lambda) (see
+/// [`SEP_DIVISORS`]).
+fn gadget_shape(lambda: f64, d: f64, delta: f64, rung: f64, divisor: f64) -> RibbonShape {
+    let sep = d / (divisor * lambda);
     RibbonShape {
         length: (1.0 + 1.0 / lambda) * d,
         sep,
@@ -342,7 +356,12 @@ pub fn max_delta(lambda: f64, d: f64) -> f64 {
 /// is taken from a margin of at least d/(4 lambda), so that a rung outside
 /// the Lemma's range is refused by the certificate, not here).
 pub fn max_delta_for(lambda: f64, d: f64, rung: f64) -> f64 {
-    let s = gadget_shape(lambda, d, 0.0, rung);
+    delta_limit(lambda, d, rung, SEP_DIVISORS[0])
+}
+
+/// [`max_delta_for`] for ribbons of separation d/(`divisor` lambda).
+fn delta_limit(lambda: f64, d: f64, rung: f64, divisor: f64) -> f64 {
+    let s = gadget_shape(lambda, d, 0.0, rung, divisor);
     let walls = (s.rung_pitch() / 4.0).min(s.turn / 4.0);
     let reach = s.max_reach();
     // cot(phi/2) = (1 + cos phi) / sin phi, from tan phi = sep / reach.
@@ -413,24 +432,44 @@ impl GadgetTree {
     ) -> Result<GadgetNetwork, GadgetError> {
         let lambda = self.lambda;
         check_positive("rung", rung)?;
-        let limit = max_delta_for(lambda, self.d0, rung);
-        let delta = self.delta.unwrap_or(DEFAULT_DELTA_FRACTION * limit);
-        check_positive("delta", delta)?;
-        if delta > limit {
-            return Err(GadgetError::Parameter {
-                name: "delta",
-                value: delta,
-                why: "too large for the gadget: corridors of width 2 delta would leave no wall \
-                      between neighbouring rungs or cut the rungs' corners by more than half the \
-                      growth margin (at most max_delta(lambda, d0))",
-            });
+        // The ribbons' separation: the first of SEP_DIVISORS whose layout
+        // fits (a tree that fits with the widest is built as it always was).
+        let mut tried = None;
+        for (attempt, &divisor) in SEP_DIVISORS.iter().enumerate() {
+            let limit = delta_limit(lambda, self.d0, rung, divisor);
+            let delta = self.delta.unwrap_or(DEFAULT_DELTA_FRACTION * limit);
+            check_positive("delta", delta)?;
+            if delta > limit {
+                if attempt > 0 {
+                    // A delta set wider than the narrower ribbons allow:
+                    // the wider ribbons' layout error stands.
+                    break;
+                }
+                return Err(GadgetError::Parameter {
+                    name: "delta",
+                    value: delta,
+                    why: "too large for the gadget: corridors of width 2 delta would leave no \
+                          wall between neighbouring rungs or cut the rungs' corners by more than \
+                          half the growth margin (at most max_delta(lambda, d0))",
+                });
+            }
+            let plan = TreePlan {
+                distances: design[..self.phases].to_vec(),
+                shape: Box::new(move |d| gadget_shape(lambda, d, delta, rung, divisor)),
+                start_half_width: delta,
+            };
+            match build_tree(&plan) {
+                Ok(tree) => {
+                    tried = Some(Ok((tree, delta, divisor)));
+                    break;
+                }
+                Err(e @ (GadgetError::Layout { .. } | GadgetError::Crowded { .. })) => {
+                    tried = Some(Err(e));
+                }
+                Err(e) => return Err(e),
+            }
         }
-        let plan = TreePlan {
-            distances: design[..self.phases].to_vec(),
-            shape: Box::new(move |d| gadget_shape(lambda, d, delta, rung)),
-            start_half_width: delta,
-        };
-        let tree = build_tree(&plan)?;
+        let (tree, delta, sep_divisor) = tried.expect("at least one separation is tried")?;
         let certificates = certify(&tree, lambda, delta, &design[1..])?;
         Ok(GadgetNetwork {
             tree,
@@ -440,6 +479,7 @@ impl GadgetTree {
             rung,
             growth,
             design,
+            sep_divisor,
         })
     }
 }
@@ -755,9 +795,9 @@ mod tests {
 
     #[test]
     fn a_tree_too_deep_for_the_layout_is_refused() {
-        // At lambda 2 the subtrees of five phases need legs longer than the
-        // first children's ribbons.
-        match GadgetTree::new(2.0, 1.0, 5).build() {
+        // At lambda 2 seven phases fit no layout: with the narrower ribbons
+        // and two straight depths the subtrees reach the start corridor.
+        match GadgetTree::new(2.0, 1.0, 7).build() {
             Err(GadgetError::Layout {
                 depth,
                 leg_needed,
@@ -765,7 +805,46 @@ mod tests {
             }) => {
                 assert!(depth >= 1 && leg_needed > leg_available);
             }
+            Err(GadgetError::Crowded { gap, .. }) => assert!(gap > 0.0),
             other => panic!("{other:?}"),
+        }
+    }
+
+    #[test]
+    fn deeper_trees_run_their_first_depths_straight_then_narrow_their_ribbons() {
+        // Four phases at lambda 2 fit the drawing of a binary tree, as the
+        // fixtures always were; five need straight depths; six also the
+        // narrower ribbons. Every one certified (P2 and P3 certified).
+        for (k, straight, divisor) in [(4, 0, 12.0), (5, 1, 12.0), (6, 1, 24.0)] {
+            let g = GadgetTree::new(2.0, 1.0, k).build().unwrap();
+            assert_eq!(g.tree.phases(), k);
+            assert_eq!(g.certificates.len(), (1 << k) - 1);
+            assert_eq!(g.tree.straight_depths, straight, "k = {k}");
+            assert_eq!(g.sep_divisor, divisor, "k = {k}");
+            let sep = g.tree.branches[0].shape.sep;
+            assert_eq!(sep, g.tree.d0 / (divisor * 2.0));
+            for c in &g.certificates {
+                assert!(c.certified_report_ratio <= 1.0, "{c:?}");
+                assert!(c.certified_growth_margin >= 0.0, "{c:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn straight_depths_part_in_opposite_directions() {
+        // With one straight depth the first ribbon's children run north and
+        // south without a bend, and their children spread and bend back.
+        let g = GadgetTree::new(2.0, 1.0, 5).build().unwrap();
+        use crate::ribbon::Heading;
+        let depth = |i: usize| &g.tree.branches[i];
+        let children = depth(0).children.map(Option::unwrap);
+        let headings = children.map(|c| depth(c).frame.heading);
+        assert_eq!(headings, [Heading::North, Heading::South]);
+        for c in children {
+            assert!(depth(c).shape.bend.is_none());
+            for gc in depth(c).children.map(Option::unwrap) {
+                assert!(depth(gc).shape.bend.is_some());
+            }
         }
     }
 }

@@ -142,14 +142,14 @@ fn certificates_scale_with_the_distance() {
 }
 
 #[test]
-fn four_phases_fit_the_layout_for_every_lambda_from_2_and_five_do_not_at_2() {
+fn four_phases_fit_the_layout_for_every_lambda_from_2_and_seven_do_not_at_2() {
     for lambda in [2.0, 4.0] {
         let g = GadgetTree::new(lambda, 1.0, 4).build().unwrap();
         assert_eq!(g.certificates.len(), 15);
         assert!(g.report_ratio() <= 1.0 && g.growth_margin() >= 0.0);
     }
     assert!(matches!(
-        GadgetTree::new(2.0, 1.0, 5).build(),
-        Err(GadgetError::Layout { .. })
+        GadgetTree::new(2.0, 1.0, 7).build(),
+        Err(GadgetError::Layout { .. } | GadgetError::Crowded { .. })
     ));
 }

@@ -273,8 +273,9 @@ fn perpendicular_reports_stay_inside_the_bound() {
 }
 
 /// The full-length reproduce (as `trackability reproduce`): every row
-/// holds, and it prints the same rows as `--quick` (same ids, trackers,
-/// targets and lambdas, in the same order). Run with `cargo test --release
+/// holds, it prints the same rows as `--quick` (same ids, trackers,
+/// targets and lambdas, in the same order), and its T7 rows are taken over
+/// at least six phases for every tracker at lambda 2, 4 and 8. Run with `cargo test --release
 /// -- --ignored` (.ci/run does).
 #[test]
 #[ignore]
@@ -310,6 +311,14 @@ fn every_row_of_the_full_reproduce_holds() {
         .map(|r| format!("{:?}", r))
         .collect();
     assert!(failing.is_empty(), "{}", failing.join("\n"));
+    let t7: Vec<_> = report.rows.iter().filter(|r| r.id == "T7").collect();
+    assert_eq!(
+        t7.len(),
+        3 * trackability_game::obstacle::OBSTACLE_TRACKER_NAMES.len()
+    );
+    for r in t7 {
+        assert!(r.phases >= Some(6), "{r:?}");
+    }
 }
 
 /// Trackers are built from a name plus parameters; a parameter the tracker

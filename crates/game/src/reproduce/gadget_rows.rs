@@ -16,7 +16,7 @@ use trackability_gadgets::{BranchTree, CertifiedTree, GadgetTree, UTrap};
 pub const T5_LAMBDAS: [f64; 3] = [2.0, 8.0, 32.0];
 /// The precisions of the T6 and T7 rows.
 pub const T7_LAMBDAS: [f64; 3] = [2.0, 4.0, 8.0];
-/// The phases of the trees reproduce plays: the fixtures' (see
+/// The phases of the U-trap chains reproduce plays: the fixtures' (see
 /// [`trackability_gadgets::catalog::PHASES`]).
 pub const PHASES: usize = trackability_gadgets::catalog::PHASES;
 
@@ -497,12 +497,14 @@ pub(crate) fn t7_rows_of(
         scale: tree.d0 / (2.0 * l),
     };
     let setting = format!(
-        "gadget tree ({} phases, 2 delta = {:.2e} wide, P2 max {:.3}, P3 min margin {:.2e} \
-         sampled, {:.2e} certified), geodesic error: min over phase ends t_k of (D(t_k) - \
-         D(0))/t_k (the theorem is cumulative); tolerance = max over k of the bound less the \
-         certificate's guarantee (d_k - deficit_k - d0)/t_k at the phase ends as played, \
-         with the certified P3 margin",
+        "gadget tree ({} phases, {} straight depths, sep = d/({} lambda), 2 delta = {:.2e} wide, \
+         P2 max {:.3}, P3 min margin {:.2e} sampled, {:.2e} certified), geodesic error: min \
+         over phase ends t_k of (D(t_k) - D(0))/t_k (the theorem is cumulative); tolerance = \
+         max over k of the bound less the certificate's guarantee (d_k - deficit_k - d0)/t_k \
+         at the phase ends as played, with the certified P3 margin",
         tree.phases(),
+        tree.straight_depths,
+        net.sep_divisor,
         2.0 * net.delta,
         net.report_ratio(),
         net.growth_margin(),
@@ -559,7 +561,7 @@ pub(crate) fn t7_rows(
 ) -> Result<(), ReproduceError> {
     let dt = scale.gadget_dt;
     for &l in &T7_LAMBDAS {
-        let net = GadgetTree::new(l, 1.0, PHASES).build()?;
+        let net = GadgetTree::new(l, 1.0, scale.tree_phases).build()?;
         games_on_tree(&net, dt, "T7-gadget", out, progress, |tracker, o, rows| {
             if tracker == "modified-greedy" {
                 let where_ = format!("gadget tree ({} phases)", net.tree.phases());

@@ -152,6 +152,10 @@ pub struct Run {
     pub trajectory: crate::trajectory::Trajectory,
 }
 
+/// The phases of the full run's gadget trees (T7): at least six, so that
+/// the cumulative statistic is taken over more than a handful of phases.
+pub const DEEP_TREE_PHASES: usize = 6;
+
 /// Run lengths.
 #[derive(Clone, Copy, Debug)]
 pub struct Scale {
@@ -177,6 +181,10 @@ pub struct Scale {
     /// Phases of the certified trees (T7-tight): each is built three times
     /// to let its design follow its certificate.
     pub tight_phases: usize,
+    /// Phases of the paper's gadget trees (T6 against the gadget target,
+    /// T7, T7-invariant): the fixtures' depth in the quick run, six in the
+    /// full run (the deeper layout, see `trackability_gadgets::BranchTree`).
+    pub tree_phases: usize,
 }
 
 impl Scale {
@@ -192,6 +200,7 @@ impl Scale {
             obstacle_horizon: 15.0,
             gadget_dt: 4e-3,
             tight_phases: 2,
+            tree_phases: trackability_gadgets::catalog::PHASES,
         }
     }
     /// The full run.
@@ -206,6 +215,7 @@ impl Scale {
             obstacle_horizon: 40.0,
             gadget_dt: 1e-3,
             tight_phases: 3,
+            tree_phases: DEEP_TREE_PHASES,
         }
     }
 }
