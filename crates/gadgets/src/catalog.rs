@@ -360,6 +360,10 @@ impl Fixture {
                     "vertices": g.tree.vertex_count(),
                     "gadgets": g.tree.branches.len(),
                     "narrowest_width": 2.0 * g.delta,
+                    "layout": {
+                        "straight_depths": g.tree.straight_depths,
+                        "sep_divisor": g.sep_divisor,
+                    },
                     "measured": per,
                 }))));
             }
@@ -489,5 +493,18 @@ mod tests {
         assert_eq!(f.kind(), "phase-gadget");
         assert_eq!(f.tracker_start(), f.tree().map(|t| t.start));
         assert_eq!(f.lambda(), Some(2.0));
+    }
+
+    #[test]
+    fn a_trees_certificate_names_its_layout() {
+        // Straight depths and the ribbons' separation, as built.
+        for (name, straight, divisor) in [
+            ("gadget-tree-k2-lambda2", 0, 12.0),
+            ("gadget-tree-k5-lambda2", 1, 12.0),
+        ] {
+            let c = build(name).unwrap().certificate().unwrap();
+            assert_eq!(c["layout"]["straight_depths"], straight, "{name}");
+            assert_eq!(c["layout"]["sep_divisor"], divisor, "{name}");
+        }
     }
 }

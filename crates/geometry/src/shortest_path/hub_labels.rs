@@ -444,3 +444,42 @@ pub(super) fn check_labels(l: &HubLabels) -> Result<(), LabelFault> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A path of `n` nodes with unit edges, both directions.
+    fn path_graph(n: u32) -> Adjacency {
+        let mut start = vec![0u32];
+        let (mut to, mut len) = (Vec::new(), Vec::new());
+        for v in 0..n {
+            for w in [v.wrapping_sub(1), v + 1] {
+                if w < n {
+                    to.push(w);
+                    len.push(1.0);
+                }
+            }
+            start.push(to.len() as u32);
+        }
+        Adjacency { start, to, len }
+    }
+
+    #[test]
+    fn the_hub_order_takes_the_node_most_shortest_ways_pass_first() {
+        // On a path every inner node has degree 2; the middle one lies on
+        // the most shortest ways, and the ends on the fewest.
+        let g = path_graph(9);
+        let order = hub_order(&g);
+        assert_eq!(order[0], 4);
+        assert_eq!(&order[7..], &[0, 8]);
+        // Labels in that order: the middle is everyone's hub, and each
+        // half is labelled as a path of its own (at most log-many hubs).
+        let labels = HubLabels::build(&g, u64::MAX, &|_, _| {}).unwrap();
+        assert!(labels.hub.len() <= 9 * 4, "{} entries", labels.hub.len());
+        for u in 0..9 {
+            let own: Vec<u32> = labels.hub[labels.entries_of(u)].to_vec();
+            assert_eq!(own[0], 0, "node {u} keeps the first hub");
+        }
+    }
+}
