@@ -45,6 +45,19 @@ const MAX_STRETCH: f64 = 3.0;
 /// Pixels per legend row and the header's top line.
 const ROW: f64 = 18.0;
 
+/// Pixels per character of the title (bold 13 px sans-serif, a little
+/// wider than its average glyph): a drawing is at least as wide as its
+/// title, so a tall narrow domain does not clip it.
+const TITLE_CHAR: f64 = 7.5;
+
+/// The width of a finished document: the drawing's, at least 400 pixels
+/// and at least the title's.
+fn document_width(drawing: f64, title: &str) -> f64 {
+    drawing
+        .max(400.0)
+        .max(16.0 + TITLE_CHAR * title.chars().count() as f64)
+}
+
 /// A world-to-picture transform for a bounding box.
 pub(crate) struct Canvas {
     lo: Point,
@@ -213,11 +226,12 @@ impl Canvas {
     /// the drawing (never over it), the scale bar below when `scale_bar`.
     pub(crate) fn finish(self, title: &str, legend: &[Legend], scale_bar: bool) -> String {
         // Legend entries in rows that fit the width.
+        let width = document_width(self.width, title);
         let mut rows: Vec<Vec<(f64, &Legend)>> = vec![Vec::new()];
         let mut x = 8.0;
         for entry in legend {
             let w = 34.0 + 6.5 * entry.label.chars().count() as f64;
-            if x + w > self.width.max(400.0) && x > 8.0 {
+            if x + w > width && x > 8.0 {
                 rows.push(Vec::new());
                 x = 8.0;
             }
@@ -272,7 +286,7 @@ impl Canvas {
         } else {
             String::new()
         };
-        let (w, h) = (self.width.max(400.0), self.height + header + footer);
+        let (w, h) = (width, self.height + header + footer);
         format!(
             concat!(
                 r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w:.0}" height="{h:.0}" viewBox="0 0 {w:.3} {h:.3}">"#,
@@ -507,4 +521,28 @@ pub(crate) fn game_svg_in(
         legend.push(Legend::new("blocked", Swatch::Area, "obstacles"));
     }
     c.finish(title, &legend, true)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_tall_narrow_drawing_is_as_wide_as_its_title() {
+        // A domain ten times taller than wide (as a deep gadget tree is).
+        let c = Canvas::new(Point::new(0.0, 0.0), Point::new(1.0, 10.0), 400.0);
+        let title = "T7: gadget target vs ModifiedGreedy on the gadget tree, lambda 2";
+        let doc = c.finish(title, &[], false);
+        let width: f64 = doc
+            .split("width=\"")
+            .nth(1)
+            .and_then(|r| r.split('"').next())
+            .and_then(|w| w.parse().ok())
+            .unwrap();
+        assert!(
+            width >= TITLE_CHAR * title.chars().count() as f64,
+            "{width}"
+        );
+        assert_eq!(document_width(500.0, "short"), 500.0);
+    }
 }
