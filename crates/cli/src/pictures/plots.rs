@@ -38,11 +38,14 @@ pub(crate) fn linear(
     let (x0, x1) = range(series, |p| p.0);
     let (y0, y1) = range(series, |p| p.1);
     let pad = ((y1 - y0) * 0.05).max(1e-9);
+    let corner = emptiest_corner(series, |p| ((p.0 - x0) / (x1 - x0), (p.1 - y0) / (y1 - y0)));
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, (800, 500)).into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut out, (WIDTH, height(series, &corner))).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let mut chart = ChartBuilder::on(&root)
+        let (plot, below) = root.split_vertically(PLOT_HEIGHT);
+        let mut chart = ChartBuilder::on(&plot)
             .caption(title, ("sans-serif", 20))
             .margin(12)
             .x_label_area_size(40)
@@ -57,19 +60,39 @@ pub(crate) fn linear(
             .y_desc(y_label)
             .draw()
             .map_err(|e| e.to_string())?;
-        let corner = emptiest_corner(series, |p| ((p.0 - x0) / (x1 - x0), (p.1 - y0) / (y1 - y0)));
+        let below_plot = corner.is_none();
         draw(&mut chart, series, corner)?;
+        if below_plot {
+            legend_below(&below, series)?;
+        }
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
 }
 
-/// The corner of the plot (in axis-normalized coordinates `norm`) with the
-/// fewest data points, where the legend hides the least.
+/// The plot's width and the height of the plot itself, in pixels.
+const WIDTH: u32 = 800;
+const PLOT_HEIGHT: u32 = 500;
+
+/// Pixels per entry of a legend drawn below the plot.
+const LEGEND_ROW: u32 = 18;
+
+/// The document's height: the plot's, and a legend's below it when no
+/// corner holds one (`corner` is None).
+fn height(series: &[Series], corner: &Option<SeriesLabelPosition>) -> u32 {
+    match corner {
+        Some(_) => PLOT_HEIGHT,
+        None => PLOT_HEIGHT + LEGEND_ROW * series.len() as u32 + 12,
+    }
+}
+
+/// The corner of the plot (in axis-normalized coordinates `norm`) where a
+/// legend covers no data point, if any: the legend never hides data (when
+/// every corner holds some, it is drawn below the plot instead).
 fn emptiest_corner(
     series: &[Series],
     norm: impl Fn(&(f64, f64)) -> (f64, f64),
-) -> SeriesLabelPosition {
+) -> Option<SeriesLabelPosition> {
     let mut count = [0usize; 4];
     for p in series.iter().flat_map(|s| s.points.iter()) {
         let (u, v) = norm(p);
@@ -88,14 +111,46 @@ fn emptiest_corner(
             count[k] += usize::from(hit);
         }
     }
-    let best = (0..4).min_by_key(|&k| (count[k], k)).unwrap_or(1);
-    [
-        SeriesLabelPosition::UpperLeft,
-        SeriesLabelPosition::UpperRight,
-        SeriesLabelPosition::LowerLeft,
-        SeriesLabelPosition::LowerRight,
-    ][best]
-        .clone()
+    let best = (0..4).find(|&k| count[k] == 0)?;
+    Some(
+        [
+            SeriesLabelPosition::UpperLeft,
+            SeriesLabelPosition::UpperRight,
+            SeriesLabelPosition::LowerLeft,
+            SeriesLabelPosition::LowerRight,
+        ][best]
+            .clone(),
+    )
+}
+
+/// The legend in its own area below the plot, one entry a row (a swatch
+/// and the series' label).
+fn legend_below<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    series: &[Series],
+) -> Result<(), String> {
+    for (i, s) in series.iter().enumerate() {
+        let (x, y) = (90, 6 + (LEGEND_ROW * i as u32 + LEGEND_ROW / 2) as i32);
+        let color = s.color;
+        if s.markers {
+            area.draw(&Circle::new((x + 10, y), 4, color.filled()))
+        } else {
+            area.draw(&PathElement::new(
+                vec![(x, y), (x + 20, y)],
+                color.stroke_width(2),
+            ))
+        }
+        .map_err(|e| e.to_string())?;
+        let font = ("sans-serif", 13).into_font().color(&BLACK).pos(
+            plotters::style::text_anchor::Pos::new(
+                plotters::style::text_anchor::HPos::Left,
+                plotters::style::text_anchor::VPos::Center,
+            ),
+        );
+        area.draw(&Text::new(s.label.clone(), (x + 30, y), font))
+            .map_err(|e| e.to_string())?;
+    }
+    Ok(())
 }
 
 /// The ticks of a log axis over `[lo, hi]`: the labelled ones (every
@@ -157,11 +212,25 @@ pub(crate) fn log_log(
 ) -> Result<String, String> {
     let (x0, x1) = range(series, |p| if p.0 > 0.0 { p.0 } else { f64::NAN });
     let (y0, y1) = range(series, |p| if p.1 > 0.0 { p.1 } else { f64::NAN });
+    let (lx0, lx1, ly0, ly1) = (
+        (x0 * 0.9).ln(),
+        (x1 * 1.1).ln(),
+        (y0 * 0.7).ln(),
+        (y1 * 1.4).ln(),
+    );
+    let corner = emptiest_corner(series, |p| {
+        (
+            (p.0.ln() - lx0) / (lx1 - lx0),
+            (p.1.ln() - ly0) / (ly1 - ly0),
+        )
+    });
     let mut out = String::new();
     {
-        let root = SVGBackend::with_string(&mut out, (800, 500)).into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut out, (WIDTH, height(series, &corner))).into_drawing_area();
         root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let mut chart = ChartBuilder::on(&root)
+        let (plot, below) = root.split_vertically(PLOT_HEIGHT);
+        let mut chart = ChartBuilder::on(&plot)
             .caption(title, ("sans-serif", 20))
             .margin(12)
             .x_label_area_size(40)
@@ -178,19 +247,11 @@ pub(crate) fn log_log(
             .y_desc(y_label)
             .draw()
             .map_err(|e| e.to_string())?;
-        let (lx0, lx1, ly0, ly1) = (
-            (x0 * 0.9).ln(),
-            (x1 * 1.1).ln(),
-            (y0 * 0.7).ln(),
-            (y1 * 1.4).ln(),
-        );
-        let corner = emptiest_corner(series, |p| {
-            (
-                (p.0.ln() - lx0) / (lx1 - lx0),
-                (p.1.ln() - ly0) / (ly1 - ly0),
-            )
-        });
+        let below_plot = corner.is_none();
         draw(&mut chart, series, corner)?;
+        if below_plot {
+            legend_below(&below, series)?;
+        }
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
@@ -211,7 +272,7 @@ fn axis(
 fn draw<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
     chart: &mut ChartContext<'a, DB, CT>,
     series: &[Series],
-    corner: SeriesLabelPosition,
+    corner: Option<SeriesLabelPosition>,
 ) -> Result<(), String> {
     for s in series {
         let color = s.color;
@@ -237,19 +298,53 @@ fn draw<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = 
                 });
         }
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.8))
-        .border_style(BLACK)
-        .position(corner)
-        .draw()
-        .map_err(|e| e.to_string())?;
+    if let Some(corner) = corner {
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .position(corner)
+            .draw()
+            .map_err(|e| e.to_string())?;
+    }
     Ok(())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn height_of(svg: &str) -> u32 {
+        svg.split("height=\"")
+            .nth(1)
+            .and_then(|r| r.split('"').next())
+            .and_then(|h| h.parse().ok())
+            .unwrap()
+    }
+
+    #[test]
+    fn a_legend_covers_no_data() {
+        let series = |points: Vec<(f64, f64)>| {
+            vec![Series {
+                label: "the one series".into(),
+                points,
+                color: RGBColor(0, 114, 178),
+                markers: true,
+            }]
+        };
+        // Data in every corner: the legend goes below the plot.
+        let full = series(vec![(1.0, 1.0), (1.0, 100.0), (100.0, 1.0), (100.0, 100.0)]);
+        let svg = log_log("t", "x", "y", &full).unwrap();
+        assert!(height_of(&svg) > PLOT_HEIGHT, "{}", height_of(&svg));
+        assert!(svg.contains("the one series"));
+        // A free corner holds it, and the plot keeps its height.
+        let diagonal = series(vec![(1.0, 1.0), (10.0, 10.0), (100.0, 100.0)]);
+        let svg = log_log("t", "x", "y", &diagonal).unwrap();
+        assert_eq!(height_of(&svg), PLOT_HEIGHT);
+        assert!(svg.contains("the one series"));
+        let svg = linear("t", "x", "y", &full).unwrap();
+        assert!(height_of(&svg) > PLOT_HEIGHT);
+    }
 
     #[test]
     fn log_axes_tick_every_decade_and_label_intermediate_ticks() {
