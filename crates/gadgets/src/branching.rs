@@ -584,18 +584,20 @@ fn layout(
     plan: &TreePlan,
     turn_adjust: &[[f64; 2]],
 ) -> Result<(usize, Legs, Placement), GadgetError> {
-    let mut last = None;
-    for straight in 0..=MAX_STRAIGHT_DEPTHS.min(plan.distances.len().saturating_sub(1)) {
-        let tried = legs(plan, straight).and_then(|legs| {
+    let attempt = |straight: usize| {
+        legs(plan, straight).and_then(|legs| {
             let placement = place(plan, &legs, turn_adjust)?;
             Ok((straight, legs, placement))
-        });
-        match tried {
-            Ok(found) => return Ok(found),
-            Err(e) => last = Some(e),
+        })
+    };
+    let mut tried = attempt(0);
+    for straight in 1..=MAX_STRAIGHT_DEPTHS.min(plan.distances.len().saturating_sub(1)) {
+        if tried.is_ok() {
+            break;
         }
+        tried = attempt(straight);
     }
-    Err(last.expect("at least one layout is tried"))
+    tried
 }
 
 /// The legs of the spreading depths below `straight` straight ones: from

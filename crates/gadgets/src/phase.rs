@@ -433,43 +433,19 @@ impl GadgetTree {
         let lambda = self.lambda;
         check_positive("rung", rung)?;
         // The ribbons' separation: the first of SEP_DIVISORS whose layout
-        // fits (a tree that fits with the widest is built as it always was).
-        let mut tried = None;
-        for (attempt, &divisor) in SEP_DIVISORS.iter().enumerate() {
-            let limit = delta_limit(lambda, self.d0, rung, divisor);
-            let delta = self.delta.unwrap_or(DEFAULT_DELTA_FRACTION * limit);
-            check_positive("delta", delta)?;
-            if delta > limit {
-                if attempt > 0 {
-                    // A delta set wider than the narrower ribbons allow:
-                    // the wider ribbons' layout error stands.
-                    break;
-                }
-                return Err(GadgetError::Parameter {
-                    name: "delta",
-                    value: delta,
-                    why: "too large for the gadget: corridors of width 2 delta would leave no \
-                          wall between neighbouring rungs or cut the rungs' corners by more than \
-                          half the growth margin (at most max_delta(lambda, d0))",
-                });
-            }
-            let plan = TreePlan {
-                distances: design[..self.phases].to_vec(),
-                shape: Box::new(move |d| gadget_shape(lambda, d, delta, rung, divisor)),
-                start_half_width: delta,
-            };
-            match build_tree(&plan) {
-                Ok(tree) => {
-                    tried = Some(Ok((tree, delta, divisor)));
-                    break;
-                }
-                Err(e @ (GadgetError::Layout { .. } | GadgetError::Crowded { .. })) => {
-                    tried = Some(Err(e));
-                }
-                Err(e) => return Err(e),
-            }
-        }
-        let (tree, delta, sep_divisor) = tried.expect("at least one separation is tried")?;
+        // fits (a tree that fits with the widest is built as it always was);
+        // where neither does, the narrower ribbons' layout error.
+        let [wide, narrow] = SEP_DIVISORS;
+        let (tree, delta, sep_divisor) = match self.tree_with(rung, &design, wide, true)? {
+            Ok(built) => built,
+            Err(wide_layout) => match self.tree_with(rung, &design, narrow, false)? {
+                Ok(built) => built,
+                // A delta set too wide for the narrower ribbons: the wider
+                // ribbons' layout error stands.
+                Err(GadgetError::Parameter { .. }) => return Err(wide_layout),
+                Err(narrow_layout) => return Err(narrow_layout),
+            },
+        };
         let certificates = certify(&tree, lambda, delta, &design[1..])?;
         Ok(GadgetNetwork {
             tree,
@@ -481,6 +457,46 @@ impl GadgetTree {
             design,
             sep_divisor,
         })
+    }
+}
+
+impl GadgetTree {
+    /// The tree laid out with ribbons of separation d/(`divisor` lambda),
+    /// the corridor half-width chosen (or checked) for them: `Ok(Ok(..))`
+    /// built, `Ok(Err(..))` the layout does not fit (or, when `first` is
+    /// false, a delta set by the user is too wide for these ribbons: a
+    /// `GadgetError::Parameter`), `Err` any other failure.
+    fn tree_with(
+        &self,
+        rung: f64,
+        design: &[f64],
+        divisor: f64,
+        first: bool,
+    ) -> Result<Result<(BranchTree, f64, f64), GadgetError>, GadgetError> {
+        let lambda = self.lambda;
+        let limit = delta_limit(lambda, self.d0, rung, divisor);
+        let delta = self.delta.unwrap_or(DEFAULT_DELTA_FRACTION * limit);
+        check_positive("delta", delta)?;
+        if delta > limit {
+            let e = GadgetError::Parameter {
+                name: "delta",
+                value: delta,
+                why: "too large for the gadget: corridors of width 2 delta would leave no wall \
+                      between neighbouring rungs or cut the rungs' corners by more than half the \
+                      growth margin (at most max_delta(lambda, d0))",
+            };
+            return if first { Err(e) } else { Ok(Err(e)) };
+        }
+        let plan = TreePlan {
+            distances: design[..self.phases].to_vec(),
+            shape: Box::new(move |d| gadget_shape(lambda, d, delta, rung, divisor)),
+            start_half_width: delta,
+        };
+        match build_tree(&plan) {
+            Ok(tree) => Ok(Ok((tree, delta, divisor))),
+            Err(e @ (GadgetError::Layout { .. } | GadgetError::Crowded { .. })) => Ok(Err(e)),
+            Err(e) => Err(e),
+        }
     }
 }
 
@@ -827,6 +843,19 @@ mod tests {
                 assert!(c.certified_report_ratio <= 1.0, "{c:?}");
                 assert!(c.certified_growth_margin >= 0.0, "{c:?}");
             }
+        }
+    }
+
+    #[test]
+    fn a_delta_too_wide_for_the_narrower_ribbons_keeps_the_layout_error() {
+        // Six phases at lambda 2 need the narrower ribbons; a delta set for
+        // the wider ones does not fit those, so the wider layout's error
+        // stands (not a complaint about delta, which fits what was asked).
+        let wide = max_delta(2.0, 1.0);
+        assert!(0.9 * wide > delta_limit(2.0, 1.0, DEFAULT_RUNG, SEP_DIVISORS[1]));
+        match GadgetTree::new(2.0, 1.0, 6).with_delta(0.9 * wide).build() {
+            Err(GadgetError::Layout { .. } | GadgetError::Crowded { .. }) => {}
+            other => panic!("{other:?}"),
         }
     }
 
