@@ -30,17 +30,16 @@ pub const DESIGN_PASSES: usize = 3;
 /// the reports on c fall a rung, plus what a bend adds on its outer side,
 /// from the target on a or b.
 ///
-/// 1. **The rung**: an effective rung on a grid of [`RUNG_STEP`] d/lambda,
-///    from [`DEFAULT_RUNG`] up to a full d/lambda (the Lemma's range), with
-///    which the tree with the paper's design certifies while the next
-///    longer one fails (P2's bound being certified:
-///    [`PhaseCertificate::certified_report_ratio`]), found by bisection
-///    between the two ends; a full d/lambda if that certifies. P2 depends
-///    on where the bends fall, so the whole tree is searched, not one
-///    gadget, and it is not monotone in the rung to the last grid step: the
-///    bisection's rung is one that certifies next to one that fails, not
-///    always the longest that would. If the tree does not certify with it
-///    once its design grows, the next shorter rung of the grid.
+/// 1. **The rung**: the longest effective rung on a grid of [`RUNG_STEP`]
+///    d/lambda, from [`DEFAULT_RUNG`] up to a full d/lambda (the Lemma's
+///    range), with which the tree with the paper's design certifies (P2's
+///    bound being certified: [`PhaseCertificate::certified_report_ratio`]),
+///    found by scanning the grid down from d/lambda. P2 depends on where
+///    the bends fall, so the whole tree is searched, not one gadget, and it
+///    is not monotone in the rung: a shorter rung may fail where a longer
+///    one certifies, so the scan does not stop at the first failure. If the
+///    tree does not certify with it once its design grows, the next shorter
+///    rung of the grid.
 /// 2. **The design**: the paper's distances first; then each pass sets
 ///    d_(i+1) = d_i (1 + g_i / d_i) with the relative growths g_i / d_i the
 ///    last build certified, and builds again ([`DESIGN_PASSES`] builds in
@@ -111,36 +110,24 @@ fn grid_index(rung: f64) -> i64 {
     ((rung - DEFAULT_RUNG) / RUNG_STEP).round() as i64
 }
 
-/// A rung of the grid, at most a full d/lambda (the Lemma's range), with
-/// which the tree with the paper's design certifies and one step longer
-/// does not: bisection between DEFAULT_RUNG (which must certify: else its
-/// error) and d/lambda (taken if it certifies).
+/// The longest rung of the grid, at most a full d/lambda (the Lemma's
+/// range), with which the tree with the paper's design certifies: the grid
+/// scanned down from d/lambda to DEFAULT_RUNG (which must certify: else
+/// its error). Certification is not monotone in the rung (where the bends
+/// fall moves P2), so a bisection could stop below a longer rung that
+/// certifies; the scan cannot, at the cost of up to 31 builds.
 fn searched_rung(tree: &GadgetTree) -> Result<f64, GadgetError> {
     let design = tree.paper_design()?;
-    let probe = |i: i64| -> Result<bool, GadgetError> {
+    for i in (1..=grid_index(1.0)).rev() {
         match tree.build_designed(grid(i), design.clone(), Growth::Paper) {
-            Ok(_) => Ok(true),
-            Err(GadgetError::Certificate { .. }) => Ok(false),
-            Err(e) => Err(e),
-        }
-    };
-    let (mut lo, mut hi) = (0, grid_index(1.0));
-    if probe(hi)? {
-        return Ok(grid(hi));
-    }
-    if !probe(lo)? {
-        // Not even the paper's rung certifies: its error.
-        tree.build_designed(DEFAULT_RUNG, design.clone(), Growth::Paper)?;
-    }
-    while hi - lo > 1 {
-        let mid = (lo + hi) / 2;
-        if probe(mid)? {
-            lo = mid;
-        } else {
-            hi = mid;
+            Ok(_) => return Ok(grid(i)),
+            Err(GadgetError::Certificate { .. }) => {}
+            Err(e) => return Err(e),
         }
     }
-    Ok(grid(lo))
+    // Down to the paper's rung: its certificate decides (its error if not).
+    tree.build_designed(DEFAULT_RUNG, design, Growth::Paper)?;
+    Ok(DEFAULT_RUNG)
 }
 
 /// [`DESIGN_PASSES`] builds with rung `rung`, each designed from the last's
@@ -187,15 +174,14 @@ mod tests {
             net.certified_rate()
         );
         assert!(net.certified_rate() < 1.0 / 5.0);
-        // One grid step longer fails the certificate (where the search
-        // stopped), unless it is a full d/lambda.
-        if net.rung < 1.0 - RUNG_STEP / 2.0 {
-            let longer = GadgetTree::new(4.0, 1.0, 2)
-                .with_rung(net.rung + RUNG_STEP)
-                .build();
+        // Every longer rung of the grid fails the certificate (the scan
+        // took the longest that certifies), unless it is a full d/lambda.
+        for i in grid_index(net.rung) + 1..=grid_index(1.0) {
+            let longer = GadgetTree::new(4.0, 1.0, 2).with_rung(grid(i)).build();
             assert!(
                 matches!(longer, Err(GadgetError::Certificate { .. })),
-                "{}",
+                "rung {}: {}",
+                grid(i),
                 longer.map(|n| n.report_ratio()).unwrap_or(f64::NAN)
             );
         }

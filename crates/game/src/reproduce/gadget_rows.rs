@@ -534,7 +534,7 @@ pub(crate) fn t7_tight_row_of(
         "a full d/lambda, the Lemma's limit".to_string()
     } else {
         format!(
-            "{:.2} d/lambda: it certifies, {} d/lambda longer fails",
+            "{:.2} d/lambda: the longest on a grid of {} d/lambda that certifies",
             net.rung,
             trackability_gadgets::RUNG_STEP
         )
