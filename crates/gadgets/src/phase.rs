@@ -313,7 +313,7 @@ pub(crate) fn check_lambda(lambda: f64) -> Result<(), GadgetError> {
 
 /// The separations a gadget tree's ribbons may have, as divisors of
 /// d/lambda (sep = d/(divisor lambda)), in the order tried: the first whose
-/// layout fits (see the branching module's layout) is built. d/(12 lambda)
+/// layout fits (see [`BranchTree`](crate::BranchTree)) is built. d/(12 lambda)
 /// keeps a bend's outer side, where the report may fall 2 sep farther,
 /// within the bound with the margin the module doc states; the narrower
 /// d/(24 lambda) halves the ribbons' height (and that excess), so deeper
@@ -458,9 +458,7 @@ impl GadgetTree {
             sep_divisor,
         })
     }
-}
 
-impl GadgetTree {
     /// The tree laid out with ribbons of separation d/(`divisor` lambda),
     /// the corridor half-width chosen (or checked) for them: `Ok(Ok(..))`
     /// built, `Ok(Err(..))` the layout does not fit (or, when `first` is
@@ -554,8 +552,8 @@ fn certify(
         .collect()
 }
 
-/// The points P1 checks on a gadget's three paths (64 along each, the
-/// ends included) and their arc lengths.
+/// The points P1 checks on a gadget's three paths (at arc lengths L j/64,
+/// j = 1 .. 64, the far ends included) and their arc lengths.
 fn prefix_points(b: &crate::branching::Branch) -> (Vec<Point>, Vec<f64>) {
     let m = 64;
     let mut pts = Vec::new();

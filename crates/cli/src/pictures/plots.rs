@@ -38,7 +38,7 @@ pub(crate) fn linear(
     let (x0, x1) = range(series, |p| p.0);
     let (y0, y1) = range(series, |p| p.1);
     let pad = ((y1 - y0) * 0.05).max(1e-9);
-    let corner = emptiest_corner(series, |p| ((p.0 - x0) / (x1 - x0), (p.1 - y0) / (y1 - y0)));
+    let corner = free_corner(series, |p| ((p.0 - x0) / (x1 - x0), (p.1 - y0) / (y1 - y0)));
     let mut out = String::new();
     {
         let root =
@@ -89,7 +89,7 @@ fn height(series: &[Series], corner: &Option<SeriesLabelPosition>) -> u32 {
 /// The corner of the plot (in axis-normalized coordinates `norm`) where a
 /// legend covers no data point, if any: the legend never hides data (when
 /// every corner holds some, it is drawn below the plot instead).
-fn emptiest_corner(
+fn free_corner(
     series: &[Series],
     norm: impl Fn(&(f64, f64)) -> (f64, f64),
 ) -> Option<SeriesLabelPosition> {
@@ -218,7 +218,7 @@ pub(crate) fn log_log(
         (y0 * 0.7).ln(),
         (y1 * 1.4).ln(),
     );
-    let corner = emptiest_corner(series, |p| {
+    let corner = free_corner(series, |p| {
         (
             (p.0.ln() - lx0) / (lx1 - lx0),
             (p.1.ln() - ly0) / (ly1 - ly0),
