@@ -39,6 +39,16 @@ def test_the_builders_build_the_fixtures_of_the_same_parameters():
         assert builder.build().to_geojson() == (FIXTURES / f"{name}.geojson").read_text(), name
 
 
+def test_a_deeper_tree_names_its_layout_as_the_command_line_does():
+    # Five phases at lambda 2 run their first depth straight (the drawing
+    # of a binary tree does not fit); the certificate says so, and the
+    # GeoJSON is the command line's for the same name.
+    g = tr.GadgetTree(2.0, 5).build()
+    assert g.certificate["layout"] == {"straight_depths": 1, "sep_divisor": 12.0}
+    assert tr.GadgetTree(2.0, 2).build().certificate["layout"]["straight_depths"] == 0
+    assert g.to_geojson() == tr.fixture("gadget-tree-k5-lambda2").to_geojson()
+
+
 def test_a_gadget_names_its_points_paths_and_certificate():
     g = tr.GadgetTree(2.0, 2).build()
     assert g.kind == "gadget-tree" and g.name is None and g.lambda_ == 2.0
