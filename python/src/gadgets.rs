@@ -313,7 +313,11 @@ impl PhaseGadget {
 }
 
 /// The gadget tree of Theorem 7: `k` phases of phase gadgets for
-/// precision `lambda_` from start distance `d0`.
+/// precision `lambda_` from start distance `d0`. Deeper trees run their
+/// first depths straight and, where that is not enough, narrow their
+/// ribbons (six phases fit at lambda 2, 4 and 8); the certificate's
+/// `layout` says which (`straight_depths`, `sep_divisor`). A tree no
+/// layout holds raises GadgetError.
 #[pyclass(module = "trackability", frozen)]
 pub(crate) struct GadgetTree {
     #[pyo3(get)]

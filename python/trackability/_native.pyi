@@ -147,7 +147,12 @@ class PhaseGadget:
     def build(self) -> Gadget: ...
 
 class GadgetTree:
-    """The gadget tree of Theorem 7: k phases of phase gadgets."""
+    """The gadget tree of Theorem 7: k phases of phase gadgets.
+
+    Deeper trees run their first depths straight and, where that is not
+    enough, narrow their ribbons (six phases fit at lambda 2, 4 and 8); the
+    certificate's ``layout`` says which (``straight_depths``,
+    ``sep_divisor``). A tree no layout holds raises GadgetError."""
 
     def __init__(
         self,
