@@ -641,6 +641,8 @@ fn legs(plan: &TreePlan, straight: usize) -> Result<Legs, GadgetError> {
 pub(crate) struct Placement {
     placed: Vec<Placed>,
     pieces: Vec<Vec<Point>>,
+    /// The tracker's start, at the far end of the start corridor.
+    start: Point,
 }
 
 /// Places every ribbon with `legs` (parents first) and checks that only a
@@ -754,7 +756,11 @@ fn place(plan: &TreePlan, legs: &Legs, turn_adjust: &[[f64; 2]]) -> Result<Place
             }
         }
     }
-    Ok(Placement { placed, pieces })
+    Ok(Placement {
+        placed,
+        pieces,
+        start,
+    })
 }
 
 /// Unites a placement's pieces into one domain and tunes every end point
@@ -764,9 +770,11 @@ fn tune(
     placement: Placement,
     straight_depths: usize,
 ) -> Result<BranchTree, GadgetError> {
-    let Placement { placed, pieces } = placement;
-    let d0 = plan.distances[0];
-    let start = Point::new(-d0, 0.0);
+    let Placement {
+        placed,
+        pieces,
+        start,
+    } = placement;
     let domain = Arc::new(union_domain(&pieces)?);
     let engine = MeshEngine::new(domain.clone());
     let mut branches: Vec<Branch> = Vec::with_capacity(placed.len());
@@ -818,7 +826,7 @@ fn tune(
     Ok(BranchTree {
         domain,
         start,
-        d0,
+        d0: plan.distances[0],
         branches,
         straight_depths,
     })

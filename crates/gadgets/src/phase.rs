@@ -514,24 +514,18 @@ fn certify(
     use rayon::prelude::*;
     let mesh = MeshEngine::new(tree.domain.clone());
     let vis = VisibilityEngine::new(tree.domain.clone());
-    // P4's distances from the start, to every gadget's probes in one sweep
-    // (a sweep per gadget would cover the tree once per gadget).
-    let probes: Vec<Vec<Point>> = tree
-        .branches
+    let prefixes: Vec<(Vec<Point>, Vec<f64>)> = tree.branches.iter().map(prefix_points).collect();
+    // P4's distances from the start to every fourth P1 point of every
+    // gadget, in one sweep (a sweep per gadget would cover the tree once
+    // per gadget).
+    let all: Vec<Point> = prefixes
         .iter()
-        .map(|b| prefix_points(b).0.into_iter().step_by(4).collect())
+        .flat_map(|(pts, _)| pts.iter().step_by(4).copied())
         .collect();
-    let all: Vec<Point> = probes.iter().flatten().copied().collect();
-    let mut from_start = mesh
-        .distances_from(tree.start, &all)
-        .map_err(query)?
-        .into_iter()
-        .map(|d| d.ok_or_else(|| GadgetError::unreachable("a sample of a gadget")))
-        .collect::<Result<Vec<f64>, GadgetError>>()?
-        .into_iter();
-    let from_start: Vec<Vec<f64>> = probes
+    let mut from_start = distances(&mesh, tree.start, &all)?.into_iter();
+    let from_start: Vec<Vec<f64>> = prefixes
         .iter()
-        .map(|p| from_start.by_ref().take(p.len()).collect())
+        .map(|(pts, _)| from_start.by_ref().take(pts.len().div_ceil(4)).collect())
         .collect();
     let engines = Engines {
         mesh: &mesh,
@@ -544,7 +538,7 @@ fn certify(
                 tree,
                 &engines,
                 index,
-                &from_start[index],
+                (&prefixes[index], &from_start[index]),
                 (lambda, delta),
                 goals,
             )
@@ -568,18 +562,30 @@ fn prefix_points(b: &crate::branching::Branch) -> (Vec<Point>, Vec<f64>) {
     (pts, arc)
 }
 
+/// The mesh engine's lengths from `a` to every point of `bs`, each
+/// reachable (else a typed error).
+fn distances(mesh: &MeshEngine, a: Point, bs: &[Point]) -> Result<Vec<f64>, GadgetError> {
+    mesh.distances_from(a, bs)
+        .map_err(query)?
+        .into_iter()
+        .map(|d| d.ok_or_else(|| GadgetError::unreachable("a sample of a gadget")))
+        .collect()
+}
+
 /// The engines every gadget's certificate is measured with.
 struct Engines<'a> {
     mesh: &'a MeshEngine,
     vis: &'a VisibilityEngine,
 }
 
-/// Measures P1 to P4 on gadget `index` of the tree.
+/// Measures P1 to P4 on gadget `index` of the tree, given its P1 points
+/// with their arc lengths ([`prefix_points`]) and the lengths from the
+/// start to every fourth of them.
 fn certify_one(
     tree: &BranchTree,
     engines: &Engines<'_>,
     index: usize,
-    from_start: &[f64],
+    ((prefix_pts, prefix_s), from_start): (&(Vec<Point>, Vec<f64>), &[f64]),
     (lambda, delta): (f64, f64),
     goals: &[f64],
 ) -> Result<PhaseCertificate, GadgetError> {
@@ -589,13 +595,7 @@ fn certify_one(
             .map_err(query)?
             .ok_or_else(|| GadgetError::unreachable("two points of a gadget"))
     };
-    let many = |a: Point, bs: &[Point]| -> Result<Vec<f64>, GadgetError> {
-        mesh.distances_from(a, bs)
-            .map_err(query)?
-            .into_iter()
-            .map(|d| d.ok_or_else(|| GadgetError::unreachable("a sample of a gadget")))
-            .collect()
-    };
+    let many = |a: Point, bs: &[Point]| distances(mesh, a, bs);
     let d_start_root0 = tree.d0;
     let b = &tree.branches[index];
     let (d, length) = (b.d, b.length);
@@ -627,11 +627,10 @@ fn certify_one(
         }
     }
     // P1: prefixes are shortest paths.
-    let (prefix_pts, prefix_s) = prefix_points(b);
-    let from_root = many(b.root, &prefix_pts)?;
+    let from_root = many(b.root, prefix_pts)?;
     let prefix_error = from_root
         .iter()
-        .zip(&prefix_s)
+        .zip(prefix_s)
         .map(|(d, s)| (d - s).abs())
         .fold(0.0, f64::max);
     // P2: the report on c stays within d/lambda of a and b.

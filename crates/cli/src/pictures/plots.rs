@@ -60,11 +60,7 @@ pub(crate) fn linear(
             .y_desc(y_label)
             .draw()
             .map_err(|e| e.to_string())?;
-        let below_plot = corner.is_none();
-        draw(&mut chart, series, corner)?;
-        if below_plot {
-            legend_below(&below, series)?;
-        }
+        draw(&mut chart, series, corner, &below)?;
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
@@ -247,11 +243,7 @@ pub(crate) fn log_log(
             .y_desc(y_label)
             .draw()
             .map_err(|e| e.to_string())?;
-        let below_plot = corner.is_none();
-        draw(&mut chart, series, corner)?;
-        if below_plot {
-            legend_below(&below, series)?;
-        }
+        draw(&mut chart, series, corner, &below)?;
         root.present().map_err(|e| e.to_string())?;
     }
     Ok(out)
@@ -269,10 +261,13 @@ fn axis(
         .with_light_points(light)
 }
 
+/// The series, and their legend in `corner`, or in `below` (the area under
+/// the plot) when no corner is free of data.
 fn draw<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = (f64, f64)>>(
     chart: &mut ChartContext<'a, DB, CT>,
     series: &[Series],
     corner: Option<SeriesLabelPosition>,
+    below: &DrawingArea<DB, plotters::coord::Shift>,
 ) -> Result<(), String> {
     for s in series {
         let color = s.color;
@@ -298,16 +293,16 @@ fn draw<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate<From = 
                 });
         }
     }
-    if let Some(corner) = corner {
-        chart
+    match corner {
+        Some(corner) => chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .position(corner)
             .draw()
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| e.to_string()),
+        None => legend_below(below, series),
     }
-    Ok(())
 }
 
 #[cfg(test)]

@@ -305,9 +305,8 @@ pub(super) const ORDER_SAMPLES: usize = 32;
 fn hub_order(adjacency: &Adjacency) -> Vec<u32> {
     use rayon::prelude::*;
     let n = adjacency.start.len() - 1;
-    let roots: Vec<u32> = (0..ORDER_SAMPLES.min(n))
-        .map(|i| (i * n / ORDER_SAMPLES.min(n)) as u32)
-        .collect();
+    let samples = ORDER_SAMPLES.min(n);
+    let roots: Vec<u32> = (0..samples).map(|i| (i * n / samples) as u32).collect();
     let coverage = roots
         .par_iter()
         .map(|&root| subtree_sizes(adjacency, root))
@@ -337,24 +336,12 @@ fn subtree_sizes(adjacency: &Adjacency, root: u32) -> Vec<u64> {
     let mut dist = vec![f64::INFINITY; n];
     let mut parent = vec![NO_NODE; n];
     let mut settled: Vec<u32> = Vec::new();
-    let mut heap = NodeHeap::new(n);
-    dist[root as usize] = 0.0;
-    heap.push_or_lower(root, &dist);
-    while let Some(v) = heap.pop(&dist) {
-        settled.push(v);
-        let d = dist[v as usize];
-        let edges = adjacency.start[v as usize] as usize..adjacency.start[v as usize + 1] as usize;
-        for (&w, &l) in adjacency.to[edges.clone()]
-            .iter()
-            .zip(&adjacency.len[edges])
-        {
-            if d + l < dist[w as usize] {
-                dist[w as usize] = d + l;
-                parent[w as usize] = v;
-                heap.push_or_lower(w, &dist);
-            }
-        }
-    }
+    adjacency.dijkstra(
+        root as usize,
+        &mut dist,
+        |v| settled.push(v as u32),
+        |w, v| parent[w] = v as u32,
+    );
     let mut size = vec![0u64; n];
     for &v in settled.iter().rev() {
         size[v as usize] += 1;

@@ -551,19 +551,39 @@ impl Adjacency {
     /// Dijkstra from node `u` over the whole graph: `row[v]` the shortest
     /// length to v, `hops[v]` the first node after u on the way.
     fn single_source(&self, u: usize, row: &mut [f64], hops: &mut [u32]) {
+        hops[u] = u as u32;
+        // The first hop: w itself when leaving u, else v's.
+        self.dijkstra(
+            u,
+            row,
+            |_| {},
+            |w, v| hops[w] = if v == u { w as u32 } else { hops[v] },
+        );
+    }
+
+    /// Dijkstra from node `u` over the whole graph into `row` (every entry
+    /// infinite on entry): `settled(v)` as each node is taken, in order of
+    /// length, and `lowered(w, v)` whenever v gives w a shorter length (the
+    /// last call for w names its parent in the shortest-path tree).
+    pub(super) fn dijkstra(
+        &self,
+        u: usize,
+        row: &mut [f64],
+        mut settled: impl FnMut(usize),
+        mut lowered: impl FnMut(usize, usize),
+    ) {
         let mut heap = NodeHeap::new(row.len());
         row[u] = 0.0;
-        hops[u] = u as u32;
         heap.push_or_lower(u as u32, row);
         while let Some(v) = heap.pop(row) {
             let (v, d) = (v as usize, row[v as usize]);
+            settled(v);
             let edges = self.start[v] as usize..self.start[v + 1] as usize;
             for (&w, &l) in self.to[edges.clone()].iter().zip(&self.len[edges]) {
                 let (w, nd) = (w as usize, d + l);
                 if nd < row[w] {
                     row[w] = nd;
-                    // The first hop: w itself when leaving u, else v's.
-                    hops[w] = if v == u { w as u32 } else { hops[v] };
+                    lowered(w, v);
                     heap.push_or_lower(w as u32, row);
                 }
             }
