@@ -11,6 +11,7 @@
 //! directions by binary search.
 
 use crate::predicates::{orient, Orientation};
+use crate::side_record::SideRecord;
 use crate::triangulation::{find_root, Triangulation, NONE};
 use crate::Point;
 
@@ -294,6 +295,8 @@ pub(crate) struct PieceWalk<'a> {
     pieces: &'a ConvexPieces,
     s: Point,
     stack: Vec<(u32, usize, Window)>,
+    /// Where the walk records the source's tests, if it is asked to.
+    record: Option<&'a SideRecord>,
 }
 
 impl<'a> PieceWalk<'a> {
@@ -304,6 +307,32 @@ impl<'a> PieceWalk<'a> {
             pieces,
             s,
             stack: Vec::new(),
+            record: None,
+        }
+    }
+
+    /// A walk from `s` that records in `record` every test of the source
+    /// ([`SideRecord`]): a walk from a point for which the record holds
+    /// takes the same steps and sees the same corners.
+    pub(crate) fn recording(
+        t: &'a Triangulation,
+        pieces: &'a ConvexPieces,
+        s: Point,
+        record: &'a SideRecord,
+    ) -> Self {
+        Self {
+            record: Some(record),
+            ..Self::new(t, pieces, s)
+        }
+    }
+
+    /// The exact side of the source relative to the line `p → q`
+    /// (recorded if the walk records).
+    #[inline]
+    fn side(&self, p: Point, q: Point) -> Orientation {
+        match self.record {
+            Some(r) => r.orient(p, q, self.s),
+            None => orient(p, q, self.s),
         }
     }
 
@@ -318,7 +347,7 @@ impl<'a> PieceWalk<'a> {
         for k in 0..m {
             let a = self.t.p(self.pieces.vertex[self.pieces.corner(p, k)]);
             let b = self.t.p(self.pieces.vertex[self.pieces.corner(p, k + 1)]);
-            if orient(a, b, self.s) == Orientation::Left {
+            if self.side(a, b) == Orientation::Left {
                 if let Some((q, j)) = self.pieces.across(p, k) {
                     self.stack.push((q, j, Window { right: a, left: b }));
                 }
@@ -337,7 +366,7 @@ impl<'a> PieceWalk<'a> {
     /// window's interior crosses passes on the part of it between the
     /// corners, as triangular expansion would, one triangle at a time.
     pub(crate) fn run(&mut self, visit: &mut impl FnMut(u32, u32)) {
-        let (t, pieces, s) = (self.t, self.pieces, self.s);
+        let (t, pieces) = (self.t, self.pieces);
         while let Some((q, j, w)) = self.stack.pop() {
             let range = pieces.range(q);
             let (base, m) = (range.start, range.len());
@@ -348,11 +377,12 @@ impl<'a> PieceWalk<'a> {
             // the corners between them, the first on or left of the right
             // ray and the first strictly left of the left ray. (The ends
             // themselves may sit on the rays, out of that order.)
+            // (orient(s, a, b) is orient(a, b, s): a cyclic turn.)
             let lo = partition(1, m - 1, |c| {
-                orient(s, w.right, point(c)) != Orientation::Right
+                self.side(w.right, point(c)) != Orientation::Right
             });
             let hi = partition(lo, m - 1, |c| {
-                orient(s, w.left, point(c)) == Orientation::Left
+                self.side(w.left, point(c)) == Orientation::Left
             });
             for c in lo..hi {
                 let k = chain(c);
@@ -364,7 +394,7 @@ impl<'a> PieceWalk<'a> {
                 let left = if at_corner_l { point(c + 1) } else { w.left };
                 // The window itself is never empty; a part bounded by a corner
                 // is when the corner sits on the other bound's ray.
-                if (at_corner_r || at_corner_l) && orient(s, right, left) != Orientation::Left {
+                if (at_corner_r || at_corner_l) && self.side(right, left) != Orientation::Left {
                     continue;
                 }
                 let (next, e) = pieces.across[chain(c)];

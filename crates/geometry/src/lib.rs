@@ -45,6 +45,7 @@ pub mod predicates;
 mod rings;
 pub mod seeded;
 mod shortest_path;
+mod side_record;
 mod snap;
 #[cfg(test)]
 mod test_shapes;

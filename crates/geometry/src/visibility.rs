@@ -24,6 +24,7 @@
 use crate::convex_pieces::Window;
 use crate::convex_pieces::{ConvexPieces, PieceWalk};
 use crate::predicates::{collinear_between, lex_cmp, orient, Orientation};
+use crate::side_record::SideRecord;
 use crate::triangulation::{Anchor, Triangulation, NONE};
 use crate::{Domain, Point};
 use petgraph::graph::{NodeIndex, UnGraph};
@@ -292,15 +293,28 @@ pub(crate) fn expand_visible(
     mut visit: impl FnMut(u32, u32),
 ) {
     let mut walk = PieceWalk::new(t, pieces, s);
+    seed_anchor(t, pieces, anchor, &mut walk, seed_filter, &mut visit);
+    walk.run(&mut visit);
+}
+
+/// Seeds `walk` with each piece holding a face of `anchor` that
+/// `seed_filter` lets in, once per piece.
+fn seed_anchor(
+    t: &Triangulation,
+    pieces: &ConvexPieces,
+    anchor: Anchor,
+    walk: &mut PieceWalk<'_>,
+    seed_filter: impl Fn(u32) -> bool,
+    visit: &mut impl FnMut(u32, u32),
+) {
     let mut seeded: Vec<u32> = Vec::new();
     for f in t.anchor_faces(anchor) {
         let p = pieces.piece_of(f);
         if seed_filter(f) && !seeded.contains(&p) {
             seeded.push(p);
-            walk.seed(p, &mut visit);
+            walk.seed(p, visit);
         }
     }
-    walk.run(&mut visit);
 }
 
 /// The visibility graph over the turning vertices of a domain.
@@ -453,6 +467,19 @@ pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
 
 /// As [`tangent_at`], for the segment from `u` to any point `pw`.
 pub(crate) fn tangent_towards(t: &Triangulation, u: u32, f: u32, pw: Point) -> bool {
+    tangent_by(t, u, f, pw, orient)
+}
+
+/// [`tangent_towards`] with its orientation tests (of `pw` against lines
+/// through `u` and another vertex) made by `side(p, q, pw)`, which is
+/// `orient(p, q, pw)` or notes it too.
+fn tangent_by(
+    t: &Triangulation,
+    u: u32,
+    f: u32,
+    pw: Point,
+    side: impl Fn(Point, Point, Point) -> Orientation,
+) -> bool {
     let bounds = if t.pinch[u as usize] {
         if t.pinch_points == crate::PinchPoints::Passable {
             return true;
@@ -471,8 +498,9 @@ pub(crate) fn tangent_towards(t: &Triangulation, u: u32, f: u32, pw: Point) -> b
         return true;
     };
     let pu = t.p(u);
-    let a = orient(pw, pu, t.p(start));
-    let b = orient(pw, pu, t.p(end));
+    // orient(pw, pu, x) is orient(pu, x, pw): a cyclic turn.
+    let a = side(pu, t.p(start), pw);
+    let b = side(pu, t.p(end), pw);
     !(a == Orientation::Left && b == Orientation::Right
         || a == Orientation::Right && b == Orientation::Left)
 }
@@ -533,6 +561,53 @@ pub(crate) fn visible_nodes(
     out.sort_unstable();
     out.dedup();
     out
+}
+
+/// The tangent nodes visible from `s` (as [`visible_nodes`] with
+/// `tangent_only`) and, unless `s` is a vertex, the record of every test
+/// of `s` that found them ([`SideRecord`]): the expansion and the tangent
+/// tests decide everything by the side of `s` of lines through two
+/// vertices, so a point for which the record holds gets the same nodes.
+/// The record starts with the edges of a free face holding `s` (inside it,
+/// or on one of its edges), so that such a point has the same anchor.
+pub(crate) fn visible_nodes_recorded(
+    g: &VisibilityGraph,
+    t: &Triangulation,
+    s: Point,
+    anchor: Anchor,
+) -> (Vec<(NodeIndex, u32)>, Option<SideRecord>) {
+    let f = match anchor {
+        Anchor::Face(f) => f,
+        Anchor::Edge { left, right, .. } => {
+            if t.is_free(left) {
+                left
+            } else {
+                right
+            }
+        }
+        Anchor::Vertex(_) => return (visible_nodes(g, t, s, anchor, true), None),
+    };
+    let record = SideRecord::default();
+    // Counterclockwise: a point on the same sides of the three lines is
+    // inside the face, or on the same edge's interior.
+    let [a, b, c] = t.tri[f as usize].map(|v| t.p(v));
+    for (p, q) in [(a, b), (b, c), (c, a)] {
+        record.orient(p, q, s);
+    }
+    let mut out = Vec::new();
+    let mut walk = PieceWalk::recording(t, &g.pieces, s, &record);
+    let mut visit = |w: u32, f: u32| {
+        if t.turning[w as usize] && tangent_by(t, w, f, s, |p, q, x| record.orient(p, q, x)) {
+            if let Some(n) = g.node_for(t, w, f) {
+                out.push((n, w));
+            }
+        }
+    };
+    seed_anchor(t, &g.pieces, anchor, &mut walk, |_| true, &mut visit);
+    walk.run(&mut visit);
+    out.sort_unstable();
+    out.dedup();
+    (out, Some(record))
 }
 
 /// Every vertex visible from `s` in closed free space (seen through the
@@ -662,4 +737,98 @@ pub fn visible_vertices_two_ways(domain: &Domain, p: Point) -> Option<(Vec<usize
         list.dedup();
     }
     Some((by_pieces, by_triangles))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_shapes::room_with_squares;
+
+    /// An anchor with its edge, if it is one, from the lower vertex id (the
+    /// point location may name an edge either way).
+    fn same_way(a: Anchor) -> Anchor {
+        match a {
+            Anchor::Edge { a, b, left, right } if b < a => Anchor::Edge {
+                a: b,
+                b: a,
+                left: right,
+                right: left,
+            },
+            a => a,
+        }
+    }
+
+    /// The nodes of `visible_nodes_recorded` at `s'` whenever the record
+    /// taken at `s` holds there, along a walk in small steps.
+    fn check_walk(domain: &Domain, from: Point, to: Point, steps: u32) -> (usize, usize) {
+        let t = domain.triangulation();
+        let g = VisibilityGraph::build(domain);
+        let (mut held, mut failed) = (0, 0);
+        // The last point's nodes, record and anchor.
+        type Last = (Vec<(NodeIndex, u32)>, SideRecord, Anchor);
+        let mut last: Option<Last> = None;
+        for k in 0..=steps {
+            let s = from + (to - from) * (f64::from(k) / f64::from(steps));
+            let Ok(anchor) = t.anchor(s) else {
+                last = None;
+                continue;
+            };
+            let (nodes, record) = visible_nodes_recorded(&g, t, s, anchor);
+            assert_eq!(nodes, visible_nodes(&g, t, s, anchor, true));
+            if let Some((old, old_record, old_anchor)) = &last {
+                if old_record.holds_for(s) {
+                    held += 1;
+                    assert_eq!(&nodes, old, "step {k} at {s:?}");
+                    assert_eq!(same_way(anchor), same_way(*old_anchor), "step {k} at {s:?}");
+                } else {
+                    failed += 1;
+                }
+            }
+            last = record.map(|r| (nodes, r, anchor));
+        }
+        (held, failed)
+    }
+
+    #[test]
+    fn a_recorded_expansion_that_holds_finds_the_same_nodes() {
+        // Squares of several sizes: along the walk, lines through their
+        // corners cut the view again and again.
+        let holes: Vec<(u8, u8, f64)> = (0..4u8)
+            .flat_map(|i| (0..4u8).map(move |j| (i, j, 0.5 + 0.7 * f64::from((i + 2 * j) % 4))))
+            .collect();
+        let d = room_with_squares(&holes);
+        let (held, failed) = check_walk(&d, Point::new(0.3, 0.4), Point::new(19.6, 18.9), 4000);
+        assert!(held > 1000 && failed > 50, "held {held}, failed {failed}");
+        // Along a line through a corridor between squares' edges, grazing
+        // their corners: points on the lines the expansion tests.
+        let (held, failed) = check_walk(&d, Point::new(0.5, 1.0), Point::new(19.5, 1.0), 2000);
+        assert!(held > 100 && failed > 0, "held {held}, failed {failed}");
+    }
+
+    proptest::proptest! {
+        /// A record taken at one point and holding at another means the
+        /// same visible tangent nodes and the same anchor there.
+        #[test]
+        fn a_record_that_holds_elsewhere_means_the_same_nodes(
+            holes in proptest::collection::vec((0u8..4, 0u8..4, 0.5f64..3.5), 1..10),
+            (x, y) in (0.1f64..19.9, 0.1f64..19.9),
+            (angle, scale) in (0.0f64..std::f64::consts::TAU, -6.0f64..0.5),
+        ) {
+            let d = room_with_squares(&holes);
+            let t = d.triangulation();
+            let g = VisibilityGraph::build(&d);
+            let s = Point::new(x, y);
+            let step = 10f64.powf(scale);
+            let s2 = s + nalgebra::Vector2::new(angle.cos(), angle.sin()) * step;
+            if let (Ok(a), Ok(a2)) = (t.anchor(s), t.anchor(s2)) {
+                let (nodes, record) = visible_nodes_recorded(&g, t, s, a);
+                if let Some(record) = record {
+                    if record.holds_for(s2) {
+                        proptest::prop_assert_eq!(same_way(a2), same_way(a));
+                        proptest::prop_assert_eq!(visible_nodes(&g, t, s2, a2, true), nodes);
+                    }
+                }
+            }
+        }
+    }
 }

@@ -22,8 +22,9 @@ use super::{
     anchor_source_and_targets, checked_point, locate_endpoint, open_anchored, Endpoint, Opening,
     Path, QueryError, ShortestPathEngine,
 };
+use crate::side_record::SideRecord;
 use crate::triangulation::Anchor;
-use crate::visibility::{segment_sight, visible_nodes, VisibilityGraph};
+use crate::visibility::{segment_sight, visible_nodes_recorded, VisibilityGraph};
 use crate::{Domain, Point};
 use petgraph::visit::EdgeRef;
 use std::sync::Arc;
@@ -198,14 +199,37 @@ struct Known {
     seen: Option<Seen>,
 }
 
+/// A point whose expansion was run and the record of its tests: every
+/// point for which the record holds ([`SideRecord::holds_for`]) has the
+/// same anchor and sees the same tangent nodes
+/// ([`visible_nodes_recorded`]), so it gets its anchor and visible nodes
+/// without a point location or an expansion, the same to the bit as from
+/// scratch.
+struct Steady {
+    /// The oracle whose graph the nodes are of.
+    id: u64,
+    center: Point,
+    record: SideRecord,
+    anchor: Anchor,
+    /// The nodes seen and their vertices.
+    nodes: Vec<(u32, u32)>,
+}
+
 /// The anchors and visible nodes of the last few points asked about,
 /// keyed by the oracle's id and the point's exact bits (the same point
 /// gives the same answer, so the cache changes no result), replaced round
-/// robin. A game asks about each player's position several times a step.
+/// robin, and as many recorded expansions ([`Steady`]). A game asks about
+/// each player's position several times a step, and a player moves a
+/// little each step, mostly seeing what it saw.
 #[derive(Default)]
 struct SeenCache {
     entries: Vec<(SeenKey, Known)>,
     next: usize,
+    steady: Vec<Steady>,
+    next_steady: usize,
+    /// How many points got their nodes from a record (for tests).
+    #[cfg(test)]
+    reused: usize,
 }
 
 impl SeenCache {
@@ -225,6 +249,29 @@ impl SeenCache {
         } else {
             self.entries[self.next] = (key, known);
             self.next = (self.next + 1) % SEEN_CACHE_POINTS;
+        }
+    }
+
+    /// The recorded expansion of oracle `id` nearest `p`, if its record
+    /// holds for `p` (one record checked: a failed check costs a scan).
+    fn steady(&self, id: u64, p: Point) -> Option<&Steady> {
+        self.steady
+            .iter()
+            .filter(|d| d.id == id)
+            .min_by(|a, b| {
+                (a.center - p)
+                    .norm_squared()
+                    .total_cmp(&(b.center - p).norm_squared())
+            })
+            .filter(|d| d.record.holds_for(p))
+    }
+
+    fn put_steady(&mut self, steady: Steady) {
+        if self.steady.len() < SEEN_CACHE_POINTS {
+            self.steady.push(steady);
+        } else {
+            self.steady[self.next_steady] = steady;
+            self.next_steady = (self.next_steady + 1) % SEEN_CACHE_POINTS;
         }
     }
 }
@@ -366,12 +413,34 @@ impl DistanceOracle {
     }
 
     /// A query endpoint checked and anchored, its anchor from the thread's
-    /// [`SeenCache`] when `p` was among the last points asked about.
+    /// [`SeenCache`] when `p` was among the last points asked about or a
+    /// recorded expansion holds for it (its visible nodes then too).
     fn anchored(&self, p: Point, endpoint: Endpoint) -> Result<(Point, Anchor), QueryError> {
         let p = checked_point(p, endpoint)?;
         let key = self.key(p);
-        if let Some(known) = SEEN.with(|cache| cache.borrow().get(key)) {
-            return Ok((p, known.anchor));
+        let t = self.domain.triangulation();
+        let known = SEEN.with(|cache| {
+            let cache = cache.borrow();
+            cache.get(key).or_else(|| {
+                cache.steady(self.id, p).map(|d| Known {
+                    anchor: d.anchor,
+                    seen: Some(
+                        d.nodes
+                            .iter()
+                            .map(|&(n, v)| (n, (t.vertex(v as usize) - p).norm()))
+                            .collect(),
+                    ),
+                })
+            })
+        });
+        if let Some(known) = known {
+            #[cfg(test)]
+            if known.seen.is_some() {
+                SEEN.with(|cache| cache.borrow_mut().reused += 1);
+            }
+            let anchor = known.anchor;
+            SEEN.with(|cache| cache.borrow_mut().put(key, known));
+            return Ok((p, anchor));
         }
         let anchor = locate_endpoint(&self.domain, p, endpoint)?;
         SEEN.with(|cache| cache.borrow_mut().put(key, Known { anchor, seen: None }));
@@ -400,18 +469,32 @@ impl DistanceOracle {
             return seen;
         }
         let t = self.domain.triangulation();
-        let seen: Seen = visible_nodes(&self.graph, t, p, anchor, true)
-            .into_iter()
-            .map(|(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
+        let (nodes, record) = visible_nodes_recorded(&self.graph, t, p, anchor);
+        let seen: Seen = nodes
+            .iter()
+            .map(|&(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
             .collect();
         SEEN.with(|cache| {
-            cache.borrow_mut().put(
+            let mut cache = cache.borrow_mut();
+            cache.put(
                 key,
                 Known {
                     anchor,
                     seen: Some(seen.clone()),
                 },
-            )
+            );
+            if let Some(record) = record {
+                cache.put_steady(Steady {
+                    id: self.id,
+                    center: p,
+                    record,
+                    anchor,
+                    nodes: nodes
+                        .into_iter()
+                        .map(|(node, v)| (node.index() as u32, v))
+                        .collect(),
+                });
+            }
         });
         seen
     }
@@ -478,6 +561,44 @@ impl DistanceOracle {
             Store::Labels(labels) => labels.way(best, &mut nodes),
         }
         out.extend(nodes.into_iter().map(at));
+    }
+}
+
+#[cfg(test)]
+impl DistanceOracle {
+    /// [`ShortestPathEngine::distance`] from scratch: the ends located and
+    /// expanded without the thread's cache, as the first query of a
+    /// thread would be.
+    fn distance_from_scratch(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
+        use super::{locate_endpoint, open_anchored};
+        let t = self.domain.triangulation();
+        let end = |p: Point, e: Endpoint| -> Result<(Point, Anchor), QueryError> {
+            let p = checked_point(p, e)?;
+            Ok((p, locate_endpoint(&self.domain, p, e)?))
+        };
+        let seen = |(p, a): (Point, Anchor)| -> Vec<(u32, f64)> {
+            crate::visibility::visible_nodes(&self.graph, t, p, a, true)
+                .into_iter()
+                .map(|(n, v)| (n.index() as u32, (t.vertex(v as usize) - p).norm()))
+                .collect()
+        };
+        Ok(
+            match open_anchored(
+                &self.domain,
+                end(from, Endpoint::Start)?,
+                end(to, Endpoint::Goal)?,
+            ) {
+                Opening::Apart => None,
+                Opening::Straight(a, b) => Some((b - a).norm()),
+                Opening::Search(a, b) => self.best_pair(&seen(a), &seen(b), b.0).map(|b| b.length),
+            },
+        )
+    }
+
+    /// How many points this thread has given their visible nodes from a
+    /// recorded expansion.
+    fn reused() -> usize {
+        SEEN.with(|cache| cache.borrow().reused)
     }
 }
 
@@ -862,6 +983,74 @@ mod tests {
             }
         }
         assert_ne!(o1.distance(a, b).unwrap(), o2.distance(a, b).unwrap());
+    }
+
+    /// A corridor whose walls have a vertex every 0.25 (collinear runs, as
+    /// a gadget's ribbons have) opening into a room with two thin walls.
+    fn corridor_and_thin_walls() -> Arc<Domain> {
+        let mut outer = vec![Point::new(0.0, 0.0)];
+        outer.extend((1..=40).map(|i| Point::new(0.25 * f64::from(i), 0.0)));
+        outer.extend([
+            Point::new(10.0, -4.0),
+            Point::new(16.0, -4.0),
+            Point::new(16.0, 4.0),
+            Point::new(10.0, 4.0),
+        ]);
+        outer.extend((0..40).rev().map(|i| Point::new(0.25 * f64::from(i), 0.5)));
+        outer.dedup();
+        let walls = vec![rect(12.0, -3.0, 12.01, 2.0), rect(14.0, -2.0, 14.01, 3.99)];
+        Arc::new(Domain::new(outer, walls).unwrap())
+    }
+
+    #[test]
+    fn walking_points_reuse_recorded_expansions_and_get_the_answers_from_scratch() {
+        // A game's two players: one walks the corridor and the room, the
+        // other walks towards it along the oracle's paths; every answer
+        // equals the one from scratch to the bit, and most points got their
+        // nodes from a recorded expansion.
+        let d = corridor_and_thin_walls();
+        let m = crate::MeshEngine::new(d.clone());
+        for o in [
+            DistanceOracle::build(d.clone(), DEFAULT_MEMORY_BUDGET).unwrap(),
+            DistanceOracle::build_labels(d.clone(), DEFAULT_MEMORY_BUDGET, &|_, _| {}).unwrap(),
+        ] {
+            let before = DistanceOracle::reused();
+            let route = [
+                (0.1, 0.25),
+                (9.9, 0.25),
+                (13.0, 3.5),
+                (13.0, -3.5),
+                (15.5, -3.5),
+            ]
+            .map(|(x, y)| Point::new(x, y));
+            let (mut p, mut q) = (Point::new(15.5, 3.5), route[0]);
+            let mut steps = 0;
+            for leg in route.windows(2) {
+                while (q - leg[1]).norm() > 1e-9 {
+                    let d_pq = o.distance(p, q).unwrap().unwrap();
+                    assert_eq!(Some(d_pq), o.distance_from_scratch(p, q).unwrap());
+                    let mesh = m.distance(p, q).unwrap().unwrap();
+                    assert!(
+                        (d_pq - mesh).abs() <= 1e-9 * mesh.max(1.0),
+                        "{d_pq} vs {mesh}"
+                    );
+                    let path = o.shortest_path(p, q).unwrap().unwrap();
+                    assert!(path
+                        .points
+                        .windows(2)
+                        .all(|s| d.sight(s[0], s[1]).is_visible()));
+                    p = path.point_at(0.03);
+                    let step = leg[1] - q;
+                    q += step * (0.05 / step.norm()).min(1.0);
+                    steps += 1;
+                }
+            }
+            let reused = DistanceOracle::reused() - before;
+            assert!(
+                steps > 300 && reused * 2 > steps,
+                "{reused} of {steps} steps"
+            );
+        }
     }
 
     #[test]
