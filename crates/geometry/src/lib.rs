@@ -40,6 +40,7 @@ mod domain;
 mod inflate;
 mod interop;
 pub mod io;
+mod locate_hint;
 pub mod overlay;
 pub mod predicates;
 mod rings;

@@ -107,6 +107,8 @@ pub(crate) struct FanEntry {
 
 /// The triangulation of a domain, classified.
 pub struct Triangulation {
+    /// This triangulation's key in the threads' location hints.
+    id: u64,
     cdt: Cdt,
     pub(crate) points: Vec<Point>,
     /// Vertex ids of each face, counterclockwise. Face 0 is spade's outer face.
@@ -335,6 +337,7 @@ impl Triangulation {
             Vec::new()
         };
         let mut t = Self {
+            id: crate::locate_hint::next_id(),
             constraint_edges: cdt.num_constraints(),
             cdt,
             points,
@@ -716,8 +719,28 @@ impl Triangulation {
 
     /// As [`Self::anchor`], for a point whose coordinates are already
     /// validated.
+    ///
+    /// The walk starts at the vertex found for the nearest of the thread's
+    /// recent points ([`crate::locate_hint`]); an edge is named from its
+    /// lower vertex id, however it was reached.
     pub(crate) fn anchor_valid(&self, p: Point) -> Result<Anchor, PointLocation> {
-        match self.cdt.locate(sp(p)) {
+        let found = match crate::locate_hint::hint(self.id, p) {
+            Some(v) => self.cdt.locate_with_hint(
+                sp(p),
+                spade::handles::FixedVertexHandle::from_index(v as usize),
+            ),
+            None => self.cdt.locate(sp(p)),
+        };
+        let near = match found {
+            PositionInTriangulation::OnFace(f) => Some(self.tri[f.index()][0]),
+            PositionInTriangulation::OnEdge(e) => Some(self.edge_info(e).0),
+            PositionInTriangulation::OnVertex(v) => Some(v.index() as u32),
+            _ => None,
+        };
+        if let Some(v) = near.filter(|&v| v != NONE) {
+            crate::locate_hint::note(self.id, p, v);
+        }
+        match found {
             PositionInTriangulation::OnFace(f) => {
                 let f = f.index() as u32;
                 if self.is_free(f) {
@@ -727,7 +750,10 @@ impl Triangulation {
                 }
             }
             PositionInTriangulation::OnEdge(e) => {
-                let (a, b, left, right) = self.edge_info(e);
+                let (a, b, left, right) = match self.edge_info(e) {
+                    (a, b, left, right) if b < a => (b, a, right, left),
+                    info => info,
+                };
                 if self.is_free(left) || self.is_free(right) {
                     Ok(Anchor::Edge { a, b, left, right })
                 } else {
