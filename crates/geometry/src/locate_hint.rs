@@ -1,9 +1,9 @@
 //! The last points a thread located in each triangulation, as starting
 //! points for the next location.
 //!
-//! Point location walks the triangulation from a hint vertex; from the
-//! triangulation's hierarchy that walk costs a few thousand instructions
-//! on a large domain, from a vertex near the point a few triangles. A game
+//! Point location from the triangulation's hierarchy costs a few thousand
+//! instructions on a large domain; a walk from a face near the point costs
+//! a few orientation tests per face crossed. A game
 //! asks about points that move a little each step, so the vertex found
 //! for the nearest recent point is a good start. The hint only decides
 //! where the walk starts: every location is still decided by exact tests,
@@ -25,8 +25,8 @@ pub(crate) fn next_id() -> u64 {
     NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
-/// The recent points, each with its triangulation's id and a vertex of the
-/// face, edge or vertex it was found at; replaced round robin.
+/// The recent points, each with its triangulation's id and a face holding
+/// it (in its closure); replaced round robin.
 #[derive(Default)]
 struct Recent {
     entries: Vec<(u64, Point, u32)>,
@@ -37,7 +37,7 @@ thread_local! {
     static RECENT: RefCell<Recent> = RefCell::new(Recent::default());
 }
 
-/// The vertex found for the recent point of triangulation `id` nearest to
+/// The face found for the recent point of triangulation `id` nearest to
 /// `p`, if the thread located any.
 pub(crate) fn hint(id: u64, p: Point) -> Option<u32> {
     RECENT.with(|r| {
@@ -54,15 +54,15 @@ pub(crate) fn hint(id: u64, p: Point) -> Option<u32> {
     })
 }
 
-/// Notes that `p` was found at (a face, edge or vertex holding) `vertex`.
-pub(crate) fn note(id: u64, p: Point, vertex: u32) {
+/// Notes that `p` was found in (the closure of) face `face`.
+pub(crate) fn note(id: u64, p: Point, face: u32) {
     RECENT.with(|r| {
         let mut r = r.borrow_mut();
         if r.entries.len() < RECENT_POINTS {
-            r.entries.push((id, p, vertex));
+            r.entries.push((id, p, face));
         } else {
             let k = r.next;
-            r.entries[k] = (id, p, vertex);
+            r.entries[k] = (id, p, face);
             r.next = (k + 1) % RECENT_POINTS;
         }
     });
@@ -93,7 +93,7 @@ mod tests {
 #[cfg(test)]
 mod anchors {
     use crate::test_shapes::rect;
-    use crate::triangulation::Anchor;
+    use crate::triangulation::{Anchor, Found};
     use crate::{Domain, Point};
 
     #[test]
@@ -122,6 +122,51 @@ mod anchors {
                 if let Anchor::Edge { a: x, b: y, .. } = seen[0] {
                     assert!(x < y && [x, y] == [a.min(b), a.max(b)]);
                 }
+            }
+        }
+    }
+
+    /// The same position, an edge named either way.
+    fn same_way(f: Found) -> Found {
+        match f {
+            Found::Edge { a, b, left, right } if b < a => Found::Edge {
+                a: b,
+                b: a,
+                left: right,
+                right: left,
+            },
+            f => f,
+        }
+    }
+
+    proptest::proptest! {
+        /// A walk from any face finds a point where spade's hierarchy
+        /// does (or gives up), inside faces, on edges and at vertices.
+        #[test]
+        fn a_walk_from_any_face_finds_what_spade_finds(
+            holes in proptest::collection::vec((0u8..4, 0u8..4, 1.0f64..3.0), 0..8),
+            start in 0usize..10_000,
+            (x, y) in (-1.0f64..21.0, -1.0f64..21.0),
+            snap in 0u8..3,
+        ) {
+            let holes: Vec<(u8, u8, f64)> = holes.into_iter().map(|(i, j, s)| (i, j, s.round())).collect();
+            let d = crate::test_shapes::room_with_squares(&holes);
+            let t = d.triangulation();
+            // Half the points on the integer grid or its half steps: on
+            // vertices and edges of the integer-cornered squares.
+            let p = match snap {
+                0 => Point::new(x, y),
+                1 => Point::new(x.round(), y.round()),
+                _ => Point::new((2.0 * x).round() / 2.0, y.round()),
+            };
+            let faces = t.tri.len();
+            let f = 1 + (start % (faces - 1)) as u32;
+            let spade = t.spade_position(p);
+            if let Some(found) = t.walk_from(f, p) {
+                proptest::prop_assert_eq!(same_way(found), same_way(spade));
+            } else {
+                // Only a point outside the hull or far away is left to spade.
+                proptest::prop_assert!(spade == Found::Outside || faces > crate::triangulation::LOCATE_WALK_CAP);
             }
         }
     }

@@ -97,6 +97,27 @@ pub(crate) enum Anchor {
     Vertex(u32),
 }
 
+/// Where a point lies in the triangulation, before it is classified: a
+/// face, an edge `a → b` with faces `left` and `right` (either may be the
+/// outer face 0), a vertex, or outside the convex hull.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Found {
+    Face(u32),
+    Edge {
+        a: u32,
+        b: u32,
+        left: u32,
+        right: u32,
+    },
+    Vertex(u32),
+    Outside,
+}
+
+/// The most faces a point location walks from a recent point's face
+/// before it asks spade's hierarchy instead (a recent point is usually a
+/// few faces away; the cap bounds a far one's walk).
+pub(crate) const LOCATE_WALK_CAP: usize = 64;
+
 /// One entry of a vertex fan: the out-edge to `target` and the face on its
 /// left (between this out-edge and the next one counterclockwise).
 #[derive(Clone, Copy, Debug)]
@@ -720,39 +741,37 @@ impl Triangulation {
     /// As [`Self::anchor`], for a point whose coordinates are already
     /// validated.
     ///
-    /// The walk starts at the vertex found for the nearest of the thread's
-    /// recent points ([`crate::locate_hint`]); an edge is named from its
-    /// lower vertex id, however it was reached.
+    /// The point is found by a walk from the face found for the nearest of
+    /// the thread's recent points ([`crate::locate_hint`]), else (no recent
+    /// point, or the walk reached the hull or its cap) by spade's location
+    /// from its hierarchy; an edge is named from its lower vertex id,
+    /// however it was reached.
     pub(crate) fn anchor_valid(&self, p: Point) -> Result<Anchor, PointLocation> {
-        let found = match crate::locate_hint::hint(self.id, p) {
-            Some(v) => self.cdt.locate_with_hint(
-                sp(p),
-                spade::handles::FixedVertexHandle::from_index(v as usize),
-            ),
-            None => self.cdt.locate(sp(p)),
-        };
+        let found = crate::locate_hint::hint(self.id, p)
+            .and_then(|f| self.walk_from(f, p))
+            .unwrap_or_else(|| self.spade_position(p));
         let near = match found {
-            PositionInTriangulation::OnFace(f) => Some(self.tri[f.index()][0]),
-            PositionInTriangulation::OnEdge(e) => Some(self.edge_info(e).0),
-            PositionInTriangulation::OnVertex(v) => Some(v.index() as u32),
-            _ => None,
+            Found::Face(f) => Some(f),
+            Found::Edge { left, right, .. } => Some(if left == 0 { right } else { left }),
+            Found::Vertex(v) => self.fan(v).first().map(|e| e.face),
+            Found::Outside => None,
         };
-        if let Some(v) = near.filter(|&v| v != NONE) {
-            crate::locate_hint::note(self.id, p, v);
+        if let Some(f) = near.filter(|&f| f != 0 && f != NONE) {
+            crate::locate_hint::note(self.id, p, f);
         }
         match found {
-            PositionInTriangulation::OnFace(f) => {
-                let f = f.index() as u32;
+            Found::Face(f) => {
                 if self.is_free(f) {
                     Ok(Anchor::Face(f))
                 } else {
                     Err(self.class_location(f))
                 }
             }
-            PositionInTriangulation::OnEdge(e) => {
-                let (a, b, left, right) = match self.edge_info(e) {
-                    (a, b, left, right) if b < a => (b, a, right, left),
-                    info => info,
+            Found::Edge { a, b, left, right } => {
+                let (a, b, left, right) = if b < a {
+                    (b, a, right, left)
+                } else {
+                    (a, b, left, right)
                 };
                 if self.is_free(left) || self.is_free(right) {
                     Ok(Anchor::Edge { a, b, left, right })
@@ -760,8 +779,7 @@ impl Triangulation {
                     Err(self.worst(self.class_location(left), self.class_location(right)))
                 }
             }
-            PositionInTriangulation::OnVertex(v) => {
-                let v = v.index() as u32;
+            Found::Vertex(v) => {
                 if self.fan(v).iter().any(|e| self.is_free(e.face)) {
                     Ok(Anchor::Vertex(v))
                 } else {
@@ -772,9 +790,64 @@ impl Triangulation {
                     Err(loc)
                 }
             }
-            PositionInTriangulation::OutsideOfConvexHull(_)
-            | PositionInTriangulation::NoTriangulation => Err(PointLocation::Outside),
+            Found::Outside => Err(PointLocation::Outside),
         }
+    }
+
+    /// Where spade's location from its hierarchy finds `p`.
+    pub(crate) fn spade_position(&self, p: Point) -> Found {
+        match self.cdt.locate(sp(p)) {
+            PositionInTriangulation::OnFace(f) => Found::Face(f.index() as u32),
+            PositionInTriangulation::OnEdge(e) => {
+                let (a, b, left, right) = self.edge_info(e);
+                Found::Edge { a, b, left, right }
+            }
+            PositionInTriangulation::OnVertex(v) => Found::Vertex(v.index() as u32),
+            PositionInTriangulation::OutsideOfConvexHull(_)
+            | PositionInTriangulation::NoTriangulation => Found::Outside,
+        }
+    }
+
+    /// Where `p` is, by a walk from face `f` (not the outer face) across
+    /// the edges `p` lies beyond, at most [`LOCATE_WALK_CAP`] faces; `None`
+    /// when the walk would leave the convex hull or passes the cap (the
+    /// caller then asks spade). Each step is decided by exact orientation
+    /// tests, so a face reached is the face (or edge or vertex) holding `p`.
+    pub(crate) fn walk_from(&self, mut f: u32, p: Point) -> Option<Found> {
+        let mut came_from = NONE;
+        for _ in 0..LOCATE_WALK_CAP {
+            let tri = self.tri[f as usize];
+            let [a, b, c] = tri.map(|v| self.p(v));
+            let sides = [orient(a, b, p), orient(b, c, p), orient(c, a, p)];
+            // Leave across an edge p lies strictly beyond, not the one just
+            // crossed (p cannot be beyond both).
+            let beyond = (0..3)
+                .find(|&i| sides[i] == Orientation::Right && self.adj[f as usize][i] != came_from);
+            if let Some(i) = beyond.or_else(|| (0..3).find(|&i| sides[i] == Orientation::Right)) {
+                let g = self.adj[f as usize][i];
+                if g == 0 || g == NONE {
+                    return None;
+                }
+                came_from = f;
+                f = g;
+                continue;
+            }
+            let mut on = (0..3).filter(|&i| sides[i] == Orientation::Collinear);
+            return Some(match (on.next(), on.next()) {
+                (None, _) => Found::Face(f),
+                (Some(i), None) => Found::Edge {
+                    a: tri[i],
+                    b: tri[(i + 1) % 3],
+                    left: f,
+                    right: self.adj[f as usize][i],
+                },
+                (Some(i), Some(j)) => {
+                    // The corner shared by edges i and j (i < j).
+                    Found::Vertex(if j == i + 1 { tri[j] } else { tri[i] })
+                }
+            });
+        }
+        None
     }
 
     fn edge_info(&self, e: FixedDirectedEdgeHandle) -> (u32, u32, u32, u32) {
