@@ -41,16 +41,15 @@ thread_local! {
 /// `p`, if the thread located any.
 pub(crate) fn hint(id: u64, p: Point) -> Option<u32> {
     RECENT.with(|r| {
-        r.borrow()
-            .entries
-            .iter()
-            .filter(|e| e.0 == id)
-            .min_by(|a, b| {
-                (a.1 - p)
-                    .norm_squared()
-                    .total_cmp(&(b.1 - p).norm_squared())
-            })
-            .map(|e| e.2)
+        let r = r.borrow();
+        let mut best: Option<(f64, u32)> = None;
+        for &(key, q, face) in &r.entries {
+            let d = (q - p).norm_squared();
+            if key == id && best.is_none_or(|(bd, _)| d < bd) {
+                best = Some((d, face));
+            }
+        }
+        best.map(|(_, face)| face)
     })
 }
 

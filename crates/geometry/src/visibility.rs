@@ -587,7 +587,7 @@ pub(crate) fn visible_nodes_recorded(
         }
         Anchor::Vertex(_) => return (visible_nodes(g, t, s, anchor, true), None),
     };
-    let record = SideRecord::default();
+    let record = SideRecord::new();
     // Counterclockwise: a point on the same sides of the three lines is
     // inside the face, or on the same edge's interior.
     let [a, b, c] = t.tri[f as usize].map(|v| t.p(v));
