@@ -312,8 +312,11 @@ impl<'a> PieceWalk<'a> {
     }
 
     /// A walk from `s` that records in `record` every test of the source
-    /// ([`SideRecord`]): a walk from a point for which the record holds
-    /// takes the same steps and sees the same corners.
+    /// ([`SideRecord`]) but the seeding's: a walk from a point for which
+    /// the record holds takes the same steps and sees the same corners,
+    /// provided the record starts with the edges of a face of the seeded
+    /// pieces holding the source (inside it or on an edge), which decide
+    /// the seeding's tests.
     pub(crate) fn recording(
         t: &'a Triangulation,
         pieces: &'a ConvexPieces,
@@ -347,7 +350,11 @@ impl<'a> PieceWalk<'a> {
         for k in 0..m {
             let a = self.t.p(self.pieces.vertex[self.pieces.corner(p, k)]);
             let b = self.t.p(self.pieces.vertex[self.pieces.corner(p, k + 1)]);
-            if self.side(a, b) == Orientation::Left {
+            // Not recorded: the source lies in a face of the piece or on
+            // one of its edges, and a record starts with that face's edges
+            // (a point on their same sides lies on the same sides of the
+            // piece's edges too: the piece is convex and holds the face).
+            if orient(a, b, self.s) == Orientation::Left {
                 if let Some((q, j)) = self.pieces.across(p, k) {
                     self.stack.push((q, j, Window { right: a, left: b }));
                 }

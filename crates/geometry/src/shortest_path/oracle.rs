@@ -500,30 +500,30 @@ impl DistanceOracle {
     }
 
     /// The least `|s u| + D(u, v) + |v t|` over the pairs, with its pair
-    /// (`goal` is t). With the tables, the nodes u are taken in the order
-    /// of `|s u| + |u t|`, a lower bound on every sum through u (D(u, v) +
-    /// |v t| >= |u t|), and the scan stops at the first u whose bound
-    /// reaches the best sum found: the rest cannot beat it.
+    /// (`goal` is t). With the tables, `|s u| + |u t|` is a lower bound on
+    /// every sum through u (D(u, v) + |v t| >= |u t|): the node u of least
+    /// bound is scanned first, then every other u whose bound is below the
+    /// best sum found (the rest cannot beat it). The first pair of least
+    /// sum in that order is the answer.
     fn best_pair(&self, from: &[(u32, f64)], to: &[(u32, f64)], goal: Point) -> Option<Best> {
         let length = match &self.store {
             Store::Tables { length, .. } => length,
             Store::Labels(labels) => return labels.best(from, to),
         };
         let t = self.domain.triangulation();
-        let mut order: Vec<(f64, u32, f64)> = from
-            .iter()
-            .map(|&(u, du)| {
-                let at = t
-                    .vertex(self.graph.graph[petgraph::graph::NodeIndex::new(u as usize)] as usize);
-                (du + (goal - at).norm(), u, du)
-            })
-            .collect();
-        order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        let bound = |u: u32, du: f64| {
+            let at =
+                t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(u as usize)] as usize);
+            du + (goal - at).norm()
+        };
+        let bounds: Vec<f64> = from.iter().map(|&(u, du)| bound(u, du)).collect();
+        let first = (0..from.len()).min_by(|&a, &b| bounds[a].total_cmp(&bounds[b]))?;
         let mut best: Option<Best> = None;
-        for &(bound, u, du) in &order {
-            if bound >= best.map_or(f64::INFINITY, |b| b.length) {
-                break;
+        for i in std::iter::once(first).chain((0..from.len()).filter(|&i| i != first)) {
+            if bounds[i] >= best.map_or(f64::INFINITY, |b| b.length) {
+                continue;
             }
+            let (u, du) = from[i];
             let row = &length[u as usize * self.n..][..self.n];
             for &(v, dv) in to {
                 let l = du + row[v as usize] + dv;
