@@ -630,3 +630,48 @@ fn games_on_tree(
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod oracle_games {
+    use super::*;
+    use trackability_gadgets::GadgetTree;
+
+    #[test]
+    fn a_game_on_the_oracle_is_the_game_on_the_mesh_engine_step_by_step() {
+        // The oracle answers most of a step's questions from recorded
+        // expansions and recent locations; the mesh engine searches from
+        // scratch. Every step of a three-phase gadget game agrees.
+        let tree = Arc::new(
+            GadgetTree::new(4.0, 1.0, 3)
+                .build()
+                .expect("certified")
+                .tree,
+        );
+        let knowledge = obstacle::Knowledge::of_tree(&tree);
+        let oracle = tree_world(&tree).expect("tables within the budget");
+        let mesh = World::new(tree.domain.clone()).with_knowledge(knowledge);
+        let sensor = ObstacleSensor::PathProportional { lambda: 4.0 };
+        let dt = 4e-3;
+        let (a, _) = play_branch_on(&oracle, &tree, sensor, "modified-greedy", false, dt, 1.0)
+            .expect("rules hold");
+        let (b, _) = play_branch_on(&mesh, &tree, sensor, "modified-greedy", false, dt, 1.0)
+            .expect("rules hold");
+        assert!(a.steps_checked > 1000);
+        assert_eq!(a.steps_checked, b.steps_checked);
+        assert_eq!(a.samples.len(), b.samples.len());
+        for (x, y) in a.samples.iter().zip(&b.samples) {
+            assert!(
+                (x.d - y.d).abs() <= 1e-9 * y.d.max(1.0),
+                "t {}: {} vs {}",
+                x.t,
+                x.d,
+                y.d
+            );
+            assert!(
+                (x.p - y.p).norm() <= 1e-9 && (x.q - y.q).norm() <= 1e-9,
+                "t {}",
+                x.t
+            );
+        }
+    }
+}
