@@ -24,7 +24,8 @@ use super::{
 };
 use crate::side_record::SideRecord;
 use crate::triangulation::Anchor;
-use crate::visibility::{segment_sight, visible_nodes_recorded, VisibilityGraph};
+use crate::triangulation::Triangulation;
+use crate::visibility::{segment_sight, visible_nodes, visible_nodes_recorded, VisibilityGraph};
 use crate::{Domain, Point};
 use petgraph::visit::EdgeRef;
 use std::sync::Arc;
@@ -252,6 +253,23 @@ impl SeenCache {
         }
     }
 
+    /// Whether a point the thread asked oracle `id` about lately (other
+    /// than the one of `key`), or one whose expansion it recorded, lies in
+    /// a face of `anchor` or one next to it (sharing an edge).
+    fn near_recent(&self, id: u64, key: SeenKey, anchor: Anchor, t: &Triangulation) -> bool {
+        let near = |other: Anchor| {
+            t.anchor_faces(other).any(|g| {
+                t.anchor_faces(anchor)
+                    .any(|f| f == g || t.adj[f as usize].contains(&g))
+            })
+        };
+        self.entries
+            .iter()
+            .filter(|(k, _)| k.0 == id && *k != key)
+            .any(|(_, known)| near(known.anchor))
+            || self.steady.iter().any(|d| d.id == id && near(d.anchor))
+    }
+
     /// The recorded expansion of oracle `id` nearest `p`, if its record
     /// holds for `p` (one record checked: a failed check costs a scan).
     fn steady(&self, id: u64, p: Point) -> Option<&Steady> {
@@ -469,7 +487,15 @@ impl DistanceOracle {
             return seen;
         }
         let t = self.domain.triangulation();
-        let (nodes, record) = visible_nodes_recorded(&self.graph, t, p, anchor);
+        // Only a point next to one asked about lately is recorded: a
+        // player's next position is, a batch of unrelated queries is not
+        // (and would pay for records no point reuses).
+        let near = SEEN.with(|cache| cache.borrow().near_recent(self.id, key, anchor, t));
+        let (nodes, record) = if near {
+            visible_nodes_recorded(&self.graph, t, p, anchor)
+        } else {
+            (visible_nodes(&self.graph, t, p, anchor, true), None)
+        };
         let seen: Seen = nodes
             .iter()
             .map(|&(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
