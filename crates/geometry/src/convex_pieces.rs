@@ -289,28 +289,48 @@ pub(crate) struct Window {
     pub left: Point,
 }
 
-/// The expansion of a window from a source through the pieces.
-pub(crate) struct PieceWalk<'a> {
+/// How a walk tests the side of its source: exactly, or exactly and
+/// recorded ([`SideRecord`]); a type, so that the plain walk pays nothing.
+pub(crate) trait Sides {
+    /// The exact side of `s` relative to the line `p → q`.
+    fn orient(&self, p: Point, q: Point, s: Point) -> Orientation;
+}
+
+/// The exact test, not recorded.
+pub(crate) struct Plain;
+
+impl Sides for Plain {
+    #[inline]
+    fn orient(&self, p: Point, q: Point, s: Point) -> Orientation {
+        orient(p, q, s)
+    }
+}
+
+impl Sides for &SideRecord {
+    #[inline]
+    fn orient(&self, p: Point, q: Point, s: Point) -> Orientation {
+        SideRecord::orient(self, p, q, s)
+    }
+}
+
+/// The expansion of a window from a source through the pieces, testing
+/// the source's sides by `R`.
+pub(crate) struct PieceWalk<'a, R: Sides = Plain> {
     t: &'a Triangulation,
     pieces: &'a ConvexPieces,
     s: Point,
     stack: Vec<(u32, usize, Window)>,
-    /// Where the walk records the source's tests, if it is asked to.
-    record: Option<&'a SideRecord>,
+    sides: R,
 }
 
 impl<'a> PieceWalk<'a> {
     /// A walk from `s` with nothing seeded.
     pub(crate) fn new(t: &'a Triangulation, pieces: &'a ConvexPieces, s: Point) -> Self {
-        Self {
-            t,
-            pieces,
-            s,
-            stack: Vec::new(),
-            record: None,
-        }
+        PieceWalk::with_sides(t, pieces, s, Plain)
     }
+}
 
+impl<'a> PieceWalk<'a, &'a SideRecord> {
     /// A walk from `s` that records in `record` every test of the source
     /// ([`SideRecord`]) but the seeding's: a walk from a point for which
     /// the record holds takes the same steps and sees the same corners,
@@ -323,9 +343,18 @@ impl<'a> PieceWalk<'a> {
         s: Point,
         record: &'a SideRecord,
     ) -> Self {
+        PieceWalk::with_sides(t, pieces, s, record)
+    }
+}
+
+impl<'a, R: Sides> PieceWalk<'a, R> {
+    fn with_sides(t: &'a Triangulation, pieces: &'a ConvexPieces, s: Point, sides: R) -> Self {
         Self {
-            record: Some(record),
-            ..Self::new(t, pieces, s)
+            t,
+            pieces,
+            s,
+            stack: Vec::new(),
+            sides,
         }
     }
 
@@ -333,10 +362,7 @@ impl<'a> PieceWalk<'a> {
     /// (recorded if the walk records).
     #[inline]
     fn side(&self, p: Point, q: Point) -> Orientation {
-        match self.record {
-            Some(r) => r.orient(p, q, self.s),
-            None => orient(p, q, self.s),
-        }
+        self.sides.orient(p, q, self.s)
     }
 
     /// Seeds piece `p`, which contains the source in its closure: visits

@@ -116,7 +116,7 @@ pub(crate) enum Found {
 /// The most faces a point location walks from a recent point's face
 /// before it asks spade's hierarchy instead (a recent point is usually a
 /// few faces away; the cap bounds a far one's walk).
-pub(crate) const LOCATE_WALK_CAP: usize = 64;
+pub(crate) const LOCATE_WALK_CAP: usize = 12;
 
 /// One entry of a vertex fan: the out-edge to `target` and the face on its
 /// left (between this out-edge and the next one counterclockwise).

@@ -22,7 +22,7 @@
 
 #[cfg(any(test, feature = "testing"))]
 use crate::convex_pieces::Window;
-use crate::convex_pieces::{ConvexPieces, PieceWalk};
+use crate::convex_pieces::{ConvexPieces, PieceWalk, Sides};
 use crate::predicates::{collinear_between, lex_cmp, orient, Orientation};
 use crate::side_record::SideRecord;
 use crate::triangulation::{Anchor, Triangulation, NONE};
@@ -299,11 +299,11 @@ pub(crate) fn expand_visible(
 
 /// Seeds `walk` with each piece holding a face of `anchor` that
 /// `seed_filter` lets in, once per piece.
-fn seed_anchor(
+fn seed_anchor<R: Sides>(
     t: &Triangulation,
     pieces: &ConvexPieces,
     anchor: Anchor,
-    walk: &mut PieceWalk<'_>,
+    walk: &mut PieceWalk<'_, R>,
     seed_filter: impl Fn(u32) -> bool,
     visit: &mut impl FnMut(u32, u32),
 ) {
