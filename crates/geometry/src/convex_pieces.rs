@@ -297,6 +297,7 @@ pub(crate) trait Sides {
 }
 
 /// The exact test, not recorded.
+#[derive(Clone, Copy)]
 pub(crate) struct Plain;
 
 impl Sides for Plain {
@@ -330,25 +331,19 @@ impl<'a> PieceWalk<'a> {
     }
 }
 
-impl<'a> PieceWalk<'a, &'a SideRecord> {
-    /// A walk from `s` that records in `record` every test of the source
-    /// ([`SideRecord`]) but the seeding's: a walk from a point for which
-    /// the record holds takes the same steps and sees the same corners,
-    /// provided the record starts with the edges of a face of the seeded
-    /// pieces holding the source (inside it or on an edge), which decide
-    /// the seeding's tests.
-    pub(crate) fn recording(
+impl<'a, R: Sides> PieceWalk<'a, R> {
+    /// A walk from `s` testing its sides by `sides`. Recording them
+    /// ([`SideRecord`]) records every test of the source but the
+    /// seeding's: a walk from a point for which the record holds takes the
+    /// same steps and sees the same corners, provided the record starts
+    /// with the edges of a face of the seeded pieces holding the source
+    /// (inside it or on an edge), which decide the seeding's tests.
+    pub(crate) fn with_sides(
         t: &'a Triangulation,
         pieces: &'a ConvexPieces,
         s: Point,
-        record: &'a SideRecord,
+        sides: R,
     ) -> Self {
-        PieceWalk::with_sides(t, pieces, s, record)
-    }
-}
-
-impl<'a, R: Sides> PieceWalk<'a, R> {
-    fn with_sides(t: &'a Triangulation, pieces: &'a ConvexPieces, s: Point, sides: R) -> Self {
         Self {
             t,
             pieces,

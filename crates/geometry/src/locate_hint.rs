@@ -92,7 +92,7 @@ mod tests {
 #[cfg(test)]
 mod anchors {
     use crate::test_shapes::rect;
-    use crate::triangulation::{Anchor, Found};
+    use crate::triangulation::Anchor;
     use crate::{Domain, Point};
 
     #[test]
@@ -125,19 +125,6 @@ mod anchors {
         }
     }
 
-    /// The same position, an edge named either way.
-    fn same_way(f: Found) -> Found {
-        match f {
-            Found::Edge { a, b, left, right } if b < a => Found::Edge {
-                a: b,
-                b: a,
-                left: right,
-                right: left,
-            },
-            f => f,
-        }
-    }
-
     proptest::proptest! {
         /// A walk from any face finds a point where spade's hierarchy
         /// does (or gives up), inside faces, on edges and at vertices.
@@ -162,10 +149,15 @@ mod anchors {
             let f = 1 + (start % (faces - 1)) as u32;
             let spade = t.spade_position(p);
             if let Some(found) = t.walk_from(f, p) {
-                proptest::prop_assert_eq!(same_way(found), same_way(spade));
+                proptest::prop_assert_eq!(
+                    Some(found.named_from_lower_vertex()),
+                    spade.map(Anchor::named_from_lower_vertex)
+                );
             } else {
                 // Only a point outside the hull or far away is left to spade.
-                proptest::prop_assert!(spade == Found::Outside || faces > crate::triangulation::LOCATE_WALK_CAP);
+                proptest::prop_assert!(
+                    spade.is_none() || faces > crate::triangulation::LOCATE_WALK_CAP
+                );
             }
         }
     }

@@ -80,7 +80,9 @@ impl PointLocation {
     }
 }
 
-/// Where a point in closed free space sits in the triangulation.
+/// Where a point in closed free space sits in the triangulation (as a
+/// point location first finds it, before it is classified, the face or
+/// edge may be blocked or outside, and `left` or `right` the outer face 0).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) enum Anchor {
     /// Interior of a free face.
@@ -97,20 +99,20 @@ pub(crate) enum Anchor {
     Vertex(u32),
 }
 
-/// Where a point lies in the triangulation, before it is classified: a
-/// face, an edge `a → b` with faces `left` and `right` (either may be the
-/// outer face 0), a vertex, or outside the convex hull.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) enum Found {
-    Face(u32),
-    Edge {
-        a: u32,
-        b: u32,
-        left: u32,
-        right: u32,
-    },
-    Vertex(u32),
-    Outside,
+impl Anchor {
+    /// The same anchor, an edge named from its lower vertex id (a point
+    /// location may reach an edge from either side).
+    pub(crate) fn named_from_lower_vertex(self) -> Self {
+        match self {
+            Anchor::Edge { a, b, left, right } if b < a => Anchor::Edge {
+                a: b,
+                b: a,
+                left: right,
+                right: left,
+            },
+            other => other,
+        }
+    }
 }
 
 /// The most faces a point location walks from a recent point's face
@@ -749,37 +751,33 @@ impl Triangulation {
     pub(crate) fn anchor_valid(&self, p: Point) -> Result<Anchor, PointLocation> {
         let found = crate::locate_hint::hint(self.id, p)
             .and_then(|f| self.walk_from(f, p))
-            .unwrap_or_else(|| self.spade_position(p));
+            .or_else(|| self.spade_position(p))
+            .map(Anchor::named_from_lower_vertex);
         let near = match found {
-            Found::Face(f) => Some(f),
-            Found::Edge { left, right, .. } => Some(if left == 0 { right } else { left }),
-            Found::Vertex(v) => self.fan(v).first().map(|e| e.face),
-            Found::Outside => None,
+            Some(Anchor::Face(f)) => Some(f),
+            Some(Anchor::Edge { left, right, .. }) => Some(if left == 0 { right } else { left }),
+            Some(Anchor::Vertex(v)) => self.fan(v).first().map(|e| e.face),
+            None => None,
         };
         if let Some(f) = near.filter(|&f| f != 0 && f != NONE) {
             crate::locate_hint::note(self.id, p, f);
         }
         match found {
-            Found::Face(f) => {
+            Some(Anchor::Face(f)) => {
                 if self.is_free(f) {
                     Ok(Anchor::Face(f))
                 } else {
                     Err(self.class_location(f))
                 }
             }
-            Found::Edge { a, b, left, right } => {
-                let (a, b, left, right) = if b < a {
-                    (b, a, right, left)
-                } else {
-                    (a, b, left, right)
-                };
+            Some(edge @ Anchor::Edge { left, right, .. }) => {
                 if self.is_free(left) || self.is_free(right) {
-                    Ok(Anchor::Edge { a, b, left, right })
+                    Ok(edge)
                 } else {
                     Err(self.worst(self.class_location(left), self.class_location(right)))
                 }
             }
-            Found::Vertex(v) => {
+            Some(Anchor::Vertex(v)) => {
                 if self.fan(v).iter().any(|e| self.is_free(e.face)) {
                     Ok(Anchor::Vertex(v))
                 } else {
@@ -790,52 +788,50 @@ impl Triangulation {
                     Err(loc)
                 }
             }
-            Found::Outside => Err(PointLocation::Outside),
+            None => Err(PointLocation::Outside),
         }
     }
 
-    /// Where spade's location from its hierarchy finds `p`.
-    pub(crate) fn spade_position(&self, p: Point) -> Found {
+    /// Where spade's location from its hierarchy finds `p` (unclassified,
+    /// [`Anchor`]); `None` outside the convex hull.
+    pub(crate) fn spade_position(&self, p: Point) -> Option<Anchor> {
         match self.cdt.locate(sp(p)) {
-            PositionInTriangulation::OnFace(f) => Found::Face(f.index() as u32),
+            PositionInTriangulation::OnFace(f) => Some(Anchor::Face(f.index() as u32)),
             PositionInTriangulation::OnEdge(e) => {
                 let (a, b, left, right) = self.edge_info(e);
-                Found::Edge { a, b, left, right }
+                Some(Anchor::Edge { a, b, left, right })
             }
-            PositionInTriangulation::OnVertex(v) => Found::Vertex(v.index() as u32),
+            PositionInTriangulation::OnVertex(v) => Some(Anchor::Vertex(v.index() as u32)),
             PositionInTriangulation::OutsideOfConvexHull(_)
-            | PositionInTriangulation::NoTriangulation => Found::Outside,
+            | PositionInTriangulation::NoTriangulation => None,
         }
     }
 
-    /// Where `p` is, by a walk from face `f` (not the outer face) across
-    /// the edges `p` lies beyond, at most [`LOCATE_WALK_CAP`] faces; `None`
-    /// when the walk would leave the convex hull or passes the cap (the
-    /// caller then asks spade). Each step is decided by exact orientation
-    /// tests, so a face reached is the face (or edge or vertex) holding `p`.
-    pub(crate) fn walk_from(&self, mut f: u32, p: Point) -> Option<Found> {
-        let mut came_from = NONE;
+    /// Where `p` is (unclassified, [`Anchor`]), by a walk from face `f`
+    /// (not the outer face) across the edges `p` lies beyond, at most
+    /// [`LOCATE_WALK_CAP`] faces; `None` when the walk would leave the
+    /// convex hull or passes the cap (the caller then asks spade). Each
+    /// step is decided by exact orientation tests, so a face reached is the
+    /// face (or edge or vertex) holding `p`.
+    pub(crate) fn walk_from(&self, mut f: u32, p: Point) -> Option<Anchor> {
         for _ in 0..LOCATE_WALK_CAP {
             let tri = self.tri[f as usize];
             let [a, b, c] = tri.map(|v| self.p(v));
             let sides = [orient(a, b, p), orient(b, c, p), orient(c, a, p)];
-            // Leave across an edge p lies strictly beyond, not the one just
-            // crossed (p cannot be beyond both).
-            let beyond = (0..3)
-                .find(|&i| sides[i] == Orientation::Right && self.adj[f as usize][i] != came_from);
-            if let Some(i) = beyond.or_else(|| (0..3).find(|&i| sides[i] == Orientation::Right)) {
+            // Leave across an edge p lies strictly beyond (never the one
+            // just crossed: p lies strictly on this side of it).
+            if let Some(i) = (0..3).find(|&i| sides[i] == Orientation::Right) {
                 let g = self.adj[f as usize][i];
                 if g == 0 || g == NONE {
                     return None;
                 }
-                came_from = f;
                 f = g;
                 continue;
             }
             let mut on = (0..3).filter(|&i| sides[i] == Orientation::Collinear);
             return Some(match (on.next(), on.next()) {
-                (None, _) => Found::Face(f),
-                (Some(i), None) => Found::Edge {
+                (None, _) => Anchor::Face(f),
+                (Some(i), None) => Anchor::Edge {
                     a: tri[i],
                     b: tri[(i + 1) % 3],
                     left: f,
@@ -843,7 +839,7 @@ impl Triangulation {
                 },
                 (Some(i), Some(j)) => {
                     // The corner shared by edges i and j (i < j).
-                    Found::Vertex(if j == i + 1 { tri[j] } else { tri[i] })
+                    Anchor::Vertex(if j == i + 1 { tri[j] } else { tri[i] })
                 }
             });
         }

@@ -22,7 +22,7 @@
 
 #[cfg(any(test, feature = "testing"))]
 use crate::convex_pieces::Window;
-use crate::convex_pieces::{ConvexPieces, PieceWalk, Sides};
+use crate::convex_pieces::{ConvexPieces, PieceWalk, Plain, Sides};
 use crate::predicates::{collinear_between, lex_cmp, orient, Orientation};
 use crate::side_record::SideRecord;
 use crate::triangulation::{Anchor, Triangulation, NONE};
@@ -467,19 +467,13 @@ pub(crate) fn tangent_at(t: &Triangulation, u: u32, f: u32, w: u32) -> bool {
 
 /// As [`tangent_at`], for the segment from `u` to any point `pw`.
 pub(crate) fn tangent_towards(t: &Triangulation, u: u32, f: u32, pw: Point) -> bool {
-    tangent_by(t, u, f, pw, orient)
+    tangent_by(t, u, f, pw, Plain)
 }
 
 /// [`tangent_towards`] with its orientation tests (of `pw` against lines
-/// through `u` and another vertex) made by `side(p, q, pw)`, which is
-/// `orient(p, q, pw)` or notes it too.
-fn tangent_by(
-    t: &Triangulation,
-    u: u32,
-    f: u32,
-    pw: Point,
-    side: impl Fn(Point, Point, Point) -> Orientation,
-) -> bool {
+/// through `u` and another vertex) made by `sides` (exactly, or recorded
+/// too).
+fn tangent_by(t: &Triangulation, u: u32, f: u32, pw: Point, sides: impl Sides) -> bool {
     let bounds = if t.pinch[u as usize] {
         if t.pinch_points == crate::PinchPoints::Passable {
             return true;
@@ -499,8 +493,8 @@ fn tangent_by(
     };
     let pu = t.p(u);
     // orient(pw, pu, x) is orient(pu, x, pw): a cyclic turn.
-    let a = side(pu, t.p(start), pw);
-    let b = side(pu, t.p(end), pw);
+    let a = sides.orient(pu, t.p(start), pw);
+    let b = sides.orient(pu, t.p(end), pw);
     !(a == Orientation::Left && b == Orientation::Right
         || a == Orientation::Right && b == Orientation::Left)
 }
@@ -543,21 +537,29 @@ pub(crate) fn visible_nodes(
     anchor: Anchor,
     tangent_only: bool,
 ) -> Vec<(NodeIndex, u32)> {
+    walk_nodes(g, t, s, anchor, Plain, tangent_only)
+}
+
+/// [`visible_nodes`] with the source's sides tested by `sides`.
+fn walk_nodes<R: Sides + Copy>(
+    g: &VisibilityGraph,
+    t: &Triangulation,
+    s: Point,
+    anchor: Anchor,
+    sides: R,
+    tangent_only: bool,
+) -> Vec<(NodeIndex, u32)> {
     let mut out = Vec::new();
-    expand_visible(
-        t,
-        &g.pieces,
-        s,
-        anchor,
-        |_| true,
-        |w, f| {
-            if t.turning[w as usize] && (!tangent_only || tangent_towards(t, w, f, s)) {
-                if let Some(n) = g.node_for(t, w, f) {
-                    out.push((n, w));
-                }
+    let mut walk = PieceWalk::with_sides(t, &g.pieces, s, sides);
+    let mut visit = |w: u32, f: u32| {
+        if t.turning[w as usize] && (!tangent_only || tangent_by(t, w, f, s, sides)) {
+            if let Some(n) = g.node_for(t, w, f) {
+                out.push((n, w));
             }
-        },
-    );
+        }
+    };
+    seed_anchor(t, &g.pieces, anchor, &mut walk, |_| true, &mut visit);
+    walk.run(&mut visit);
     out.sort_unstable();
     out.dedup();
     out
@@ -594,19 +596,7 @@ pub(crate) fn visible_nodes_recorded(
     for (p, q) in [(a, b), (b, c), (c, a)] {
         record.orient(p, q, s);
     }
-    let mut out = Vec::new();
-    let mut walk = PieceWalk::recording(t, &g.pieces, s, &record);
-    let mut visit = |w: u32, f: u32| {
-        if t.turning[w as usize] && tangent_by(t, w, f, s, |p, q, x| record.orient(p, q, x)) {
-            if let Some(n) = g.node_for(t, w, f) {
-                out.push((n, w));
-            }
-        }
-    };
-    seed_anchor(t, &g.pieces, anchor, &mut walk, |_| true, &mut visit);
-    walk.run(&mut visit);
-    out.sort_unstable();
-    out.dedup();
+    let out = walk_nodes(g, t, s, anchor, &record, true);
     (out, Some(record))
 }
 
@@ -744,20 +734,6 @@ mod tests {
     use super::*;
     use crate::test_shapes::room_with_squares;
 
-    /// An anchor with its edge, if it is one, from the lower vertex id (the
-    /// point location may name an edge either way).
-    fn same_way(a: Anchor) -> Anchor {
-        match a {
-            Anchor::Edge { a, b, left, right } if b < a => Anchor::Edge {
-                a: b,
-                b: a,
-                left: right,
-                right: left,
-            },
-            a => a,
-        }
-    }
-
     /// The nodes of `visible_nodes_recorded` at `s'` whenever the record
     /// taken at `s` holds there, along a walk in small steps.
     fn check_walk(domain: &Domain, from: Point, to: Point, steps: u32) -> (usize, usize) {
@@ -779,7 +755,7 @@ mod tests {
                 if old_record.holds_for(s) {
                     held += 1;
                     assert_eq!(&nodes, old, "step {k} at {s:?}");
-                    assert_eq!(same_way(anchor), same_way(*old_anchor), "step {k} at {s:?}");
+                    assert_eq!(anchor, *old_anchor, "step {k} at {s:?}");
                 } else {
                     failed += 1;
                 }
@@ -824,7 +800,7 @@ mod tests {
                 let (nodes, record) = visible_nodes_recorded(&g, t, s, a);
                 if let Some(record) = record {
                     if record.holds_for(s2) {
-                        proptest::prop_assert_eq!(same_way(a2), same_way(a));
+                        proptest::prop_assert_eq!(a2, a);
                         proptest::prop_assert_eq!(visible_nodes(&g, t, s2, a2, true), nodes);
                     }
                 }

@@ -206,7 +206,7 @@ struct Known {
 /// ([`visible_nodes_recorded`]), so it gets its anchor and visible nodes
 /// without a point location or an expansion, the same to the bit as from
 /// scratch.
-struct Steady {
+struct Recorded {
     /// The oracle whose graph the nodes are of.
     id: u64,
     center: Point,
@@ -219,15 +219,15 @@ struct Steady {
 /// The anchors and visible nodes of the last few points asked about,
 /// keyed by the oracle's id and the point's exact bits (the same point
 /// gives the same answer, so the cache changes no result), replaced round
-/// robin, and as many recorded expansions ([`Steady`]). A game asks about
+/// robin, and as many recorded expansions ([`Recorded`]). A game asks about
 /// each player's position several times a step, and a player moves a
 /// little each step, mostly seeing what it saw.
 #[derive(Default)]
 struct SeenCache {
     entries: Vec<(SeenKey, Known)>,
     next: usize,
-    steady: Vec<Steady>,
-    next_steady: usize,
+    recorded: Vec<Recorded>,
+    next_recorded: usize,
     /// How many points got their nodes from a record (for tests).
     #[cfg(test)]
     reused: usize,
@@ -267,13 +267,13 @@ impl SeenCache {
             .iter()
             .filter(|(k, _)| k.0 == id && *k != key)
             .any(|(_, known)| near(known.anchor))
-            || self.steady.iter().any(|d| d.id == id && near(d.anchor))
+            || self.recorded.iter().any(|d| d.id == id && near(d.anchor))
     }
 
     /// The recorded expansion of oracle `id` nearest `p`, if its record
     /// holds for `p` (one record checked: a failed check costs a scan).
-    fn steady(&self, id: u64, p: Point) -> Option<&Steady> {
-        self.steady
+    fn recorded(&self, id: u64, p: Point) -> Option<&Recorded> {
+        self.recorded
             .iter()
             .filter(|d| d.id == id)
             .min_by(|a, b| {
@@ -284,12 +284,12 @@ impl SeenCache {
             .filter(|d| d.record.holds_for(p))
     }
 
-    fn put_steady(&mut self, steady: Steady) {
-        if self.steady.len() < SEEN_CACHE_POINTS {
-            self.steady.push(steady);
+    fn put_recorded(&mut self, recorded: Recorded) {
+        if self.recorded.len() < SEEN_CACHE_POINTS {
+            self.recorded.push(recorded);
         } else {
-            self.steady[self.next_steady] = steady;
-            self.next_steady = (self.next_steady + 1) % SEEN_CACHE_POINTS;
+            self.recorded[self.next_recorded] = recorded;
+            self.next_recorded = (self.next_recorded + 1) % SEEN_CACHE_POINTS;
         }
     }
 }
@@ -437,27 +437,30 @@ impl DistanceOracle {
         let p = checked_point(p, endpoint)?;
         let key = self.key(p);
         let t = self.domain.triangulation();
-        let known = SEEN.with(|cache| {
-            let cache = cache.borrow();
-            cache.get(key).or_else(|| {
-                cache.steady(self.id, p).map(|d| Known {
-                    anchor: d.anchor,
-                    seen: Some(
-                        d.nodes
-                            .iter()
-                            .map(|&(n, v)| (n, (t.vertex(v as usize) - p).norm()))
-                            .collect(),
-                    ),
-                })
+        if let Some(known) = SEEN.with(|cache| cache.borrow().get(key)) {
+            return Ok((p, known.anchor));
+        }
+        let reused = SEEN.with(|cache| {
+            cache.borrow().recorded(self.id, p).map(|d| Known {
+                anchor: d.anchor,
+                seen: Some(
+                    d.nodes
+                        .iter()
+                        .map(|&(n, v)| (n, (t.vertex(v as usize) - p).norm()))
+                        .collect(),
+                ),
             })
         });
-        if let Some(known) = known {
-            #[cfg(test)]
-            if known.seen.is_some() {
-                SEEN.with(|cache| cache.borrow_mut().reused += 1);
-            }
+        if let Some(known) = reused {
             let anchor = known.anchor;
-            SEEN.with(|cache| cache.borrow_mut().put(key, known));
+            SEEN.with(|cache| {
+                let mut cache = cache.borrow_mut();
+                cache.put(key, known);
+                #[cfg(test)]
+                {
+                    cache.reused += 1;
+                }
+            });
             return Ok((p, anchor));
         }
         let anchor = locate_endpoint(&self.domain, p, endpoint)?;
@@ -510,7 +513,7 @@ impl DistanceOracle {
                 },
             );
             if let Some(record) = record {
-                cache.put_steady(Steady {
+                cache.put_recorded(Recorded {
                     id: self.id,
                     center: p,
                     record,
@@ -596,7 +599,6 @@ impl DistanceOracle {
     /// expanded without the thread's cache, as the first query of a
     /// thread would be.
     fn distance_from_scratch(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
-        use super::{locate_endpoint, open_anchored};
         let t = self.domain.triangulation();
         let end = |p: Point, e: Endpoint| -> Result<(Point, Anchor), QueryError> {
             let p = checked_point(p, e)?;
