@@ -91,6 +91,31 @@ pub fn orient(a: Point, b: Point, c: Point) -> Orientation {
     }
 }
 
+/// [`orient`] with the floating-point filter inlined: the determinant's
+/// sign where it is farther from zero than Shewchuk's bound on its
+/// rounding error (then the sign is exact), else [`orient`] itself. For hot
+/// loops that test many points against stored lines.
+#[inline]
+pub(crate) fn orient_filtered(a: Point, b: Point, c: Point) -> Orientation {
+    let left = (a.x - c.x) * (b.y - c.y);
+    let right = (a.y - c.y) * (b.x - c.x);
+    let det = left - right;
+    let bound = DETERMINANT_ERROR * (left.abs() + right.abs());
+    if det > bound {
+        Orientation::Left
+    } else if -det > bound {
+        Orientation::Right
+    } else {
+        orient(a, b, c)
+    }
+}
+
+/// Shewchuk's bound on the relative rounding error of the floating-point
+/// orientation determinant, `(3 + 16 eps) eps` with `eps` = 2^-53: where
+/// the determinant exceeds it times the sum of its two products' sizes,
+/// its sign is exact.
+const DETERMINANT_ERROR: f64 = (3.0 + 16.0 * (f64::EPSILON / 2.0)) * (f64::EPSILON / 2.0);
+
 /// Sign of [`orient2d_value`] as -1, 0 or 1.
 #[inline]
 pub fn orient_sign(a: Point, b: Point, c: Point) -> i8 {
@@ -346,6 +371,27 @@ mod tests {
 
     fn p(x: f64, y: f64) -> Point {
         Point::new(x, y)
+    }
+
+    #[test]
+    fn the_filtered_orientation_is_the_exact_one_at_and_next_to_a_line() {
+        // Points on lines through awkward coordinates and one ulp either
+        // side: the filter must hand every undecided case to orient.
+        let lines = [
+            (p(0.5, 0.5), p(12.0, 12.0)),
+            (p(0.1, 0.3), p(0.7, 2.1)),
+            (p(-1e-7, 3.0), p(1e7, -3.0)),
+        ];
+        for (a, b) in lines {
+            for k in 0..50 {
+                let f = f64::from(k) / 7.0;
+                let on = p(a.x + (b.x - a.x) * f, a.y + (b.y - a.y) * f);
+                for y in [on.y.next_down(), on.y, on.y.next_up()] {
+                    let s = p(on.x, y);
+                    assert_eq!(orient_filtered(a, b, s), orient(a, b, s), "{s:?}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -12,7 +12,7 @@
 //! from `s` took and recorded. No tolerance is involved: a point on a line
 //! `s` was on holds only if it is exactly on it too.
 
-use crate::predicates::{orient, Orientation};
+use crate::predicates::{orient, orient_filtered, Orientation};
 use crate::Point;
 use std::cell::RefCell;
 
@@ -63,34 +63,12 @@ impl SideRecord {
     /// Whether `s` is on the recorded side of every recorded line (the
     /// first test that differs ends the check).
     pub(crate) fn holds_for(&self, s: Point) -> bool {
-        self.tests.borrow().iter().all(|t| side_of(t, s) == t.side)
+        self.tests
+            .borrow()
+            .iter()
+            .all(|t| orient_filtered(t.p, t.q, s) == t.side)
     }
 }
-
-/// The exact side of `s` relative to the test's line: the determinant in
-/// floating point where it is farther from zero than Shewchuk's bound on
-/// its rounding error (then its sign is exact, as in the fast filter of
-/// [`orient`]), else [`orient`] itself.
-#[inline]
-fn side_of(t: &Test, s: Point) -> Orientation {
-    let left = (t.p.x - s.x) * (t.q.y - s.y);
-    let right = (t.p.y - s.y) * (t.q.x - s.x);
-    let det = left - right;
-    let bound = DETERMINANT_ERROR * (left.abs() + right.abs());
-    if det > bound {
-        Orientation::Left
-    } else if -det > bound {
-        Orientation::Right
-    } else {
-        orient(t.p, t.q, s)
-    }
-}
-
-/// Shewchuk's bound on the relative rounding error of the floating-point
-/// orientation determinant, `(3 + 16 eps) eps` with `eps` = 2^-53: where
-/// the determinant exceeds it times the sum of its two products' sizes,
-/// its sign is exact.
-const DETERMINANT_ERROR: f64 = (3.0 + 16.0 * (f64::EPSILON / 2.0)) * (f64::EPSILON / 2.0);
 
 #[cfg(test)]
 mod tests {
@@ -126,32 +104,6 @@ mod tests {
         assert!(record.holds_for(p(5.0, 5.0)));
         // A classic failure case of naive floating point evaluation.
         assert!(!record.holds_for(p(24.0, 24.000000000000004)));
-    }
-
-    #[test]
-    fn the_filtered_side_is_the_exact_side_at_and_next_to_a_line() {
-        // Points on lines through awkward coordinates and one ulp either
-        // side: the filter must hand every undecided case to orient.
-        let lines = [
-            (p(0.5, 0.5), p(12.0, 12.0)),
-            (p(0.1, 0.3), p(0.7, 2.1)),
-            (p(-1e-7, 3.0), p(1e7, -3.0)),
-        ];
-        for (a, b) in lines {
-            for k in 0..50 {
-                let f = f64::from(k) / 7.0;
-                let on = p(a.x + (b.x - a.x) * f, a.y + (b.y - a.y) * f);
-                for y in [on.y.next_down(), on.y, on.y.next_up()] {
-                    let s = p(on.x, y);
-                    let t = Test {
-                        p: a,
-                        q: b,
-                        side: Orientation::Collinear,
-                    };
-                    assert_eq!(side_of(&t, s), orient(a, b, s), "{s:?}");
-                }
-            }
-        }
     }
 
     #[test]
