@@ -38,7 +38,7 @@ fn the_gadget_target_ends_every_phase_in_the_branch_farther_from_the_tracker() {
                 .unwrap_or(*o.samples.last().unwrap());
             let other = if end == End::A { End::B } else { End::A };
             let d_other = world
-                .engine
+                .engine()
                 .distance(s.p, b.ends[other as usize])
                 .unwrap()
                 .unwrap();

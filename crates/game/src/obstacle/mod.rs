@@ -16,6 +16,7 @@ mod play;
 mod sensor;
 mod targets;
 mod trackers;
+pub(crate) mod walk_memo;
 mod world;
 
 pub use crate::rules::phase_rates;

@@ -3,6 +3,7 @@
 //! oracle where many games share a domain), and the one way players move:
 //! along the shortest path toward a goal.
 
+use super::walk_memo::{self, WalkQuestion};
 use std::sync::Arc;
 use trackability_geometry::{
     DistanceOracle, Domain, MeshEngine, OracleError, Path, Point, QueryError, ShortestPathEngine,
@@ -15,11 +16,16 @@ pub struct World {
     pub domain: Arc<Domain>,
     /// The engine measuring geodesic distances and paths (shared: worlds
     /// over one domain may hold the same engine).
-    pub engine: Arc<dyn ShortestPathEngine + Send + Sync>,
+    engine: Arc<dyn ShortestPathEngine + Send + Sync>,
+    /// This world's key in the threads' memos of walks (one per engine a
+    /// world was made with: the engine cannot be swapped afterwards).
+    id: u64,
     /// What the environment tells trackers beyond their observations, if
     /// anything (a gadget tree's junctions and branch ends).
     pub knowledge: Option<Knowledge>,
 }
+
+static NEXT_WORLD: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
 /// What an environment may tell a tracker beyond its observations: trackers
 /// that know more than the paper's make the lower-bound rows stronger.
@@ -198,8 +204,14 @@ impl World {
         Self {
             domain,
             engine,
+            id: NEXT_WORLD.fetch_add(1, std::sync::atomic::Ordering::Relaxed),
             knowledge: None,
         }
+    }
+
+    /// The engine measuring geodesic distances and paths.
+    pub fn engine(&self) -> &Arc<dyn ShortestPathEngine + Send + Sync> {
+        &self.engine
     }
 
     /// The same world, telling trackers `knowledge`.
@@ -226,11 +238,38 @@ impl World {
     }
 
     /// Where walking `len` along the shortest path from `p` toward `goal`
-    /// ends, bend by bend (the goal itself if it is nearer).
+    /// ends, bend by bend (the goal itself if it is nearer). A walk this
+    /// thread made lately in this world is answered from its memo (the
+    /// same answer, see `walk_memo`): a branch target's forward simulation
+    /// asks the walks the game then asks again.
     ///
     /// # Errors
     /// A point not in free space, or a goal in another component.
     pub fn walk(&self, p: Point, goal: Point, len: f64) -> Result<Point, MoveError> {
+        let question = WalkQuestion::new(self.id, p, goal, len);
+        if let Some(at) = walk_memo::recall(question) {
+            // Every answer from the memo is checked against the query in
+            // the crate's tests, bit for bit.
+            #[cfg(test)]
+            {
+                let fresh = self
+                    .walk_from_scratch(p, goal, len)
+                    .expect("it was answered before");
+                assert_eq!(
+                    (at.x.to_bits(), at.y.to_bits()),
+                    (fresh.x.to_bits(), fresh.y.to_bits()),
+                    "the memo's walk from {p:?} toward {goal:?} is not the query's"
+                );
+            }
+            return Ok(at);
+        }
+        let at = self.walk_from_scratch(p, goal, len)?;
+        walk_memo::keep(question, at);
+        Ok(at)
+    }
+
+    /// [`World::walk`] by a query, whatever the memo holds.
+    fn walk_from_scratch(&self, p: Point, goal: Point, len: f64) -> Result<Point, MoveError> {
         match self.path(p, goal)? {
             Some(path) => Ok(path.point_at(len)),
             None => Err(MoveError::Unreachable {

@@ -640,7 +640,9 @@ mod oracle_games {
     fn a_game_on_the_oracle_is_the_game_on_the_mesh_engine_step_by_step() {
         // The oracle answers most of a step's questions from recorded
         // expansions and recent locations; the mesh engine searches from
-        // scratch. Every step of a three-phase gadget game agrees.
+        // scratch. Every step of a three-phase gadget game agrees. The
+        // game's walks are answered from the target's forward simulation
+        // (each one checked against its query, see `World::walk`).
         let tree = Arc::new(
             GadgetTree::new(4.0, 1.0, 3)
                 .build()
@@ -652,8 +654,13 @@ mod oracle_games {
         let mesh = World::new(tree.domain.clone()).with_knowledge(knowledge);
         let sensor = ObstacleSensor::PathProportional { lambda: 4.0 };
         let dt = 4e-3;
+        let recalled = obstacle::walk_memo::recalled();
         let (a, _) = play_branch_on(&oracle, &tree, sensor, "modified-greedy", false, dt, 1.0)
             .expect("rules hold");
+        assert!(
+            obstacle::walk_memo::recalled() - recalled >= a.steps_checked as usize * 9 / 10,
+            "the game's walks came from the memo"
+        );
         let (b, _) = play_branch_on(&mesh, &tree, sensor, "modified-greedy", false, dt, 1.0)
             .expect("rules hold");
         assert!(a.steps_checked > 1000);
