@@ -183,6 +183,10 @@ fn next_id() -> u64 {
     NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
+/// How many seen nodes' lower bounds a query keeps on the stack (more
+/// take a heap buffer).
+const STACK_BOUNDS: usize = 128;
+
 /// How many points' anchors and visible nodes a thread keeps.
 const SEEN_CACHE_POINTS: usize = 8;
 
@@ -545,28 +549,40 @@ impl DistanceOracle {
                 t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(u as usize)] as usize);
             du + (goal - at).norm()
         };
-        let bounds: Vec<f64> = from.iter().map(|&(u, du)| bound(u, du)).collect();
+        // The bounds on the stack for the usual few dozen seen nodes.
+        let mut on_stack = [0.0f64; STACK_BOUNDS];
+        let mut on_heap = Vec::new();
+        let bounds: &mut [f64] = if from.len() <= STACK_BOUNDS {
+            &mut on_stack[..from.len()]
+        } else {
+            on_heap.resize(from.len(), 0.0);
+            &mut on_heap
+        };
+        for (b, &(u, du)) in bounds.iter_mut().zip(from) {
+            *b = bound(u, du);
+        }
         let first = (0..from.len()).min_by(|&a, &b| bounds[a].total_cmp(&bounds[b]))?;
-        let mut best: Option<Best> = None;
+        let (mut least, mut pair) = (f64::INFINITY, None);
         for i in std::iter::once(first).chain((0..from.len()).filter(|&i| i != first)) {
-            if bounds[i] >= best.map_or(f64::INFINITY, |b| b.length) {
+            if bounds[i] >= least {
                 continue;
             }
             let (u, du) = from[i];
             let row = &length[u as usize * self.n..][..self.n];
             for &(v, dv) in to {
                 let l = du + row[v as usize] + dv;
-                if l < best.map_or(f64::INFINITY, |b| b.length) {
-                    best = Some(Best {
-                        length: l,
-                        u,
-                        v,
-                        hub: NO_NODE,
-                    });
+                if l < least {
+                    least = l;
+                    pair = Some((u, v));
                 }
             }
         }
-        best
+        pair.map(|(u, v)| Best {
+            length: least,
+            u,
+            v,
+            hub: NO_NODE,
+        })
     }
 
     /// The points of the graph's shortest way of `best` (each hop strictly
