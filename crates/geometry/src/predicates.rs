@@ -91,24 +91,41 @@ pub fn orient(a: Point, b: Point, c: Point) -> Orientation {
     }
 }
 
-/// [`orient`] with the floating-point filter inlined: the determinant's
+/// [`orient`] with the floating-point filter inlined, and a lower bound on
+/// the distance of `c` from the line `a b` (`a != b`): the determinant's
 /// sign where it is farther from zero than Shewchuk's bound on its
-/// rounding error (then the sign is exact), else [`orient`] itself. For hot
-/// loops that test many points against stored lines.
+/// rounding error (then the sign is exact), else [`orient`] itself and the
+/// bound 0. For hot loops that test many points against stored lines.
+///
+/// The determinant is twice the area of the triangle `a b c`, the line's
+/// length times the distance: the distance is at least the determinant's
+/// size less its error bound, over the line's L1 length (at least its
+/// length), taken [`CLEARANCE_ROUNDING`] smaller for the roundings.
 #[inline]
-pub(crate) fn orient_filtered(a: Point, b: Point, c: Point) -> Orientation {
+pub(crate) fn orient_with_clearance(a: Point, b: Point, c: Point) -> (Orientation, f64) {
     let left = (a.x - c.x) * (b.y - c.y);
     let right = (a.y - c.y) * (b.x - c.x);
     let det = left - right;
     let bound = DETERMINANT_ERROR * (left.abs() + right.abs());
-    if det > bound {
+    let side = if det > bound {
         Orientation::Left
     } else if -det > bound {
         Orientation::Right
     } else {
-        orient(a, b, c)
-    }
+        return (orient(a, b, c), 0.0);
+    };
+    let length = (b.x - a.x).abs() + (b.y - a.y).abs();
+    (
+        side,
+        (det.abs() - bound) / length * (1.0 - CLEARANCE_ROUNDING),
+    )
 }
+
+/// The relative margin by which [`orient_with_clearance`] takes a
+/// distance smaller than computed (and a caller bounding a travel, larger):
+/// each is a few roundings of at most `eps / 2` (about three `eps` in
+/// all); eight `eps` covers them with room.
+pub(crate) const CLEARANCE_ROUNDING: f64 = 8.0 * f64::EPSILON;
 
 /// Shewchuk's bound on the relative rounding error of the floating-point
 /// orientation determinant, `(3 + 16 eps) eps` with `eps` = 2^-53: where
@@ -376,7 +393,8 @@ mod tests {
     #[test]
     fn the_filtered_orientation_is_the_exact_one_at_and_next_to_a_line() {
         // Points on lines through awkward coordinates and one ulp either
-        // side: the filter must hand every undecided case to orient.
+        // side: the filter must hand every undecided case to orient, and
+        // its clearance must not pass the distance (0 on the line).
         let lines = [
             (p(0.5, 0.5), p(12.0, 12.0)),
             (p(0.1, 0.3), p(0.7, 2.1)),
@@ -386,10 +404,55 @@ mod tests {
             for k in 0..50 {
                 let f = f64::from(k) / 7.0;
                 let on = p(a.x + (b.x - a.x) * f, a.y + (b.y - a.y) * f);
-                for y in [on.y.next_down(), on.y, on.y.next_up()] {
+                for y in [on.y.next_down(), on.y, on.y.next_up(), on.y + 1e-3] {
                     let s = p(on.x, y);
-                    assert_eq!(orient_filtered(a, b, s), orient(a, b, s), "{s:?}");
+                    let (side, clearance) = orient_with_clearance(a, b, s);
+                    assert_eq!(side, orient(a, b, s), "{s:?}");
+                    assert!(
+                        clearance >= 0.0 && clearance <= distance_to_line(a, b, s),
+                        "{s:?}"
+                    );
+                    if side == Orientation::Collinear {
+                        assert_eq!(clearance, 0.0);
+                    }
                 }
+            }
+        }
+    }
+
+    /// An upper bound on the distance of `s` from the line `a b`: the
+    /// determinant's size plus its error bound, over the Euclidean length
+    /// taken a little smaller.
+    fn distance_to_line(a: Point, b: Point, s: Point) -> f64 {
+        let left = (a.x - s.x) * (b.y - s.y);
+        let right = (a.y - s.y) * (b.x - s.x);
+        let det = (left - right).abs() + DETERMINANT_ERROR * (left.abs() + right.abs());
+        let length = ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt();
+        det / (length * (1.0 - 1e-12))
+    }
+
+    proptest::proptest! {
+        /// The clearance is a lower bound of the distance: a point moved
+        /// by less than it (in L1) stays on the same side.
+        #[test]
+        fn a_point_moved_by_less_than_its_clearance_keeps_its_side(
+            a in (-10.0f64..10.0, -10.0f64..10.0),
+            b in (-10.0f64..10.0, -10.0f64..10.0),
+            s in (-10.0f64..10.0, -10.0f64..10.0),
+            toward in 0.0f64..1.0,
+        ) {
+            let (a, b, s) = (p(a.0, a.1), p(b.0, b.1), p(s.0, s.1));
+            proptest::prop_assume!(a != b);
+            let (side, clearance) = orient_with_clearance(a, b, s);
+            proptest::prop_assert_eq!(side, orient(a, b, s));
+            // Move straight toward the line by `toward` of the clearance,
+            // in L1 at most the clearance.
+            let (nx, ny) = (-(b.y - a.y), b.x - a.x);
+            let n1 = nx.abs() + ny.abs();
+            let sign = if side == Orientation::Left { 1.0 } else { -1.0 };
+            let moved = p(s.x - sign * nx / n1 * clearance * toward, s.y - sign * ny / n1 * clearance * toward);
+            if clearance > 0.0 {
+                proptest::prop_assert_eq!(orient(a, b, moved), side);
             }
         }
     }

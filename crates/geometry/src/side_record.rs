@@ -12,22 +12,38 @@
 //! from `s` took and recorded. No tolerance is involved: a point on a line
 //! `s` was on holds only if it is exactly on it too.
 
-use crate::predicates::{orient, orient_filtered, Orientation};
+use crate::predicates::{orient, orient_with_clearance, Orientation, CLEARANCE_ROUNDING};
 use crate::Point;
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 
-/// One test: the line `p → q` and the side the point was on.
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// One test: the line `p → q` and the side the point was on; and, for
+/// the checks that follow, how far the checked points may travel before
+/// the test must be taken again.
+#[derive(Clone, Debug, PartialEq)]
 struct Test {
     p: Point,
     q: Point,
     side: Orientation,
+    /// The test holds for every point until the checked points have
+    /// travelled this far in all ([`SideRecord::holds_for`]; 0: take it).
+    clear_until: Cell<f64>,
 }
 
 /// The orientation tests one point took part in, with their answers.
+///
+/// Checks of a sequence of points (a player's positions step by step)
+/// skip the tests whose line is farther from the last point that took
+/// them than the points have travelled since: the line cannot lie
+/// between, so the answer is the same. Distances and travel are bounded
+/// from the safe side of their rounding ([`CLEARANCE_ROUNDING`]), so a
+/// skipped test is one the exact test would pass.
 #[derive(Debug, Default)]
 pub(crate) struct SideRecord {
     tests: RefCell<Vec<Test>>,
+    /// The last point checked.
+    last: Cell<Option<Point>>,
+    /// An upper bound on the length of the chain of points checked so far.
+    travelled: Cell<f64>,
 }
 
 /// The tests a record has room for before it grows (an expansion in a
@@ -39,6 +55,7 @@ impl SideRecord {
     pub(crate) fn new() -> Self {
         Self {
             tests: RefCell::new(Vec::with_capacity(RECORD_CAPACITY)),
+            ..Self::default()
         }
     }
 
@@ -49,7 +66,12 @@ impl SideRecord {
     pub(crate) fn orient(&self, p: Point, q: Point, s: Point) -> Orientation {
         let side = orient(p, q, s);
         if p != q {
-            self.tests.borrow_mut().push(Test { p, q, side });
+            self.tests.borrow_mut().push(Test {
+                p,
+                q,
+                side,
+                clear_until: Cell::new(0.0),
+            });
         }
         side
     }
@@ -61,12 +83,31 @@ impl SideRecord {
     }
 
     /// Whether `s` is on the recorded side of every recorded line (the
-    /// first test that differs ends the check).
+    /// first test that differs ends the check). A test is taken unless the
+    /// points checked since it was last taken have travelled less than its
+    /// line's distance from the point that took it; a test taken is the
+    /// exact one (Shewchuk's float filter, `orient` where it cannot
+    /// decide).
     pub(crate) fn holds_for(&self, s: Point) -> bool {
-        self.tests
-            .borrow()
-            .iter()
-            .all(|t| orient_filtered(t.p, t.q, s) == t.side)
+        let step = self.last.get().map_or(0.0, |last| {
+            ((s.x - last.x).abs() + (s.y - last.y).abs()) * (1.0 + CLEARANCE_ROUNDING)
+        });
+        let travelled = (self.travelled.get() + step) * (1.0 + CLEARANCE_ROUNDING);
+        self.last.set(Some(s));
+        self.travelled.set(travelled);
+        self.tests.borrow().iter().all(|t| {
+            if t.clear_until.get() > travelled {
+                return true;
+            }
+            let (side, clearance) = orient_with_clearance(t.p, t.q, s);
+            if side != t.side {
+                return false;
+            }
+            // Rounded down: the sum's rounding grows with the travel.
+            let until = travelled + clearance;
+            t.clear_until.set(until - until * f64::EPSILON);
+            true
+        })
     }
 }
 
@@ -117,7 +158,68 @@ mod tests {
         assert!(record.holds_for(p(-7.0, 2.0)));
     }
 
+    #[test]
+    fn a_test_failed_by_a_point_is_taken_again_by_the_next() {
+        // Regression: a failed test must not be skipped afterwards (the
+        // failing point is on the wrong side: nearby points are too).
+        let record = SideRecord::default();
+        record.orient(p(0.0, 0.0), p(4.0, 0.0), p(1.0, 1.0));
+        assert!(!record.holds_for(p(1.0, -1.0)));
+        assert!(!record.holds_for(p(1.0, -1.0 + 1e-6)));
+        assert!(record.holds_for(p(1.0, 1.0)));
+    }
+
+    #[test]
+    fn a_walk_takes_a_test_again_once_it_has_come_as_far_as_the_line() {
+        // A walk toward y = 0 in steps of 0.1 from y = 1: the line's test
+        // is skipped while the walk is nearer where it was taken than the
+        // line was, and the walk fails exactly when it reaches the line.
+        let record = SideRecord::default();
+        record.orient(p(-5.0, 0.0), p(5.0, 0.0), p(0.0, 1.0));
+        for k in 0..10 {
+            let y = 1.0 - f64::from(k) * 0.1;
+            assert!(record.holds_for(p(0.0, y)), "y {y}");
+        }
+        assert!(!record.holds_for(p(0.0, 0.0)), "on the line");
+        assert!(!record.holds_for(p(0.0, -1e-300)), "beyond it by a hair");
+        assert!(record.holds_for(p(0.0, 1e-300)), "back by a hair");
+    }
+
     proptest! {
+        /// Along a walk whose steps land near and on the recorded lines, the
+        /// check (which skips the tests whose lines are farther than the
+        /// walk has come) answers at every point as taking every test does.
+        #[test]
+        fn a_walk_is_checked_as_every_test_would_check_it(
+            lines in proptest::collection::vec(
+                ((-4.0f64..4.0, -4.0f64..4.0), (-4.0f64..4.0, -4.0f64..4.0)), 1..12),
+            start in (-4.0f64..4.0, -4.0f64..4.0),
+            steps in proptest::collection::vec(
+                (0usize..12, 0.0f64..1.0, -0.3f64..0.3, -0.3f64..0.3), 1..40),
+        ) {
+            let lines: Vec<(Point, Point)> = lines
+                .into_iter()
+                .map(|((ax, ay), (bx, by))| (p(ax, ay), p(bx, by)))
+                .collect();
+            let s = p(start.0, start.1);
+            let record = SideRecord::default();
+            for &(a, b) in &lines {
+                record.orient(a, b, s);
+            }
+            let mut at = s;
+            for (line, f, dx, dy) in steps {
+                // A small step, or a jump onto a recorded line.
+                at = if line < lines.len() && f < 0.3 {
+                    let (a, b) = lines[line];
+                    p(a.x + (b.x - a.x) * f / 0.3, a.y + (b.y - a.y) * f / 0.3)
+                } else {
+                    p(at.x + dx * f * f, at.y + dy * f * f)
+                };
+                let agree = lines.iter().all(|&(a, b)| a == b || orient(a, b, at) == orient(a, b, s));
+                prop_assert_eq!(record.holds_for(at), agree, "at {:?}", at);
+            }
+        }
+
         /// A record holds for a point exactly when every recorded test
         /// gives it the recorded answer.
         #[test]
