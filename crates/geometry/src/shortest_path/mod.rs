@@ -12,6 +12,7 @@ mod hub_labels;
 pub(crate) mod mesh_engine;
 mod oracle;
 mod oracle_file;
+mod pair_band;
 mod visibility_engine;
 
 pub use mesh_engine::{

@@ -18,6 +18,7 @@
 use super::hub_labels::{check_labels, Best, HubLabels, LabelFault};
 #[cfg(doc)]
 use super::open_query;
+use super::pair_band::{self, Seen};
 use super::{
     anchor_source_and_targets, checked_point, locate_endpoint, open_anchored, Endpoint, Opening,
     Path, QueryError, ShortestPathEngine,
@@ -183,18 +184,11 @@ fn next_id() -> u64 {
     NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
-/// How many seen nodes' lower bounds a query keeps on the stack (more
-/// take a heap buffer).
-const STACK_BOUNDS: usize = 128;
-
 /// How many points' anchors and visible nodes a thread keeps.
 const SEEN_CACHE_POINTS: usize = 8;
 
 /// The oracle's id and a point's bits: a [`SeenCache`] key.
 type SeenKey = (u64, u64, u64);
-
-/// Graph nodes seen from a point, with their distances from it.
-type Seen = std::rc::Rc<[(u32, f64)]>;
 
 /// What a thread knows of a point it was asked about: its anchor and,
 /// once a search needed them, its visible nodes.
@@ -532,57 +526,34 @@ impl DistanceOracle {
         seen
     }
 
-    /// The least `|s u| + D(u, v) + |v t|` over the pairs, with its pair
-    /// (`goal` is t). With the tables, `|s u| + |u t|` is a lower bound on
-    /// every sum through u (D(u, v) + |v t| >= |u t|): the node u of least
-    /// bound is scanned first, then every other u whose bound is below the
-    /// best sum found (the rest cannot beat it). The first pair of least
-    /// sum in that order is the answer.
-    fn best_pair(&self, from: &[(u32, f64)], to: &[(u32, f64)], goal: Point) -> Option<Best> {
-        let length = match &self.store {
-            Store::Tables { length, .. } => length,
-            Store::Labels(labels) => return labels.best(from, to),
-        };
+    /// The least `|s u| + D(u, v) + |v t|` over the pairs of nodes seen
+    /// from `s` and from `t`, with its pair: from the hub labels, or from
+    /// the tables by [`pair_band::best_pair`] (the thread's band of the
+    /// same node lists where it holds, else a scan).
+    fn best_pair(&self, (s, from): (Point, &Seen), (t, to): (Point, &Seen)) -> Option<Best> {
+        match &self.store {
+            Store::Tables { length, next } => {
+                pair_band::best_pair(self.id, &self.tables(length, next), (s, from), (t, to))
+            }
+            Store::Labels(labels) => labels.best(from, to),
+        }
+    }
+
+    /// The tables as a pair scan reads them.
+    fn tables<'a>(
+        &'a self,
+        length: &'a [f64],
+        next: &'a [u32],
+    ) -> pair_band::Tables<'a, impl Fn(u32) -> Point + 'a> {
         let t = self.domain.triangulation();
-        let bound = |u: u32, du: f64| {
-            let at =
-                t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(u as usize)] as usize);
-            du + (goal - at).norm()
-        };
-        // The bounds on the stack for the usual few dozen seen nodes.
-        let mut on_stack = [0.0f64; STACK_BOUNDS];
-        let mut on_heap = Vec::new();
-        let bounds: &mut [f64] = if from.len() <= STACK_BOUNDS {
-            &mut on_stack[..from.len()]
-        } else {
-            on_heap.resize(from.len(), 0.0);
-            &mut on_heap
-        };
-        for (b, &(u, du)) in bounds.iter_mut().zip(from) {
-            *b = bound(u, du);
+        pair_band::Tables {
+            length,
+            next,
+            n: self.n,
+            at: move |u: u32| {
+                t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(u as usize)] as usize)
+            },
         }
-        let first = (0..from.len()).min_by(|&a, &b| bounds[a].total_cmp(&bounds[b]))?;
-        let (mut least, mut pair) = (f64::INFINITY, None);
-        for i in std::iter::once(first).chain((0..from.len()).filter(|&i| i != first)) {
-            if bounds[i] >= least {
-                continue;
-            }
-            let (u, du) = from[i];
-            let row = &length[u as usize * self.n..][..self.n];
-            for &(v, dv) in to {
-                let l = du + row[v as usize] + dv;
-                if l < least {
-                    least = l;
-                    pair = Some((u, v));
-                }
-            }
-        }
-        pair.map(|(u, v)| Best {
-            length: least,
-            u,
-            v,
-            hub: NO_NODE,
-        })
     }
 
     /// The points of the graph's shortest way of `best` (each hop strictly
@@ -620,7 +591,7 @@ impl DistanceOracle {
             let p = checked_point(p, e)?;
             Ok((p, locate_endpoint(&self.domain, p, e)?))
         };
-        let seen = |(p, a): (Point, Anchor)| -> Vec<(u32, f64)> {
+        let seen = |(p, a): (Point, Anchor)| -> Seen {
             crate::visibility::visible_nodes(&self.graph, t, p, a, true)
                 .into_iter()
                 .map(|(n, v)| (n.index() as u32, (t.vertex(v as usize) - p).norm()))
@@ -634,7 +605,16 @@ impl DistanceOracle {
             ) {
                 Opening::Apart => None,
                 Opening::Straight(a, b) => Some((b - a).norm()),
-                Opening::Search(a, b) => self.best_pair(&seen(a), &seen(b), b.0).map(|b| b.length),
+                Opening::Search(a, b) => match &self.store {
+                    Store::Tables { length, next } => pair_band::best_pair_scanned(
+                        &self.tables(length, next),
+                        &seen(a),
+                        &seen(b),
+                        b.0,
+                    ),
+                    Store::Labels(labels) => labels.best(&seen(a), &seen(b)),
+                }
+                .map(|b| b.length),
             },
         )
     }
@@ -851,7 +831,8 @@ impl ShortestPathEngine for DistanceOracle {
             Opening::Straight(from, to) => return Ok(Some(Path::from_points(vec![from, to]))),
             Opening::Search(from, to) => (from, to),
         };
-        let Some(best) = self.best_pair(&self.seen(from, a), &self.seen(to, b), to) else {
+        let Some(best) = self.best_pair((from, &self.seen(from, a)), (to, &self.seen(to, b)))
+        else {
             return Ok(None);
         };
         let mut points = vec![from];
@@ -878,7 +859,8 @@ impl ShortestPathEngine for DistanceOracle {
                 } else if segment_sight(t, from, p).is_visible() {
                     Some((p - from).norm())
                 } else {
-                    self.best_pair(&seen, &self.seen(p, b), p).map(|b| b.length)
+                    self.best_pair((from, &seen), (p, &self.seen(p, b)))
+                        .map(|b| b.length)
                 }
             })
             .collect())
@@ -893,7 +875,7 @@ impl ShortestPathEngine for DistanceOracle {
             Opening::Search(from, to) => (from, to),
         };
         Ok(self
-            .best_pair(&self.seen(from, a), &self.seen(to, b), to)
+            .best_pair((from, &self.seen(from, a)), (to, &self.seen(to, b)))
             .map(|b| b.length))
     }
 }
@@ -1050,8 +1032,9 @@ mod tests {
     fn walking_points_reuse_recorded_expansions_and_get_the_answers_from_scratch() {
         // A game's two players: one walks the corridor and the room, the
         // other walks towards it along the oracle's paths; every answer
-        // equals the one from scratch to the bit, and most points got their
-        // nodes from a recorded expansion.
+        // equals the one from scratch to the bit, most points got their
+        // nodes from a recorded expansion, and many pair minima came from a
+        // band of the last queries (the tables' layout).
         let d = corridor_and_thin_walls();
         let m = crate::MeshEngine::new(d.clone());
         for o in [
@@ -1059,6 +1042,7 @@ mod tests {
             DistanceOracle::build_labels(d.clone(), DEFAULT_MEMORY_BUDGET, &|_, _| {}).unwrap(),
         ] {
             let before = DistanceOracle::reused();
+            let banded = pair_band::answered();
             let route = [
                 (0.1, 0.25),
                 (9.9, 0.25),
@@ -1094,7 +1078,59 @@ mod tests {
                 steps > 300 && reused * 2 > steps,
                 "{reused} of {steps} steps"
             );
+            let banded = pair_band::answered() - banded;
+            if o.layout() == OracleLayout::Tables {
+                assert!(banded * 4 > steps, "{banded} of {steps} steps from a band");
+            }
         }
+    }
+
+    #[test]
+    fn the_pairs_left_out_by_their_ways_never_hold_the_least_sum() {
+        // The scan leaves out a pair whose way starts (or ends) at another
+        // seen node; the least over the rest is the least over every pair
+        // to rounding, on a grid of point pairs among thin walls.
+        let d = corridor_and_thin_walls();
+        let o = DistanceOracle::build(d.clone(), DEFAULT_MEMORY_BUDGET).unwrap();
+        let Store::Tables { length, next } = &o.store else {
+            panic!("tables")
+        };
+        let t = d.triangulation();
+        let seen = |p: Point| -> Seen {
+            let a = locate_endpoint(&d, p, Endpoint::Start).unwrap();
+            visible_nodes(&o.graph, t, p, a, true)
+                .into_iter()
+                .map(|(n, v)| (n.index() as u32, (t.vertex(v as usize) - p).norm()))
+                .collect()
+        };
+        let points: Vec<Point> = (0..12)
+            .flat_map(|i| {
+                (0..5).map(move |j| Point::new(0.3 + 1.37 * i as f64, -3.9 + 1.9 * j as f64))
+            })
+            .filter(|&p| d.contains(p))
+            .collect();
+        let mut compared = 0;
+        for &s in &points {
+            for &g in &points {
+                if d.sight(s, g).is_visible() {
+                    continue;
+                }
+                let (a, b) = (seen(s), seen(g));
+                let all = a
+                    .iter()
+                    .flat_map(|&(u, du)| b.iter().map(move |&(v, dv)| (u, du, v, dv)))
+                    .map(|(u, du, v, dv)| du + length[u as usize * o.n + v as usize] + dv)
+                    .fold(f64::INFINITY, f64::min);
+                let kept = pair_band::best_pair_scanned(&o.tables(length, next), &a, &b, g)
+                    .map_or(f64::INFINITY, |b| b.length);
+                assert!(
+                    (kept - all).abs() <= 1e-12 * all.max(1.0),
+                    "{s:?} to {g:?}: {kept} against {all}"
+                );
+                compared += 1;
+            }
+        }
+        assert!(compared > 100, "{compared}");
     }
 
     #[test]

@@ -1,0 +1,373 @@
+//! The oracle's minimum over pairs of seen nodes, and the pairs near it
+//! kept for the next queries between the same two node lists.
+//!
+//! A query's length is the least `|s u| + D(u, v) + |v t|` over the nodes
+//! `u` seen from `s` and `v` seen from `t`, computed in floats as
+//! `(du + D) + dv`; the answer is the pair of least float sum, ties to the
+//! least index in the lists (`u`'s first, then `v`'s), whatever order the
+//! pairs are scanned in.
+//!
+//! A pair is left out where another pair is at least as short for every
+//! `s` and `t` (by the triangle inequality): `(u, v)` when the graph's way
+//! from `u` to `v` starts at a node `w` also seen from `s` (`(w, v)` is as
+//! short: `|s w| <= |s u| + |u w|`), or ends through a node also seen from
+//! `t` ([`Marks::dominated`]). Each such step is strictly nearer the other
+//! end (the tables' invariant), so every pair left out leads to one kept,
+//! and the least over the pairs kept is the distance, to rounding, as the
+//! least over all is. Left out, the near-ties of a corridor (a wall's
+//! vertices in a row, each the way to the next) no longer crowd the band.
+//!
+//! A game asks about two players a step apart many times with the same
+//! seen nodes (the records of `side_record` hand them over). A scan keeps
+//! the pairs whose sums are within a band above the least ([`PairBand`]).
+//! While `s` and `t` stay within `δs` and `δt` of where the band was
+//! scanned, every sum moves by at most `δs + δt`, so a pair left out (more
+//! than the band above the least) cannot come down to the least of the
+//! kept pairs as long as `2 (δs + δt)` and the sums' rounding stay below
+//! the band ([`PairBand::holds`]): the least over the kept pairs, with the
+//! same ties, is the least over all.
+
+use super::hub_labels::Best;
+use super::oracle::NO_NODE;
+use crate::Point;
+use std::rc::Rc;
+
+/// Graph nodes seen from a point, with their distances from it.
+pub(super) type Seen = Rc<[(u32, f64)]>;
+
+/// The relative margin for the rounding of a sum of three lengths (each a
+/// rounded norm or table entry, then two additions: a few `eps` in all)
+/// and of the bounds on how far the ends moved.
+const PAIR_ROUNDING: f64 = 32.0 * f64::EPSILON;
+
+/// The band kept above the least sum, relative to it: the pairs within it
+/// are kept, and the band holds while the ends move less than about half
+/// of it (a few dozen steps of a game at dt 1e-4 on a tree of unit
+/// ribbons).
+const PAIR_BAND: f64 = 1.0 / 8.0;
+
+/// How many bands a thread keeps.
+const PAIR_BANDS: usize = 8;
+
+/// What a scan needs of the oracle: its all-pairs lengths and where a
+/// node stands.
+pub(super) struct Tables<'a, F: Fn(u32) -> Point> {
+    /// The lengths, row by row.
+    pub(super) length: &'a [f64],
+    /// The first node of each way, row by row.
+    pub(super) next: &'a [u32],
+    /// Nodes per row.
+    pub(super) n: usize,
+    /// A node's position.
+    pub(super) at: F,
+}
+
+/// The pairs of two node lists whose sums were within `band` of the least
+/// when the ends were at `start` and `goal`.
+struct PairBand {
+    oracle: u64,
+    from: Seen,
+    to: Seen,
+    start: Point,
+    goal: Point,
+    least: f64,
+    band: f64,
+    /// Indices into `from` and `to`.
+    kept: Vec<(u32, u32)>,
+}
+
+impl PairBand {
+    /// Whether the band is of these node lists (compared by node, the
+    /// distances aside).
+    fn of(&self, oracle: u64, from: &Seen, to: &Seen) -> bool {
+        let same = |a: &Seen, b: &Seen| {
+            Rc::ptr_eq(a, b)
+                || (a.len() == b.len() && a.iter().zip(b.iter()).all(|(x, y)| x.0 == y.0))
+        };
+        self.oracle == oracle && same(&self.from, from) && same(&self.to, to)
+    }
+
+    /// Whether no pair left out can be least for ends at `start` and
+    /// `goal`: twice the (bounded) moves plus the sums' rounding below
+    /// the band.
+    fn holds(&self, start: Point, goal: Point) -> bool {
+        let moved = |a: Point, b: Point| (a.x - b.x).abs() + (a.y - b.y).abs();
+        let moves = (moved(start, self.start) + moved(goal, self.goal)) * (1.0 + PAIR_ROUNDING);
+        2.0 * moves * (1.0 + PAIR_ROUNDING) + PAIR_ROUNDING * (self.least + self.band) < self.band
+    }
+}
+
+/// The nodes of a query's two lists, marked by the query's stamp.
+#[derive(Default)]
+struct Marks {
+    from: Vec<u32>,
+    to: Vec<u32>,
+    stamp: u32,
+}
+
+impl Marks {
+    /// Marks `from` and `to` (for `n` nodes) under a new stamp.
+    fn mark(&mut self, n: usize, from: &Seen, to: &Seen) {
+        if self.stamp == u32::MAX {
+            *self = Self::default();
+        }
+        if self.from.len() < n {
+            self.from.resize(n, 0);
+            self.to.resize(n, 0);
+        }
+        self.stamp += 1;
+        for &(u, _) in from.iter() {
+            self.from[u as usize] = self.stamp;
+        }
+        for &(v, _) in to.iter() {
+            self.to[v as usize] = self.stamp;
+        }
+    }
+
+    /// Whether the pair `(u, v)` is left out: the way from `u` to `v`
+    /// starts at another node of `from`, or (the way from `v` to `u`) at
+    /// another node of `to`.
+    fn dominated<F: Fn(u32) -> Point>(&self, tables: &Tables<'_, F>, u: u32, v: u32) -> bool {
+        let hop = |a: u32, b: u32| tables.next[a as usize * tables.n + b as usize];
+        let (w, x) = (hop(u, v), hop(v, u));
+        (w != u && w != NO_NODE && self.from[w as usize] == self.stamp)
+            || (x != v && x != NO_NODE && self.to[x as usize] == self.stamp)
+    }
+}
+
+thread_local! {
+    static MARKS: std::cell::RefCell<Marks> = std::cell::RefCell::new(Marks::default());
+}
+
+/// A thread's bands, replaced round robin.
+#[derive(Default)]
+struct Bands {
+    bands: Vec<PairBand>,
+    next: usize,
+    /// Queries answered from a band (for tests).
+    #[cfg(test)]
+    answered: usize,
+}
+
+thread_local! {
+    static BANDS: std::cell::RefCell<Bands> = std::cell::RefCell::new(Bands::default());
+}
+
+/// The pair of least sum (ties to the least indices) over every pair of
+/// `from` and `to`, the ends at `start` and `goal`: from the thread's band
+/// of the same lists where it holds, else by a scan that keeps a new band.
+pub(super) fn best_pair<F: Fn(u32) -> Point>(
+    oracle: u64,
+    tables: &Tables<'_, F>,
+    (start, from): (Point, &Seen),
+    (goal, to): (Point, &Seen),
+) -> Option<Best> {
+    let from_band = BANDS.with(|b| {
+        let bands = b.borrow();
+        let band = bands
+            .bands
+            .iter()
+            .find(|band| band.of(oracle, from, to) && band.holds(start, goal))?;
+        Some(least_of(
+            tables,
+            from,
+            to,
+            band.kept.iter().map(|&(i, j)| (i as usize, j as usize)),
+        ))
+    });
+    if let Some(best) = from_band {
+        #[cfg(test)]
+        BANDS.with(|b| b.borrow_mut().answered += 1);
+        return best;
+    }
+    let (best, kept) = scan(tables, from, to, goal, true);
+    let best = best?;
+    let band = PairBand {
+        oracle,
+        from: from.clone(),
+        to: to.clone(),
+        start,
+        goal,
+        least: best.length,
+        band: best.length * PAIR_BAND,
+        kept,
+    };
+    BANDS.with(|b| {
+        let mut bands = b.borrow_mut();
+        if let Some(i) = bands.bands.iter().position(|old| old.of(oracle, from, to)) {
+            bands.bands[i] = band;
+        } else if bands.bands.len() < PAIR_BANDS {
+            bands.bands.push(band);
+        } else {
+            let next = bands.next;
+            bands.bands[next] = band;
+            bands.next = (next + 1) % PAIR_BANDS;
+        }
+    });
+    Some(best)
+}
+
+/// The pair of least sum over every pair, by a scan alone (no band kept
+/// or used).
+#[cfg(test)]
+pub(super) fn best_pair_scanned<F: Fn(u32) -> Point>(
+    tables: &Tables<'_, F>,
+    from: &Seen,
+    to: &Seen,
+    goal: Point,
+) -> Option<Best> {
+    scan(tables, from, to, goal, false).0
+}
+
+/// How many queries this thread answered from a band (for tests).
+#[cfg(test)]
+pub(super) fn answered() -> usize {
+    BANDS.with(|b| b.borrow().answered)
+}
+
+/// Whether the pair `(l, i, j)` comes before the best so far.
+#[inline]
+fn better(l: f64, i: usize, j: usize, best: (f64, usize, usize)) -> bool {
+    l < best.0 || (l == best.0 && (i, j) < (best.1, best.2))
+}
+
+/// The least pair among `pairs` (indices into `from` and `to`).
+fn least_of<F: Fn(u32) -> Point>(
+    tables: &Tables<'_, F>,
+    from: &Seen,
+    to: &Seen,
+    pairs: impl Iterator<Item = (usize, usize)>,
+) -> Option<Best> {
+    let mut best = (f64::INFINITY, usize::MAX, usize::MAX);
+    for (i, j) in pairs {
+        let ((u, du), (v, dv)) = (from[i], to[j]);
+        let l = du + tables.length[u as usize * tables.n + v as usize] + dv;
+        if better(l, i, j, best) {
+            best = (l, i, j);
+        }
+    }
+    to_best(best, from, to)
+}
+
+fn to_best(best: (f64, usize, usize), from: &Seen, to: &Seen) -> Option<Best> {
+    (best.1 != usize::MAX && best.0.is_finite()).then(|| Best {
+        length: best.0,
+        u: from[best.1].0,
+        v: to[best.2].0,
+        hub: NO_NODE,
+    })
+}
+
+/// The seen nodes' lower bounds a scan keeps on the stack (more take a
+/// heap buffer).
+const STACK_BOUNDS: usize = 128;
+
+/// The least pair by a scan of the rows, and (if `keep`) the pairs within
+/// the band above it. `|s u| + |u t|` bounds every sum of row `u` from
+/// below (`D(u, v) + |v t| >= |u t|`): the row of least bound is scanned
+/// first, then the others in order, each skipped where its bound, less
+/// the rounding margin, passes the least so far (plus the band, if kept).
+fn scan<F: Fn(u32) -> Point>(
+    tables: &Tables<'_, F>,
+    from: &Seen,
+    to: &Seen,
+    goal: Point,
+    keep: bool,
+) -> (Option<Best>, Vec<(u32, u32)>) {
+    let mut on_stack = [0.0f64; STACK_BOUNDS];
+    let mut on_heap = Vec::new();
+    let bounds: &mut [f64] = if from.len() <= STACK_BOUNDS {
+        &mut on_stack[..from.len()]
+    } else {
+        on_heap.resize(from.len(), 0.0);
+        &mut on_heap
+    };
+    for (b, &(u, du)) in bounds.iter_mut().zip(from.iter()) {
+        *b = (du + (goal - (tables.at)(u)).norm()) * (1.0 - PAIR_ROUNDING);
+    }
+    let Some(first) = (0..from.len()).min_by(|&a, &b| bounds[a].total_cmp(&bounds[b])) else {
+        return (None, Vec::new());
+    };
+    let widen = if keep { 1.0 + PAIR_BAND } else { 1.0 };
+    MARKS.with(|marks| {
+        let mut marks = marks.borrow_mut();
+        marks.mark(tables.n, from, to);
+        let mut best = (f64::INFINITY, usize::MAX, usize::MAX);
+        let mut kept = Vec::new();
+        for i in std::iter::once(first).chain((0..from.len()).filter(|&i| i != first)) {
+            if bounds[i] > best.0 * widen {
+                continue;
+            }
+            let (u, du) = from[i];
+            let row = &tables.length[u as usize * tables.n..][..tables.n];
+            for (j, &(v, dv)) in to.iter().enumerate() {
+                let l = du + row[v as usize] + dv;
+                if better(l, i, j, best) && !marks.dominated(tables, u, v) {
+                    best = (l, i, j);
+                }
+                if keep && l <= best.0 * widen {
+                    kept.push((i as u32, j as u32));
+                }
+            }
+        }
+        if keep {
+            let limit = best.0 * widen;
+            kept.retain(|&(i, j)| {
+                let ((u, du), (v, dv)) = (from[i as usize], to[j as usize]);
+                du + tables.length[u as usize * tables.n + v as usize] + dv <= limit
+                    && !marks.dominated(tables, u, v)
+            });
+        }
+        (to_best(best, from, to), kept)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// Ends walking by steps small and large: every minimum from a band
+        /// is the scan's, to the bit and the pair (tables with detours
+        /// over straight lines, so the scan's bounds hold; the two lists
+        /// disjoint, so no pair is left out by its way).
+        #[test]
+        fn a_band_gives_the_scans_answer_wherever_it_is_used(
+            nodes in proptest::collection::vec((-5.0f64..5.0, -5.0f64..5.0), 10),
+            detours in proptest::collection::vec(0.0f64..0.5, 100),
+            walk in proptest::collection::vec(
+                ((-1.0f64..1.0, -1.0f64..1.0), (-1.0f64..1.0, -1.0f64..1.0), 0u32..4), 1..60),
+        ) {
+            let at: Vec<Point> = nodes.iter().map(|&(x, y)| Point::new(x, y)).collect();
+            let n = at.len();
+            let mut length = vec![0.0; n * n];
+            for u in 0..n {
+                for v in 0..n {
+                    let detour = detours[u.min(v) * n + u.max(v)];
+                    length[u * n + v] = if u == v { 0.0 } else { (at[u] - at[v]).norm() + detour };
+                }
+            }
+            let next: Vec<u32> = (0..n * n).map(|k| (k % n) as u32).collect();
+            let tables = Tables { length: &length, next: &next, n, at: |u: u32| at[u as usize] };
+            let seen = |p: Point, nodes: std::ops::Range<u32>| -> Seen {
+                nodes.map(|u| (u, (at[u as usize] - p).norm())).collect()
+            };
+            // A key of its own per case: a band belongs to one oracle's tables.
+            static CASE: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(u64::MAX / 2);
+            let oracle = CASE.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+            let (mut s, mut t) = (Point::new(-1.0, 0.0), Point::new(1.0, 0.0));
+            for ((sx, sy), (tx, ty), scale) in walk {
+                // Steps from 1e-3 to 3 (the room is 10 wide).
+                let size = 3.0 * 10f64.powi(-(scale as i32));
+                s += nalgebra::Vector2::new(sx, sy) * size;
+                t += nalgebra::Vector2::new(tx, ty) * size;
+                let (from, to) = (seen(s, 0..5), seen(t, 5..10));
+                let banded = best_pair(oracle, &tables, (s, &from), (t, &to)).expect("connected");
+                let scanned = best_pair_scanned(&tables, &from, &to, t).expect("connected");
+                prop_assert_eq!(banded.length.to_bits(), scanned.length.to_bits());
+                prop_assert_eq!((banded.u, banded.v), (scanned.u, scanned.v));
+            }
+        }
+    }
+}
