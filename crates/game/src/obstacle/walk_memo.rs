@@ -19,10 +19,12 @@ use trackability_geometry::Point;
 
 /// How many walks one generation of a thread's memo holds. When the newer
 /// generation is full the older is dropped and the newer becomes the older,
-/// so the memo keeps between one and two generations of the latest walks
-/// (about 4 MiB a generation): a phase of up to this many steps is
-/// answered whole from its forward simulation.
-pub(super) const WALK_MEMO_GENERATION: usize = 1 << 15;
+/// so the memo keeps between one and two generations of the latest walks:
+/// a phase of up to this many steps is answered whole from its forward
+/// simulation (the U-trap chain's longest, 80,000 steps at dt 1e-4; a
+/// longer phase is answered in part). 7/8 of 2^17, the most a table of
+/// 2^17 slots holds: about 8.5 MiB a generation, 17 MiB a thread at most.
+pub(super) const WALK_MEMO_GENERATION: usize = (1 << 17) / 8 * 7;
 
 /// What was asked: the world's id, the start's and goal's bits and the
 /// length's.
