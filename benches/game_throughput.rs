@@ -45,9 +45,9 @@ fn throughput(c: &mut Criterion) {
 fn obstacle_throughput(c: &mut Criterion) {
     use std::sync::Arc;
     use trackability::gadgets::{GadgetTree, UTrap};
-    use trackability::game::obstacle::ObstacleSensor;
+    use trackability::game::obstacle::{ObstacleSensor, World};
     use trackability::game::reproduce::gadget_rows::{play_branch_on, tree_world};
-    let dt = 4e-3;
+    let dt = 1e-3;
     let gadgets = Arc::new(
         GadgetTree::new(4.0, 1.0, 3)
             .build()
@@ -79,7 +79,15 @@ fn obstacle_throughput(c: &mut Criterion) {
         let world = tree_world(tree).expect("tables within the budget");
         g.bench_function(name, |b| {
             b.iter(|| {
-                let (o, _) = play_branch_on(&world, tree, sensor, tracker, u_trap, dt, 1.0)
+                // A new world on the same engine each game: the walks a
+                // world remembers (its key in the thread's walk memo) must
+                // not carry over from the last iteration's game.
+                let fresh = World::with_shared_engine(world.domain.clone(), world.engine().clone());
+                let fresh = match &world.knowledge {
+                    Some(k) => fresh.with_knowledge(k.clone()),
+                    None => fresh,
+                };
+                let (o, _) = play_branch_on(&fresh, tree, sensor, tracker, u_trap, dt, 1.0)
                     .expect("rules hold");
                 black_box(o.steps_checked)
             })
