@@ -9,8 +9,10 @@
 //! exact test), the expansion from `s'` takes the same branches, step by
 //! step, and finds the same vertices: by induction over its steps, the
 //! first test whose answer differed would have to be one the expansion
-//! from `s` took and recorded. No tolerance is involved: a point on a line
-//! `s` was on holds only if it is exactly on it too.
+//! from `s` took and recorded. No tolerance decides a side: a point on a
+//! line `s` was on holds only if it is exactly on it too, and a test is
+//! skipped only where bounds taken from the safe side of their rounding
+//! show the exact test would pass ([`SideRecord::holds_for`]).
 
 use crate::predicates::{orient, orient_with_clearance, Orientation, CLEARANCE_ROUNDING};
 use crate::Point;

@@ -586,17 +586,11 @@ impl DistanceOracle {
     /// expanded without the thread's cache, as the first query of a
     /// thread would be.
     fn distance_from_scratch(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
-        let t = self.domain.triangulation();
         let end = |p: Point, e: Endpoint| -> Result<(Point, Anchor), QueryError> {
             let p = checked_point(p, e)?;
             Ok((p, locate_endpoint(&self.domain, p, e)?))
         };
-        let seen = |(p, a): (Point, Anchor)| -> Seen {
-            crate::visibility::visible_nodes(&self.graph, t, p, a, true)
-                .into_iter()
-                .map(|(n, v)| (n.index() as u32, (t.vertex(v as usize) - p).norm()))
-                .collect()
-        };
+        let seen = |(p, a): (Point, Anchor)| self.seen_from_scratch(p, a);
         Ok(
             match open_anchored(
                 &self.domain,
@@ -617,6 +611,16 @@ impl DistanceOracle {
                 .map(|b| b.length),
             },
         )
+    }
+
+    /// The nodes seen from `p` (at `anchor`) and their distances, by an
+    /// expansion, whatever the thread's cache holds.
+    fn seen_from_scratch(&self, p: Point, anchor: Anchor) -> Seen {
+        let t = self.domain.triangulation();
+        visible_nodes(&self.graph, t, p, anchor, true)
+            .into_iter()
+            .map(|(n, v)| (n.index() as u32, (t.vertex(v as usize) - p).norm()))
+            .collect()
     }
 
     /// How many points this thread has given their visible nodes from a
@@ -1095,14 +1099,8 @@ mod tests {
         let Store::Tables { length, next } = &o.store else {
             panic!("tables")
         };
-        let t = d.triangulation();
-        let seen = |p: Point| -> Seen {
-            let a = locate_endpoint(&d, p, Endpoint::Start).unwrap();
-            visible_nodes(&o.graph, t, p, a, true)
-                .into_iter()
-                .map(|(n, v)| (n.index() as u32, (t.vertex(v as usize) - p).norm()))
-                .collect()
-        };
+        let seen =
+            |p: Point| o.seen_from_scratch(p, locate_endpoint(&d, p, Endpoint::Start).unwrap());
         let points: Vec<Point> = (0..12)
             .flat_map(|i| {
                 (0..5).map(move |j| Point::new(0.3 + 1.37 * i as f64, -3.9 + 1.9 * j as f64))
