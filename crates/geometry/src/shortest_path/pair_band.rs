@@ -18,8 +18,10 @@
 //! vertices in a row, each the way to the next) no longer crowd the band.
 //!
 //! A game asks about two players a step apart many times with the same
-//! seen nodes (the records of `side_record` hand them over). A scan keeps
-//! the pairs whose sums are within a band above the least ([`PairBand`]).
+//! seen nodes (the records of `side_record` hand them over). From the
+//! second query between the same two lists, a scan keeps the pairs whose
+//! sums are within a band above the least ([`PairBand`]; the first leaves
+//! a mark only, so unrelated queries pay for no band).
 //! While `s` and `t` stay within `δs` and `δt` of where the band was
 //! scanned, every sum moves by at most `δs + δt`, so a pair left out (more
 //! than the band above the least) cannot come down to the least of the
@@ -162,25 +164,27 @@ pub(super) fn best_pair<F: Fn(u32) -> Point>(
     (start, from): (Point, &Seen),
     (goal, to): (Point, &Seen),
 ) -> Option<Best> {
-    let from_band = BANDS.with(|b| {
+    // The first query between two lists leaves only a mark (a band of
+    // width 0, which never holds): a batch of unrelated queries pays for
+    // no band; a repeated pair of lists (a game's players) keeps one.
+    let (from_band, repeated) = BANDS.with(|b| {
         let bands = b.borrow();
-        let band = bands
-            .bands
-            .iter()
-            .find(|band| band.of(oracle, from, to) && band.holds(start, goal))?;
-        Some(least_of(
-            tables,
-            from,
-            to,
-            band.kept.iter().map(|&(i, j)| (i as usize, j as usize)),
-        ))
+        let mut repeated = false;
+        for band in bands.bands.iter().filter(|band| band.of(oracle, from, to)) {
+            repeated = true;
+            if band.holds(start, goal) {
+                let kept = band.kept.iter().map(|&(i, j)| (i as usize, j as usize));
+                return (Some(least_of(tables, from, to, kept)), true);
+            }
+        }
+        (None, repeated)
     });
     if let Some(best) = from_band {
         #[cfg(test)]
         BANDS.with(|b| b.borrow_mut().answered += 1);
         return best;
     }
-    let (best, kept) = scan(tables, from, to, goal, true);
+    let (best, kept) = scan(tables, from, to, goal, repeated);
     let best = best?;
     let band = PairBand {
         oracle,
@@ -189,7 +193,11 @@ pub(super) fn best_pair<F: Fn(u32) -> Point>(
         start,
         goal,
         least: best.length,
-        band: best.length * PAIR_BAND,
+        band: if repeated {
+            best.length * PAIR_BAND
+        } else {
+            0.0
+        },
         kept,
     };
     BANDS.with(|b| {
