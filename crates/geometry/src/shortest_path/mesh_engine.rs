@@ -145,14 +145,14 @@ struct Scratch {
 /// stamps: an entry is marked only where its stamp is the query's
 /// generation, so a new query starts without clearing anything.
 #[derive(Default)]
-struct Marks {
+pub(super) struct Marks {
     stamp: Vec<u32>,
     generation: u32,
 }
 
 impl Marks {
     /// Starts a query over `n` entries, none marked.
-    fn start(&mut self, n: usize) {
+    pub(super) fn start(&mut self, n: usize) {
         if self.stamp.len() < n {
             self.stamp.resize(n, 0);
         }
@@ -163,14 +163,15 @@ impl Marks {
         }
     }
 
+    /// Whether entry `i` is marked in this query.
     #[inline]
-    fn is_marked(&self, i: u32) -> bool {
+    pub(super) fn is_marked(&self, i: u32) -> bool {
         self.stamp[i as usize] == self.generation
     }
 
     /// Marks entry `i`; false if it was marked already.
     #[inline]
-    fn mark(&mut self, i: u32) -> bool {
+    pub(super) fn mark(&mut self, i: u32) -> bool {
         let fresh = !self.is_marked(i);
         self.stamp[i as usize] = self.generation;
         fresh

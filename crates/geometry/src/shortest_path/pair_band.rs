@@ -11,7 +11,7 @@
 //! `s` and `t` (by the triangle inequality): `(u, v)` when the graph's way
 //! from `u` to `v` starts at a node `w` also seen from `s` (`(w, v)` is as
 //! short: `|s w| <= |s u| + |u w|`), or ends through a node also seen from
-//! `t` ([`Marks::dominated`]). Each such step is strictly nearer the other
+//! `t` ([`ListMarks::dominated`]). Each such step is strictly nearer the other
 //! end (the tables' invariant), so every pair left out leads to one kept,
 //! and the least over the pairs kept is the distance, to rounding, as the
 //! least over all is. Left out, the near-ties of a corridor (a wall's
@@ -30,6 +30,7 @@
 //! same ties, is the least over all.
 
 use super::hub_labels::Best;
+use super::mesh_engine::Marks;
 use super::oracle::NO_NODE;
 use crate::Point;
 use std::rc::Rc;
@@ -99,30 +100,24 @@ impl PairBand {
     }
 }
 
-/// The nodes of a query's two lists, marked by the query's stamp.
+/// The nodes of a query's two lists, marked for the query (the mesh
+/// engine's stamped [`Marks`]).
 #[derive(Default)]
-struct Marks {
-    from: Vec<u32>,
-    to: Vec<u32>,
-    stamp: u32,
+struct ListMarks {
+    from: Marks,
+    to: Marks,
 }
 
-impl Marks {
-    /// Marks `from` and `to` (for `n` nodes) under a new stamp.
+impl ListMarks {
+    /// Marks `from` and `to` (for `n` nodes) for a new query.
     fn mark(&mut self, n: usize, from: &Seen, to: &Seen) {
-        if self.stamp == u32::MAX {
-            *self = Self::default();
-        }
-        if self.from.len() < n {
-            self.from.resize(n, 0);
-            self.to.resize(n, 0);
-        }
-        self.stamp += 1;
+        self.from.start(n);
+        self.to.start(n);
         for &(u, _) in from.iter() {
-            self.from[u as usize] = self.stamp;
+            self.from.mark(u);
         }
         for &(v, _) in to.iter() {
-            self.to[v as usize] = self.stamp;
+            self.to.mark(v);
         }
     }
 
@@ -132,13 +127,13 @@ impl Marks {
     fn dominated<F: Fn(u32) -> Point>(&self, tables: &Tables<'_, F>, u: u32, v: u32) -> bool {
         let hop = |a: u32, b: u32| tables.next[a as usize * tables.n + b as usize];
         let (w, x) = (hop(u, v), hop(v, u));
-        (w != u && w != NO_NODE && self.from[w as usize] == self.stamp)
-            || (x != v && x != NO_NODE && self.to[x as usize] == self.stamp)
+        (w != u && w != NO_NODE && self.from.is_marked(w))
+            || (x != v && x != NO_NODE && self.to.is_marked(x))
     }
 }
 
 thread_local! {
-    static MARKS: std::cell::RefCell<Marks> = std::cell::RefCell::new(Marks::default());
+    static MARKS: std::cell::RefCell<ListMarks> = std::cell::RefCell::new(ListMarks::default());
 }
 
 /// A thread's bands, replaced round robin.
