@@ -13,6 +13,7 @@
 use crate::predicates::{orient, Orientation};
 use crate::side_record::SideRecord;
 use crate::triangulation::{find_root, Triangulation, NONE};
+use crate::vertex_tree::{HalfPlane, VertexTree};
 use crate::Point;
 
 /// The convex pieces of a triangulation's free space.
@@ -320,14 +321,94 @@ pub(crate) struct PieceWalk<'a, R: Sides = Plain> {
     t: &'a Triangulation,
     pieces: &'a ConvexPieces,
     s: Point,
-    stack: Vec<(u32, usize, Window)>,
+    /// Windows to run: the piece entered, the corner where the edge crossed
+    /// starts, the window and the pieces it and the windows it was cut from
+    /// crossed since one last saw a corner.
+    stack: Vec<(u32, usize, Window, u32)>,
     sides: R,
+    /// What drops windows that can see no vertex that matters, and the
+    /// least id of one that does.
+    prune: Option<(&'a WindowPruning, u32)>,
 }
+
+/// What lets an expansion drop the windows that can see no turning vertex:
+/// the turning vertices in a tree, and per piece corner whether any lies
+/// strictly beyond the edge from it (on the side away from its piece).
+#[derive(Clone, Debug, Default)]
+pub(crate) struct WindowPruning {
+    turning: VertexTree,
+    nothing_beyond: Vec<bool>,
+    /// [`FIRST_PRUNE_IDLE`], lower in tests.
+    first_idle: u32,
+}
+
+impl WindowPruning {
+    /// The pruning for the turning vertices of `t` and its pieces.
+    pub(crate) fn new(t: &Triangulation, pieces: &ConvexPieces) -> Self {
+        let turning = VertexTree::new(
+            (0..t.num_vertices() as u32)
+                .filter(|&v| t.turning[v as usize])
+                .map(|v| (v, t.p(v))),
+        );
+        let mut nothing_beyond = vec![false; pieces.vertex.len()];
+        for p in 0..pieces.start.len() as u32 - 1 {
+            let range = pieces.range(p);
+            for k in 0..range.len() {
+                let c = range.start + k;
+                if pieces.across[c].0 == NONE {
+                    continue;
+                }
+                let a = t.p(pieces.vertex[c]);
+                let b = t.p(pieces.vertex[pieces.corner(p, k + 1)]);
+                // Beyond a -> b (the piece on its left) is left of b -> a.
+                let beyond = HalfPlane {
+                    from: b,
+                    to: a,
+                    closed: false,
+                };
+                nothing_beyond[c] = !turning.any_in(&[beyond], 0);
+            }
+        }
+        WindowPruning {
+            turning,
+            nothing_beyond,
+            first_idle: FIRST_PRUNE_IDLE,
+        }
+    }
+
+    /// The same pruning, asking from the first piece a window crosses
+    /// without seeing a corner (then the second, the fourth, ...): for
+    /// tests, which should drop as many windows as they can.
+    #[cfg(any(test, feature = "testing"))]
+    pub(crate) fn eager(mut self) -> Self {
+        self.first_idle = 1;
+        self
+    }
+}
+
+/// A window is asked whether anything it could still see matters
+/// ([`PieceWalk::pruned_by`]) after crossing this many pieces without
+/// seeing a corner, then after twice as many, and so on: a window that
+/// sees corners pays nothing, one crossing `k` pieces of empty space pays
+/// `log k` questions.
+const FIRST_PRUNE_IDLE: u32 = 8;
 
 impl<'a> PieceWalk<'a> {
     /// A walk from `s` with nothing seeded.
     pub(crate) fn new(t: &'a Triangulation, pieces: &'a ConvexPieces, s: Point) -> Self {
         PieceWalk::with_sides(t, pieces, s, Plain)
+    }
+
+    /// The walk, dropping a window when no turning vertex with id at least
+    /// `min_id` lies in its part beyond the edge it crosses (known for the
+    /// edge alone where none lies beyond it at all): every corner it or its
+    /// parts could still visit lies there, so the walk visits the same such
+    /// vertices as without, and possibly fewer others. Only for a walk that
+    /// does not record its tests: the question tests the source's side of
+    /// lines through the tree's boxes.
+    pub(crate) fn pruned_by(mut self, pruning: &'a WindowPruning, min_id: u32) -> Self {
+        self.prune = Some((pruning, min_id));
+        self
     }
 }
 
@@ -350,6 +431,7 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
             s,
             stack: Vec::new(),
             sides,
+            prune: None,
         }
     }
 
@@ -377,7 +459,9 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
             // piece's edges too: the piece is convex and holds the face).
             if orient(a, b, self.s) == Orientation::Left {
                 if let Some((q, j)) = self.pieces.across(p, k) {
-                    self.stack.push((q, j, Window { right: a, left: b }));
+                    if !self.sees_nothing_across(self.pieces.corner(p, k)) {
+                        self.stack.push((q, j, Window { right: a, left: b }, 0));
+                    }
                 }
             }
         }
@@ -395,12 +479,15 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
     /// corners, as triangular expansion would, one triangle at a time.
     pub(crate) fn run(&mut self, visit: &mut impl FnMut(u32, u32)) {
         let (t, pieces) = (self.t, self.pieces);
-        while let Some((q, j, w)) = self.stack.pop() {
+        while let Some((q, j, w, idle)) = self.stack.pop() {
             let range = pieces.range(q);
             let (base, m) = (range.start, range.len());
             // Corner index of chain position c (j + 1 + c < 2m).
             let chain = |c: usize| wrapped(base, m, j + 1 + c);
             let point = |c: usize| t.p(pieces.vertex[chain(c)]);
+            if self.due(idle) && self.holds_nothing(w, point(m - 1), point(0)) {
+                continue;
+            }
             // Chain positions 0 (the right end) to m - 1 (the left end). Among
             // the corners between them, the first on or left of the right
             // ray and the first strictly left of the left ray. (The ends
@@ -416,6 +503,7 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
                 let k = chain(c);
                 visit(pieces.vertex[k], pieces.face[k]);
             }
+            let idle = if lo < hi { 0 } else { idle + 1 };
             for c in lo - 1..hi {
                 let (at_corner_r, at_corner_l) = (c >= lo, c + 1 < hi);
                 let right = if at_corner_r { point(c) } else { w.right };
@@ -426,11 +514,56 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
                     continue;
                 }
                 let (next, e) = pieces.across[chain(c)];
-                if next != NONE {
-                    self.stack.push((next, e as usize, Window { right, left }));
+                if next != NONE && !self.sees_nothing_across(chain(c)) {
+                    self.stack
+                        .push((next, e as usize, Window { right, left }, idle));
                 }
             }
         }
+    }
+
+    /// Whether pruning is on and no turning vertex lies beyond the edge
+    /// from corner `k` (away from its piece).
+    #[inline]
+    fn sees_nothing_across(&self, k: usize) -> bool {
+        self.prune.is_some_and(|(p, _)| p.nothing_beyond[k])
+    }
+
+    /// Whether pruning is on and a window that crossed `idle` pieces
+    /// without seeing a corner is due to be asked what it can still see.
+    #[inline]
+    fn due(&self, idle: u32) -> bool {
+        self.prune
+            .is_some_and(|(p, _)| idle >= p.first_idle && idle.is_power_of_two())
+    }
+
+    /// Whether no vertex that matters lies in window `w` strictly beyond
+    /// the edge `a → b` it crosses (the source on its right), pruning on.
+    /// A corner seen through the edge lies there or is one of its ends (no
+    /// vertex lies inside a piece's edge), and the window's angle is below
+    /// pi, so its two bounding half-planes make the cone.
+    fn holds_nothing(&self, w: Window, a: Point, b: Point) -> bool {
+        let Some((pruning, min_id)) = self.prune else {
+            return false;
+        };
+        let region = [
+            HalfPlane {
+                from: a,
+                to: b,
+                closed: false,
+            },
+            HalfPlane {
+                from: self.s,
+                to: w.right,
+                closed: true,
+            },
+            HalfPlane {
+                from: w.left,
+                to: self.s,
+                closed: true,
+            },
+        ];
+        !pruning.turning.any_in(&region, min_id)
     }
 }
 

@@ -51,6 +51,7 @@ mod snap;
 #[cfg(test)]
 mod test_shapes;
 mod triangulation;
+mod vertex_tree;
 mod visibility;
 
 /// The point type of the crate: nalgebra's `Point2<f64>`.
@@ -81,5 +82,7 @@ pub use visibility::{Sight, VisibilityGraph};
 /// and the triangle-by-triangle visibility expansion.
 #[cfg(feature = "testing")]
 pub mod testing {
-    pub use crate::visibility::{naive_visibility_edges, visible_vertices_two_ways};
+    pub use crate::visibility::{
+        naive_visibility_edges, visible_turning_vertices_pruned, visible_vertices_two_ways,
+    };
 }

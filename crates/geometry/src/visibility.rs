@@ -12,9 +12,15 @@
 //! bounded by rays through input vertices, so that every test is again an
 //! exact orientation test, and that crosses an empty convex region in one
 //! step (a binary search over its corners) where triangular expansion would
-//! cross its triangles one by one. Its cost is about the number of
-//! vertices seen times a logarithm, so the build follows the graph's size
-//! (dense visibility: rings of squares) rather than n^3. Edges that cannot
+//! cross its triangles one by one. A window that can see no turning vertex
+//! after the vertex it starts from (none lies beyond the edge it crosses,
+//! or, asked of a window that crossed many pieces without seeing a corner,
+//! none lies in its part beyond: [`crate::convex_pieces::WindowPruning`])
+//! is dropped, so a window leaving a ring of squares into a fan of thin
+//! triangles stops there. Its cost is about the number of vertices seen
+//! times a logarithm, so the build follows the graph's size (dense
+//! visibility: rings of squares, in round and square frames) rather than
+//! n^3. Edges that cannot
 //! lie on a taut path (the segment enters the obstacle wedge at a reflex
 //! corner) are left out. [`naive_visibility_edges`] is the quadratic oracle
 //! it is tested against, and triangular expansion the oracle of the
@@ -22,7 +28,7 @@
 
 #[cfg(any(test, feature = "testing"))]
 use crate::convex_pieces::Window;
-use crate::convex_pieces::{ConvexPieces, PieceWalk, Plain, Sides};
+use crate::convex_pieces::{ConvexPieces, PieceWalk, Plain, Sides, WindowPruning};
 use crate::predicates::{collinear_between, lex_cmp, orient, Orientation};
 use crate::side_record::SideRecord;
 use crate::triangulation::{Anchor, Triangulation, NONE};
@@ -284,6 +290,7 @@ fn leave_vertex(
 /// `seed_filter`. Calls `visit(vertex, face)` once per sighting (possibly
 /// more than once for the same vertex), with a free face at the vertex on
 /// the side it is seen from.
+#[cfg(any(test, feature = "testing"))]
 pub(crate) fn expand_visible(
     t: &Triangulation,
     pieces: &ConvexPieces,
@@ -294,6 +301,24 @@ pub(crate) fn expand_visible(
 ) {
     let mut walk = PieceWalk::new(t, pieces, s);
     seed_anchor(t, pieces, anchor, &mut walk, seed_filter, &mut visit);
+    walk.run(&mut visit);
+}
+
+/// [`expand_visible`] for the turning vertices alone: windows that hold
+/// none with id at least `min_id` beyond the edge they cross are dropped
+/// ([`PieceWalk::pruned_by`]), so `visit` is called for every such vertex
+/// visible from `s` and maybe for some others.
+fn expand_visible_turning(
+    g: &VisibilityGraph,
+    t: &Triangulation,
+    s: Point,
+    anchor: Anchor,
+    min_id: u32,
+    seed_filter: impl Fn(u32) -> bool,
+    mut visit: impl FnMut(u32, u32),
+) {
+    let mut walk = PieceWalk::new(t, &g.pieces, s).pruned_by(&g.pruning, min_id);
+    seed_anchor(t, &g.pieces, anchor, &mut walk, seed_filter, &mut visit);
     walk.run(&mut visit);
 }
 
@@ -331,6 +356,8 @@ pub struct VisibilityGraph {
     split: bool,
     /// Free space in convex pieces, for the expansions from query points.
     pieces: ConvexPieces,
+    /// What lets expansions drop windows that can see no turning vertex.
+    pruning: WindowPruning,
 }
 
 impl VisibilityGraph {
@@ -366,12 +393,14 @@ impl VisibilityGraph {
                 sources.push((v, NONE));
             }
         }
+        let pieces = ConvexPieces::build(t);
         let mut vg = Self {
             graph,
             node_of,
             sector_nodes,
             split,
-            pieces: ConvexPieces::build(t),
+            pruning: WindowPruning::new(t, &pieces),
+            pieces,
         };
         // Per node, the source that last found it (each found once per source).
         let mut seen_from = vec![NONE; vg.graph.node_count()];
@@ -382,7 +411,9 @@ impl VisibilityGraph {
             };
             let mut found: Vec<(u32, u32)> = Vec::new();
             let filter = |f: u32| sector == NONE || t.sector_at(u, f) == sector;
-            expand_visible(t, &vg.pieces, pu, Anchor::Vertex(u), filter, |w, f| {
+            // Nodes are numbered in the order of their vertices, so the nodes
+            // after u's are at vertices from u on.
+            expand_visible_turning(&vg, t, pu, Anchor::Vertex(u), u, filter, |w, f| {
                 if let Some(nw) = vg.node_for(t, w, f) {
                     if nw.index() > nu.index() && seen_from[nw.index()] != nu.index() as u32 {
                         seen_from[nw.index()] = nu.index() as u32;
@@ -537,20 +568,22 @@ pub(crate) fn visible_nodes(
     anchor: Anchor,
     tangent_only: bool,
 ) -> Vec<(NodeIndex, u32)> {
-    walk_nodes(g, t, s, anchor, Plain, tangent_only)
+    let walk = PieceWalk::new(t, &g.pieces, s).pruned_by(&g.pruning, 0);
+    walk_nodes(g, t, s, anchor, walk, Plain, tangent_only)
 }
 
-/// [`visible_nodes`] with the source's sides tested by `sides`.
+/// [`visible_nodes`] by `walk` from `s`, the source's sides tested by
+/// `sides` (the walk's own).
 fn walk_nodes<R: Sides + Copy>(
     g: &VisibilityGraph,
     t: &Triangulation,
     s: Point,
     anchor: Anchor,
+    mut walk: PieceWalk<'_, R>,
     sides: R,
     tangent_only: bool,
 ) -> Vec<(NodeIndex, u32)> {
     let mut out = Vec::new();
-    let mut walk = PieceWalk::with_sides(t, &g.pieces, s, sides);
     let mut visit = |w: u32, f: u32| {
         if t.turning[w as usize] && (!tangent_only || tangent_by(t, w, f, s, sides)) {
             if let Some(n) = g.node_for(t, w, f) {
@@ -596,7 +629,8 @@ pub(crate) fn visible_nodes_recorded(
     for (p, q) in [(a, b), (b, c), (c, a)] {
         record.orient(p, q, s);
     }
-    let out = walk_nodes(g, t, s, anchor, &record, true);
+    let walk = PieceWalk::with_sides(t, &g.pieces, s, &record);
+    let out = walk_nodes(g, t, s, anchor, walk, &record, true);
     (out, Some(record))
 }
 
@@ -729,10 +763,86 @@ pub fn visible_vertices_two_ways(domain: &Domain, p: Point) -> Option<(Vec<usize
     Some((by_pieces, by_triangles))
 }
 
+/// The turning vertices with id at least `min_id` visible from `p`
+/// (sorted, without repeats) found two ways: by the expansion through
+/// convex pieces that drops windows seeing none of them, asking as early as
+/// it can ([`WindowPruning`]), and by triangular expansion. For tests,
+/// which demand that they agree; None for a point outside free space.
+#[cfg(any(test, feature = "testing"))]
+pub fn visible_turning_vertices_pruned(
+    domain: &Domain,
+    p: Point,
+    min_id: usize,
+) -> Option<(Vec<usize>, Vec<usize>)> {
+    let t = domain.triangulation();
+    let anchor = t.anchor(p).ok()?;
+    let pieces = ConvexPieces::build(t);
+    let pruning = WindowPruning::new(t, &pieces).eager();
+    let matters = |v: u32| t.turning[v as usize] && v as usize >= min_id;
+    let mut pruned = Vec::new();
+    let mut walk = PieceWalk::new(t, &pieces, p).pruned_by(&pruning, min_id as u32);
+    let mut visit = |v: u32, _| {
+        if matters(v) {
+            pruned.push(v as usize);
+        }
+    };
+    seed_anchor(t, &pieces, anchor, &mut walk, |_| true, &mut visit);
+    walk.run(&mut visit);
+    let mut by_triangles = Vec::new();
+    expand_visible_by_triangles(
+        t,
+        p,
+        anchor,
+        |_| true,
+        |v, _| {
+            if matters(v) {
+                by_triangles.push(v as usize);
+            }
+        },
+    );
+    for list in [&mut pruned, &mut by_triangles] {
+        list.sort_unstable();
+        list.dedup();
+    }
+    Some((pruned, by_triangles))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::test_shapes::room_with_squares;
+
+    /// The graph's edges, as pairs of vertices, are the brute-force ones.
+    fn assert_graph_is_naive(domain: &Domain) {
+        let g = VisibilityGraph::build(domain);
+        let mut edges: Vec<(usize, usize)> = g
+            .graph
+            .edge_indices()
+            .map(|e| {
+                let (a, b) = g.graph.edge_endpoints(e).unwrap();
+                let (u, w) = (g.graph[a] as usize, g.graph[b] as usize);
+                (u.min(w), u.max(w))
+            })
+            .collect();
+        edges.sort_unstable();
+        let mut naive = naive_visibility_edges(domain);
+        naive.sort_unstable();
+        assert_eq!(edges, naive);
+    }
+
+    /// Where windows leave a ring of squares through its gaps and see
+    /// nothing more (most of all in a square frame, whose corners fan out to
+    /// the ring in thin triangles), the graph built with those windows
+    /// dropped keeps every edge.
+    #[test]
+    fn dropping_windows_that_see_nothing_keeps_every_edge_of_a_ring() {
+        for frame in [crate::seeded::Frame::Square, crate::seeded::Frame::Round] {
+            for n in [40, 200] {
+                assert_graph_is_naive(&crate::seeded::squares_on_circle(n, frame).unwrap());
+            }
+        }
+        assert_graph_is_naive(&crate::seeded::octagon_field(300, 3).unwrap());
+    }
 
     /// The nodes of `visible_nodes_recorded` at `s'` whenever the record
     /// taken at `s` holds there, along a walk in small steps.

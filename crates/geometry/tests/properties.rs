@@ -8,9 +8,11 @@
 use petgraph::algo::dijkstra;
 use proptest::prelude::*;
 use std::sync::Arc;
-use trackability_geometry::testing::{naive_visibility_edges, visible_vertices_two_ways};
+use trackability_geometry::testing::{
+    naive_visibility_edges, visible_turning_vertices_pruned, visible_vertices_two_ways,
+};
 use trackability_geometry::{
-    DistanceOracle, Domain, MeshEngine, OracleLayout, Path, Point, ShortestPathEngine,
+    seeded, DistanceOracle, Domain, MeshEngine, OracleLayout, Path, Point, ShortestPathEngine,
     VisibilityEngine, DEFAULT_MEMORY_BUDGET,
 };
 
@@ -344,7 +346,8 @@ fn check_graph_against_oracle(domain: Domain) -> Result<(), TestCaseError> {
 
 /// The expansion through convex pieces sees exactly the vertices that
 /// triangular expansion sees, from every vertex and from free points (on
-/// edges and inside faces alike). (Vertices with no free face are skipped.)
+/// edges and inside faces alike), and the turning ones when it drops the
+/// windows that can see none. (Vertices with no free face are skipped.)
 fn check_pieces_see_as_triangles(domain: &Domain, seed: u64) -> Result<(), TestCaseError> {
     let t = domain.triangulation();
     let from = (0..t.num_vertices())
@@ -356,6 +359,14 @@ fn check_pieces_see_as_triangles(domain: &Domain, seed: u64) -> Result<(), TestC
             continue;
         };
         prop_assert_eq!(by_pieces, by_triangles, "from {:?}", p);
+        // Dropping the windows that hold no turning vertex (with an id from
+        // the least, the middle or the last on) loses none of them.
+        let n = t.num_vertices();
+        for min_id in [0, n / 2, n.saturating_sub(1)] {
+            let (pruned, by_triangles) = visible_turning_vertices_pruned(domain, p, min_id)
+                .expect("a point with a free face above");
+            prop_assert_eq!(pruned, by_triangles, "from {:?}, ids from {}", p, min_id);
+        }
     }
     Ok(())
 }
@@ -493,6 +504,20 @@ proptest! {
 
     #[test]
     fn convex_pieces_see_as_triangles_do_grid(d in grid_domain(), seed in any::<u64>()) {
+        check_pieces_see_as_triangles(&d, seed)?;
+    }
+
+    /// Rings of squares in round and square frames: where windows leave
+    /// the ring through the gaps and see nothing more, so dropping them
+    /// matters most (the square frame's fans of thin triangles).
+    #[test]
+    fn convex_pieces_see_as_triangles_do_on_rings_of_squares(
+        n in 8usize..160,
+        square_frame in any::<bool>(),
+        seed in any::<u64>(),
+    ) {
+        let frame = if square_frame { seeded::Frame::Square } else { seeded::Frame::Round };
+        let d = seeded::squares_on_circle(n, frame).unwrap();
         check_pieces_see_as_triangles(&d, seed)?;
     }
 
