@@ -190,6 +190,7 @@ impl ConvexPieces {
 
     /// The piece across the edge from corner `k` of piece `p` and the index
     /// of that edge's start there; None where no free face lies across.
+    #[cfg(test)]
     fn across(&self, p: u32, k: usize) -> Option<(u32, usize)> {
         let (q, j) = self.across[self.corner(p, k)];
         (q != NONE).then_some((q, j as usize))
@@ -326,9 +327,16 @@ pub(crate) struct PieceWalk<'a, R: Sides = Plain> {
     /// crossed since one last saw a corner.
     stack: Vec<(u32, usize, Window, u32)>,
     sides: R,
-    /// What drops windows that can see no vertex that matters, and the
-    /// least id of one that does.
-    prune: Option<(&'a WindowPruning, u32)>,
+    /// Per corner, the piece across its edge and that edge's start there:
+    /// the pieces' own, or [`WindowPruning`]'s, which cuts the edges beyond
+    /// which no turning vertex lies.
+    across: &'a [(u32, u32)],
+    /// Windows that crossed this many pieces without seeing a corner (then
+    /// twice as many, ...) are asked what they can still see; `u32::MAX`
+    /// when the walk does not prune.
+    first_idle: u32,
+    /// What answers them, and the least id of a vertex that matters.
+    prune: Option<(&'a VertexTree, u32)>,
 }
 
 /// What lets an expansion drop the windows that can see no turning vertex:
@@ -337,7 +345,9 @@ pub(crate) struct PieceWalk<'a, R: Sides = Plain> {
 #[derive(Clone, Debug, Default)]
 pub(crate) struct WindowPruning {
     turning: VertexTree,
-    nothing_beyond: Vec<bool>,
+    /// The pieces' `across`, with `(NONE, NONE)` where no turning vertex
+    /// lies beyond the edge.
+    across: Vec<(u32, u32)>,
     /// [`FIRST_PRUNE_IDLE`], lower in tests.
     first_idle: u32,
 }
@@ -350,7 +360,7 @@ impl WindowPruning {
                 .filter(|&v| t.turning[v as usize])
                 .map(|v| (v, t.p(v))),
         );
-        let mut nothing_beyond = vec![false; pieces.vertex.len()];
+        let mut across = pieces.across.clone();
         for p in 0..pieces.start.len() as u32 - 1 {
             let range = pieces.range(p);
             for k in 0..range.len() {
@@ -358,20 +368,31 @@ impl WindowPruning {
                 if pieces.across[c].0 == NONE {
                     continue;
                 }
-                let a = t.p(pieces.vertex[c]);
-                let b = t.p(pieces.vertex[pieces.corner(p, k + 1)]);
-                // Beyond a -> b (the piece on its left) is left of b -> a.
+                // Beyond u -> w (the piece on its left) is left of w -> u.
+                let (u, w) = (pieces.vertex[c], pieces.vertex[pieces.corner(p, k + 1)]);
                 let beyond = HalfPlane {
-                    from: b,
-                    to: a,
+                    from: t.p(w),
+                    to: t.p(u),
                     closed: false,
                 };
-                nothing_beyond[c] = !turning.any_in(&[beyond], 0);
+                // Usually one of the first corners of the piece across is
+                // turning and lies beyond: answered without the tree.
+                let q = pieces.across[c].0;
+                if pieces
+                    .corners(q)
+                    .take(8)
+                    .any(|(v, _)| t.turning[v as usize] && beyond.holds(t.p(v)))
+                {
+                    continue;
+                }
+                if !turning.any_in(&[beyond], 0) {
+                    across[c] = (NONE, NONE);
+                }
             }
         }
         WindowPruning {
             turning,
-            nothing_beyond,
+            across,
             first_idle: FIRST_PRUNE_IDLE,
         }
     }
@@ -407,7 +428,9 @@ impl<'a> PieceWalk<'a> {
     /// does not record its tests: the question tests the source's side of
     /// lines through the tree's boxes.
     pub(crate) fn pruned_by(mut self, pruning: &'a WindowPruning, min_id: u32) -> Self {
-        self.prune = Some((pruning, min_id));
+        self.across = &pruning.across;
+        self.first_idle = pruning.first_idle;
+        self.prune = Some((&pruning.turning, min_id));
         self
     }
 }
@@ -431,6 +454,8 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
             s,
             stack: Vec::new(),
             sides,
+            across: &pieces.across,
+            first_idle: u32::MAX,
             prune: None,
         }
     }
@@ -458,10 +483,10 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
             // (a point on their same sides lies on the same sides of the
             // piece's edges too: the piece is convex and holds the face).
             if orient(a, b, self.s) == Orientation::Left {
-                if let Some((q, j)) = self.pieces.across(p, k) {
-                    if !self.sees_nothing_across(self.pieces.corner(p, k)) {
-                        self.stack.push((q, j, Window { right: a, left: b }, 0));
-                    }
+                let (q, j) = self.across[self.pieces.corner(p, k)];
+                if q != NONE {
+                    self.stack
+                        .push((q, j as usize, Window { right: a, left: b }, 0));
                 }
             }
         }
@@ -513,8 +538,8 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
                 if (at_corner_r || at_corner_l) && self.side(right, left) != Orientation::Left {
                     continue;
                 }
-                let (next, e) = pieces.across[chain(c)];
-                if next != NONE && !self.sees_nothing_across(chain(c)) {
+                let (next, e) = self.across[chain(c)];
+                if next != NONE {
                     self.stack
                         .push((next, e as usize, Window { right, left }, idle));
                 }
@@ -522,19 +547,11 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
         }
     }
 
-    /// Whether pruning is on and no turning vertex lies beyond the edge
-    /// from corner `k` (away from its piece).
-    #[inline]
-    fn sees_nothing_across(&self, k: usize) -> bool {
-        self.prune.is_some_and(|(p, _)| p.nothing_beyond[k])
-    }
-
     /// Whether pruning is on and a window that crossed `idle` pieces
     /// without seeing a corner is due to be asked what it can still see.
     #[inline]
     fn due(&self, idle: u32) -> bool {
-        self.prune
-            .is_some_and(|(p, _)| idle >= p.first_idle && idle.is_power_of_two())
+        idle >= self.first_idle && idle.is_power_of_two()
     }
 
     /// Whether no vertex that matters lies in window `w` strictly beyond
@@ -543,7 +560,7 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
     /// vertex lies inside a piece's edge), and the window's angle is below
     /// pi, so its two bounding half-planes make the cone.
     fn holds_nothing(&self, w: Window, a: Point, b: Point) -> bool {
-        let Some((pruning, min_id)) = self.prune else {
+        let Some((turning, min_id)) = self.prune else {
             return false;
         };
         let region = [
@@ -563,7 +580,7 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
                 closed: true,
             },
         ];
-        !pruning.turning.any_in(&region, min_id)
+        !turning.any_in(&region, min_id)
     }
 }
 

@@ -26,8 +26,9 @@ pub(crate) struct HalfPlane {
 }
 
 impl HalfPlane {
+    /// Whether `x` lies in it.
     #[inline]
-    fn holds(&self, x: Point) -> bool {
+    pub(crate) fn holds(&self, x: Point) -> bool {
         match orient(self.from, self.to, x) {
             Orientation::Left => true,
             Orientation::Collinear => self.closed,
