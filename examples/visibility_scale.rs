@@ -12,8 +12,8 @@
 //! (`seeded::octagon_field`).
 //!
 //! `cargo run --release --example visibility_scale -- [--rounds R]
-//! [FAMILY:N ...]` (default: round and random at 1,000 to 8,000 vertices,
-//! square at 1,000 to 4,000).
+//! [FAMILY:N ...]` (default: each family at N = 1,000 to 8,000 graph
+//! nodes; `round` has 1.25 vertices per node, the others about one).
 
 use std::sync::Arc;
 use std::time::Instant;
@@ -60,13 +60,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         runs.push((family.to_string(), n.replace('_', "").parse()?));
     }
     if runs.is_empty() {
-        for family in ["round", "random"] {
+        for family in ["round", "square", "random"] {
             for n in [1000, 2000, 4000, 8000] {
                 runs.push((family.to_string(), n));
             }
-        }
-        for n in [1000, 2000, 4000] {
-            runs.push(("square".to_string(), n));
         }
     }
     println!(

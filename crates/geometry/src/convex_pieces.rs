@@ -460,6 +460,14 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
         }
     }
 
+    /// The walk, dropping the windows that cross an edge beyond which no
+    /// turning vertex lies: it visits the same turning vertices as without.
+    /// No test of the source decides it, so a recording walk may cut too.
+    pub(crate) fn cut_by(mut self, pruning: &'a WindowPruning) -> Self {
+        self.across = &pruning.across;
+        self
+    }
+
     /// The exact side of the source relative to the line `p → q`
     /// (recorded if the walk records).
     #[inline]

@@ -629,7 +629,7 @@ pub(crate) fn visible_nodes_recorded(
     for (p, q) in [(a, b), (b, c), (c, a)] {
         record.orient(p, q, s);
     }
-    let walk = PieceWalk::with_sides(t, &g.pieces, s, &record);
+    let walk = PieceWalk::with_sides(t, &g.pieces, s, &record).cut_by(&g.pruning);
     let out = walk_nodes(g, t, s, anchor, walk, &record, true);
     (out, Some(record))
 }
