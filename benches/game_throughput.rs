@@ -44,28 +44,28 @@ fn throughput(c: &mut Criterion) {
 
 fn obstacle_throughput(c: &mut Criterion) {
     use std::sync::Arc;
-    use trackability::gadgets::{GadgetTree, UTrap};
+    use trackability::gadgets::catalog;
     use trackability::game::obstacle::{ObstacleSensor, World};
     use trackability::game::reproduce::gadget_rows::{play_branch_on, tree_world};
     let dt = 1e-3;
-    let gadgets = Arc::new(
-        GadgetTree::new(4.0, 1.0, 3)
-            .build()
-            .expect("certified")
-            .tree,
-    );
-    let traps = Arc::new(UTrap::new(1.0, 8.0).build().expect("certified").tree);
+    // The two fixtures, built as `trackability play --fixture` builds them.
+    let tree_of = |name: &str| {
+        let fixture = catalog::build(name).expect("a certified fixture");
+        Arc::new(fixture.tree().expect("a branch tree").clone())
+    };
+    let gadgets = tree_of("gadget-tree-k3-lambda4");
+    let traps = tree_of("u-trap-lambda8");
     let mut g = c.benchmark_group("obstacle_game_steps");
     g.sample_size(10);
     for (name, tree, sensor, u_trap) in [
         (
-            "modified_greedy_vs_gadget_k3_lambda4",
+            "modified_greedy_vs_gadget_tree_k3_lambda4",
             &gadgets,
             ObstacleSensor::PathProportional { lambda: 4.0 },
             false,
         ),
         (
-            "greedy_vs_u_trap_k3_lambda8",
+            "greedy_vs_u_trap_lambda8",
             &traps,
             ObstacleSensor::Euclidean { lambda: 8.0 },
             true,
