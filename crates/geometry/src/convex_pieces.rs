@@ -342,7 +342,7 @@ pub(crate) struct PieceWalk<'a, R: Sides = Plain> {
 /// What lets an expansion drop the windows that can see no turning vertex:
 /// the turning vertices in a tree, and per piece corner whether any lies
 /// strictly beyond the edge from it (on the side away from its piece).
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub(crate) struct WindowPruning {
     turning: VertexTree,
     /// The pieces' `across`, with `(NONE, NONE)` where no turning vertex

@@ -53,7 +53,7 @@ const NO_CHILD: u32 = u32::MAX;
 
 /// Vertices (a point and its id) in a k-d tree, split at the median of the
 /// longer side of each box.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub(crate) struct VertexTree {
     points: Vec<Point>,
     ids: Vec<u32>,
