@@ -1,7 +1,8 @@
 //! Criterion benches of the geometry crate: domain build and mesh-engine
 //! queries on the public maps (TRACKABILITY_DATA; skipped visibly when
 //! absent), a seeded random-domain series from 1k to 100k vertices, the
-//! visibility engine where it is feasible (up to about 5k vertices), one
+//! visibility engine where it is feasible (up to about 5k vertices) and
+//! where visibility is dense (squares on a circle, both frames), one
 //! source to many targets against independent queries, and large generated
 //! grid maps (`.map`: reading, building, querying).
 //!
@@ -132,6 +133,23 @@ fn random_series(c: &mut Criterion) {
     g.finish();
 }
 
+/// The visibility graph where visibility is dense: squares on a circle in
+/// both frames (`examples/visibility_scale.rs` measures the growth).
+fn dense_visibility(c: &mut Criterion) {
+    use trackability::geometry::seeded::{squares_on_circle, Frame};
+    let mut g = c.benchmark_group("visibility_graph_build_dense");
+    g.sampling_mode(SamplingMode::Flat).sample_size(10);
+    for (frame, name) in [(Frame::Round, "round"), (Frame::Square, "square")] {
+        for n in [1_000, 2_000] {
+            let d = Arc::new(squares_on_circle(n, frame).expect("valid"));
+            g.bench_with_input(BenchmarkId::new(name, n), &d, |b, d| {
+                b.iter(|| black_box(VisibilityEngine::new(d.clone())))
+            });
+        }
+    }
+    g.finish();
+}
+
 fn one_to_many(c: &mut Criterion) {
     let d = Arc::new(random_domain(10_000, 7));
     let e = MeshEngine::new(d.clone());
@@ -224,6 +242,7 @@ criterion_group!(
     benches,
     public_maps,
     visibility,
+    dense_visibility,
     random_series,
     one_to_many,
     grid_maps
