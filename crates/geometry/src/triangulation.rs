@@ -225,15 +225,16 @@ impl Triangulation {
                 .collect();
             ring_vids.push(vids);
         }
+        // The build's temporaries are dropped once used, so that what the
+        // triangulation keeps reuses their memory instead of fresh pages.
+        drop(ids);
         let mut edges: Vec<[usize; 2]> = Vec::with_capacity(total);
-        let mut edge_owner: HashMap<(u32, u32), (usize, usize)> = HashMap::with_capacity(total);
-        for (ri, vids) in ring_vids.iter().enumerate() {
+        for vids in &ring_vids {
             let n = vids.len();
             for k in 0..n {
                 let (a, b) = (vids[k], vids[(k + 1) % n]);
                 if a != b {
                     edges.push([a as usize, b as usize]);
-                    edge_owner.entry((a.min(b), a.max(b))).or_insert((ri, k));
                 }
             }
         }
@@ -359,6 +360,16 @@ impl Triangulation {
         } else {
             Vec::new()
         };
+        drop((
+            delta,
+            delta_outer,
+            cover,
+            face_edges,
+            wall,
+            wind,
+            wind_outer,
+            stack,
+        ));
         let mut t = Self {
             id: crate::locate_hint::next_id(),
             constraint_edges: cdt.num_constraints(),
