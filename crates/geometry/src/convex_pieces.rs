@@ -365,7 +365,8 @@ impl WindowPruning {
             let range = pieces.range(p);
             for k in 0..range.len() {
                 let c = range.start + k;
-                if pieces.across[c].0 == NONE {
+                let q = pieces.across[c].0;
+                if q == NONE {
                     continue;
                 }
                 // Beyond u -> w (the piece on its left) is left of w -> u.
@@ -377,7 +378,6 @@ impl WindowPruning {
                 };
                 // Usually one of the first corners of the piece across is
                 // turning and lies beyond: answered without the tree.
-                let q = pieces.across[c].0;
                 if pieces
                     .corners(q)
                     .take(8)

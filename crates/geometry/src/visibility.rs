@@ -299,36 +299,17 @@ pub(crate) fn expand_visible(
     seed_filter: impl Fn(u32) -> bool,
     mut visit: impl FnMut(u32, u32),
 ) {
-    let mut walk = PieceWalk::new(t, pieces, s);
-    seed_anchor(t, pieces, anchor, &mut walk, seed_filter, &mut visit);
-    walk.run(&mut visit);
-}
-
-/// [`expand_visible`] for the turning vertices alone: windows that hold
-/// none with id at least `min_id` beyond the edge they cross are dropped
-/// ([`PieceWalk::pruned_by`]), so `visit` is called for every such vertex
-/// visible from `s` and maybe for some others.
-fn expand_visible_turning(
-    g: &VisibilityGraph,
-    t: &Triangulation,
-    s: Point,
-    anchor: Anchor,
-    min_id: u32,
-    seed_filter: impl Fn(u32) -> bool,
-    mut visit: impl FnMut(u32, u32),
-) {
-    let mut walk = PieceWalk::new(t, &g.pieces, s).pruned_by(&g.pruning, min_id);
-    seed_anchor(t, &g.pieces, anchor, &mut walk, seed_filter, &mut visit);
-    walk.run(&mut visit);
+    let walk = PieceWalk::new(t, pieces, s);
+    expand_from_anchor(t, pieces, anchor, walk, seed_filter, &mut visit);
 }
 
 /// Seeds `walk` with each piece holding a face of `anchor` that
-/// `seed_filter` lets in, once per piece.
-fn seed_anchor<R: Sides>(
+/// `seed_filter` lets in, once per piece, and runs it to the end.
+fn expand_from_anchor<R: Sides>(
     t: &Triangulation,
     pieces: &ConvexPieces,
     anchor: Anchor,
-    walk: &mut PieceWalk<'_, R>,
+    mut walk: PieceWalk<'_, R>,
     seed_filter: impl Fn(u32) -> bool,
     visit: &mut impl FnMut(u32, u32),
 ) {
@@ -340,6 +321,7 @@ fn seed_anchor<R: Sides>(
             walk.seed(p, visit);
         }
     }
+    walk.run(visit);
 }
 
 /// The visibility graph over the turning vertices of a domain.
@@ -411,16 +393,19 @@ impl VisibilityGraph {
             };
             let mut found: Vec<(u32, u32)> = Vec::new();
             let filter = |f: u32| sector == NONE || t.sector_at(u, f) == sector;
-            // Nodes are numbered in the order of their vertices, so the nodes
-            // after u's are at vertices from u on.
-            expand_visible_turning(&vg, t, pu, Anchor::Vertex(u), u, filter, |w, f| {
+            // Only turning vertices become nodes, and nodes are numbered in
+            // the order of their vertices, so the nodes after u's are at
+            // vertices from u on: windows that can see none are dropped.
+            let walk = PieceWalk::new(t, &vg.pieces, pu).pruned_by(&vg.pruning, u);
+            let mut visit = |w: u32, f: u32| {
                 if let Some(nw) = vg.node_for(t, w, f) {
                     if nw.index() > nu.index() && seen_from[nw.index()] != nu.index() as u32 {
                         seen_from[nw.index()] = nu.index() as u32;
                         found.push((w, f));
                     }
                 }
-            });
+            };
+            expand_from_anchor(t, &vg.pieces, Anchor::Vertex(u), walk, filter, &mut visit);
             let u_face = first_face(t, u, sector);
             for (w, f) in found {
                 let Some(nw) = vg.node_for(t, w, f) else {
@@ -579,7 +564,7 @@ fn walk_nodes<R: Sides + Copy>(
     t: &Triangulation,
     s: Point,
     anchor: Anchor,
-    mut walk: PieceWalk<'_, R>,
+    walk: PieceWalk<'_, R>,
     sides: R,
     tangent_only: bool,
 ) -> Vec<(NodeIndex, u32)> {
@@ -591,8 +576,7 @@ fn walk_nodes<R: Sides + Copy>(
             }
         }
     };
-    seed_anchor(t, &g.pieces, anchor, &mut walk, |_| true, &mut visit);
-    walk.run(&mut visit);
+    expand_from_anchor(t, &g.pieces, anchor, walk, |_| true, &mut visit);
     out.sort_unstable();
     out.dedup();
     out
@@ -780,14 +764,13 @@ pub fn visible_turning_vertices_pruned(
     let pruning = WindowPruning::new(t, &pieces).eager();
     let matters = |v: u32| t.turning[v as usize] && v as usize >= min_id;
     let mut pruned = Vec::new();
-    let mut walk = PieceWalk::new(t, &pieces, p).pruned_by(&pruning, min_id as u32);
+    let walk = PieceWalk::new(t, &pieces, p).pruned_by(&pruning, min_id as u32);
     let mut visit = |v: u32, _| {
         if matters(v) {
             pruned.push(v as usize);
         }
     };
-    seed_anchor(t, &pieces, anchor, &mut walk, |_| true, &mut visit);
-    walk.run(&mut visit);
+    expand_from_anchor(t, &pieces, anchor, walk, |_| true, &mut visit);
     let mut by_triangles = Vec::new();
     expand_visible_by_triangles(
         t,
