@@ -26,7 +26,7 @@ use super::{
     anchor_endpoint, kept_length, Endpoint, FxMap, MinKey, Path, QueryError, ShortestPathEngine,
 };
 use crate::predicates::{orient, Orientation};
-use crate::triangulation::{Anchor, Triangulation, NONE};
+use crate::triangulation::{Anchor, FanEntry, Triangulation, NONE};
 use crate::{Domain, Point};
 use std::collections::BinaryHeap;
 use std::sync::Arc;
@@ -371,7 +371,9 @@ impl<'a> Search<'a> {
         let rt = self.s.roots[n.root as usize];
         let f = rt.g + sink.heuristic(rt.p, l, r);
         self.s.nodes.push(n);
-        self.s.heap.push(MinKey(f, (self.s.nodes.len() - 1) as u32));
+        self.s
+            .heap
+            .push(MinKey::new(f, (self.s.nodes.len() - 1) as u32));
     }
 
     /// Makes the whole face `f` (counterclockwise `(v, a, b)` around root
@@ -427,9 +429,10 @@ impl<'a> Search<'a> {
                     self.expand(n, sink);
                 }
             }
-            let Some(MinKey(f, idx)) = self.s.heap.pop() else {
+            let Some(key) = self.s.heap.pop() else {
                 return;
             };
+            let (f, idx) = (key.priority(), key.id());
             if sink.done(f) {
                 return;
             }
@@ -547,6 +550,15 @@ impl<'a> Search<'a> {
                 return;
             }
         }
+        // Where v is no pinch point, a turn there does something only from a
+        // new root at v, which `new_root` would prune: test that first.
+        if !t.pinch[v as usize] {
+            let pr = self.s.roots[root as usize];
+            let g = pr.g + (t.p(v) - pr.p).norm();
+            if g > self.s.best_g.get(v) * (1.0 + ROOT_PRUNE_TOLERANCE) {
+                return;
+            }
+        }
         if !self.s.corners_seen.insert((root, v, right)) {
             return;
         }
@@ -560,22 +572,18 @@ impl<'a> Search<'a> {
         let rp = self.s.roots[root as usize].p;
         let pv = t.p(v);
         let side = |w: u32| orient(rp, pv, t.p(w));
-        // Where the extension of root→v leaves v: inside fan face k, or along out-edge k.
-        let mut ext_face = None;
-        let mut ext_edge = None;
-        for k in 0..m {
-            let sk = side(fan[k].target);
-            if sk == Orientation::Collinear
-                && crate::predicates::collinear_beyond(rp, pv, t.p(fan[k].target))
-            {
-                ext_edge = Some(k);
-                break;
-            }
-            if sk == Orientation::Right && side(fan[(k + 1) % m].target) == Orientation::Left {
-                ext_face = Some(k);
-                break;
-            }
-        }
+        // Where the search for the extension starts: at a corner with one
+        // sector, from the sector's bound on the turn's side (the faces
+        // between the extension and that bound are the rotation's, one or
+        // two as a rule), turning towards the extension.
+        let [b0, b1] = t.sector_bounds[v as usize];
+        let bound = |b: u32| fan.iter().position(|e| e.target == b);
+        let (first, cw) = match (b0 != NONE, right) {
+            (true, true) => (bound(b0).unwrap_or(k_from), false),
+            (true, false) => (bound(b1).map_or(k_from, |k| (k + m - 1) % m), true),
+            (false, _) => (k_from, false),
+        };
+        let (ext_face, ext_edge) = extension(t, fan, rp, pv, first, cw);
         let mut new_root: Option<u32> = None;
         let ext = Ray { a: rp, b: pv };
         let in_arrival = |k: usize| sectors[k] == arrival && sectors[k] != NONE;
@@ -683,6 +691,48 @@ impl<'a> Search<'a> {
             }
         }
     }
+}
+
+/// Where the extension of the ray `rp`→`pv` leaves vertex `v` (at `pv`,
+/// with counterclockwise fan `fan`): strictly inside the wedge of fan face
+/// `k` (from out-edge `k` to out-edge `k + 1`), or along out-edge `k`.
+/// Exactly one wedge or out-edge holds it (going counterclockwise, the
+/// out-edges pass from the line's right to its left only across the
+/// extension), so a search from any wedge `first`, either way round (`cw`:
+/// clockwise), finds the same one; each step tests one new out-edge.
+#[inline]
+fn extension(
+    t: &Triangulation,
+    fan: &[FanEntry],
+    rp: Point,
+    pv: Point,
+    first: usize,
+    cw: bool,
+) -> (Option<usize>, Option<usize>) {
+    let m = fan.len();
+    let side = |k: usize| orient(rp, pv, t.p(fan[k].target));
+    let next = |k: usize| if k + 1 == m { 0 } else { k + 1 };
+    let (mut k, mut s_k, mut s_next) = (first, side(first), side(next(first)));
+    for _ in 0..m {
+        if s_k == Orientation::Collinear
+            && crate::predicates::collinear_beyond(rp, pv, t.p(fan[k].target))
+        {
+            return (None, Some(k));
+        }
+        if s_k == Orientation::Right && s_next == Orientation::Left {
+            return (Some(k), None);
+        }
+        if cw {
+            k = if k == 0 { m - 1 } else { k - 1 };
+            s_next = s_k;
+            s_k = side(k);
+        } else {
+            k = next(k);
+            s_k = s_next;
+            s_next = side(next(k));
+        }
+    }
+    (None, None)
 }
 
 /// The point where the ray's line meets segment [px, py] (floating point,

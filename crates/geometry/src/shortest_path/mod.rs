@@ -428,11 +428,41 @@ impl std::hash::Hasher for FxHasher {
 pub(crate) type FxMap<K, V> =
     std::collections::HashMap<K, V, std::hash::BuildHasherDefault<FxHasher>>;
 
-/// A min-heap key: an `f64` priority ordered by `total_cmp`, smallest first.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct MinKey(pub f64, pub u32);
+/// A min-heap key: a priority and an id, smallest priority first, ties by
+/// the smaller id. Priorities are lengths or lengths plus lower bounds, never
+/// negative: the key keeps the priority's bits, whose order as integers is
+/// the order of non-negative floats, so a comparison is two integer ones
+/// (`-0.0` is stored as `0.0`; a negative or NaN priority is a bug, checked
+/// in debug builds).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct MinKey {
+    bits: u64,
+    id: u32,
+}
 
-impl Eq for MinKey {}
+impl MinKey {
+    /// The key of `id` at priority `f` (non-negative).
+    #[inline]
+    pub(crate) fn new(f: f64, id: u32) -> Self {
+        debug_assert!(f >= 0.0, "negative or NaN heap priority {f}");
+        Self {
+            bits: (f + 0.0).to_bits(),
+            id,
+        }
+    }
+
+    /// The priority.
+    #[inline]
+    pub(crate) fn priority(self) -> f64 {
+        f64::from_bits(self.bits)
+    }
+
+    /// The id.
+    #[inline]
+    pub(crate) fn id(self) -> u32 {
+        self.id
+    }
+}
 
 impl PartialOrd for MinKey {
     fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
@@ -441,8 +471,9 @@ impl PartialOrd for MinKey {
 }
 
 impl Ord for MinKey {
+    #[inline]
     fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        other.0.total_cmp(&self.0).then(other.1.cmp(&self.1))
+        (other.bits, other.id).cmp(&(self.bits, self.id))
     }
 }
 

@@ -382,3 +382,32 @@ fn a_passable_pinch_point_is_never_inside_a_dead_end() {
     let (_, m, v) = engines(closed);
     assert_eq!(both(&m, &v, p(0.5, -0.5), p(3.5, 4.5)), None);
 }
+
+proptest::proptest! {
+    /// The heap key orders as `f64::total_cmp` on non-negative priorities
+    /// (then the smaller id first), `-0.0` as `0.0`, and gives its priority
+    /// back unchanged.
+    #[test]
+    fn min_key_orders_non_negative_priorities_as_floats(
+        a in 0.0f64..1e300,
+        b in 0.0f64..1e300,
+        i: u32,
+        j: u32,
+        same in proptest::bool::ANY,
+    ) {
+        let b = if same { a } else { b };
+        let (x, y) = (MinKey::new(a, i), MinKey::new(b, j));
+        // A max-heap of keys pops the least priority first.
+        let expected = b.total_cmp(&a).then(j.cmp(&i));
+        proptest::prop_assert_eq!(x.cmp(&y), expected);
+        proptest::prop_assert_eq!(x.priority(), a);
+        proptest::prop_assert_eq!(x.id(), i);
+    }
+}
+
+#[test]
+fn min_key_takes_negative_zero_as_zero() {
+    assert_eq!(MinKey::new(-0.0, 3), MinKey::new(0.0, 3));
+    assert!(MinKey::new(0.0, 3) > MinKey::new(f64::MIN_POSITIVE, 0));
+    assert!(MinKey::new(1e308, 0) > MinKey::new(f64::INFINITY, 0));
+}

@@ -65,11 +65,12 @@ impl VisibilityEngine {
         for &(v, d) in start_links {
             if d < dist[v] {
                 dist[v] = d;
-                heap.push(MinKey(d + h(v), v as u32));
+                heap.push(MinKey::new(d + h(v), v as u32));
             }
         }
         let mut best = (f64::INFINITY, NO_NODE);
-        while let Some(MinKey(f, v)) = heap.pop() {
+        while let Some(key) = heap.pop() {
+            let (f, v) = (key.priority(), key.id());
             if f >= best.0 {
                 break;
             }
@@ -91,7 +92,7 @@ impl VisibilityEngine {
                 if nd < dist[w] {
                     dist[w] = nd;
                     prev[w] = v as u32;
-                    heap.push(MinKey(nd + h(w), w as u32));
+                    heap.push(MinKey::new(nd + h(w), w as u32));
                 }
             }
         }
@@ -151,10 +152,11 @@ impl ShortestPathEngine for VisibilityEngine {
         for (v, d) in self.endpoints_visible(from, a) {
             if d < dist[v] {
                 dist[v] = d;
-                heap.push(MinKey(d, v as u32));
+                heap.push(MinKey::new(d, v as u32));
             }
         }
-        while let Some(MinKey(d, v)) = heap.pop() {
+        while let Some(key) = heap.pop() {
+            let (d, v) = (key.priority(), key.id());
             let v = v as usize;
             if d > dist[v] {
                 continue;
@@ -168,7 +170,7 @@ impl ShortestPathEngine for VisibilityEngine {
                 let nd = d + e.weight();
                 if nd < dist[w] {
                     dist[w] = nd;
-                    heap.push(MinKey(nd, w as u32));
+                    heap.push(MinKey::new(nd, w as u32));
                 }
             }
         }
