@@ -923,12 +923,14 @@ impl Triangulation {
     /// constant time.
     #[inline]
     pub(crate) fn anchor_has_face(&self, a: Anchor, f: u32) -> bool {
-        self.is_free(f)
-            && match a {
-                Anchor::Face(g) => g == f,
-                Anchor::Edge { left, right, .. } => left == f || right == f,
-                Anchor::Vertex(v) => self.tri[f as usize].contains(&v),
-            }
+        // The comparisons first: the searches ask this of every face they
+        // reach, and nearly every answer is no.
+        let listed = match a {
+            Anchor::Face(g) => g == f,
+            Anchor::Edge { left, right, .. } => left == f || right == f,
+            Anchor::Vertex(v) => f != NONE && self.tri[f as usize].contains(&v),
+        };
+        listed && self.is_free(f)
     }
 
     /// Whether two anchored points lie in one component of free space. (A

@@ -826,6 +826,7 @@ struct GoalSink {
 }
 
 impl Sink for GoalSink {
+    #[inline]
     fn reach(
         &mut self,
         t: &Triangulation,
