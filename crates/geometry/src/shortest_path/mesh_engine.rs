@@ -530,6 +530,7 @@ impl<'a> Search<'a> {
     /// the extension of the ray root→v around to the obstacle (clockwise for
     /// a right end, counterclockwise for a left end); and at a pinch point
     /// every other free sector.
+    #[inline]
     fn corner(&mut self, root: u32, v: u32, from: u32, right: bool, sink: &mut impl Sink) {
         let t = self.t;
         if !t.turning[v as usize] || self.s.roots[root as usize].vertex == v {
@@ -559,6 +560,14 @@ impl<'a> Search<'a> {
                 return;
             }
         }
+        self.turn(root, v, from, right, sink);
+    }
+
+    /// The part of [`Self::corner`] past its quick tests (kept out of line:
+    /// most corners stop at those).
+    #[inline(never)]
+    fn turn(&mut self, root: u32, v: u32, from: u32, right: bool, sink: &mut impl Sink) {
+        let t = self.t;
         if !self.s.corners_seen.insert((root, v, right)) {
             return;
         }
