@@ -124,8 +124,14 @@ impl ConvexPieces {
                 face.push(f);
                 let next = t.tri[f as usize][(i as usize + 1) % 3];
                 let k = run.partition_point(|e| e.1 < next);
-                // A convex piece passes each of its vertices once.
-                debug_assert!(k < run.len() && run[k].1 == next);
+                // A convex piece passes each of its vertices once, so its
+                // boundary edges chain into one cycle. Checked in release
+                // builds too: a broken chain would give wrong visibility,
+                // not an error (one comparison per corner, at the build).
+                assert!(
+                    k < run.len() && run[k].1 == next,
+                    "convex piece {p}: no boundary edge leaves vertex {next}"
+                );
                 (v, f, i) = (next, run[k].2, run[k].3);
             }
         }
