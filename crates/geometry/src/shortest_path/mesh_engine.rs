@@ -506,17 +506,23 @@ impl<'a> Search<'a> {
         }
     }
 
+    /// The length of the path to vertex `v` through root `parent`, or None
+    /// if a root at `v` would be pruned: `v` was reached shorter (beyond
+    /// [`ROOT_PRUNE_TOLERANCE`]). Always inlined: it is the quick test of
+    /// every corner.
+    #[inline(always)]
+    fn unpruned_length(&self, parent: u32, v: u32) -> Option<f64> {
+        let pr = self.s.roots[parent as usize];
+        let g = pr.g + (self.t.p(v) - pr.p).norm();
+        (g <= self.s.best_g.get(v) * (1.0 + ROOT_PRUNE_TOLERANCE)).then_some(g)
+    }
+
     /// A new root at vertex `v` reached from `parent`; None if pruned.
     fn new_root(&mut self, parent: u32, v: u32) -> Option<u32> {
-        let pr = self.s.roots[parent as usize];
-        let pv = self.t.p(v);
-        let g = pr.g + (pv - pr.p).norm();
-        if g > self.s.best_g.get(v) * (1.0 + ROOT_PRUNE_TOLERANCE) {
-            return None;
-        }
+        let g = self.unpruned_length(parent, v)?;
         self.s.best_g.lower(v, g);
         self.s.roots.push(Root {
-            p: pv,
+            p: self.t.p(v),
             vertex: v,
             parent,
             g,
@@ -553,12 +559,8 @@ impl<'a> Search<'a> {
         }
         // Where v is no pinch point, a turn there does something only from a
         // new root at v, which `new_root` would prune: test that first.
-        if !t.pinch[v as usize] {
-            let pr = self.s.roots[root as usize];
-            let g = pr.g + (t.p(v) - pr.p).norm();
-            if g > self.s.best_g.get(v) * (1.0 + ROOT_PRUNE_TOLERANCE) {
-                return;
-            }
+        if !t.pinch[v as usize] && self.unpruned_length(root, v).is_none() {
+            return;
         }
         self.turn(root, v, from, right, sink);
     }
@@ -581,10 +583,11 @@ impl<'a> Search<'a> {
         let rp = self.s.roots[root as usize].p;
         let pv = t.p(v);
         let side = |w: u32| orient(rp, pv, t.p(w));
-        // Where the search for the extension starts: at a corner with one
-        // sector, from the sector's bound on the turn's side (the faces
-        // between the extension and that bound are the rotation's, one or
-        // two as a rule), turning towards the extension.
+        // Where the search for the extension starts (any start finds the
+        // same): at a corner with one sector, from the sector's bound on the
+        // turn's side (the faces between the extension and that bound are
+        // the rotation's, one or two as a rule), turning towards the
+        // extension.
         let [b0, b1] = t.sector_bounds[v as usize];
         let bound = |b: u32| fan.iter().position(|e| e.target == b);
         let (first, cw) = match (b0 != NONE, right) {
