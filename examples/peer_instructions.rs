@@ -22,7 +22,7 @@ use std::process::Command;
 mod common;
 #[path = "../benches/peers/queries.rs"]
 mod queries;
-use queries::{map_and_points, queries_csv};
+use queries::{map_and_points, queries_csv, RunDir};
 
 const DEFAULT_MAPS: &[&str] = &[
     "poly/brc202d.poly",
@@ -88,16 +88,16 @@ fn main() {
         "| map | vertices | per query ours/theirs | ours per query | theirs per query | set-up ours/theirs | whole process ({big} queries) ours/theirs |"
     );
     println!("|---|---|---|---|---|---|---|");
+    let dir = RunDir::new();
     for map in maps {
         let Some((domain, pts)) = map_and_points(&data, map, big) else {
             continue;
         };
         let path = data.join(map);
-        let dir = std::env::temp_dir();
         let (q0, qs, qb) = (
-            dir.join("trackability-peer-none.csv"),
-            dir.join("trackability-peer-small.csv"),
-            dir.join("trackability-peer-big.csv"),
+            dir.join("none.csv"),
+            dir.join("small.csv"),
+            dir.join("big.csv"),
         );
         std::fs::write(&q0, queries_csv(&[])).expect("temp file writable");
         std::fs::write(&qs, queries_csv(&pts[..2 * small])).expect("temp file writable");
@@ -106,7 +106,7 @@ fn main() {
         // PEER_ENGINE=oracle: our side is the distance oracle, read from an
         // index built first (natively: the build is not what is counted).
         let ours_extra: Vec<String> = if oracle {
-            let index = dir.join("trackability-peer.idx");
+            let index = dir.join("oracle.idx");
             let budget = std::env::var("PEER_BUDGET").unwrap_or_else(|_| (1u64 << 30).to_string());
             let built = Command::new(&ours)
                 .args([

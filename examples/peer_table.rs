@@ -13,7 +13,7 @@ use std::path::PathBuf;
 mod common;
 #[path = "../benches/peers/queries.rs"]
 mod queries;
-use queries::{map_and_points, queries_csv, run, MAPS};
+use queries::{map_and_points, queries_csv, run, RunDir, MAPS};
 
 fn main() {
     let Some(data) = common::data_dir("peer_table") else {
@@ -32,6 +32,7 @@ fn main() {
         .unwrap_or(7);
     println!("| map | vertices | build ours/theirs | query ours/theirs | ours per query | theirs per query | peak MiB ours / theirs | max rel. length diff | disagreements |");
     println!("|---|---|---|---|---|---|---|---|---|");
+    let dir = RunDir::new();
     for map in MAPS
         .iter()
         .filter(|m| only.as_deref().is_none_or(|o| m.contains(o)))
@@ -40,7 +41,7 @@ fn main() {
             continue;
         };
         let path = data.join(map);
-        let qfile = std::env::temp_dir().join("trackability-peer-queries.csv");
+        let qfile = dir.join("queries.csv");
         std::fs::write(&qfile, queries_csv(&pts)).expect("temp file writable");
         let (p, q) = (path.to_str().unwrap_or(""), qfile.to_str().unwrap_or(""));
         // Pair by pair: each alternation's ratios, so that a drift of

@@ -87,3 +87,30 @@ pub fn queries_csv(points: &[Point]) -> String {
     }
     csv
 }
+
+/// A directory of this run's query files under the temporary directory,
+/// named after the process (so that two comparisons running at once do not
+/// overwrite each other's queries), removed when dropped.
+pub struct RunDir(std::path::PathBuf);
+
+impl RunDir {
+    /// Creates `trackability-peer-<pid>` under the temporary directory.
+    pub fn new() -> Self {
+        let dir = std::env::temp_dir().join(format!("trackability-peer-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).expect("temporary directory writable");
+        Self(dir)
+    }
+
+    /// The path of file `name` in the directory.
+    pub fn join(&self, name: &str) -> std::path::PathBuf {
+        self.0.join(name)
+    }
+}
+
+impl Drop for RunDir {
+    fn drop(&mut self) {
+        if let Err(e) = std::fs::remove_dir_all(&self.0) {
+            eprintln!("could not remove {}: {e}", self.0.display());
+        }
+    }
+}
