@@ -506,20 +506,19 @@ impl<'a> Search<'a> {
         }
     }
 
-    /// The length of the path to vertex `v` through root `parent`, or None
-    /// if a root at `v` would be pruned: `v` was reached shorter (beyond
-    /// [`ROOT_PRUNE_TOLERANCE`]). Always inlined: it is the quick test of
-    /// every corner.
-    #[inline(always)]
-    fn unpruned_length(&self, parent: u32, v: u32) -> Option<f64> {
-        let pr = self.s.roots[parent as usize];
-        let g = pr.g + (self.t.p(v) - pr.p).norm();
-        (g <= self.s.best_g.get(v) * (1.0 + ROOT_PRUNE_TOLERANCE)).then_some(g)
+    /// Whether a root at vertex `v` with length `g` is pruned: `v` was
+    /// reached shorter (beyond [`ROOT_PRUNE_TOLERANCE`]).
+    #[inline]
+    fn pruned(&self, v: u32, g: f64) -> bool {
+        g > self.s.best_g.get(v) * (1.0 + ROOT_PRUNE_TOLERANCE)
     }
 
-    /// A new root at vertex `v` reached from `parent`; None if pruned.
-    fn new_root(&mut self, parent: u32, v: u32) -> Option<u32> {
-        let g = self.unpruned_length(parent, v)?;
+    /// A new root at vertex `v` reached from `parent` with length `g`;
+    /// None if pruned.
+    fn new_root(&mut self, parent: u32, v: u32, g: f64) -> Option<u32> {
+        if self.pruned(v, g) {
+            return None;
+        }
         self.s.best_g.lower(v, g);
         self.s.roots.push(Root {
             p: self.t.p(v),
@@ -546,29 +545,31 @@ impl<'a> Search<'a> {
         // ending at b1: turning right at v is taut iff b0 lies strictly right
         // of the line root→v, turning left iff b1 lies strictly left.
         let [b0, b1] = t.sector_bounds[v as usize];
+        let (pr, pv) = (self.s.roots[root as usize], t.p(v));
         if b0 != NONE {
-            let (rp, pv) = (self.s.roots[root as usize].p, t.p(v));
             let taut = if right {
-                orient(rp, pv, t.p(b0)) == Orientation::Right
+                orient(pr.p, pv, t.p(b0)) == Orientation::Right
             } else {
-                orient(rp, pv, t.p(b1)) == Orientation::Left
+                orient(pr.p, pv, t.p(b1)) == Orientation::Left
             };
             if !taut {
                 return;
             }
         }
-        // Where v is no pinch point, a turn there does something only from a
-        // new root at v, which `new_root` would prune: test that first.
-        if !t.pinch[v as usize] && self.unpruned_length(root, v).is_none() {
+        // The length of a path turning at v. Where v is no pinch point, a
+        // turn there does something only from a new root at v, which
+        // `new_root` would prune: test that first.
+        let g = pr.g + (pv - pr.p).norm();
+        if !t.pinch[v as usize] && self.pruned(v, g) {
             return;
         }
-        self.turn(root, v, from, right, sink);
+        self.turn(root, v, g, from, right, sink);
     }
 
     /// The part of [`Self::corner`] past its quick tests (kept out of line:
-    /// most corners stop at those).
+    /// most corners stop at those), for a turn at `v` of length `g`.
     #[inline(never)]
-    fn turn(&mut self, root: u32, v: u32, from: u32, right: bool, sink: &mut impl Sink) {
+    fn turn(&mut self, root: u32, v: u32, g: f64, from: u32, right: bool, sink: &mut impl Sink) {
         let t = self.t;
         if !self.s.corners_seen.insert((root, v, right)) {
             return;
@@ -648,7 +649,7 @@ impl<'a> Search<'a> {
                 faces.clear();
             }
             if !faces.is_empty() {
-                new_root = self.new_root(root, v);
+                new_root = self.new_root(root, v, g);
             }
             // Pruned: v is reached shorter from elsewhere, nothing to do here.
             let pruned = !faces.is_empty() && new_root.is_none();
@@ -680,8 +681,6 @@ impl<'a> Search<'a> {
             }
         }
         if t.pinch[v as usize] && t.pinch_points == crate::PinchPoints::Passable {
-            let pr = self.s.roots[root as usize];
-            let g = pr.g + (pv - pr.p).norm();
             if let Some(&old) = self.s.opened.get(&(v, arrival)) {
                 if g >= old * (1.0 - ROOT_PRUNE_TOLERANCE) {
                     return;
@@ -690,7 +689,7 @@ impl<'a> Search<'a> {
             self.s.opened.insert((v, arrival), g);
             let r = match new_root {
                 Some(r) => r,
-                None => match self.new_root(root, v) {
+                None => match self.new_root(root, v, g) {
                     Some(r) => r,
                     None => return,
                 },
