@@ -187,6 +187,14 @@ fn next_id() -> u64 {
 /// How many points' anchors and visible nodes a thread keeps.
 const SEEN_CACHE_POINTS: usize = 8;
 
+/// How many recorded expansions, nearest first, a point is checked
+/// against. Two: a player walking a shortest path's segment between two
+/// vertices is on the line through them, and its positions, rounded, fall
+/// on either side of it step by step; an expansion tests that line (the
+/// sight past one vertex grazes the other), so the record of the last
+/// position fails and the one of the position before holds.
+const RECORDS_CHECKED: usize = 2;
+
 /// The oracle's id and a point's bits: a [`SeenCache`] key.
 type SeenKey = (u64, u64, u64);
 
@@ -268,18 +276,22 @@ impl SeenCache {
             || self.recorded.iter().any(|d| d.id == id && near(d.anchor))
     }
 
-    /// The recorded expansion of oracle `id` nearest `p`, if its record
-    /// holds for `p` (one record checked: a failed check costs a scan).
+    /// A recorded expansion of oracle `id` whose record holds for `p`: the
+    /// nearest to `p` or the next nearest ([`RECORDS_CHECKED`]).
     fn recorded(&self, id: u64, p: Point) -> Option<&Recorded> {
-        self.recorded
-            .iter()
-            .filter(|d| d.id == id)
-            .min_by(|a, b| {
-                (a.center - p)
-                    .norm_squared()
-                    .total_cmp(&(b.center - p).norm_squared())
-            })
-            .filter(|d| d.record.holds_for(p))
+        let mut near: [Option<(f64, &Recorded)>; RECORDS_CHECKED] = [None; RECORDS_CHECKED];
+        for d in self.recorded.iter().filter(|d| d.id == id) {
+            let mut entry = Some(((d.center - p).norm_squared(), d));
+            for slot in &mut near {
+                if slot.is_none_or(|(far, _)| entry.is_some_and(|(dist, _)| dist < far)) {
+                    std::mem::swap(slot, &mut entry);
+                }
+            }
+        }
+        near.into_iter()
+            .flatten()
+            .map(|(_, d)| d)
+            .find(|d| d.record.holds_for(p))
     }
 
     fn put_recorded(&mut self, recorded: Recorded) {
@@ -1087,6 +1099,38 @@ mod tests {
                 assert!(banded * 4 > steps, "{banded} of {steps} steps from a band");
             }
         }
+    }
+
+    #[test]
+    fn a_walker_on_a_segment_between_two_corners_reuses_the_records_of_both_sides() {
+        // Regression: a player walking a shortest path's segment from corner
+        // a to corner b is on the line a b, and its rounded positions fall
+        // on either side of it; the expansion tests that line, so the
+        // record of the last position fails every other step. The record
+        // of the position before holds.
+        use crate::predicates::Orientation::{Left, Right};
+        let blocks = vec![rect(0.0, -1.0, 1.0, 0.0), rect(0.0, 0.01, 1.0, 1.0)];
+        let d = Arc::new(Domain::new(rect(-1.0, -1.5, 2.0, 1.5), blocks).unwrap());
+        let o = DistanceOracle::build(d.clone(), DEFAULT_MEMORY_BUDGET).unwrap();
+        let (a, b, goal) = (
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.01),
+            Point::new(1.5, 1.2),
+        );
+        let (mut sides, mut steps) = ([0usize; 3], 0);
+        let before = DistanceOracle::reused();
+        for k in 50..450 {
+            let p = a + (b - a) * (f64::from(k) / 500.0);
+            assert_eq!(o.distance(p, goal), o.distance_from_scratch(p, goal));
+            sides[crate::predicates::orient(a, b, p) as usize] += 1;
+            steps += 1;
+        }
+        let reused = DistanceOracle::reused() - before;
+        assert!(
+            sides[Left as usize] > 10 && sides[Right as usize] > 10,
+            "the walk keeps to one side of the line: {sides:?}"
+        );
+        assert!(reused * 10 > steps * 9, "{reused} of {steps} steps");
     }
 
     #[test]
