@@ -1,15 +1,20 @@
 //! The last points a thread located in each triangulation, as starting
-//! points for the next location.
+//! points for the next location, and as answers for a point asked again.
 //!
 //! Point location from the triangulation's hierarchy costs a few thousand
 //! instructions on a large domain; a walk from a face near the point costs
 //! a few orientation tests per face crossed. A game
 //! asks about points that move a little each step, so the vertex found
-//! for the nearest recent point is a good start. The hint only decides
-//! where the walk starts: every location is still decided by exact tests,
-//! and the answer does not depend on it (an edge is named the same way
-//! whichever way it was reached, [`crate::triangulation::Anchor`]).
+//! for the nearest recent point is a good start; and it asks about the same
+//! point several times (a move's end is checked, then measured from, then
+//! checked again as the next step's start), which is answered by the anchor
+//! kept for the same bits. The hint only decides where the walk starts:
+//! every location is still decided by exact tests, and the answer does not
+//! depend on it (an edge is named the same way whichever way it was
+//! reached, [`crate::triangulation::Anchor`]), so the anchor kept for a
+//! point is the one a location would find again.
 
+use crate::triangulation::Anchor;
 use crate::Point;
 use std::cell::RefCell;
 
@@ -25,11 +30,20 @@ pub(crate) fn next_id() -> u64 {
     NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
-/// The recent points, each with its triangulation's id and a face holding
-/// it (in its closure); replaced round robin.
+/// A located point: its triangulation's id, the point, a face holding it
+/// (in its closure) and the anchor found for it (unclassified).
+#[derive(Clone, Copy)]
+struct Located {
+    id: u64,
+    point: Point,
+    face: u32,
+    anchor: Anchor,
+}
+
+/// The recent points, replaced round robin.
 #[derive(Default)]
 struct Recent {
-    entries: Vec<(u64, Point, u32)>,
+    entries: Vec<Located>,
     next: usize,
 }
 
@@ -37,31 +51,58 @@ thread_local! {
     static RECENT: RefCell<Recent> = RefCell::new(Recent::default());
 }
 
-/// The face found for the recent point of triangulation `id` nearest to
-/// `p`, if the thread located any.
-pub(crate) fn hint(id: u64, p: Point) -> Option<u32> {
+/// What the thread knows of a point about to be located.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Hint {
+    /// The same point (to the bit) was located lately: its anchor.
+    Located(Anchor),
+    /// The face found for the nearest recent point.
+    Near(u32),
+    /// No point of this triangulation was located lately.
+    Nothing,
+}
+
+/// What the thread knows of `p` in triangulation `id`: its anchor if the
+/// same point was located lately, else the face of the nearest recent
+/// point.
+pub(crate) fn hint(id: u64, p: Point) -> Hint {
     RECENT.with(|r| {
         let r = r.borrow();
-        let mut best: Option<(f64, u32)> = None;
-        for &(key, q, face) in &r.entries {
-            let d = (q - p).norm_squared();
-            if key == id && best.is_none_or(|(bd, _)| d < bd) {
-                best = Some((d, face));
+        let mut best: Option<(f64, &Located)> = None;
+        for e in &r.entries {
+            let d = (e.point - p).norm_squared();
+            if e.id == id && best.is_none_or(|(bd, _)| d < bd) {
+                best = Some((d, e));
             }
         }
-        best.map(|(_, face)| face)
+        match best {
+            None => Hint::Nothing,
+            // A distance of zero: the same point, or -0.0 for 0.0.
+            Some((d, e)) if d == 0.0 && bits(e.point) == bits(p) => Hint::Located(e.anchor),
+            Some((_, e)) => Hint::Near(e.face),
+        }
     })
 }
 
-/// Notes that `p` was found in (the closure of) face `face`.
-pub(crate) fn note(id: u64, p: Point, face: u32) {
+fn bits(p: Point) -> (u64, u64) {
+    (p.x.to_bits(), p.y.to_bits())
+}
+
+/// Notes that `p` was found at `anchor`, in (the closure of) face `face`.
+pub(crate) fn note(id: u64, p: Point, face: u32, anchor: Anchor) {
     RECENT.with(|r| {
         let mut r = r.borrow_mut();
+        let e = Located {
+            id,
+            point: p,
+            face,
+            anchor,
+        };
         if r.entries.len() < RECENT_POINTS {
-            r.entries.push((id, p, face));
+            r.entries.push(e);
         } else {
             let k = r.next;
-            r.entries[k] = (id, p, face);
+            r.entries[k] = e;
             r.next = (k + 1) % RECENT_POINTS;
         }
     });
@@ -74,18 +115,36 @@ mod tests {
     #[test]
     fn the_hint_is_the_nearest_recent_point_of_the_same_triangulation() {
         let (a, b) = (next_id(), next_id());
-        assert_eq!(hint(a, Point::new(0.0, 0.0)), None);
-        note(a, Point::new(0.0, 0.0), 1);
-        note(a, Point::new(5.0, 0.0), 2);
-        note(b, Point::new(4.9, 0.0), 3);
-        assert_eq!(hint(a, Point::new(4.0, 0.0)), Some(2));
-        assert_eq!(hint(a, Point::new(1.0, 0.0)), Some(1));
-        assert_eq!(hint(b, Point::new(0.0, 0.0)), Some(3));
+        let at = Anchor::Face;
+        assert_eq!(hint(a, Point::new(0.0, 0.0)), Hint::Nothing);
+        note(a, Point::new(0.0, 0.0), 1, at(1));
+        note(a, Point::new(5.0, 0.0), 2, at(2));
+        note(b, Point::new(4.9, 0.0), 3, at(3));
+        assert_eq!(hint(a, Point::new(4.0, 0.0)), Hint::Near(2));
+        assert_eq!(hint(a, Point::new(1.0, 0.0)), Hint::Near(1));
+        assert_eq!(hint(b, Point::new(0.0, 0.0)), Hint::Near(3));
         // Older points give way to newer ones.
         for k in 0..RECENT_POINTS as u32 {
-            note(b, Point::new(100.0, 0.0), 10 + k);
+            note(b, Point::new(100.0, 0.0), 10 + k, at(10 + k));
         }
-        assert_eq!(hint(a, Point::new(4.0, 0.0)), None);
+        assert_eq!(hint(a, Point::new(4.0, 0.0)), Hint::Nothing);
+    }
+
+    #[test]
+    fn a_point_located_lately_is_answered_by_its_bits_only() {
+        let (a, b) = (next_id(), next_id());
+        let p = Point::new(0.5, 0.25);
+        note(a, p, 4, Anchor::Vertex(9));
+        assert_eq!(hint(a, p), Hint::Located(Anchor::Vertex(9)));
+        assert_eq!(hint(b, p), Hint::Nothing, "another triangulation");
+        let nudged = Point::new(0.5, f64::from_bits(0.25f64.to_bits() + 1));
+        assert_eq!(hint(a, nudged), Hint::Near(4));
+        note(a, Point::new(0.0, 1.0), 5, Anchor::Face(5));
+        assert_eq!(
+            hint(a, Point::new(-0.0, 1.0)),
+            Hint::Near(5),
+            "-0.0 is not 0.0's bits"
+        );
     }
 }
 

@@ -760,19 +760,30 @@ impl Triangulation {
     /// from its hierarchy; an edge is named from its lower vertex id,
     /// however it was reached.
     pub(crate) fn anchor_valid(&self, p: Point) -> Result<Anchor, PointLocation> {
-        let found = crate::locate_hint::hint(self.id, p)
-            .and_then(|f| self.walk_from(f, p))
+        use crate::locate_hint::Hint;
+        let hint = crate::locate_hint::hint(self.id, p);
+        let found = if let Hint::Located(anchor) = hint {
+            Some(anchor)
+        } else {
+            let found = match hint {
+                Hint::Near(f) => self.walk_from(f, p),
+                _ => None,
+            }
             .or_else(|| self.spade_position(p))
             .map(Anchor::named_from_lower_vertex);
-        let near = match found {
-            Some(Anchor::Face(f)) => Some(f),
-            Some(Anchor::Edge { left, right, .. }) => Some(if left == 0 { right } else { left }),
-            Some(Anchor::Vertex(v)) => self.fan(v).first().map(|e| e.face),
-            None => None,
+            let near = match found {
+                Some(Anchor::Face(f)) => Some(f),
+                Some(Anchor::Edge { left, right, .. }) => {
+                    Some(if left == 0 { right } else { left })
+                }
+                Some(Anchor::Vertex(v)) => self.fan(v).first().map(|e| e.face),
+                None => None,
+            };
+            if let (Some(f), Some(anchor)) = (near.filter(|&f| f != 0 && f != NONE), found) {
+                crate::locate_hint::note(self.id, p, f, anchor);
+            }
+            found
         };
-        if let Some(f) = near.filter(|&f| f != 0 && f != NONE) {
-            crate::locate_hint::note(self.id, p, f);
-        }
         match found {
             Some(Anchor::Face(f)) => {
                 if self.is_free(f) {
