@@ -63,6 +63,9 @@ enum Walk {
     },
     Done,
     Blocked,
+    /// Blocked where the segment crosses the edge between these vertices
+    /// properly, out of a free face into one that is not.
+    Wall(u32, u32),
 }
 
 impl Domain {
@@ -98,16 +101,31 @@ pub(crate) fn segment_sight(t: &Triangulation, a: Point, b: Point) -> Sight {
 /// ends, located once).
 pub(crate) fn segment_sight_anchored(
     t: &Triangulation,
+    a: (Point, Anchor),
+    b: (Point, Anchor),
+) -> Sight {
+    segment_sight_walled(t, a, b).0
+}
+
+/// [`segment_sight_anchored`], and the wall found where the segment is
+/// blocked by crossing an edge properly out of a free face into one that is
+/// not (its two vertices): any segment that crosses that edge properly is
+/// blocked too ([`crosses_wall`]), a certificate for the next queries.
+pub(crate) fn segment_sight_walled(
+    t: &Triangulation,
     (a, anchor_a): (Point, Anchor),
     (b, anchor_b): (Point, Anchor),
-) -> Sight {
+) -> (Sight, Option<[u32; 2]>) {
     let mut grazing = on_boundary(t, anchor_a) || on_boundary(t, anchor_b);
     if a == b {
-        return if grazing {
-            Sight::Grazing
-        } else {
-            Sight::Clear
-        };
+        return (
+            if grazing {
+                Sight::Grazing
+            } else {
+                Sight::Clear
+            },
+            None,
+        );
     }
     let mut state = match anchor_a {
         Anchor::Vertex(v) => Walk::AtVertex(v, NONE),
@@ -131,14 +149,15 @@ pub(crate) fn segment_sight_anchored(
                         Walk::AtVertex(end, if t.is_free(left) { left } else { right })
                     }
                 }
-                _ => return Sight::Blocked,
+                _ => return (Sight::Blocked, None),
             }
         }
     };
     loop {
         state = match state {
             Walk::Done => break,
-            Walk::Blocked => return Sight::Blocked,
+            Walk::Blocked => return (Sight::Blocked, None),
+            Walk::Wall(u, w) => return (Sight::Blocked, Some([u, w])),
             Walk::AtVertex(v, arrival) => {
                 let pv = t.p(v);
                 if pv == b {
@@ -150,7 +169,7 @@ pub(crate) fn segment_sight_anchored(
                         grazing |= graze;
                         next
                     }
-                    None => return Sight::Blocked,
+                    None => return (Sight::Blocked, None),
                 }
             }
             Walk::Crossed { f, i } => {
@@ -171,11 +190,23 @@ pub(crate) fn segment_sight_anchored(
             }
         };
     }
-    if grazing {
-        Sight::Grazing
-    } else {
-        Sight::Clear
-    }
+    (
+        if grazing {
+            Sight::Grazing
+        } else {
+            Sight::Clear
+        },
+        None,
+    )
+}
+
+/// Whether segment `[a, b]` crosses the wall `[u, w]` (found by
+/// [`segment_sight_walled`]) properly, each strictly across the other's
+/// line: then the points just past the crossing lie inside a face that is
+/// not free, and the segment is blocked.
+pub(crate) fn crosses_wall(t: &Triangulation, a: Point, b: Point, [u, w]: [u32; 2]) -> bool {
+    crate::predicates::segment_intersection(a, b, t.p(u), t.p(w))
+        == crate::predicates::SegmentIntersection::Proper
 }
 
 fn on_boundary(t: &Triangulation, a: Anchor) -> bool {
@@ -199,10 +230,10 @@ fn in_closed_triangle(t: &Triangulation, tri: [u32; 3], q: Point) -> bool {
 /// Crossing the local edge `i` of face `f` properly into the neighbour.
 fn cross(t: &Triangulation, f: u32, i: usize) -> Walk {
     let g = t.adj[f as usize][i];
-    if !t.is_free(g) {
-        return Walk::Blocked;
-    }
     let from = t.tri[f as usize][(i + 1) % 3];
+    if !t.is_free(g) {
+        return Walk::Wall(t.tri[f as usize][i], from);
+    }
     let gi = t.local(g, from);
     Walk::Crossed { f: g, i: gi }
 }
@@ -875,6 +906,42 @@ mod tests {
     }
 
     proptest::proptest! {
+        /// A segment blocked where it crosses an edge into a face that is
+        /// not free names that edge, a wall: every segment that crosses it
+        /// properly is blocked too.
+        #[test]
+        fn a_segment_crossing_a_wall_found_by_a_blocked_walk_is_blocked(
+            holes in proptest::collection::vec((0u8..4, 0u8..4, 0.5f64..3.5), 1..10),
+            ends in proptest::collection::vec((0.1f64..19.9, 0.1f64..19.9), 2),
+            others in proptest::collection::vec(
+                (0.0f64..1.0, 0.0f64..std::f64::consts::TAU, -3.0f64..1.0, -3.0f64..1.0),
+                40,
+            ),
+        ) {
+            let d = room_with_squares(&holes);
+            let t = d.triangulation();
+            let [a, b] = [ends[0], ends[1]].map(|(x, y)| Point::new(x, y));
+            let (Ok(fa), Ok(fb)) = (t.anchor(a), t.anchor(b)) else {
+                return Ok(());
+            };
+            let (sight, wall) = segment_sight_walled(t, (a, fa), (b, fb));
+            proptest::prop_assert_eq!(sight, segment_sight(t, a, b));
+            if let Some(wall) = wall {
+                proptest::prop_assert_eq!(sight, Sight::Blocked);
+                proptest::prop_assert!(crosses_wall(t, a, b, wall));
+                // Segments through points of the wall, at all angles.
+                let (pu, pw) = (t.p(wall[0]), t.p(wall[1]));
+                for (at, angle, l0, l1) in others {
+                    let m = pu + (pw - pu) * at;
+                    let dir = nalgebra::Vector2::new(angle.cos(), angle.sin());
+                    let (c, e) = (m + dir * 10f64.powf(l0), m - dir * 10f64.powf(l1));
+                    if crosses_wall(t, c, e, wall) {
+                        proptest::prop_assert_eq!(segment_sight(t, c, e), Sight::Blocked);
+                    }
+                }
+            }
+        }
+
         /// A record taken at one point and holding at another means the
         /// same visible tangent nodes and the same anchor there.
         #[test]

@@ -375,13 +375,35 @@ pub(crate) fn open_query(domain: &Domain, from: Point, to: Point) -> Result<Open
 
 /// [`open_query`] of two ends anchored already.
 pub(crate) fn open_anchored(domain: &Domain, from: Anchored, to: Anchored) -> Opening {
+    open_anchored_walled(domain, from, to, |_| false, |_| {})
+}
+
+/// [`open_anchored`], asking `crosses_known_wall` first whether the segment
+/// crosses a wall found by an earlier query (then it is blocked, without a
+/// walk: [`crate::visibility::crosses_wall`]), and handing `found_wall` the
+/// wall a blocked walk finds.
+pub(crate) fn open_anchored_walled(
+    domain: &Domain,
+    from: Anchored,
+    to: Anchored,
+    crosses_known_wall: impl FnOnce((Point, Point)) -> bool,
+    found_wall: impl FnOnce([u32; 2]),
+) -> Opening {
     let t = domain.triangulation();
     if !t.connected(from.1, to.1) {
-        Opening::Apart
-    } else if crate::visibility::segment_sight_anchored(t, from, to).is_visible() {
-        Opening::Straight(from.0, to.0)
-    } else {
-        Opening::Search(from, to)
+        return Opening::Apart;
+    }
+    if crosses_known_wall((from.0, to.0)) {
+        return Opening::Search(from, to);
+    }
+    match crate::visibility::segment_sight_walled(t, from, to) {
+        (sight, _) if sight.is_visible() => Opening::Straight(from.0, to.0),
+        (_, wall) => {
+            if let Some(wall) = wall {
+                found_wall(wall);
+            }
+            Opening::Search(from, to)
+        }
     }
 }
 

@@ -20,8 +20,8 @@ use super::hub_labels::{check_labels, Best, HubLabels, LabelFault};
 use super::open_query;
 use super::pair_band::{self, Seen};
 use super::{
-    anchor_source_and_targets, checked_point, locate_endpoint, open_anchored, Endpoint, Opening,
-    Path, QueryError, ShortestPathEngine,
+    anchor_source_and_targets, checked_point, locate_endpoint, open_anchored_walled, Endpoint,
+    Opening, Path, QueryError, ShortestPathEngine,
 };
 use crate::side_record::SideRecord;
 use crate::triangulation::Anchor;
@@ -195,6 +195,12 @@ const SEEN_CACHE_POINTS: usize = 8;
 /// position fails and the one of the position before holds.
 const RECORDS_CHECKED: usize = 2;
 
+/// How many walls crossed by blocked segments a thread keeps: a game's
+/// players, a step apart, are mostly kept apart by the wall of the step
+/// before, and two players' segments (to each other and to a report)
+/// are blocked by a few walls at a time.
+const WALLS_KEPT: usize = 2;
+
 /// The oracle's id and a point's bits: a [`SeenCache`] key.
 type SeenKey = (u64, u64, u64);
 
@@ -234,6 +240,9 @@ struct SeenCache {
     next: usize,
     recorded: Vec<Recorded>,
     next_recorded: usize,
+    /// The walls the last blocked segments crossed, with their oracle's id.
+    walls: Vec<(u64, [u32; 2])>,
+    next_wall: usize,
     /// How many points got their nodes from a record (for tests).
     #[cfg(test)]
     reused: usize,
@@ -292,6 +301,24 @@ impl SeenCache {
             .flatten()
             .map(|(_, d)| d)
             .find(|d| d.record.holds_for(p))
+    }
+
+    /// Whether segment `[a, b]` crosses a wall of oracle `id` kept by
+    /// [`SeenCache::keep_wall`] (then it is blocked).
+    fn crosses_wall(&self, id: u64, t: &Triangulation, a: Point, b: Point) -> bool {
+        self.walls
+            .iter()
+            .any(|&(oracle, wall)| oracle == id && crate::visibility::crosses_wall(t, a, b, wall))
+    }
+
+    /// Keeps a wall a blocked segment of oracle `id` crossed.
+    fn keep_wall(&mut self, id: u64, wall: [u32; 2]) {
+        if self.walls.len() < WALLS_KEPT {
+            self.walls.push((id, wall));
+        } else {
+            self.walls[self.next_wall] = (id, wall);
+            self.next_wall = (self.next_wall + 1) % WALLS_KEPT;
+        }
     }
 
     fn put_recorded(&mut self, recorded: Recorded) {
@@ -479,12 +506,16 @@ impl DistanceOracle {
     }
 
     /// Both ends of a query anchored ([`DistanceOracle::anchored`]) and
-    /// sorted as [`open_query`] sorts them.
+    /// sorted as [`open_query`] sorts them; a segment that crosses a wall
+    /// this thread's last blocked queries found is blocked without a walk.
     fn open(&self, from: Point, to: Point) -> Result<Opening, QueryError> {
-        Ok(open_anchored(
+        let t = self.domain.triangulation();
+        Ok(open_anchored_walled(
             &self.domain,
             self.anchored(from, Endpoint::Start)?,
             self.anchored(to, Endpoint::Goal)?,
+            |(a, b)| SEEN.with(|cache| cache.borrow().crosses_wall(self.id, t, a, b)),
+            |wall| SEEN.with(|cache| cache.borrow_mut().keep_wall(self.id, wall)),
         ))
     }
 
@@ -604,7 +635,7 @@ impl DistanceOracle {
         };
         let seen = |(p, a): (Point, Anchor)| self.seen_from_scratch(p, a);
         Ok(
-            match open_anchored(
+            match super::open_anchored(
                 &self.domain,
                 end(from, Endpoint::Start)?,
                 end(to, Endpoint::Goal)?,
