@@ -30,25 +30,35 @@ pub(crate) fn next_id() -> u64 {
     NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
-/// A located point: its triangulation's id, the point, a face holding it
-/// (in its closure) and the anchor found for it (unclassified).
-#[derive(Clone, Copy)]
-struct Located {
-    id: u64,
-    point: Point,
-    face: u32,
-    anchor: Anchor,
-}
-
-/// The recent points, replaced round robin.
-#[derive(Default)]
+/// The recent points, slot by slot (a slot's triangulation id, the point,
+/// a face holding it (in its closure) and the anchor found for it,
+/// unclassified), replaced round robin: laid out by field so that the scan
+/// for the nearest runs over plain arrays.
 struct Recent {
-    entries: Vec<Located>,
+    /// Each slot's triangulation id, [`EMPTY`] until the slot is used.
+    ids: [u64; RECENT_POINTS],
+    xs: [f64; RECENT_POINTS],
+    ys: [f64; RECENT_POINTS],
+    faces: [u32; RECENT_POINTS],
+    anchors: [Anchor; RECENT_POINTS],
     next: usize,
 }
 
+/// The id of a slot not yet used (no triangulation gets it: ids count up
+/// from 0).
+const EMPTY: u64 = u64::MAX;
+
 thread_local! {
-    static RECENT: RefCell<Recent> = RefCell::new(Recent::default());
+    static RECENT: RefCell<Recent> = const {
+        RefCell::new(Recent {
+            ids: [EMPTY; RECENT_POINTS],
+            xs: [0.0; RECENT_POINTS],
+            ys: [0.0; RECENT_POINTS],
+            faces: [0; RECENT_POINTS],
+            anchors: [Anchor::Face(0); RECENT_POINTS],
+            next: 0,
+        })
+    };
 }
 
 /// What the thread knows of a point about to be located.
@@ -68,43 +78,39 @@ pub(crate) enum Hint {
 pub(crate) fn hint(id: u64, p: Point) -> Hint {
     RECENT.with(|r| {
         let r = r.borrow();
-        let mut best: Option<(f64, &Located)> = None;
-        for e in &r.entries {
-            let d = (e.point - p).norm_squared();
-            if e.id == id && best.is_none_or(|(bd, _)| d < bd) {
-                best = Some((d, e));
+        let (mut least, mut slot) = (f64::INFINITY, RECENT_POINTS);
+        for i in 0..RECENT_POINTS {
+            let (dx, dy) = (r.xs[i] - p.x, r.ys[i] - p.y);
+            let d = dx * dx + dy * dy;
+            if r.ids[i] == id && d < least {
+                (least, slot) = (d, i);
             }
         }
-        match best {
-            None => Hint::Nothing,
-            // A distance of zero: the same point, or -0.0 for 0.0.
-            Some((d, e)) if d == 0.0 && bits(e.point) == bits(p) => Hint::Located(e.anchor),
-            Some((_, e)) => Hint::Near(e.face),
+        if slot == RECENT_POINTS {
+            Hint::Nothing
+        } else if least == 0.0
+            && r.xs[slot].to_bits() == p.x.to_bits()
+            && r.ys[slot].to_bits() == p.y.to_bits()
+        {
+            // A distance of zero is the same point, or -0.0 for 0.0.
+            Hint::Located(r.anchors[slot])
+        } else {
+            Hint::Near(r.faces[slot])
         }
     })
-}
-
-fn bits(p: Point) -> (u64, u64) {
-    (p.x.to_bits(), p.y.to_bits())
 }
 
 /// Notes that `p` was found at `anchor`, in (the closure of) face `face`.
 pub(crate) fn note(id: u64, p: Point, face: u32, anchor: Anchor) {
     RECENT.with(|r| {
         let mut r = r.borrow_mut();
-        let e = Located {
-            id,
-            point: p,
-            face,
-            anchor,
-        };
-        if r.entries.len() < RECENT_POINTS {
-            r.entries.push(e);
-        } else {
-            let k = r.next;
-            r.entries[k] = e;
-            r.next = (k + 1) % RECENT_POINTS;
-        }
+        let k = r.next;
+        r.ids[k] = id;
+        r.xs[k] = p.x;
+        r.ys[k] = p.y;
+        r.faces[k] = face;
+        r.anchors[k] = anchor;
+        r.next = (k + 1) % RECENT_POINTS;
     });
 }
 
