@@ -18,8 +18,10 @@ use crate::triangulation::Anchor;
 use crate::Point;
 use std::cell::RefCell;
 
-/// How many located points a thread keeps (over all triangulations).
-const RECENT_POINTS: usize = 8;
+/// How many located points a thread keeps (over all triangulations): a
+/// game moves four at a time (the tracker, the target, its report and its
+/// next position); each location scans them all.
+const RECENT_POINTS: usize = 4;
 
 /// Which triangulation a hint belongs to: a number per triangulation built
 /// (an address could be reused by the next one).
