@@ -270,12 +270,11 @@ impl World {
 
     /// [`World::walk`] by a query, whatever the memo holds.
     fn walk_from_scratch(&self, p: Point, goal: Point, len: f64) -> Result<Point, MoveError> {
-        match self.path(p, goal)? {
-            Some(path) => Ok(path.point_at(len)),
-            None => Err(MoveError::Unreachable {
+        self.engine
+            .point_toward(p, goal, len)?
+            .ok_or(MoveError::Unreachable {
                 x: goal.x,
                 y: goal.y,
-            }),
-        }
+            })
     }
 }

@@ -65,18 +65,7 @@ impl Path {
     /// assert_eq!(p.point_at(99.0), Point::new(3.0, 4.0));
     /// ```
     pub fn point_at(&self, s: f64) -> Point {
-        let mut rest = s.max(0.0);
-        for w in self.points.windows(2) {
-            let seg = (w[1] - w[0]).norm();
-            if rest <= seg {
-                if seg == 0.0 {
-                    return w[0];
-                }
-                return w[0] + (w[1] - w[0]) * (rest / seg);
-            }
-            rest -= seg;
-        }
-        self.points.last().copied().unwrap_or_else(Point::origin)
+        point_along(&self.points, s)
     }
 
     /// The start point.
@@ -88,6 +77,36 @@ impl Path {
     pub fn goal(&self) -> Point {
         self.points[self.points.len() - 1]
     }
+}
+
+/// The point at arc length `s` along a polyline ([`Path::point_at`]: the
+/// one place of that rule).
+fn point_along(points: &[Point], s: f64) -> Point {
+    let mut rest = s.max(0.0);
+    for w in points.windows(2) {
+        let seg = (w[1] - w[0]).norm();
+        if rest <= seg {
+            if seg == 0.0 {
+                return w[0];
+            }
+            return w[0] + (w[1] - w[0]) * (rest / seg);
+        }
+        rest -= seg;
+    }
+    points.last().copied().unwrap_or_else(Point::origin)
+}
+
+/// The point at arc length `s` along the path of waypoints `points`
+/// without its collinear waypoints: `Path::from_points(points)
+/// .without_collinear_waypoints().point_at(s)`, into a buffer the caller
+/// keeps (`kept`, cleared first) instead of a new path.
+pub(crate) fn point_along_kept(points: &[Point], s: f64, kept: &mut Vec<Point>) -> Point {
+    kept.clear();
+    if points.len() <= 2 {
+        return point_along(points, s);
+    }
+    kept_waypoints(points, |p| kept.push(p));
+    point_along(kept, s)
 }
 
 /// The waypoints [`Path::without_collinear_waypoints`] keeps, in order:
@@ -303,6 +322,16 @@ pub trait ShortestPathEngine {
     /// As [`ShortestPathEngine::shortest_path`].
     fn distance(&self, from: Point, to: Point) -> Result<Option<f64>, QueryError> {
         Ok(self.shortest_path(from, to)?.map(|p| p.length))
+    }
+
+    /// Where walking `len` along the shortest path from `from` toward `to`
+    /// ends: `shortest_path(from, to)` and [`Path::point_at`]`(len)`, the
+    /// same point to the bit (an engine may skip building the path).
+    ///
+    /// # Errors
+    /// As [`ShortestPathEngine::shortest_path`].
+    fn point_toward(&self, from: Point, to: Point, len: f64) -> Result<Option<Point>, QueryError> {
+        Ok(self.shortest_path(from, to)?.map(|p| p.point_at(len)))
     }
 }
 

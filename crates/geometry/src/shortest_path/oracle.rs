@@ -20,8 +20,8 @@ use super::hub_labels::{check_labels, Best, HubLabels, LabelFault};
 use super::open_query;
 use super::pair_band::{self, Seen};
 use super::{
-    anchor_source_and_targets, checked_point, locate_endpoint, open_anchored_walled, Endpoint,
-    Opening, Path, QueryError, ShortestPathEngine,
+    anchor_source_and_targets, checked_point, locate_endpoint, open_anchored_walled,
+    point_along_kept, Endpoint, Opening, Path, QueryError, ShortestPathEngine,
 };
 use crate::side_record::SideRecord;
 use crate::triangulation::Anchor;
@@ -333,6 +333,9 @@ impl SeenCache {
 
 thread_local! {
     static SEEN: std::cell::RefCell<SeenCache> = std::cell::RefCell::new(SeenCache::default());
+    /// A walk's buffers: the way's points, and those kept of them
+    /// ([`ShortestPathEngine::point_toward`]).
+    static WAY: std::cell::RefCell<(Vec<Point>, Vec<Point>)> = const { std::cell::RefCell::new((Vec::new(), Vec::new())) };
 }
 
 /// Exact shortest paths from a table of all-pairs shortest lengths between
@@ -607,19 +610,21 @@ impl DistanceOracle {
         let at = |node: u32| {
             t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(node as usize)] as usize)
         };
-        let mut nodes = Vec::new();
         match &self.store {
             Store::Tables { next, .. } => {
                 let (mut u, v) = (best.u, best.v);
-                nodes.push(u);
+                out.push(at(u));
                 while u != v {
                     u = next[u as usize * self.n + v as usize];
-                    nodes.push(u);
+                    out.push(at(u));
                 }
             }
-            Store::Labels(labels) => labels.way(best, &mut nodes),
+            Store::Labels(labels) => {
+                let mut nodes = Vec::new();
+                labels.way(best, &mut nodes);
+                out.extend(nodes.into_iter().map(at));
+            }
         }
-        out.extend(nodes.into_iter().map(at));
     }
 }
 
@@ -890,6 +895,30 @@ impl ShortestPathEngine for DistanceOracle {
         ))
     }
 
+    /// The path's points gathered into the thread's buffers, not a new
+    /// path: the same point as `shortest_path(from, to)?.point_at(len)`.
+    fn point_toward(&self, from: Point, to: Point, len: f64) -> Result<Option<Point>, QueryError> {
+        let ((from, a), (to, b)) = match self.open(from, to)? {
+            Opening::Apart => return Ok(None),
+            Opening::Straight(from, to) => {
+                return Ok(Some(point_along_kept(&[from, to], len, &mut Vec::new())))
+            }
+            Opening::Search(from, to) => (from, to),
+        };
+        let Some(best) = self.best_pair((from, &self.seen(from, a)), (to, &self.seen(to, b)))
+        else {
+            return Ok(None);
+        };
+        WAY.with(|buffers| {
+            let (points, kept) = &mut *buffers.borrow_mut();
+            points.clear();
+            points.push(from);
+            self.way(&best, points);
+            points.push(to);
+            Ok(Some(point_along_kept(points, len, kept)))
+        })
+    }
+
     fn distances_from(
         &self,
         from: Point,
@@ -998,6 +1027,32 @@ mod tests {
     }
 
     proptest::proptest! {
+        /// A walk's end from the thread's buffers is the point of the
+        /// path the oracle returns, to the bit, in both layouts; and so is
+        /// the default's of another engine.
+        #[test]
+        fn a_walk_ends_where_the_returned_path_does(
+            ends in proptest::collection::vec((0.0f64..16.0, -4.0f64..4.0), 2),
+            lens in proptest::collection::vec(0.0f64..30.0, 1..6),
+        ) {
+            let d = corridor_and_thin_walls();
+            let [a, b] = [ends[0], ends[1]].map(|(x, y)| Point::new(x, y));
+            let mesh = crate::MeshEngine::new(d.clone());
+            let oracles = [
+                DistanceOracle::build(d.clone(), DEFAULT_MEMORY_BUDGET).unwrap(),
+                DistanceOracle::build_labels(d.clone(), DEFAULT_MEMORY_BUDGET, &|_, _| {}).unwrap(),
+            ];
+            let engines: [&dyn ShortestPathEngine; 3] = [&oracles[0], &oracles[1], &mesh];
+            for e in engines {
+                for &len in &lens {
+                    let walked = e.point_toward(a, b, len);
+                    let along = e.shortest_path(a, b).map(|p| p.map(|p| p.point_at(len)));
+                    let bits = |r: Result<Option<Point>, QueryError>| r.map(|p| p.map(|p| (p.x.to_bits(), p.y.to_bits())));
+                    proptest::prop_assert_eq!(bits(walked), bits(along));
+                }
+            }
+        }
+
         /// The node heap pops every node pushed once, in the order of its
         /// final key, however often keys were lowered in between.
         #[test]
