@@ -29,6 +29,7 @@ use crate::triangulation::Triangulation;
 use crate::visibility::{segment_sight, visible_nodes, visible_nodes_recorded, VisibilityGraph};
 use crate::{Domain, Point};
 use petgraph::visit::EdgeRef;
+use std::rc::Rc;
 use std::sync::Arc;
 
 /// The default memory budget of [`DistanceOracle::build`]: 1 GiB.
@@ -258,14 +259,70 @@ impl SeenCache {
 
     /// Stores `known` for `key`, in place if the key is kept already.
     fn put(&mut self, key: SeenKey, known: Known) {
-        if let Some(e) = self.entries.iter_mut().find(|(k, _)| *k == key) {
-            e.1 = known;
+        let slot = self.slot(key);
+        self.entries[slot] = (key, known);
+    }
+
+    /// The entry `key` is to be stored in: its own if it is kept already,
+    /// else a new one or the oldest.
+    fn slot(&mut self, key: SeenKey) -> usize {
+        if let Some(i) = self.entries.iter().position(|(k, _)| *k == key) {
+            i
         } else if self.entries.len() < SEEN_CACHE_POINTS {
-            self.entries.push((key, known));
+            self.entries.push((
+                key,
+                Known {
+                    anchor: Anchor::Face(0),
+                    seen: None,
+                },
+            ));
+            self.entries.len() - 1
         } else {
-            self.entries[self.next] = (key, known);
+            let i = self.next;
             self.next = (self.next + 1) % SEEN_CACHE_POINTS;
+            i
         }
+    }
+
+    /// The anchor of `p` (the point of `key`) from a recorded expansion of
+    /// oracle `id` that holds for it ([`SeenCache::recorded`]), kept with
+    /// its visible nodes and their distances from `p`: written over the
+    /// list of the entry it replaces where nothing else holds that list
+    /// and it has as many nodes (a player's next position mostly sees
+    /// what it saw), so that no list is allocated.
+    fn reuse_recorded(
+        &mut self,
+        id: u64,
+        key: SeenKey,
+        p: Point,
+        t: &Triangulation,
+    ) -> Option<Anchor> {
+        let r = self.recorded(id, p)?;
+        let slot = self.slot(key);
+        let (d, entry) = (&self.recorded[r], &mut self.entries[slot]);
+        let distance = |&(n, v): &(u32, u32)| (n, (t.vertex(v as usize) - p).norm());
+        entry.0 = key;
+        entry.1.anchor = d.anchor;
+        match entry
+            .1
+            .seen
+            .as_mut()
+            .and_then(Rc::get_mut)
+            .filter(|list| list.len() == d.nodes.len())
+        {
+            Some(list) => {
+                for (x, node) in list.iter_mut().zip(&d.nodes) {
+                    *x = distance(node);
+                }
+            }
+            None => entry.1.seen = Some(d.nodes.iter().map(distance).collect()),
+        }
+        let anchor = d.anchor;
+        #[cfg(test)]
+        {
+            self.reused += 1;
+        }
+        Some(anchor)
     }
 
     /// Whether a point the thread asked oracle `id` about lately (other
@@ -285,12 +342,12 @@ impl SeenCache {
             || self.recorded.iter().any(|d| d.id == id && near(d.anchor))
     }
 
-    /// A recorded expansion of oracle `id` whose record holds for `p`: the
-    /// nearest to `p` or the next nearest ([`RECORDS_CHECKED`]).
-    fn recorded(&self, id: u64, p: Point) -> Option<&Recorded> {
-        let mut near: [Option<(f64, &Recorded)>; RECORDS_CHECKED] = [None; RECORDS_CHECKED];
-        for d in self.recorded.iter().filter(|d| d.id == id) {
-            let mut entry = Some(((d.center - p).norm_squared(), d));
+    /// The index of a recorded expansion of oracle `id` whose record holds
+    /// for `p`: the nearest to `p` or the next nearest ([`RECORDS_CHECKED`]).
+    fn recorded(&self, id: u64, p: Point) -> Option<usize> {
+        let mut near: [Option<(f64, usize)>; RECORDS_CHECKED] = [None; RECORDS_CHECKED];
+        for (i, d) in self.recorded.iter().enumerate().filter(|(_, d)| d.id == id) {
+            let mut entry = Some(((d.center - p).norm_squared(), i));
             for slot in &mut near {
                 if slot.is_none_or(|(far, _)| entry.is_some_and(|(dist, _)| dist < far)) {
                     std::mem::swap(slot, &mut entry);
@@ -299,8 +356,8 @@ impl SeenCache {
         }
         near.into_iter()
             .flatten()
-            .map(|(_, d)| d)
-            .find(|d| d.record.holds_for(p))
+            .map(|(_, i)| i)
+            .find(|&i| self.recorded[i].record.holds_for(p))
     }
 
     /// Whether segment `[a, b]` crosses a wall of oracle `id` kept by
@@ -480,27 +537,9 @@ impl DistanceOracle {
         if let Some(known) = SEEN.with(|cache| cache.borrow().get(key)) {
             return Ok((p, known.anchor));
         }
-        let reused = SEEN.with(|cache| {
-            cache.borrow().recorded(self.id, p).map(|d| Known {
-                anchor: d.anchor,
-                seen: Some(
-                    d.nodes
-                        .iter()
-                        .map(|&(n, v)| (n, (t.vertex(v as usize) - p).norm()))
-                        .collect(),
-                ),
-            })
-        });
-        if let Some(known) = reused {
-            let anchor = known.anchor;
-            SEEN.with(|cache| {
-                let mut cache = cache.borrow_mut();
-                cache.put(key, known);
-                #[cfg(test)]
-                {
-                    cache.reused += 1;
-                }
-            });
+        if let Some(anchor) =
+            SEEN.with(|cache| cache.borrow_mut().reuse_recorded(self.id, key, p, t))
+        {
             return Ok((p, anchor));
         }
         let anchor = locate_endpoint(&self.domain, p, endpoint)?;
