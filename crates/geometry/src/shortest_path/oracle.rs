@@ -345,18 +345,22 @@ impl SeenCache {
     /// The index of a recorded expansion of oracle `id` whose record holds
     /// for `p`: the nearest to `p` or the next nearest ([`RECORDS_CHECKED`]).
     fn recorded(&self, id: u64, p: Point) -> Option<usize> {
-        let mut near: [Option<(f64, usize)>; RECORDS_CHECKED] = [None; RECORDS_CHECKED];
-        for (i, d) in self.recorded.iter().enumerate().filter(|(_, d)| d.id == id) {
-            let mut entry = Some(((d.center - p).norm_squared(), i));
+        // The nearest first, by squared distance (usize::MAX: none).
+        let mut near = [(f64::INFINITY, usize::MAX); RECORDS_CHECKED];
+        for (i, d) in self.recorded.iter().enumerate() {
+            if d.id != id {
+                continue;
+            }
+            let mut entry = ((d.center - p).norm_squared(), i);
             for slot in &mut near {
-                if slot.is_none_or(|(far, _)| entry.is_some_and(|(dist, _)| dist < far)) {
+                if entry.0 < slot.0 {
                     std::mem::swap(slot, &mut entry);
                 }
             }
         }
         near.into_iter()
-            .flatten()
             .map(|(_, i)| i)
+            .filter(|&i| i != usize::MAX)
             .find(|&i| self.recorded[i].record.holds_for(p))
     }
 
