@@ -176,6 +176,33 @@ mod tests {
     }
 
     #[test]
+    fn a_start_outside_free_space_is_caught_at_the_first_step() {
+        // The target's position is checked at the first step; later, as
+        // the next position of the step before.
+        let w = world();
+        let e = play_obstacles(
+            &w,
+            &cfg(ObstacleSensor::PathProportional { lambda: 2.0 }),
+            &mut GeodesicGreedy,
+            &mut Jumper,
+            Point::new(1.0, 9.0),
+            Point::new(5.0, 3.0),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(
+                e,
+                ObstacleViolation::OutsideFreeSpace {
+                    what: "target",
+                    step: 0,
+                    ..
+                }
+            ),
+            "{e}"
+        );
+    }
+
+    #[test]
     fn a_move_into_an_obstacle_is_caught() {
         let w = world();
         let e = play_obstacles(

@@ -212,7 +212,15 @@ pub fn play_obstacles_observed(
             progress(k, steps);
         }
         let t = k as f64 * cfg.dt;
-        for (what, x) in [("tracker", p), ("target", q)] {
+        // After the first step the target's position is the next position
+        // the step before checked (the same point: checking it again would
+        // ask the same question).
+        let players: &[(&str, Point)] = if k == 0 {
+            &[("tracker", p), ("target", q)]
+        } else {
+            &[("tracker", p)]
+        };
+        for &(what, x) in players {
             if !world.domain.contains(x) {
                 return Err(ObstacleViolation::OutsideFreeSpace {
                     step: k,
