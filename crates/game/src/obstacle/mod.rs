@@ -175,20 +175,24 @@ mod tests {
         }
     }
 
-    #[test]
-    fn a_start_outside_free_space_is_caught_at_the_first_step() {
-        // The target's position is checked at the first step; later, as
-        // the next position of the step before.
-        let w = world();
-        let e = play_obstacles(
-            &w,
+    /// The broken rule of a game against the [`Jumper`] from `q0`.
+    fn jumping_from(q0: Point) -> ObstacleViolation {
+        play_obstacles(
+            &world(),
             &cfg(ObstacleSensor::PathProportional { lambda: 2.0 }),
             &mut GeodesicGreedy,
             &mut Jumper,
             Point::new(1.0, 9.0),
-            Point::new(5.0, 3.0),
+            q0,
         )
-        .unwrap_err();
+        .unwrap_err()
+    }
+
+    #[test]
+    fn a_start_outside_free_space_is_caught_at_the_first_step() {
+        // The target's position is checked at the first step; later, as
+        // the next position of the step before.
+        let e = jumping_from(Point::new(5.0, 3.0));
         assert!(
             matches!(
                 e,
@@ -204,16 +208,7 @@ mod tests {
 
     #[test]
     fn a_move_into_an_obstacle_is_caught() {
-        let w = world();
-        let e = play_obstacles(
-            &w,
-            &cfg(ObstacleSensor::PathProportional { lambda: 2.0 }),
-            &mut GeodesicGreedy,
-            &mut Jumper,
-            Point::new(1.0, 9.0),
-            Point::new(5.0, 4.02),
-        )
-        .unwrap_err();
+        let e = jumping_from(Point::new(5.0, 4.02));
         assert!(
             matches!(
                 e,
