@@ -9,6 +9,7 @@
 //! space is an `Err`.
 
 mod hub_labels;
+mod latest;
 pub(crate) mod mesh_engine;
 mod oracle;
 mod oracle_file;

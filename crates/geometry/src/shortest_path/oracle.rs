@@ -16,6 +16,7 @@
 //! the entries of the seen nodes' labels), which give the same minimum.
 
 use super::hub_labels::{check_labels, Best, HubLabels, LabelFault};
+use super::latest::Latest;
 #[cfg(doc)]
 use super::open_query;
 use super::pair_band::{self, Seen};
@@ -237,13 +238,10 @@ struct Recorded {
 /// little each step, mostly seeing what it saw.
 #[derive(Default)]
 struct SeenCache {
-    entries: Vec<(SeenKey, Known)>,
-    next: usize,
-    recorded: Vec<Recorded>,
-    next_recorded: usize,
+    entries: Latest<(SeenKey, Known), SEEN_CACHE_POINTS>,
+    recorded: Latest<Recorded, SEEN_CACHE_POINTS>,
     /// The walls the last blocked segments crossed, with their oracle's id.
-    walls: Vec<(u64, [u32; 2])>,
-    next_wall: usize,
+    walls: Latest<(u64, [u32; 2]), WALLS_KEPT>,
     /// How many points got their nodes from a record (for tests).
     #[cfg(test)]
     reused: usize,
@@ -266,21 +264,17 @@ impl SeenCache {
     /// The entry `key` is to be stored in: its own if it is kept already,
     /// else a new one or the oldest.
     fn slot(&mut self, key: SeenKey) -> usize {
-        if let Some(i) = self.entries.iter().position(|(k, _)| *k == key) {
-            i
-        } else if self.entries.len() < SEEN_CACHE_POINTS {
-            self.entries.push((
-                key,
-                Known {
-                    anchor: Anchor::Face(0),
-                    seen: None,
-                },
-            ));
-            self.entries.len() - 1
-        } else {
-            let i = self.next;
-            self.next = (self.next + 1) % SEEN_CACHE_POINTS;
-            i
+        match self.entries.iter().position(|(k, _)| *k == key) {
+            Some(i) => i,
+            None => self.entries.slot(|| {
+                (
+                    key,
+                    Known {
+                        anchor: Anchor::Face(0),
+                        seen: None,
+                    },
+                )
+            }),
         }
     }
 
@@ -374,21 +368,11 @@ impl SeenCache {
 
     /// Keeps a wall a blocked segment of oracle `id` crossed.
     fn keep_wall(&mut self, id: u64, wall: [u32; 2]) {
-        if self.walls.len() < WALLS_KEPT {
-            self.walls.push((id, wall));
-        } else {
-            self.walls[self.next_wall] = (id, wall);
-            self.next_wall = (self.next_wall + 1) % WALLS_KEPT;
-        }
+        self.walls.keep((id, wall));
     }
 
     fn put_recorded(&mut self, recorded: Recorded) {
-        if self.recorded.len() < SEEN_CACHE_POINTS {
-            self.recorded.push(recorded);
-        } else {
-            self.recorded[self.next_recorded] = recorded;
-            self.next_recorded = (self.next_recorded + 1) % SEEN_CACHE_POINTS;
-        }
+        self.recorded.keep(recorded);
     }
 }
 
