@@ -754,11 +754,12 @@ impl Triangulation {
     /// As [`Self::anchor`], for a point whose coordinates are already
     /// validated.
     ///
-    /// The point is found by a walk from the face found for the nearest of
-    /// the thread's recent points ([`crate::locate_hint`]), else (no recent
-    /// point, or the walk reached the hull or its cap) by spade's location
-    /// from its hierarchy; an edge is named from its lower vertex id,
-    /// however it was reached.
+    /// A point the thread located lately (the same bits) gets the anchor
+    /// found then; another is found by a walk from the face found for the
+    /// nearest of the thread's recent points ([`crate::locate_hint`]), else
+    /// (no recent point, or the walk reached the hull or its cap) by
+    /// spade's location from its hierarchy; an edge is named from its lower
+    /// vertex id, however it was reached.
     pub(crate) fn anchor_valid(&self, p: Point) -> Result<Anchor, PointLocation> {
         use crate::locate_hint::Hint;
         let hint = crate::locate_hint::hint(self.id, p);

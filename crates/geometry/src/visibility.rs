@@ -51,6 +51,15 @@ impl Sight {
     pub fn is_visible(self) -> bool {
         self != Sight::Blocked
     }
+
+    /// A segment in closed free space: grazing its boundary or clear.
+    fn in_free_space(grazing: bool) -> Self {
+        if grazing {
+            Sight::Grazing
+        } else {
+            Sight::Clear
+        }
+    }
 }
 
 enum Walk {
@@ -118,14 +127,7 @@ pub(crate) fn segment_sight_walled(
 ) -> (Sight, Option<[u32; 2]>) {
     let mut grazing = on_boundary(t, anchor_a) || on_boundary(t, anchor_b);
     if a == b {
-        return (
-            if grazing {
-                Sight::Grazing
-            } else {
-                Sight::Clear
-            },
-            None,
-        );
+        return (Sight::in_free_space(grazing), None);
     }
     let mut state = match anchor_a {
         Anchor::Vertex(v) => Walk::AtVertex(v, NONE),
@@ -190,14 +192,7 @@ pub(crate) fn segment_sight_walled(
             }
         };
     }
-    (
-        if grazing {
-            Sight::Grazing
-        } else {
-            Sight::Clear
-        },
-        None,
-    )
+    (Sight::in_free_space(grazing), None)
 }
 
 /// Whether segment `[a, b]` crosses the wall `[u, w]` (found by
