@@ -74,6 +74,16 @@ pub(crate) enum Hint {
     Nothing,
 }
 
+impl Hint {
+    /// The face to walk from: the nearest recent point's, if any.
+    pub(crate) fn face(self) -> Option<u32> {
+        match self {
+            Hint::Near(f) => Some(f),
+            _ => None,
+        }
+    }
+}
+
 /// What the thread knows of `p` in triangulation `id`: its anchor if the
 /// same point was located lately, else the face of the nearest recent
 /// point.

@@ -762,28 +762,9 @@ impl Triangulation {
     /// vertex id, however it was reached.
     pub(crate) fn anchor_valid(&self, p: Point) -> Result<Anchor, PointLocation> {
         use crate::locate_hint::Hint;
-        let hint = crate::locate_hint::hint(self.id, p);
-        let found = if let Hint::Located(anchor) = hint {
-            Some(anchor)
-        } else {
-            let found = match hint {
-                Hint::Near(f) => self.walk_from(f, p),
-                _ => None,
-            }
-            .or_else(|| self.spade_position(p))
-            .map(Anchor::named_from_lower_vertex);
-            let near = match found {
-                Some(Anchor::Face(f)) => Some(f),
-                Some(Anchor::Edge { left, right, .. }) => {
-                    Some(if left == 0 { right } else { left })
-                }
-                Some(Anchor::Vertex(v)) => self.fan(v).first().map(|e| e.face),
-                None => None,
-            };
-            if let (Some(f), Some(anchor)) = (near.filter(|&f| f != 0 && f != NONE), found) {
-                crate::locate_hint::note(self.id, p, f, anchor);
-            }
-            found
+        let found = match crate::locate_hint::hint(self.id, p) {
+            Hint::Located(anchor) => Some(anchor),
+            hint => self.locate_from(hint.face(), p),
         };
         match found {
             Some(Anchor::Face(f)) => {
@@ -813,6 +794,29 @@ impl Triangulation {
             }
             None => Err(PointLocation::Outside),
         }
+    }
+
+    /// Where `p` is (unclassified, [`Anchor`]), by a walk from face `start`
+    /// if there is one, else (or where the walk gives up) by spade's
+    /// hierarchy; noted as the thread's latest location
+    /// ([`crate::locate_hint::note`]) with a face holding it. Inlined into
+    /// [`Self::anchor_valid`], which every location runs (out of line it
+    /// cost 1.4 % of a U-trap game's instructions).
+    #[inline(always)]
+    fn locate_from(&self, start: Option<u32>, p: Point) -> Option<Anchor> {
+        let found = start
+            .and_then(|f| self.walk_from(f, p))
+            .or_else(|| self.spade_position(p))
+            .map(Anchor::named_from_lower_vertex)?;
+        let near = match found {
+            Anchor::Face(f) => Some(f),
+            Anchor::Edge { left, right, .. } => Some(if left == 0 { right } else { left }),
+            Anchor::Vertex(v) => self.fan(v).first().map(|e| e.face),
+        };
+        if let Some(f) = near.filter(|&f| f != 0 && f != NONE) {
+            crate::locate_hint::note(self.id, p, f, found);
+        }
+        Some(found)
     }
 
     /// Where spade's location from its hierarchy finds `p` (unclassified,

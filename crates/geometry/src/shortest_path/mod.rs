@@ -82,7 +82,7 @@ impl Path {
 
 /// The point at arc length `s` along a polyline ([`Path::point_at`]: the
 /// one place of that rule).
-fn point_along(points: &[Point], s: f64) -> Point {
+pub(crate) fn point_along(points: &[Point], s: f64) -> Point {
     let mut rest = s.max(0.0);
     for w in points.windows(2) {
         let seg = (w[1] - w[0]).norm();

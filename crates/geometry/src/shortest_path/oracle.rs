@@ -21,7 +21,7 @@ use super::latest::Latest;
 use super::open_query;
 use super::pair_band::{self, Seen};
 use super::{
-    anchor_source_and_targets, checked_point, locate_endpoint, open_anchored_walled,
+    anchor_source_and_targets, checked_point, locate_endpoint, open_anchored_walled, point_along,
     point_along_kept, Endpoint, Opening, Path, QueryError, ShortestPathEngine,
 };
 use crate::side_record::SideRecord;
@@ -295,8 +295,9 @@ impl SeenCache {
         let slot = self.slot(key);
         let (d, entry) = (&self.recorded[r], &mut self.entries[slot]);
         let distance = |&(n, v): &(u32, u32)| (n, (t.vertex(v as usize) - p).norm());
+        let anchor = d.anchor;
         entry.0 = key;
-        entry.1.anchor = d.anchor;
+        entry.1.anchor = anchor;
         match entry
             .1
             .seen
@@ -311,7 +312,6 @@ impl SeenCache {
             }
             None => entry.1.seen = Some(d.nodes.iter().map(distance).collect()),
         }
-        let anchor = d.anchor;
         #[cfg(test)]
         {
             self.reused += 1;
@@ -927,9 +927,7 @@ impl ShortestPathEngine for DistanceOracle {
     fn point_toward(&self, from: Point, to: Point, len: f64) -> Result<Option<Point>, QueryError> {
         let ((from, a), (to, b)) = match self.open(from, to)? {
             Opening::Apart => return Ok(None),
-            Opening::Straight(from, to) => {
-                return Ok(Some(point_along_kept(&[from, to], len, &mut Vec::new())))
-            }
+            Opening::Straight(from, to) => return Ok(Some(point_along(&[from, to], len))),
             Opening::Search(from, to) => (from, to),
         };
         let Some(best) = self.best_pair((from, &self.seen(from, a)), (to, &self.seen(to, b)))

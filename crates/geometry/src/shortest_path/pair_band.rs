@@ -30,6 +30,7 @@
 //! same ties, is the least over all.
 
 use super::hub_labels::Best;
+use super::latest::Latest;
 use super::mesh_engine::Marks;
 use super::oracle::NO_NODE;
 use crate::Point;
@@ -136,11 +137,10 @@ thread_local! {
     static MARKS: std::cell::RefCell<ListMarks> = std::cell::RefCell::new(ListMarks::default());
 }
 
-/// A thread's bands, replaced round robin.
+/// A thread's bands, the oldest replaced first.
 #[derive(Default)]
 struct Bands {
-    bands: Vec<PairBand>,
-    next: usize,
+    bands: Latest<PairBand, PAIR_BANDS>,
     /// Queries answered from a band (for tests).
     #[cfg(test)]
     answered: usize,
@@ -197,14 +197,11 @@ pub(super) fn best_pair<F: Fn(u32) -> Point>(
     };
     BANDS.with(|b| {
         let mut bands = b.borrow_mut();
-        if let Some(i) = bands.bands.iter().position(|old| old.of(oracle, from, to)) {
-            bands.bands[i] = band;
-        } else if bands.bands.len() < PAIR_BANDS {
-            bands.bands.push(band);
-        } else {
-            let next = bands.next;
-            bands.bands[next] = band;
-            bands.next = (next + 1) % PAIR_BANDS;
+        match bands.bands.iter().position(|old| old.of(oracle, from, to)) {
+            Some(i) => bands.bands[i] = band,
+            None => {
+                bands.bands.keep(band);
+            }
         }
     });
     Some(best)
