@@ -160,6 +160,9 @@ pub struct Triangulation {
     sector_edges: Vec<[u32; 2]>,
     /// Connected component of closed free space, per free face.
     pub(crate) component: Vec<u32>,
+    /// Whether free space is one component (then every two anchored
+    /// points are connected).
+    one_component: bool,
     /// Per free face of a *dead end*, the face it is entered from: the
     /// neighbour across the one edge joining the face and everything behind
     /// it (its subtree) to the rest of free space; NONE elsewhere. A
@@ -388,6 +391,7 @@ impl Triangulation {
             sector_edges: Vec::new(),
             pinch_points,
             component: Vec::new(),
+            one_component: false,
             exit: Vec::new(),
         };
         t.build_fans();
@@ -512,6 +516,11 @@ impl Triangulation {
             }
         }
         self.component = (0..n as u32).map(|f| find(&mut parent, f)).collect();
+        let mut free_roots = (1..n)
+            .filter(|&f| self.is_free(f as u32))
+            .map(|f| self.component[f]);
+        let first = free_roots.next();
+        self.one_component = free_roots.all(|c| Some(c) == first);
     }
 
     /// Finds the dead ends by peeling: a free face with exactly one free
@@ -953,6 +962,14 @@ impl Triangulation {
     /// point at a closed pinch point belongs to the components of all its
     /// sectors.)
     pub(crate) fn connected(&self, a: Anchor, b: Anchor) -> bool {
+        // (An anchored point has a free face: with one component, it is
+        // that one's; two points in faces are one lookup each.)
+        if self.one_component {
+            return true;
+        }
+        if let (Anchor::Face(f), Anchor::Face(g)) = (a, b) {
+            return self.component[f as usize] == self.component[g as usize];
+        }
         let cb = self.anchor_faces(b).map(|f| self.component[f as usize]);
         self.anchor_faces(a)
             .any(|f| cb.clone().any(|c| c == self.component[f as usize]))
@@ -1256,4 +1273,76 @@ fn crossing_error(
         }
     }
     DomainError::Triangulation("crossing edge not found".into())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_shapes::{rect, square};
+    use crate::{Domain, PolygonWithHoles};
+    use proptest::prelude::*;
+
+    /// The rule [`Triangulation::connected`] answers, without its shortcuts:
+    /// some free face of one point's closure in the component of one of the
+    /// other's.
+    fn connected_by_faces(t: &Triangulation, a: Anchor, b: Anchor) -> bool {
+        t.anchor_faces(a).any(|f| {
+            t.anchor_faces(b)
+                .any(|g| t.component[f as usize] == t.component[g as usize])
+        })
+    }
+
+    /// A room of squares on a grid, a second room beside it, and two holes
+    /// meeting at a pinch point, open or closed.
+    fn domains(squares: &[(u8, u8, f64)]) -> Vec<Domain> {
+        let holes: Vec<_> = squares
+            .iter()
+            .map(|&(i, j, s)| square(1.0 + 5.0 * f64::from(i), 1.0 + 5.0 * f64::from(j), s))
+            .collect();
+        let room = || PolygonWithHoles::new(square(0.0, 0.0, 20.0), holes.clone());
+        let pinch = || {
+            PolygonWithHoles::new(
+                rect(0.0, 0.0, 10.0, 10.0),
+                vec![rect(0.0, 5.0, 5.0, 9.0), rect(5.0, 1.0, 10.0, 5.0)],
+            )
+        };
+        vec![
+            Domain::from_polygons(vec![room()]).unwrap(),
+            Domain::from_polygons(vec![
+                room(),
+                PolygonWithHoles::new(rect(30.0, 0.0, 50.0, 20.0), vec![]),
+            ])
+            .unwrap(),
+            Domain::from_polygons(vec![pinch()]).unwrap(),
+            Domain::from_polygons_with(vec![pinch()], crate::PinchPoints::Closed).unwrap(),
+        ]
+    }
+
+    proptest! {
+        /// Whether two anchored points are connected is the rule of their
+        /// faces' components, in one component or several, at vertices
+        /// (pinch points among them) and in faces.
+        #[test]
+        fn connected_is_the_rule_of_the_anchors_faces(
+            cells in proptest::collection::btree_set((0u8..4, 0u8..4), 0..6),
+            side in 0.5f64..4.0,
+            points in proptest::collection::vec((-1.0f64..51.0, -1.0f64..21.0), 1..12),
+        ) {
+            let squares: Vec<_> = cells.into_iter().map(|(i, j)| (i, j, side)).collect();
+            for d in domains(&squares) {
+                let t = d.triangulation();
+                let anchors: Vec<Anchor> = points
+                    .iter()
+                    .map(|&(x, y)| Point::new(x, y))
+                    .chain((0..t.points.len()).map(|v| t.vertex(v)))
+                    .filter_map(|p| t.anchor(p).ok())
+                    .collect();
+                for &a in &anchors {
+                    for &b in &anchors {
+                        prop_assert_eq!(t.connected(a, b), connected_by_faces(t, a, b));
+                    }
+                }
+            }
+        }
+    }
 }

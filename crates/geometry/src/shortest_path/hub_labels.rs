@@ -26,6 +26,8 @@
 //! the labels of the seen nodes, instead of one lookup per pair.
 
 use super::oracle::{Adjacency, NodeHeap, NO_NODE};
+use super::pair_band::node_distance;
+use crate::Point;
 
 /// Bytes per label entry: the hub (`u32`), the length (`f64`), the next
 /// node toward the hub (`u32`).
@@ -195,9 +197,13 @@ impl HubLabels {
     }
 
     /// The least `|s u| + D(u, h) + D(h, v) + |v t|` over the nodes u seen
-    /// from s (`from`: node, |s u|), v seen from t (`to`) and the hubs h of
-    /// both labels.
-    pub(super) fn best(&self, from: &[(u32, f64)], to: &[(u32, f64)]) -> Option<Best> {
+    /// from s (`from`: node and position, at `start`), v seen from t (`to`,
+    /// at `goal`) and the hubs h of both labels.
+    pub(super) fn best(
+        &self,
+        (start, from): (Point, &[(u32, Point)]),
+        (goal, to): (Point, &[(u32, Point)]),
+    ) -> Option<Best> {
         SCRATCH.with(|scratch| {
             let mut s = scratch.borrow_mut();
             let n = self.nodes();
@@ -212,7 +218,8 @@ impl HubLabels {
                 s.now = 1;
             }
             let now = s.now;
-            for &(u, du) in from {
+            for &(u, at) in from {
+                let du = node_distance(at, start);
                 for k in self.entries_of(u) {
                     let (h, l) = (self.hub[k] as usize, du + self.length[k]);
                     if s.stamp[h] != now || l < s.value[h] {
@@ -223,7 +230,8 @@ impl HubLabels {
                 }
             }
             let mut best: Option<Best> = None;
-            for &(v, dv) in to {
+            for &(v, at) in to {
+                let dv = node_distance(at, goal);
                 for k in self.entries_of(v) {
                     let h = self.hub[k] as usize;
                     if s.stamp[h] != now {

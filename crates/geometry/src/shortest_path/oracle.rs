@@ -30,7 +30,6 @@ use crate::triangulation::Triangulation;
 use crate::visibility::{segment_sight, visible_nodes, visible_nodes_recorded, VisibilityGraph};
 use crate::{Domain, Point};
 use petgraph::visit::EdgeRef;
-use std::rc::Rc;
 use std::sync::Arc;
 
 /// The default memory budget of [`DistanceOracle::build`]: 1 GiB.
@@ -226,8 +225,8 @@ struct Recorded {
     center: Point,
     record: SideRecord,
     anchor: Anchor,
-    /// The nodes seen and their vertices.
-    nodes: Vec<(u32, u32)>,
+    /// The nodes seen, shared with every point the record holds for.
+    nodes: Seen,
 }
 
 /// The anchors and visible nodes of the last few points asked about,
@@ -280,38 +279,19 @@ impl SeenCache {
 
     /// The anchor of `p` (the point of `key`) from a recorded expansion of
     /// oracle `id` that holds for it ([`SeenCache::recorded`]), kept with
-    /// its visible nodes and their distances from `p`: written over the
-    /// list of the entry it replaces where nothing else holds that list
-    /// and it has as many nodes (a player's next position mostly sees
-    /// what it saw), so that no list is allocated.
-    fn reuse_recorded(
-        &mut self,
-        id: u64,
-        key: SeenKey,
-        p: Point,
-        t: &Triangulation,
-    ) -> Option<Anchor> {
+    /// its visible nodes: the record's own list (no list is made).
+    fn reuse_recorded(&mut self, id: u64, key: SeenKey, p: Point) -> Option<Anchor> {
         let r = self.recorded(id, p)?;
         let slot = self.slot(key);
-        let (d, entry) = (&self.recorded[r], &mut self.entries[slot]);
-        let distance = |&(n, v): &(u32, u32)| (n, (t.vertex(v as usize) - p).norm());
+        let d = &self.recorded[r];
         let anchor = d.anchor;
-        entry.0 = key;
-        entry.1.anchor = anchor;
-        match entry
-            .1
-            .seen
-            .as_mut()
-            .and_then(Rc::get_mut)
-            .filter(|list| list.len() == d.nodes.len())
-        {
-            Some(list) => {
-                for (x, node) in list.iter_mut().zip(&d.nodes) {
-                    *x = distance(node);
-                }
-            }
-            None => entry.1.seen = Some(d.nodes.iter().map(distance).collect()),
-        }
+        self.entries[slot] = (
+            key,
+            Known {
+                anchor,
+                seen: Some(d.nodes.clone()),
+            },
+        );
         #[cfg(test)]
         {
             self.reused += 1;
@@ -521,12 +501,10 @@ impl DistanceOracle {
     fn anchored(&self, p: Point, endpoint: Endpoint) -> Result<(Point, Anchor), QueryError> {
         let p = checked_point(p, endpoint)?;
         let key = self.key(p);
-        let t = self.domain.triangulation();
         if let Some(known) = SEEN.with(|cache| cache.borrow().get(key)) {
             return Ok((p, known.anchor));
         }
-        if let Some(anchor) =
-            SEEN.with(|cache| cache.borrow_mut().reuse_recorded(self.id, key, p, t))
+        if let Some(anchor) = SEEN.with(|cache| cache.borrow_mut().reuse_recorded(self.id, key, p))
         {
             return Ok((p, anchor));
         }
@@ -549,9 +527,8 @@ impl DistanceOracle {
         ))
     }
 
-    /// The graph nodes seen from `p` (at `anchor`) and their distances,
-    /// from the thread's [`SeenCache`] when `p` was among the last points
-    /// asked about.
+    /// The graph nodes seen from `p` (at `anchor`), from the thread's
+    /// [`SeenCache`] when `p` was among the last points asked about.
     fn seen(&self, p: Point, anchor: Anchor) -> Seen {
         let key = self.key(p);
         if let Some(Known {
@@ -572,7 +549,7 @@ impl DistanceOracle {
         };
         let seen: Seen = nodes
             .iter()
-            .map(|&(node, v)| (node.index() as u32, (t.vertex(v as usize) - p).norm()))
+            .map(|&(node, v)| (node.index() as u32, t.vertex(v as usize)))
             .collect();
         SEEN.with(|cache| {
             let mut cache = cache.borrow_mut();
@@ -589,10 +566,7 @@ impl DistanceOracle {
                     center: p,
                     record,
                     anchor,
-                    nodes: nodes
-                        .into_iter()
-                        .map(|(node, v)| (node.index() as u32, v))
-                        .collect(),
+                    nodes: seen.clone(),
                 });
             }
         });
@@ -608,24 +582,16 @@ impl DistanceOracle {
             Store::Tables { length, next } => {
                 pair_band::best_pair(self.id, &self.tables(length, next), (s, from), (t, to))
             }
-            Store::Labels(labels) => labels.best(from, to),
+            Store::Labels(labels) => labels.best((s, from), (t, to)),
         }
     }
 
     /// The tables as a pair scan reads them.
-    fn tables<'a>(
-        &'a self,
-        length: &'a [f64],
-        next: &'a [u32],
-    ) -> pair_band::Tables<'a, impl Fn(u32) -> Point + 'a> {
-        let t = self.domain.triangulation();
+    fn tables<'a>(&'a self, length: &'a [f64], next: &'a [u32]) -> pair_band::Tables<'a> {
         pair_band::Tables {
             length,
             next,
             n: self.n,
-            at: move |u: u32| {
-                t.vertex(self.graph.graph[petgraph::graph::NodeIndex::new(u as usize)] as usize)
-            },
         }
     }
 
@@ -677,24 +643,23 @@ impl DistanceOracle {
                 Opening::Search(a, b) => match &self.store {
                     Store::Tables { length, next } => pair_band::best_pair_scanned(
                         &self.tables(length, next),
-                        &seen(a),
-                        &seen(b),
-                        b.0,
+                        (a.0, &seen(a)),
+                        (b.0, &seen(b)),
                     ),
-                    Store::Labels(labels) => labels.best(&seen(a), &seen(b)),
+                    Store::Labels(labels) => labels.best((a.0, &seen(a)), (b.0, &seen(b))),
                 }
                 .map(|b| b.length),
             },
         )
     }
 
-    /// The nodes seen from `p` (at `anchor`) and their distances, by an
-    /// expansion, whatever the thread's cache holds.
+    /// The nodes seen from `p` (at `anchor`), by an expansion, whatever
+    /// the thread's cache holds.
     fn seen_from_scratch(&self, p: Point, anchor: Anchor) -> Seen {
         let t = self.domain.triangulation();
         visible_nodes(&self.graph, t, p, anchor, true)
             .into_iter()
-            .map(|(n, v)| (n.index() as u32, (t.vertex(v as usize) - p).norm()))
+            .map(|(n, v)| (n.index() as u32, t.vertex(v as usize)))
             .collect()
     }
 
@@ -1271,10 +1236,14 @@ mod tests {
                 let (a, b) = (seen(s), seen(g));
                 let all = a
                     .iter()
-                    .flat_map(|&(u, du)| b.iter().map(move |&(v, dv)| (u, du, v, dv)))
-                    .map(|(u, du, v, dv)| du + length[u as usize * o.n + v as usize] + dv)
+                    .flat_map(|&(u, at_u)| b.iter().map(move |&(v, at_v)| (u, at_u, v, at_v)))
+                    .map(|(u, at_u, v, at_v)| {
+                        (at_u - s).norm()
+                            + length[u as usize * o.n + v as usize]
+                            + (at_v - g).norm()
+                    })
                     .fold(f64::INFINITY, f64::min);
-                let kept = pair_band::best_pair_scanned(&o.tables(length, next), &a, &b, g)
+                let kept = pair_band::best_pair_scanned(&o.tables(length, next), (s, &a), (g, &b))
                     .map_or(f64::INFINITY, |b| b.length);
                 assert!(
                     (kept - all).abs() <= 1e-12 * all.max(1.0),

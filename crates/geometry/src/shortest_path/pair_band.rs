@@ -36,8 +36,19 @@ use super::oracle::NO_NODE;
 use crate::Point;
 use std::rc::Rc;
 
-/// Graph nodes seen from a point, with their distances from it.
-pub(super) type Seen = Rc<[(u32, f64)]>;
+/// Graph nodes seen from a point, with their positions. The distance of a
+/// node from the point is `(position - point).norm()`, computed where a
+/// sum needs it: a record's nodes serve every point it holds for, and a
+/// band's minimum reads only the nodes of its pairs.
+pub(super) type Seen = Rc<[(u32, Point)]>;
+
+/// The distance of a seen node at `at` from `p`: the one rule every sum of
+/// the oracle uses, so that a band's sums and a scan's are the same to the
+/// bit.
+#[inline]
+pub(super) fn node_distance(at: Point, p: Point) -> f64 {
+    (at - p).norm()
+}
 
 /// The relative margin for the rounding of a sum of three lengths (each a
 /// rounded norm or table entry, then two additions: a few `eps` in all)
@@ -53,17 +64,14 @@ const PAIR_BAND: f64 = 1.0 / 8.0;
 /// How many bands a thread keeps.
 const PAIR_BANDS: usize = 8;
 
-/// What a scan needs of the oracle: its all-pairs lengths and where a
-/// node stands.
-pub(super) struct Tables<'a, F: Fn(u32) -> Point> {
+/// What a scan needs of the oracle: its all-pairs lengths and ways.
+pub(super) struct Tables<'a> {
     /// The lengths, row by row.
     pub(super) length: &'a [f64],
     /// The first node of each way, row by row.
     pub(super) next: &'a [u32],
     /// Nodes per row.
     pub(super) n: usize,
-    /// A node's position.
-    pub(super) at: F,
 }
 
 /// The pairs of two node lists whose sums were within `band` of the least
@@ -81,8 +89,7 @@ struct PairBand {
 }
 
 impl PairBand {
-    /// Whether the band is of these node lists (compared by node, the
-    /// distances aside).
+    /// Whether the band is of these node lists (compared by node).
     fn of(&self, oracle: u64, from: &Seen, to: &Seen) -> bool {
         let same = |a: &Seen, b: &Seen| {
             Rc::ptr_eq(a, b)
@@ -125,7 +132,7 @@ impl ListMarks {
     /// Whether the pair `(u, v)` is left out: the way from `u` to `v`
     /// starts at another node of `from`, or (the way from `v` to `u`) at
     /// another node of `to`.
-    fn dominated<F: Fn(u32) -> Point>(&self, tables: &Tables<'_, F>, u: u32, v: u32) -> bool {
+    fn dominated(&self, tables: &Tables<'_>, u: u32, v: u32) -> bool {
         let hop = |a: u32, b: u32| tables.next[a as usize * tables.n + b as usize];
         let (w, x) = (hop(u, v), hop(v, u));
         (w != u && w != NO_NODE && self.from.is_marked(w))
@@ -153,9 +160,9 @@ thread_local! {
 /// The pair of least sum (ties to the least indices) over every pair of
 /// `from` and `to`, the ends at `start` and `goal`: from the thread's band
 /// of the same lists where it holds, else by a scan that keeps a new band.
-pub(super) fn best_pair<F: Fn(u32) -> Point>(
+pub(super) fn best_pair(
     oracle: u64,
-    tables: &Tables<'_, F>,
+    tables: &Tables<'_>,
     (start, from): (Point, &Seen),
     (goal, to): (Point, &Seen),
 ) -> Option<Best> {
@@ -169,7 +176,10 @@ pub(super) fn best_pair<F: Fn(u32) -> Point>(
             repeated = true;
             if band.holds(start, goal) {
                 let kept = band.kept.iter().map(|&(i, j)| (i as usize, j as usize));
-                return (Some(least_of(tables, from, to, kept)), true);
+                return (
+                    Some(least_of(tables, (start, from), (goal, to), kept)),
+                    true,
+                );
             }
         }
         (None, repeated)
@@ -179,7 +189,7 @@ pub(super) fn best_pair<F: Fn(u32) -> Point>(
         BANDS.with(|b| b.borrow_mut().answered += 1);
         return best;
     }
-    let (best, kept) = scan(tables, from, to, goal, repeated);
+    let (best, kept) = scan(tables, (start, from), (goal, to), repeated);
     let best = best?;
     let band = PairBand {
         oracle,
@@ -210,13 +220,12 @@ pub(super) fn best_pair<F: Fn(u32) -> Point>(
 /// The pair of least sum over every pair, by a scan alone (no band kept
 /// or used).
 #[cfg(test)]
-pub(super) fn best_pair_scanned<F: Fn(u32) -> Point>(
-    tables: &Tables<'_, F>,
-    from: &Seen,
-    to: &Seen,
-    goal: Point,
+pub(super) fn best_pair_scanned(
+    tables: &Tables<'_>,
+    (start, from): (Point, &Seen),
+    (goal, to): (Point, &Seen),
 ) -> Option<Best> {
-    scan(tables, from, to, goal, false).0
+    scan(tables, (start, from), (goal, to), false).0
 }
 
 /// How many queries this thread answered from a band (for tests).
@@ -231,16 +240,18 @@ fn better(l: f64, i: usize, j: usize, best: (f64, usize, usize)) -> bool {
     l < best.0 || (l == best.0 && (i, j) < (best.1, best.2))
 }
 
-/// The least pair among `pairs` (indices into `from` and `to`).
-fn least_of<F: Fn(u32) -> Point>(
-    tables: &Tables<'_, F>,
-    from: &Seen,
-    to: &Seen,
+/// The least pair among `pairs` (indices into `from` and `to`), the ends
+/// at `start` and `goal`.
+fn least_of(
+    tables: &Tables<'_>,
+    (start, from): (Point, &Seen),
+    (goal, to): (Point, &Seen),
     pairs: impl Iterator<Item = (usize, usize)>,
 ) -> Option<Best> {
     let mut best = (f64::INFINITY, usize::MAX, usize::MAX);
     for (i, j) in pairs {
-        let ((u, du), (v, dv)) = (from[i], to[j]);
+        let ((u, at_u), (v, at_v)) = (from[i], to[j]);
+        let (du, dv) = (node_distance(at_u, start), node_distance(at_v, goal));
         let l = du + tables.length[u as usize * tables.n + v as usize] + dv;
         if better(l, i, j, best) {
             best = (l, i, j);
@@ -258,32 +269,50 @@ fn to_best(best: (f64, usize, usize), from: &Seen, to: &Seen) -> Option<Best> {
     })
 }
 
-/// The seen nodes' lower bounds a scan keeps on the stack (more take a
-/// heap buffer).
+/// The lengths per seen node a scan keeps on the stack (more take a heap
+/// buffer).
 const STACK_BOUNDS: usize = 128;
+
+/// A buffer of `len` lengths: on the stack when they fit, else on the heap.
+fn lengths_buffer<'a>(
+    on_stack: &'a mut [f64; STACK_BOUNDS],
+    on_heap: &'a mut Vec<f64>,
+    len: usize,
+) -> &'a mut [f64] {
+    if len <= STACK_BOUNDS {
+        &mut on_stack[..len]
+    } else {
+        on_heap.resize(len, 0.0);
+        on_heap
+    }
+}
 
 /// The least pair by a scan of the rows, and (if `keep`) the pairs within
 /// the band above it. `|s u| + |u t|` bounds every sum of row `u` from
 /// below (`D(u, v) + |v t| >= |u t|`): the row of least bound is scanned
 /// first, then the others in order, each skipped where its bound, less
 /// the rounding margin, passes the least so far (plus the band, if kept).
-fn scan<F: Fn(u32) -> Point>(
-    tables: &Tables<'_, F>,
-    from: &Seen,
-    to: &Seen,
-    goal: Point,
+fn scan(
+    tables: &Tables<'_>,
+    (start, from): (Point, &Seen),
+    (goal, to): (Point, &Seen),
     keep: bool,
 ) -> (Option<Best>, Vec<(u32, u32)>) {
-    let mut on_stack = [0.0f64; STACK_BOUNDS];
-    let mut on_heap = Vec::new();
-    let bounds: &mut [f64] = if from.len() <= STACK_BOUNDS {
-        &mut on_stack[..from.len()]
-    } else {
-        on_heap.resize(from.len(), 0.0);
-        &mut on_heap
-    };
-    for (b, &(u, du)) in bounds.iter_mut().zip(from.iter()) {
-        *b = (du + (goal - (tables.at)(u)).norm()) * (1.0 - PAIR_ROUNDING);
+    let (mut stack_from, mut stack_to, mut stack_bounds) = (
+        [0.0f64; STACK_BOUNDS],
+        [0.0f64; STACK_BOUNDS],
+        [0.0f64; STACK_BOUNDS],
+    );
+    let (mut heap_from, mut heap_to, mut heap_bounds) = (Vec::new(), Vec::new(), Vec::new());
+    let dist_from = lengths_buffer(&mut stack_from, &mut heap_from, from.len());
+    let dist_to = lengths_buffer(&mut stack_to, &mut heap_to, to.len());
+    let bounds = lengths_buffer(&mut stack_bounds, &mut heap_bounds, from.len());
+    for (d, &(_, at)) in dist_to.iter_mut().zip(to.iter()) {
+        *d = node_distance(at, goal);
+    }
+    for ((d, b), &(_, at)) in dist_from.iter_mut().zip(bounds.iter_mut()).zip(from.iter()) {
+        *d = node_distance(at, start);
+        *b = (*d + (goal - at).norm()) * (1.0 - PAIR_ROUNDING);
     }
     let Some(first) = (0..from.len()).min_by(|&a, &b| bounds[a].total_cmp(&bounds[b])) else {
         return (None, Vec::new());
@@ -298,9 +327,9 @@ fn scan<F: Fn(u32) -> Point>(
             if bounds[i] > best.0 * widen {
                 continue;
             }
-            let (u, du) = from[i];
+            let (u, du) = (from[i].0, dist_from[i]);
             let row = &tables.length[u as usize * tables.n..][..tables.n];
-            for (j, &(v, dv)) in to.iter().enumerate() {
+            for (j, (&(v, _), &dv)) in to.iter().zip(dist_to.iter()).enumerate() {
                 let l = du + row[v as usize] + dv;
                 if better(l, i, j, best) && !marks.dominated(tables, u, v) {
                     best = (l, i, j);
@@ -313,8 +342,10 @@ fn scan<F: Fn(u32) -> Point>(
         if keep {
             let limit = best.0 * widen;
             kept.retain(|&(i, j)| {
-                let ((u, du), (v, dv)) = (from[i as usize], to[j as usize]);
-                du + tables.length[u as usize * tables.n + v as usize] + dv <= limit
+                let (i, j) = (i as usize, j as usize);
+                let (u, v) = (from[i].0, to[j].0);
+                dist_from[i] + tables.length[u as usize * tables.n + v as usize] + dist_to[j]
+                    <= limit
                     && !marks.dominated(tables, u, v)
             });
         }
@@ -349,9 +380,9 @@ mod tests {
                 }
             }
             let next: Vec<u32> = (0..n * n).map(|k| (k % n) as u32).collect();
-            let tables = Tables { length: &length, next: &next, n, at: |u: u32| at[u as usize] };
-            let seen = |p: Point, nodes: std::ops::Range<u32>| -> Seen {
-                nodes.map(|u| (u, (at[u as usize] - p).norm())).collect()
+            let tables = Tables { length: &length, next: &next, n };
+            let seen = |nodes: std::ops::Range<u32>| -> Seen {
+                nodes.map(|u| (u, at[u as usize])).collect()
             };
             // A key of its own per case: a band belongs to one oracle's tables.
             static CASE: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(u64::MAX / 2);
@@ -362,9 +393,9 @@ mod tests {
                 let size = 3.0 * 10f64.powi(-(scale as i32));
                 s += nalgebra::Vector2::new(sx, sy) * size;
                 t += nalgebra::Vector2::new(tx, ty) * size;
-                let (from, to) = (seen(s, 0..5), seen(t, 5..10));
+                let (from, to) = (seen(0..5), seen(5..10));
                 let banded = best_pair(oracle, &tables, (s, &from), (t, &to)).expect("connected");
-                let scanned = best_pair_scanned(&tables, &from, &to, t).expect("connected");
+                let scanned = best_pair_scanned(&tables, (s, &from), (t, &to)).expect("connected");
                 prop_assert_eq!(banded.length.to_bits(), scanned.length.to_bits());
                 prop_assert_eq!((banded.u, banded.v), (scanned.u, scanned.v));
             }
