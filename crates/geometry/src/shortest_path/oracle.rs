@@ -207,7 +207,6 @@ type SeenKey = (u64, u64, u64);
 
 /// What a thread knows of a point it was asked about: its anchor and,
 /// once a search needed them, its visible nodes.
-#[derive(Clone)]
 struct Known {
     anchor: Anchor,
     seen: Option<Seen>,
@@ -247,11 +246,8 @@ struct SeenCache {
 }
 
 impl SeenCache {
-    fn get(&self, key: SeenKey) -> Option<Known> {
-        self.entries
-            .iter()
-            .find(|(k, _)| *k == key)
-            .map(|(_, v)| v.clone())
+    fn get(&self, key: SeenKey) -> Option<&Known> {
+        self.entries.iter().find(|(k, _)| *k == key).map(|(_, v)| v)
     }
 
     /// Stores `known` for `key`, in place if the key is kept already.
@@ -277,21 +273,20 @@ impl SeenCache {
         }
     }
 
-    /// The anchor of `p` (the point of `key`) from a recorded expansion of
-    /// oracle `id` that holds for it ([`SeenCache::recorded`]), kept with
-    /// its visible nodes: the record's own list (no list is made).
+    /// The anchor of `p` (the point of `key`, which the cache does not
+    /// keep) from a recorded expansion of oracle `id` that holds for it
+    /// ([`SeenCache::recorded`]), kept with its visible nodes: the
+    /// record's own list (no list is made).
     fn reuse_recorded(&mut self, id: u64, key: SeenKey, p: Point) -> Option<Anchor> {
-        let r = self.recorded(id, p)?;
-        let slot = self.slot(key);
-        let d = &self.recorded[r];
+        let d = &self.recorded[self.recorded(id, p)?];
         let anchor = d.anchor;
-        self.entries[slot] = (
+        self.entries.keep((
             key,
             Known {
                 anchor,
                 seen: Some(d.nodes.clone()),
             },
-        );
+        ));
         #[cfg(test)]
         {
             self.reused += 1;
@@ -501,11 +496,14 @@ impl DistanceOracle {
     fn anchored(&self, p: Point, endpoint: Endpoint) -> Result<(Point, Anchor), QueryError> {
         let p = checked_point(p, endpoint)?;
         let key = self.key(p);
-        if let Some(known) = SEEN.with(|cache| cache.borrow().get(key)) {
-            return Ok((p, known.anchor));
-        }
-        if let Some(anchor) = SEEN.with(|cache| cache.borrow_mut().reuse_recorded(self.id, key, p))
-        {
+        let known = SEEN.with(|cache| {
+            let mut cache = cache.borrow_mut();
+            match cache.get(key) {
+                Some(known) => Some(known.anchor),
+                None => cache.reuse_recorded(self.id, key, p),
+            }
+        });
+        if let Some(anchor) = known {
             return Ok((p, anchor));
         }
         let anchor = locate_endpoint(&self.domain, p, endpoint)?;
@@ -531,9 +529,7 @@ impl DistanceOracle {
     /// [`SeenCache`] when `p` was among the last points asked about.
     fn seen(&self, p: Point, anchor: Anchor) -> Seen {
         let key = self.key(p);
-        if let Some(Known {
-            seen: Some(seen), ..
-        }) = SEEN.with(|cache| cache.borrow().get(key))
+        if let Some(seen) = SEEN.with(|cache| cache.borrow().get(key).and_then(|k| k.seen.clone()))
         {
             return seen;
         }
