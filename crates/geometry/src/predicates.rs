@@ -255,12 +255,20 @@ pub enum SegmentIntersection {
 
 /// Exact classification of how segments `[a, b]` and `[c, d]` meet.
 pub fn segment_intersection(a: Point, b: Point, c: Point, d: Point) -> SegmentIntersection {
+    // Both of c and d strictly on one side of line ab: apart, without the
+    // other two tests (the common answer where most pairs are far apart).
     let o1 = orient_sign(a, b, c);
     let o2 = orient_sign(a, b, d);
-    let o3 = orient_sign(c, d, a);
-    let o4 = orient_sign(c, d, b);
+    if o1 * o2 > 0 {
+        return SegmentIntersection::None;
+    }
     if o1 == 0 && o2 == 0 {
-        // Collinear (or degenerate): compare along the line.
+        // Collinear (or degenerate): compare along the line. A segment
+        // that is a point is on every line through itself: it meets [c, d]
+        // only on cd's line.
+        if a == b && orient_sign(c, d, a) != 0 {
+            return SegmentIntersection::None;
+        }
         let (ab_lo, ab_hi) = ordered(a, b);
         let (cd_lo, cd_hi) = ordered(c, d);
         let lo = if lex_cmp(ab_lo, cd_lo).is_ge() {
@@ -279,7 +287,9 @@ pub fn segment_intersection(a: Point, b: Point, c: Point, d: Point) -> SegmentIn
             std::cmp::Ordering::Greater => SegmentIntersection::None,
         };
     }
-    if o1 * o2 > 0 || o3 * o4 > 0 {
+    let o3 = orient_sign(c, d, a);
+    let o4 = orient_sign(c, d, b);
+    if o3 * o4 > 0 {
         return SegmentIntersection::None;
     }
     if o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0 {
@@ -455,6 +465,70 @@ mod tests {
                 proptest::prop_assert_eq!(orient(a, b, moved), side);
             }
         }
+    }
+
+    /// How segments meet by the rule spelled out with all four tests taken
+    /// (what [`segment_intersection`] answers with its early exits).
+    fn segment_intersection_by_four_tests(
+        a: Point,
+        b: Point,
+        c: Point,
+        d: Point,
+    ) -> SegmentIntersection {
+        let [o1, o2, o3, o4] =
+            [(a, b, c), (a, b, d), (c, d, a), (c, d, b)].map(|(x, y, z)| orient_sign(x, y, z));
+        if o1 == 0 && o2 == 0 {
+            if a == b && o3 != 0 {
+                return SegmentIntersection::None;
+            }
+            let ((p0, p1), (q0, q1)) = (ordered(a, b), ordered(c, d));
+            let lo = if lex_cmp(p0, q0).is_ge() { p0 } else { q0 };
+            let hi = if lex_cmp(p1, q1).is_le() { p1 } else { q1 };
+            return match lex_cmp(lo, hi) {
+                std::cmp::Ordering::Less => SegmentIntersection::Overlap,
+                std::cmp::Ordering::Equal => SegmentIntersection::Touching,
+                std::cmp::Ordering::Greater => SegmentIntersection::None,
+            };
+        }
+        if o1 * o2 > 0 || o3 * o4 > 0 {
+            SegmentIntersection::None
+        } else if o1 != 0 && o2 != 0 && o3 != 0 && o4 != 0 {
+            SegmentIntersection::Proper
+        } else {
+            SegmentIntersection::Touching
+        }
+    }
+
+    proptest::proptest! {
+        /// The early exits change no answer: on a small grid (so that
+        /// collinear, touching and overlapping segments are common) and
+        /// whichever way round the segments are given.
+        #[test]
+        fn segments_meet_as_the_four_tests_say(
+            ends in proptest::array::uniform8(-3i32..4),
+            scale in proptest::sample::select(vec![1.0, 0.1, 1e-9]),
+        ) {
+            let q = |i: usize| p(f64::from(ends[i]) * scale, f64::from(ends[i + 1]) * scale);
+            let (a, b, c, d) = (q(0), q(2), q(4), q(6));
+            let expected = segment_intersection_by_four_tests(a, b, c, d);
+            for (w, x, y, z) in [(a, b, c, d), (b, a, c, d), (c, d, a, b), (d, c, b, a)] {
+                proptest::prop_assert_eq!(segment_intersection(w, x, y, z), expected);
+            }
+        }
+    }
+
+    #[test]
+    fn a_point_off_a_segments_line_does_not_touch_it() {
+        // The point (-3, 1) as a segment against [(-3, 0), (0, 0)]: it was
+        // "touching" one way round (every line through a point is
+        // collinear with it) and apart the other.
+        let (a, c, d) = (p(-3.0, 1.0), p(-3.0, 0.0), p(0.0, 0.0));
+        assert_eq!(segment_intersection(a, a, c, d), SegmentIntersection::None);
+        assert_eq!(segment_intersection(c, d, a, a), SegmentIntersection::None);
+        assert_eq!(
+            segment_intersection(c, c, c, d),
+            SegmentIntersection::Touching
+        );
     }
 
     #[test]
