@@ -249,9 +249,15 @@ fn least_of(
     pairs: impl Iterator<Item = (usize, usize)>,
 ) -> Option<Best> {
     let mut best = (f64::INFINITY, usize::MAX, usize::MAX);
+    // The pairs come row by row (as a scan kept them): a row's distance
+    // from the start once.
+    let mut row = (usize::MAX, 0.0);
     for (i, j) in pairs {
-        let ((u, at_u), (v, at_v)) = (from[i], to[j]);
-        let (du, dv) = (node_distance(at_u, start), node_distance(at_v, goal));
+        if row.0 != i {
+            row = (i, node_distance(from[i].1, start));
+        }
+        let ((u, du), (v, at_v)) = ((from[i].0, row.1), to[j]);
+        let dv = node_distance(at_v, goal);
         let l = du + tables.length[u as usize * tables.n + v as usize] + dv;
         if better(l, i, j, best) {
             best = (l, i, j);
