@@ -318,7 +318,7 @@ fn scan(
     }
     for ((d, b), &(_, at)) in dist_from.iter_mut().zip(bounds.iter_mut()).zip(from.iter()) {
         *d = node_distance(at, start);
-        *b = (*d + (goal - at).norm()) * (1.0 - PAIR_ROUNDING);
+        *b = (*d + node_distance(at, goal)) * (1.0 - PAIR_ROUNDING);
     }
     let Some(first) = (0..from.len()).min_by(|&a, &b| bounds[a].total_cmp(&bounds[b])) else {
         return (None, Vec::new());
