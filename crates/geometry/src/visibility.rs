@@ -125,6 +125,23 @@ pub(crate) fn segment_sight_walled(
     (a, anchor_a): (Point, Anchor),
     (b, anchor_b): (Point, Anchor),
 ) -> (Sight, Option<[u32; 2]>) {
+    // Both inside one free triangle (convex): in sight, through its
+    // interior.
+    if let (Anchor::Face(f), Anchor::Face(g)) = (anchor_a, anchor_b) {
+        if f == g {
+            return (Sight::Clear, None);
+        }
+    }
+    walked_sight(t, (a, anchor_a), (b, anchor_b))
+}
+
+/// [`segment_sight_walled`] by a walk from `a`'s face across the faces the
+/// segment meets.
+fn walked_sight(
+    t: &Triangulation,
+    (a, anchor_a): (Point, Anchor),
+    (b, anchor_b): (Point, Anchor),
+) -> (Sight, Option<[u32; 2]>) {
     let mut grazing = on_boundary(t, anchor_a) || on_boundary(t, anchor_b);
     if a == b {
         return (Sight::in_free_space(grazing), None);
@@ -901,6 +918,32 @@ mod tests {
     }
 
     proptest::proptest! {
+        /// Two points inside one free triangle are in sight without a
+        /// walk: the walk says so too (clear, no wall).
+        #[test]
+        fn two_points_inside_one_free_triangle_see_each_other_as_the_walk_finds(
+            holes in proptest::collection::vec((0u8..4, 0u8..4, 0.5f64..3.5), 1..10),
+            face in 0.0f64..1.0,
+            weights in proptest::collection::vec((0.01f64..1.0, 0.01f64..1.0, 0.01f64..1.0), 2),
+        ) {
+            let d = room_with_squares(&holes);
+            let t = d.triangulation();
+            let free: Vec<u32> = (1..t.tri.len() as u32).filter(|&f| t.is_free(f)).collect();
+            let f = free[((face * free.len() as f64) as usize).min(free.len() - 1)];
+            let [u, v, w] = t.tri[f as usize].map(|x| t.p(x));
+            let [a, b] = [weights[0], weights[1]].map(|(x, y, z)| {
+                let s = x + y + z;
+                Point::new((u.x * x + v.x * y + w.x * z) / s, (u.y * x + v.y * y + w.y * z) / s)
+            });
+            let (Ok(fa), Ok(fb)) = (t.anchor(a), t.anchor(b)) else {
+                return Ok(());
+            };
+            if fa == Anchor::Face(f) && fb == Anchor::Face(f) {
+                proptest::prop_assert_eq!(segment_sight_walled(t, (a, fa), (b, fb)), (Sight::Clear, None));
+                proptest::prop_assert_eq!(walked_sight(t, (a, fa), (b, fb)), (Sight::Clear, None));
+            }
+        }
+
         /// A segment blocked where it crosses an edge into a face that is
         /// not free names that edge, a wall: every segment that crosses it
         /// properly is blocked too.
