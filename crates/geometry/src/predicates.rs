@@ -253,6 +253,28 @@ pub enum SegmentIntersection {
     Overlap,
 }
 
+/// How segments `[a, b]` and `[c, d]` on one line meet: by comparing
+/// their ends along it.
+fn along_one_line(a: Point, b: Point, c: Point, d: Point) -> SegmentIntersection {
+    let (ab_lo, ab_hi) = ordered(a, b);
+    let (cd_lo, cd_hi) = ordered(c, d);
+    let lo = if lex_cmp(ab_lo, cd_lo).is_ge() {
+        ab_lo
+    } else {
+        cd_lo
+    };
+    let hi = if lex_cmp(ab_hi, cd_hi).is_le() {
+        ab_hi
+    } else {
+        cd_hi
+    };
+    match lex_cmp(lo, hi) {
+        std::cmp::Ordering::Less => SegmentIntersection::Overlap,
+        std::cmp::Ordering::Equal => SegmentIntersection::Touching,
+        std::cmp::Ordering::Greater => SegmentIntersection::None,
+    }
+}
+
 /// Exact classification of how segments `[a, b]` and `[c, d]` meet.
 pub fn segment_intersection(a: Point, b: Point, c: Point, d: Point) -> SegmentIntersection {
     // Both of c and d strictly on one side of line ab: apart, without the
@@ -269,23 +291,7 @@ pub fn segment_intersection(a: Point, b: Point, c: Point, d: Point) -> SegmentIn
         if a == b && orient_sign(c, d, a) != 0 {
             return SegmentIntersection::None;
         }
-        let (ab_lo, ab_hi) = ordered(a, b);
-        let (cd_lo, cd_hi) = ordered(c, d);
-        let lo = if lex_cmp(ab_lo, cd_lo).is_ge() {
-            ab_lo
-        } else {
-            cd_lo
-        };
-        let hi = if lex_cmp(ab_hi, cd_hi).is_le() {
-            ab_hi
-        } else {
-            cd_hi
-        };
-        return match lex_cmp(lo, hi) {
-            std::cmp::Ordering::Less => SegmentIntersection::Overlap,
-            std::cmp::Ordering::Equal => SegmentIntersection::Touching,
-            std::cmp::Ordering::Greater => SegmentIntersection::None,
-        };
+        return along_one_line(a, b, c, d);
     }
     let o3 = orient_sign(c, d, a);
     let o4 = orient_sign(c, d, b);
@@ -481,14 +487,7 @@ mod tests {
             if a == b && o3 != 0 {
                 return SegmentIntersection::None;
             }
-            let ((p0, p1), (q0, q1)) = (ordered(a, b), ordered(c, d));
-            let lo = if lex_cmp(p0, q0).is_ge() { p0 } else { q0 };
-            let hi = if lex_cmp(p1, q1).is_le() { p1 } else { q1 };
-            return match lex_cmp(lo, hi) {
-                std::cmp::Ordering::Less => SegmentIntersection::Overlap,
-                std::cmp::Ordering::Equal => SegmentIntersection::Touching,
-                std::cmp::Ordering::Greater => SegmentIntersection::None,
-            };
+            return along_one_line(a, b, c, d);
         }
         if o1 * o2 > 0 || o3 * o4 > 0 {
             SegmentIntersection::None

@@ -21,24 +21,13 @@ impl<T, const N: usize> Latest<T, N> {
     /// Keeps `item` (in place of the oldest once full) and returns its
     /// index.
     pub(super) fn keep(&mut self, item: T) -> usize {
-        let mut item = Some(item);
-        let i = self.slot(|| item.take().expect("made once"));
-        if let Some(item) = item {
-            self.items[i] = item;
-        }
-        i
-    }
-
-    /// The index of the next item: a new one, made by `new`, while not
-    /// full; else the oldest, left as it is for the caller to write over
-    /// (it may reuse what the item holds).
-    pub(super) fn slot(&mut self, new: impl FnOnce() -> T) -> usize {
         if self.items.len() < N {
-            self.items.push(new());
+            self.items.push(item);
             self.items.len() - 1
         } else {
             let i = self.next;
             self.next = (i + 1) % N;
+            self.items[i] = item;
             i
         }
     }
@@ -69,9 +58,9 @@ mod tests {
         assert_eq!(l.keep(13), 0, "the oldest goes first");
         assert_eq!(l.keep(14), 1);
         assert_eq!(&*l, &[13, 14, 12]);
-        // A slot once full is the oldest item, as it was.
-        assert_eq!(l.slot(|| unreachable!("full")), 2);
+        // Once full, the next item takes the oldest's place.
         assert_eq!(l[2], 12);
-        assert_eq!(l.keep(15), 0);
+        assert_eq!(l.keep(15), 2);
+        assert_eq!(l.keep(16), 0);
     }
 }

@@ -250,26 +250,14 @@ impl SeenCache {
         self.entries.iter().find(|(k, _)| *k == key).map(|(_, v)| v)
     }
 
-    /// Stores `known` for `key`, in place if the key is kept already.
+    /// Stores `known` for `key`, in place if the key is kept already, else
+    /// in place of the oldest entry.
     fn put(&mut self, key: SeenKey, known: Known) {
-        let slot = self.slot(key);
-        self.entries[slot] = (key, known);
-    }
-
-    /// The entry `key` is to be stored in: its own if it is kept already,
-    /// else a new one or the oldest.
-    fn slot(&mut self, key: SeenKey) -> usize {
         match self.entries.iter().position(|(k, _)| *k == key) {
-            Some(i) => i,
-            None => self.entries.slot(|| {
-                (
-                    key,
-                    Known {
-                        anchor: Anchor::Face(0),
-                        seen: None,
-                    },
-                )
-            }),
+            Some(i) => self.entries[i] = (key, known),
+            None => {
+                self.entries.keep((key, known));
+            }
         }
     }
 
