@@ -34,7 +34,7 @@ impl ObstacleTarget for DecoyTarget {
         view: &TargetView<'_>,
         _t: &dyn ObstacleTracker,
     ) -> Result<ObstacleAction, MoveError> {
-        let (world, p, q, d, dt) = (view.world, view.p, view.q, view.d, view.dt);
+        let (world, p, q, d, dt) = (view.world, view.p, view.q, view.d()?, view.dt);
         let w = self.comb.half_width;
         // Along the corridor, the geodesic and Euclidean distances from the
         // tooth's base agree; min(d, |p - q|) keeps both sensors' bounds.

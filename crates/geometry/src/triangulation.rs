@@ -958,6 +958,11 @@ impl Triangulation {
         listed && self.is_free(f)
     }
 
+    /// Whether free space is one component.
+    pub(crate) fn is_one_component(&self) -> bool {
+        self.one_component
+    }
+
     /// Whether two anchored points lie in one component of free space. (A
     /// point at a closed pinch point belongs to the components of all its
     /// sectors.)

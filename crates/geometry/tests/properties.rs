@@ -254,6 +254,14 @@ fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseEr
             let (a, b) = (pts[i], pts[j]);
             let m = mesh.shortest_path(a, b).unwrap();
             let v = vis.shortest_path(a, b).unwrap();
+            // The domain says which pairs are joined, as the engines find.
+            prop_assert_eq!(
+                domain.connected(a, b).unwrap(),
+                m.is_some(),
+                "connected({:?}, {:?}) differs from the engines' reachability",
+                a,
+                b
+            );
             check_oracle(&domain, &oracle, a, b, v.as_ref())?;
             check_oracle(&domain, &labels, a, b, v.as_ref())?;
             // `distance` (which the mesh engine answers without building the
@@ -395,6 +403,14 @@ fn check_oracle(
             );
             let od = od.expect("a distance where there is a path");
             prop_assert!((od - o.length).abs() <= 1e-12 * o.length.max(1.0));
+            // Never shorter than the straight segment but by rounding (the
+            // obstacle game measures no distance for capture between
+            // players farther apart than the radius and its path slack).
+            let straight = (b - a).norm();
+            prop_assert!(
+                od >= straight - 4.0 * f64::EPSILON * straight,
+                "oracle's length {od} below the straight {straight} for {a:?}->{b:?}"
+            );
             prop_assert_eq!((o.start(), o.goal()), (a, b));
             for w in o.points.windows(2) {
                 prop_assert!(

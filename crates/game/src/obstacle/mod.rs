@@ -309,4 +309,149 @@ mod tests {
         assert_eq!(g3, Point::new(2.0, 8.0));
         assert!(mg.phase_started());
     }
+
+    /// A standing target at `q0` against a greedy tracker from `p0`, caught
+    /// within `radius`, recording every `record_every`-th step.
+    fn standing(
+        w: &World,
+        radius: f64,
+        record_every: u64,
+        p0: Point,
+        q0: Point,
+    ) -> ObstacleOutcome {
+        let c = ObstacleConfig {
+            capture_radius: radius,
+            record_every,
+            ..cfg(ObstacleSensor::Euclidean { lambda: 2.0 })
+        };
+        play_obstacles(
+            w,
+            &c,
+            &mut GeodesicGreedy,
+            &mut GeodesicWaypoints::new(vec![q0]),
+            p0,
+            q0,
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn capture_is_decided_by_the_distance_at_the_radius_and_not_beyond() {
+        let w = world();
+        let p0 = Point::new(1.0, 1.0);
+        // Exactly at the radius: caught at once.
+        let o = standing(&w, 0.5, 1, p0, Point::new(1.5, 1.0));
+        assert!(o.captured);
+        assert_eq!(o.samples.len(), 1);
+        assert_eq!(o.samples[0].d, 0.5);
+        // One ulp beyond (within the path slack, so measured): caught after
+        // the tracker's first step of 0.05, not at once.
+        let o = standing(
+            &w,
+            0.5,
+            1,
+            p0,
+            Point::new(f64::from_bits(1.5f64.to_bits() + 1), 1.0),
+        );
+        assert!(o.captured);
+        assert_eq!(o.samples.len(), 2, "{:?}", o.samples);
+        assert!(o.samples[0].d > 0.5);
+        assert_eq!(o.samples[1].t, 0.05);
+    }
+
+    #[test]
+    fn a_target_within_the_radius_in_the_plane_but_behind_the_hole_is_not_caught() {
+        // Across the hole (4, 2)-(6, 4): 2.2 apart in the plane, about 4.01
+        // along shortest paths; the radius 2.3 is between.
+        let w = world();
+        let (p0, q0) = (Point::new(5.0, 1.9), Point::new(5.0, 4.1));
+        let o = standing(&w, 2.3, 1, p0, q0);
+        assert!(o.samples[0].d > 4.0);
+        let caught_at = o.samples.last().unwrap();
+        assert!(o.captured && caught_at.t > 1.0, "{caught_at:?}");
+        assert!(caught_at.d <= 2.3);
+    }
+
+    #[test]
+    fn recorded_distances_are_geodesic_when_steps_between_are_not_measured() {
+        let w = world();
+        let (p0, q0) = (Point::new(5.0, 1.0), Point::new(5.0, 5.0));
+        let o = standing(&w, 1e-9, 3, p0, q0);
+        assert!(o.samples.len() > 10);
+        for s in &o.samples {
+            assert_eq!(Some(s.d), w.distance(s.p, s.q).unwrap());
+        }
+    }
+
+    #[test]
+    fn players_in_two_components_are_caught_at_the_first_step() {
+        let sq = |x: f64| {
+            vec![
+                Point::new(x, 0.0),
+                Point::new(x + 1.0, 0.0),
+                Point::new(x + 1.0, 1.0),
+                Point::new(x, 1.0),
+            ]
+        };
+        let w = World::new(Arc::new(
+            Domain::from_polygons(vec![
+                trackability_geometry::PolygonWithHoles::new(sq(0.0), vec![]),
+                trackability_geometry::PolygonWithHoles::new(sq(2.0), vec![]),
+            ])
+            .unwrap(),
+        ));
+        let e = play_obstacles(
+            &w,
+            &cfg(ObstacleSensor::Euclidean { lambda: 2.0 }),
+            &mut GeodesicGreedy,
+            &mut GeodesicWaypoints::new(vec![Point::new(2.5, 0.5)]),
+            Point::new(0.5, 0.5),
+            Point::new(2.5, 0.5),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(e, ObstacleViolation::Disconnected { step: 0 }),
+            "{e}"
+        );
+    }
+
+    /// Reports where it stands and asserts, each step, that the distance it
+    /// reads is the players' geodesic distance.
+    struct DistanceReader;
+
+    impl ObstacleTarget for DistanceReader {
+        fn name(&self) -> &'static str {
+            "reader"
+        }
+        fn act(
+            &mut self,
+            view: &TargetView<'_>,
+            _t: &dyn ObstacleTracker,
+        ) -> Result<ObstacleAction, MoveError> {
+            let d = view.d()?;
+            assert_eq!(Some(d), view.world.distance(view.p, view.q)?);
+            // Asked again, the same (kept for the step).
+            assert_eq!(view.d()?, d);
+            Ok(ObstacleAction {
+                report: view.q,
+                next: view.q,
+                phase_end: false,
+            })
+        }
+    }
+
+    #[test]
+    fn a_target_reads_the_players_geodesic_distance() {
+        let w = world();
+        let o = play_obstacles(
+            &w,
+            &cfg(ObstacleSensor::PathProportional { lambda: 2.0 }),
+            &mut GeodesicGreedy,
+            &mut DistanceReader,
+            Point::new(5.0, 1.0),
+            Point::new(5.0, 5.0),
+        )
+        .unwrap();
+        assert!(o.steps_checked > 10);
+    }
 }

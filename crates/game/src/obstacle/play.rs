@@ -1,9 +1,11 @@
 //! The simulator among obstacles: every rule checked every step.
 
+use super::targets::players_distance;
 use super::{
     MoveError, ObstacleSensor, ObstacleTarget, ObstacleTracker, ObstacleView, TargetView, World,
 };
 use crate::rules::Tolerances;
+use std::cell::OnceCell;
 use trackability_geometry::Point;
 
 /// A broken rule among obstacles.
@@ -190,23 +192,28 @@ pub fn play_obstacles_observed(
             .iter()
             .fold(0.0f64, |m, v| m.max(v.abs()));
     let scale = |x: Point| x.x.abs().max(x.y.abs());
-    // The players' distance: both were checked to be in free space.
-    let distance = |k: u64, p: Point, q: Point| -> Result<f64, ObstacleViolation> {
-        world
-            .distance(p, q)
-            .map_err(|e| ObstacleViolation::Move {
-                step: k,
-                who: "tracker",
-                source: e.into(),
-            })?
-            .ok_or(ObstacleViolation::Disconnected { step: k })
-    };
+    // The players' distance, measured where a rule, a record or a strategy
+    // needs it and kept for the step (`players_distance`): both players
+    // were checked to be in free space and in one component.
+    let distance =
+        |k: u64, p: Point, q: Point, known: &OnceCell<f64>| -> Result<f64, ObstacleViolation> {
+            players_distance(world, p, q, known).map_err(|source| match source {
+                MoveError::Unreachable { .. } => ObstacleViolation::Disconnected { step: k },
+                source => ObstacleViolation::Move {
+                    step: k,
+                    who: "tracker",
+                    source,
+                },
+            })
+        };
     let (mut p, mut q) = (p0, q0);
     let mut out = ObstacleOutcome::default();
     let lambda = cfg.sensor.lambda();
     // Record the next step whatever record_every says (the first step, and
     // the step after a phase mark).
     let mut force = true;
+    // This step's distance, if measured.
+    let mut known = OnceCell::new();
     for k in 0..steps {
         if k % crate::simulation::PROGRESS_EVERY == 0 {
             progress(k, steps);
@@ -231,11 +238,33 @@ pub fn play_obstacles_observed(
                 });
             }
         }
-        let d = distance(k, p, q)?;
-        if d <= cfg.capture_radius {
-            out.captured = true;
-            out.samples.push(ObstacleSample { t, p, q, o: q, d });
-            break;
+        // The players in one component (both are in free space: in a
+        // connected one, without a location).
+        if !world.domain.free_space_is_connected() {
+            match world.domain.connected(p, q) {
+                Ok(true) => {}
+                Ok(false) => return Err(ObstacleViolation::Disconnected { step: k }),
+                Err(e) => {
+                    return Err(ObstacleViolation::Move {
+                        step: k,
+                        who: "tracker",
+                        source: e.into(),
+                    })
+                }
+            }
+        }
+        // A geodesic distance is at least the straight one, and an engine's
+        // length is at most `path_slack` short of the true one
+        // (PATH_LENGTH_TOLERANCE): players farther apart than the radius and
+        // the slack are not captured, and their distance is not measured
+        // for it.
+        if (p - q).norm() <= cfg.capture_radius + path_slack {
+            let d = distance(k, p, q, &known)?;
+            if d <= cfg.capture_radius {
+                out.captured = true;
+                out.samples.push(ObstacleSample { t, p, q, o: q, d });
+                break;
+            }
         }
         let a = target
             .act(
@@ -247,7 +276,7 @@ pub fn play_obstacles_observed(
                     lambda,
                     p,
                     q,
-                    d,
+                    d: &known,
                 },
                 &*tracker,
             )
@@ -271,7 +300,7 @@ pub fn play_obstacles_observed(
                 ((a.report - q).norm(), (p - q).norm() / lambda, 0.0)
             }
             ObstacleSensor::PathProportional { .. } => match world.distance(q, a.report) {
-                Ok(Some(e)) => (e, d / lambda, path_slack),
+                Ok(Some(e)) => (e, distance(k, p, q, &known)? / lambda, path_slack),
                 _ => {
                     return Err(ObstacleViolation::OtherComponent {
                         step: k,
@@ -295,7 +324,7 @@ pub fn play_obstacles_observed(
                 p,
                 q,
                 o: a.report,
-                d,
+                d: distance(k, p, q, &known)?,
             });
             force = false;
         }
@@ -309,7 +338,8 @@ pub fn play_obstacles_observed(
             observed: a.report,
         });
         if tracker.phase_started() {
-            out.tracker_phase_starts.push((t, d));
+            out.tracker_phase_starts
+                .push((t, distance(k, p, q, &known)?));
             force = true;
         }
         let p_next =
@@ -353,15 +383,16 @@ pub fn play_obstacles_observed(
         }
         p = p_next;
         q = a.next;
+        known = OnceCell::new();
         out.steps_checked += 1;
         if a.phase_end {
-            let d1 = distance(k, p, q)?;
+            let d1 = distance(k, p, q, &known)?;
             out.target_phase_ends.push(((k + 1) as f64 * cfg.dt, d1));
             force = true;
         }
     }
     if !out.captured {
-        let d = distance(steps, p, q)?;
+        let d = distance(steps, p, q, &known)?;
         out.samples.push(ObstacleSample {
             t: steps as f64 * cfg.dt,
             p,

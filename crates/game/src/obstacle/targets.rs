@@ -3,6 +3,7 @@
 //! `Geodesic`.
 
 use super::{MoveError, ObstacleTracker, ObstacleView, World};
+use std::cell::OnceCell;
 use trackability_geometry::{Path, Point};
 
 /// What a target among obstacles sees in one step.
@@ -22,11 +23,24 @@ pub struct TargetView<'a> {
     pub p: Point,
     /// The target's position.
     pub q: Point,
-    /// The current geodesic distance.
-    pub d: f64,
+    /// The players' geodesic distance, once measured ([`TargetView::d`]).
+    pub(crate) d: &'a OnceCell<f64>,
 }
 
 impl<'a> TargetView<'a> {
+    /// The players' geodesic distance at the start of the step. The
+    /// simulator measures it where a rule, a recorded sample or a strategy
+    /// needs it, once a step: a target that does not ask does not pay for
+    /// it.
+    ///
+    /// # Errors
+    /// The engine finds no path between the players (the simulator checked
+    /// that they lie in one component, so only an engine disagreeing with
+    /// the domain gets here) or refuses a point.
+    pub fn d(&self) -> Result<f64, MoveError> {
+        players_distance(self.world, self.p, self.q, self.d)
+    }
+
     /// What the tracker sees `k` steps after this one, at `p`, observing
     /// `observed` (for forward simulations of a tracker's copy).
     pub fn tracker_view(&self, k: u64, p: Point, observed: Point) -> ObstacleView<'a> {
@@ -40,6 +54,27 @@ impl<'a> TargetView<'a> {
             observed,
         }
     }
+}
+
+/// The geodesic distance from `p` to `q`, from `known` if it holds it,
+/// else measured and kept there: the one way the simulator and the targets
+/// measure the players' distance.
+///
+/// # Errors
+/// As [`TargetView::d`].
+pub(crate) fn players_distance(
+    world: &World,
+    p: Point,
+    q: Point,
+    known: &OnceCell<f64>,
+) -> Result<f64, MoveError> {
+    if let Some(&d) = known.get() {
+        return Ok(d);
+    }
+    let d = world
+        .distance(p, q)?
+        .ok_or(MoveError::Unreachable { x: q.x, y: q.y })?;
+    Ok(*known.get_or_init(|| d))
 }
 
 /// What a target does in one step among obstacles.
@@ -111,7 +146,7 @@ impl ObstacleTarget for GeodesicFlee {
         view: &TargetView<'_>,
         _t: &dyn ObstacleTracker,
     ) -> Result<ObstacleAction, MoveError> {
-        let (world, p, q, d, dt) = (view.world, view.p, view.q, view.d, view.dt);
+        let (world, p, q, d, dt) = (view.world, view.p, view.q, view.d()?, view.dt);
         let Some(u) = Self::direction(world, p, q)? else {
             return Ok(ObstacleAction {
                 report: q,

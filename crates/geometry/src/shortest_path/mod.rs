@@ -437,6 +437,43 @@ pub(crate) fn open_anchored_walled(
     }
 }
 
+impl Domain {
+    /// Whether a path joins `a` and `b` in closed free space: whether they
+    /// lie in one of its components (a closed pinch point joins the
+    /// components of its sectors). The engines answer `None` for exactly
+    /// the pairs this says `false` of; it costs two point locations, no
+    /// search.
+    ///
+    /// ```
+    /// # fn main() -> Result<(), Box<dyn std::error::Error>> {
+    /// use trackability_geometry::{Domain, Point, PolygonWithHoles};
+    /// let square = |x: f64| {
+    ///     let ring = vec![Point::new(x, 0.0), Point::new(x + 1.0, 0.0), Point::new(x + 1.0, 1.0), Point::new(x, 1.0)];
+    ///     PolygonWithHoles::new(ring, vec![])
+    /// };
+    /// let two = Domain::from_polygons(vec![square(0.0), square(2.0)])?;
+    /// assert!(two.connected(Point::new(0.5, 0.5), Point::new(0.2, 0.9))?);
+    /// assert!(!two.connected(Point::new(0.5, 0.5), Point::new(2.5, 0.5))?);
+    /// assert!(two.connected(Point::new(1.5, 0.5), Point::new(0.5, 0.5)).is_err());
+    /// # Ok(()) }
+    /// ```
+    ///
+    /// # Errors
+    /// A point with a bad coordinate or not in free space (`a` named the
+    /// start, `b` the goal).
+    pub fn connected(&self, a: Point, b: Point) -> Result<bool, QueryError> {
+        let (_, from) = anchor_endpoint(self, a, Endpoint::Start)?;
+        let (_, to) = anchor_endpoint(self, b, Endpoint::Goal)?;
+        Ok(self.triangulation().connected(from, to))
+    }
+
+    /// Whether closed free space is one component: then any two of its
+    /// points are [`Domain::connected`], with no location needed.
+    pub fn free_space_is_connected(&self) -> bool {
+        self.triangulation().is_one_component()
+    }
+}
+
 /// The source and the targets of a one-to-many query, checked and anchored
 /// (a target's error names its index).
 pub(crate) fn anchor_source_and_targets(
