@@ -86,10 +86,11 @@ impl BranchTarget {
         let c = b.path(End::C);
         let mut clone = tracker.box_clone();
         let mut pp = p;
+        world.begin_walks_ahead();
         for j in 0..b.steps(dt) {
             let report = c.point_at(j as f64 * dt);
             let goal = clone.goal(&view.tracker_view(j, pp, report));
-            pp = world.walk(pp, goal, self.sigma * dt)?;
+            pp = world.walk_ahead(pp, goal, self.sigma * dt)?;
         }
         let far = |e: End| -> Result<f64, MoveError> {
             let end = b.ends[e as usize];

@@ -16,7 +16,7 @@ mod play;
 mod sensor;
 mod targets;
 mod trackers;
-pub(crate) mod walk_memo;
+pub(crate) mod walk_log;
 mod world;
 
 pub use crate::rules::phase_rates;

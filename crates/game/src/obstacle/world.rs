@@ -3,7 +3,7 @@
 //! oracle where many games share a domain), and the one way players move:
 //! along the shortest path toward a goal.
 
-use super::walk_memo::{self, WalkQuestion};
+use super::walk_log::{self, WalkQuestion};
 use std::sync::Arc;
 use trackability_geometry::{
     DistanceOracle, Domain, MeshEngine, OracleError, Path, Point, QueryError, ShortestPathEngine,
@@ -17,7 +17,7 @@ pub struct World {
     /// The engine measuring geodesic distances and paths (shared: worlds
     /// over one domain may hold the same engine).
     engine: Arc<dyn ShortestPathEngine + Send + Sync>,
-    /// This world's key in the threads' memos of walks (one per engine a
+    /// This world's key in the threads' logs of walks (one per engine a
     /// world was made with: the engine cannot be swapped afterwards).
     id: u64,
     /// What the environment tells trackers beyond their observations, if
@@ -238,17 +238,18 @@ impl World {
     }
 
     /// Where walking `len` along the shortest path from `p` toward `goal`
-    /// ends, bend by bend (the goal itself if it is nearer). A walk this
-    /// thread made lately in this world is answered from its memo (the
-    /// same answer, see `walk_memo`): a branch target's forward simulation
-    /// asks the walks the game then asks again.
+    /// ends, bend by bend (the goal itself if it is nearer). The next walk
+    /// of this thread's latest forward simulation in this world, if it is
+    /// this one to the bit, is answered from its log (the same answer, see
+    /// `walk_log`): a branch target's forward simulation asks the walks
+    /// the game then asks again, in the same order.
     ///
     /// # Errors
     /// A point not in free space, or a goal in another component.
     pub fn walk(&self, p: Point, goal: Point, len: f64) -> Result<Point, MoveError> {
         let question = WalkQuestion::new(self.id, p, goal, len);
-        if let Some(at) = walk_memo::recall(question) {
-            // Every answer from the memo is checked against the query in
+        if let Some(at) = walk_log::recall(question) {
+            // Every answer from the log is checked against the query in
             // the crate's tests, bit for bit.
             #[cfg(test)]
             {
@@ -258,17 +259,34 @@ impl World {
                 assert_eq!(
                     (at.x.to_bits(), at.y.to_bits()),
                     (fresh.x.to_bits(), fresh.y.to_bits()),
-                    "the memo's walk from {p:?} toward {goal:?} is not the query's"
+                    "the log's walk from {p:?} toward {goal:?} is not the query's"
                 );
             }
             return Ok(at);
         }
+        self.walk_from_scratch(p, goal, len)
+    }
+
+    /// Starts a forward simulation on this thread: the walks
+    /// [`World::walk_ahead`] makes from now are answered again, in the same
+    /// order, to [`World::walk`] (what an earlier simulation left unasked
+    /// is dropped).
+    pub fn begin_walks_ahead(&self) {
+        walk_log::begin();
+    }
+
+    /// [`World::walk`] in a forward simulation: the walk by a query, kept
+    /// for the game to ask again.
+    ///
+    /// # Errors
+    /// As [`World::walk`].
+    pub fn walk_ahead(&self, p: Point, goal: Point, len: f64) -> Result<Point, MoveError> {
         let at = self.walk_from_scratch(p, goal, len)?;
-        walk_memo::keep(question, at);
+        walk_log::keep(WalkQuestion::new(self.id, p, goal, len), at);
         Ok(at)
     }
 
-    /// [`World::walk`] by a query, whatever the memo holds.
+    /// [`World::walk`] by a query, whatever the log holds.
     fn walk_from_scratch(&self, p: Point, goal: Point, len: f64) -> Result<Point, MoveError> {
         self.engine
             .point_toward(p, goal, len)?

@@ -654,12 +654,12 @@ mod oracle_games {
         let mesh = World::new(tree.domain.clone()).with_knowledge(knowledge);
         let sensor = ObstacleSensor::PathProportional { lambda: 4.0 };
         let dt = 4e-3;
-        let recalled = obstacle::walk_memo::recalled();
+        let recalled = obstacle::walk_log::recalled();
         let (a, _) = play_branch_on(&oracle, &tree, sensor, "modified-greedy", false, dt, 1.0)
             .expect("rules hold");
         assert!(
-            obstacle::walk_memo::recalled() - recalled >= a.steps_checked as usize * 9 / 10,
-            "the game's walks came from the memo"
+            obstacle::walk_log::recalled() - recalled >= a.steps_checked as usize * 9 / 10,
+            "the game's walks came from the forward simulation's log"
         );
         let (b, _) = play_branch_on(&mesh, &tree, sensor, "modified-greedy", false, dt, 1.0)
             .expect("rules hold");
