@@ -45,9 +45,8 @@ fn throughput(c: &mut Criterion) {
 fn obstacle_throughput(c: &mut Criterion) {
     use std::sync::Arc;
     use trackability::gadgets::catalog;
-    use trackability::game::obstacle::{ObstacleSensor, World};
-    use trackability::game::reproduce::gadget_rows::{play_branch_on, tree_world};
-    let dt = 1e-3;
+    use trackability::game::obstacle::{ObstacleConfig, ObstacleSensor};
+    use trackability::game::reproduce::gadget_rows::{branch_config, play_branch_with, tree_world};
     // The two fixtures, built as `trackability play --fixture` builds them.
     let tree_of = |name: &str| {
         let fixture = catalog::build(name).expect("a certified fixture");
@@ -72,26 +71,33 @@ fn obstacle_throughput(c: &mut Criterion) {
         ),
     ] {
         let tracker = if u_trap { "greedy" } else { "modified-greedy" };
-        let steps = (tree.horizon(dt) / dt).round() as u64;
-        g.throughput(Throughput::Elements(steps));
         // The world (its distance oracle) built once, outside the timing,
         // as reproduce builds it once per tree for every tracker.
         let world = tree_world(tree).expect("tables within the budget");
-        g.bench_function(name, |b| {
-            b.iter(|| {
-                // A new world on the same engine each game: the walks a
-                // world remembers (its key in the thread's walk memo) must
-                // not carry over from the last iteration's game.
-                let fresh = World::with_shared_engine(world.domain.clone(), world.engine().clone());
-                let fresh = match &world.knowledge {
-                    Some(k) => fresh.with_knowledge(k.clone()),
-                    None => fresh,
-                };
-                let (o, _) = play_branch_on(&fresh, tree, sensor, tracker, u_trap, dt, 1.0)
-                    .expect("rules hold");
-                black_box(o.steps_checked)
-            })
-        });
+        // Whole games at two step sizes: at dt 1e-3 a phase's set-up (its
+        // forward simulation's first expansions, the records later steps
+        // reuse) weighs ten times what it does at dt 1e-4, whose rate is
+        // near the marginal one the command line's difference measures.
+        for (label, dt) in [("dt_1e-3", 1e-3), ("dt_1e-4", 1e-4)] {
+            let steps = (tree.horizon(dt) / dt).round() as u64;
+            g.throughput(Throughput::Elements(steps));
+            // Every 1000th step recorded, as in the plane games above (a
+            // recorded step measures the players' distance; the others
+            // need it only where a rule does: the geodesic sensor's bound).
+            let cfg = ObstacleConfig {
+                record_every: 1000,
+                ..branch_config(tree, sensor, dt, 1.0)
+            };
+            g.bench_function(format!("{name}/{label}"), |b| {
+                b.iter(|| {
+                    // (Each phase's forward simulation starts a new log of
+                    // walks: nothing carries over from the last game.)
+                    let (o, _) =
+                        play_branch_with(&world, tree, &cfg, tracker, u_trap).expect("rules hold");
+                    black_box(o.steps_checked)
+                })
+            });
+        }
     }
     g.finish();
 }

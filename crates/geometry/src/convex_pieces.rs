@@ -441,6 +441,10 @@ impl<'a> PieceWalk<'a> {
     }
 }
 
+/// The windows a walk's stack has room for before it grows (a gadget
+/// tree's expansions hold a few dozen at a time).
+const WALK_STACK_CAPACITY: usize = 64;
+
 impl<'a, R: Sides> PieceWalk<'a, R> {
     /// A walk from `s` testing its sides by `sides`. Recording them
     /// ([`SideRecord`]) records every test of the source but the
@@ -458,7 +462,7 @@ impl<'a, R: Sides> PieceWalk<'a, R> {
             t,
             pieces,
             s,
-            stack: Vec::new(),
+            stack: Vec::with_capacity(WALK_STACK_CAPACITY),
             sides,
             across: &pieces.across,
             first_idle: u32::MAX,

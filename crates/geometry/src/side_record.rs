@@ -49,8 +49,9 @@ pub(crate) struct SideRecord {
 }
 
 /// The tests a record has room for before it grows (an expansion in a
-/// gadget tree takes about 400).
-const RECORD_CAPACITY: usize = 512;
+/// gadget tree takes about 400, a few over 512: with room for 512 their
+/// regrowing cost the tree's game at dt 1e-3 2 % of its instructions).
+const RECORD_CAPACITY: usize = 1024;
 
 impl SideRecord {
     /// An empty record, with room for [`RECORD_CAPACITY`] tests.

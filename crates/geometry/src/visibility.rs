@@ -602,6 +602,9 @@ pub(crate) fn visible_nodes(
 
 /// [`visible_nodes`] by `walk` from `s`, the source's sides tested by
 /// `sides` (the walk's own).
+/// The nodes an expansion's list has room for before it grows.
+const WALK_NODES_CAPACITY: usize = 128;
+
 fn walk_nodes<R: Sides + Copy>(
     g: &VisibilityGraph,
     t: &Triangulation,
@@ -611,7 +614,9 @@ fn walk_nodes<R: Sides + Copy>(
     sides: R,
     tangent_only: bool,
 ) -> Vec<(NodeIndex, u32)> {
-    let mut out = Vec::new();
+    // Room for a gadget tree's expansions without regrowing (a few dozen
+    // nodes, each visited from several faces before the deduplication).
+    let mut out = Vec::with_capacity(WALK_NODES_CAPACITY);
     let mut visit = |w: u32, f: u32| {
         if t.turning[w as usize] && (!tangent_only || tangent_by(t, w, f, s, sides)) {
             if let Some(n) = g.node_for(t, w, f) {

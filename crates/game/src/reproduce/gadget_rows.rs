@@ -75,18 +75,20 @@ pub fn play_branch_on(
     dt: f64,
     sigma: f64,
 ) -> Result<(ObstacleOutcome, BranchTarget), ReproduceError> {
-    let mut target = if u_trap {
-        BranchTarget::u_trap(tree.clone(), sigma)
-    } else {
-        BranchTarget::gadget(tree.clone(), sigma)
-    };
-    let env = obstacle::TrackerEnv {
-        lambda: sensor.lambda(),
-        knowledge: world.knowledge.as_ref(),
-    };
-    let mut tr =
-        obstacle::tracker_by_name(tracker, &crate::strategy::TrackerParams::default(), &env)?;
-    let cfg = ObstacleConfig {
+    let cfg = branch_config(tree, sensor, dt, sigma);
+    play_branch_with(world, tree, &cfg, tracker, u_trap)
+}
+
+/// The rules of a game on a tree as [`play_branch_on`] plays it: through
+/// the tree's horizon, no capture radius, the default tolerances and step
+/// cap, every step recorded.
+pub fn branch_config(
+    tree: &BranchTree,
+    sensor: ObstacleSensor,
+    dt: f64,
+    sigma: f64,
+) -> ObstacleConfig {
+    ObstacleConfig {
         sensor,
         sigma,
         horizon: tree.horizon(dt),
@@ -95,9 +97,34 @@ pub fn play_branch_on(
         max_steps: crate::simulation::DEFAULT_MAX_STEPS,
         tolerances: Default::default(),
         record_every: 1,
+    }
+}
+
+/// [`play_branch_on`] under the rules `cfg` (its sensor's lambda and its
+/// sigma those of the tracker and the target).
+///
+/// # Errors
+/// As [`play_branch`].
+pub fn play_branch_with(
+    world: &World,
+    tree: &Arc<BranchTree>,
+    cfg: &ObstacleConfig,
+    tracker: &str,
+    u_trap: bool,
+) -> Result<(ObstacleOutcome, BranchTarget), ReproduceError> {
+    let mut target = if u_trap {
+        BranchTarget::u_trap(tree.clone(), cfg.sigma)
+    } else {
+        BranchTarget::gadget(tree.clone(), cfg.sigma)
     };
+    let env = obstacle::TrackerEnv {
+        lambda: cfg.sensor.lambda(),
+        knowledge: world.knowledge.as_ref(),
+    };
+    let mut tr =
+        obstacle::tracker_by_name(tracker, &crate::strategy::TrackerParams::default(), &env)?;
     let q0 = target.start();
-    let o = obstacle::play_obstacles(world, &cfg, &mut *tr, &mut target, tree.start, q0)?;
+    let o = obstacle::play_obstacles(world, cfg, &mut *tr, &mut target, tree.start, q0)?;
     Ok((o, target))
 }
 
