@@ -1,10 +1,11 @@
 //! Simulation steps per second with every rule check on: the plane game
 //! (goal: at least 10^7 steps/s for GreedyTrack against the tangent
 //! adversary on one core) and the game among obstacles on the gadget tree
-//! and the U-trap chain, where every step costs shortest-path queries
-//! (D(t), the geodesic error of the report, the tracker's walk, the
-//! target's move) and the branch adversary forward-simulates the tracker
-//! once per phase. Benchmark figures, not timed tests.
+//! and the U-trap chain, where every step costs shortest-path questions
+//! (the tracker's walk, the target's move, the points' free-space checks;
+//! D(t) and the report's geodesic error where the geodesic sensor's bound
+//! or a recorded row needs them) and the branch adversary forward-simulates
+//! the tracker once per phase. Benchmark figures, not timed tests.
 
 #![allow(missing_docs)] // criterion_group! generates undocumented items
 

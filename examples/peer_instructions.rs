@@ -75,7 +75,6 @@ fn main() {
         "PEER_SMALL ({small}) must be below PEER_BIG ({big})"
     );
     let only = std::env::var("PEER_ONLY").ok();
-    let oracle = std::env::var("PEER_ENGINE").is_ok_and(|e| e == "oracle");
     let maps: Vec<&str> = match only.as_deref() {
         Some(o) => queries::MAPS
             .iter()
@@ -103,40 +102,12 @@ fn main() {
         std::fs::write(&qs, queries_csv(&pts[..2 * small])).expect("temp file writable");
         std::fs::write(&qb, queries_csv(&pts)).expect("temp file writable");
         let p = path.to_str().unwrap_or("");
-        // PEER_ENGINE=oracle: our side is the distance oracle, read from an
-        // index built first (natively: the build is not what is counted).
-        let ours_extra: Vec<String> = if oracle {
-            let index = dir.join("oracle.idx");
-            let budget = std::env::var("PEER_BUDGET").unwrap_or_else(|_| (1u64 << 30).to_string());
-            let built = Command::new(&ours)
-                .args([
-                    p,
-                    q0.to_str().unwrap_or(""),
-                    "1",
-                    "--memory-budget",
-                    &budget,
-                ])
-                .arg("--write-index")
-                .arg(&index)
-                .status()
-                .is_ok_and(|s| s.success());
-            if !built {
-                println!(
-                    "| {map} | {} | the index failed | | | | |",
-                    domain.num_vertices()
-                );
-                continue;
-            }
-            vec![
-                "--engine".into(),
-                "oracle".into(),
-                "--index".into(),
-                index.display().to_string(),
-                "--memory-budget".into(),
-                budget,
-            ]
-        } else {
-            Vec::new()
+        let Some(ours_extra) = queries::engine_options(&ours, p, &dir) else {
+            println!(
+                "| {map} | {} | the index failed | | | | |",
+                domain.num_vertices()
+            );
+            continue;
         };
         let side = |bin: &Path, extra: &[String]| {
             Some((

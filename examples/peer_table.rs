@@ -3,7 +3,9 @@
 //! engine and by polyanya 0.18, each in its own process, alternately
 //! (PEER_ALTERNATIONS times, default 7); a ratio is the median of the
 //! alternations' ratios, pair by pair, a time the median of its side.
-//! Prints a markdown table.
+//! Prints a markdown table. `PEER_ENGINE=oracle` (`PEER_BUDGET=BYTES`)
+//! compares the distance oracle instead, read from an index written
+//! first (its build column is then the index's load).
 //!
 //! Run through `bash benches/peer-table.sh` (it builds both sides first).
 
@@ -44,11 +46,22 @@ fn main() {
         let qfile = dir.join("queries.csv");
         std::fs::write(&qfile, queries_csv(&pts)).expect("temp file writable");
         let (p, q) = (path.to_str().unwrap_or(""), qfile.to_str().unwrap_or(""));
+        let Some(engine) = queries::engine_options(&ours, p, &dir) else {
+            println!(
+                "| {map} | {} | - | - | - | - | - | - | the index failed |",
+                domain.num_vertices()
+            );
+            continue;
+        };
+        let ours_args: Vec<&str> = [p, q, "3"]
+            .into_iter()
+            .chain(engine.iter().map(String::as_str))
+            .collect();
         // Pair by pair: each alternation's ratios, so that a drift of
         // the machine's speed falls on both sides of a pair.
         let mut pairs: Vec<(serde_json::Value, serde_json::Value)> = Vec::new();
         for _ in 0..alternations {
-            if let (Some(o), Some(t)) = (run(&ours, &[p, q, "3"]), run(&peer, &[p, q, "3"])) {
+            if let (Some(o), Some(t)) = (run(&ours, &ours_args), run(&peer, &[p, q, "3"])) {
                 pairs.push((o, t));
             }
         }

@@ -79,6 +79,44 @@ pub fn run(bin: &Path, args: &[&str]) -> Option<serde_json::Value> {
     serde_json::from_slice(&out.stdout).ok()
 }
 
+/// Our side's engine options: none for the mesh engine; under
+/// `PEER_ENGINE=oracle` the distance oracle, its index written first into
+/// `dir` by `ours` (natively: the build is not what is compared) under
+/// `PEER_BUDGET` bytes (default 1 GiB). `None`, said on stderr, if the
+/// index cannot be written.
+pub fn engine_options(ours: &Path, map: &str, dir: &RunDir) -> Option<Vec<String>> {
+    if !std::env::var("PEER_ENGINE").is_ok_and(|e| e == "oracle") {
+        return Some(Vec::new());
+    }
+    let (index, none) = (dir.join("oracle.idx"), dir.join("none.csv"));
+    std::fs::write(&none, queries_csv(&[])).expect("temp file writable");
+    let budget = std::env::var("PEER_BUDGET").unwrap_or_else(|_| (1u64 << 30).to_string());
+    let built = Command::new(ours)
+        .args([
+            map,
+            none.to_str().unwrap_or(""),
+            "1",
+            "--memory-budget",
+            &budget,
+        ])
+        .arg("--write-index")
+        .arg(&index)
+        .status()
+        .is_ok_and(|s| s.success());
+    if !built {
+        eprintln!("{}: the oracle's index for {map} failed", ours.display());
+        return None;
+    }
+    Some(vec![
+        "--engine".into(),
+        "oracle".into(),
+        "--index".into(),
+        index.display().to_string(),
+        "--memory-budget".into(),
+        budget,
+    ])
+}
+
 /// The query CSV `sx,sy,tx,ty` of consecutive pairs of points.
 pub fn queries_csv(points: &[Point]) -> String {
     let mut csv = String::from("sx,sy,tx,ty\n");
