@@ -384,6 +384,23 @@ mod tests {
     }
 
     #[test]
+    fn sparse_recording_plays_the_same_game() {
+        // Steps that are not recorded measure no distance: the game and the
+        // rows it keeps are those of the game recorded every step.
+        let w = world();
+        let (p0, q0) = (Point::new(5.0, 1.0), Point::new(5.0, 5.0));
+        let every = standing(&w, 1e-9, 1, p0, q0);
+        let third = standing(&w, 1e-9, 3, p0, q0);
+        assert_eq!(every.steps_checked, third.steps_checked);
+        assert_eq!(every.captured, third.captured);
+        let (last, rest) = third.samples.split_last().unwrap();
+        assert_eq!(last, every.samples.last().unwrap());
+        for (i, s) in rest.iter().enumerate() {
+            assert_eq!(*s, every.samples[3 * i], "row {i}");
+        }
+    }
+
+    #[test]
     fn players_in_two_components_are_caught_at_the_first_step() {
         let sq = |x: f64| {
             vec![
