@@ -88,7 +88,7 @@ pub fn engine_options(ours: &Path, map: &str, dir: &RunDir) -> Option<Vec<String
     if !std::env::var("PEER_ENGINE").is_ok_and(|e| e == "oracle") {
         return Some(Vec::new());
     }
-    let (index, none) = (dir.join("oracle.idx"), dir.join("none.csv"));
+    let (index, none) = (dir.join("oracle.idx"), dir.join("index-queries.csv"));
     std::fs::write(&none, queries_csv(&[])).expect("temp file writable");
     let budget = std::env::var("PEER_BUDGET").unwrap_or_else(|_| (1u64 << 30).to_string());
     let built = Command::new(ours)
