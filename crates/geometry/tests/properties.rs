@@ -254,7 +254,8 @@ fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseEr
             let (a, b) = (pts[i], pts[j]);
             let m = mesh.shortest_path(a, b).unwrap();
             let v = vis.shortest_path(a, b).unwrap();
-            // The domain says which pairs are joined, as the engines find.
+            // The domain says which pairs are joined, as the engines find
+            // (every pair, where free space is one component).
             prop_assert_eq!(
                 domain.connected(a, b).unwrap(),
                 m.is_some(),
@@ -262,6 +263,7 @@ fn check_invariants_at(domain: Domain, pts: Vec<Point>) -> Result<(), TestCaseEr
                 a,
                 b
             );
+            prop_assert!(!domain.free_space_is_connected() || m.is_some());
             check_oracle(&domain, &oracle, a, b, v.as_ref())?;
             check_oracle(&domain, &labels, a, b, v.as_ref())?;
             // `distance` (which the mesh engine answers without building the

@@ -455,6 +455,9 @@ impl Domain {
     /// assert!(two.connected(Point::new(0.5, 0.5), Point::new(0.2, 0.9))?);
     /// assert!(!two.connected(Point::new(0.5, 0.5), Point::new(2.5, 0.5))?);
     /// assert!(two.connected(Point::new(1.5, 0.5), Point::new(0.5, 0.5)).is_err());
+    /// assert!(!two.free_space_is_connected());
+    /// let one = Domain::from_polygons(vec![square(0.0)])?;
+    /// assert!(one.free_space_is_connected());
     /// # Ok(()) }
     /// ```
     ///
