@@ -1,7 +1,9 @@
 //! Our side of the benchmark table: the mesh engine (or `--engine
 //! visibility`) on a domain file, answering the queries of a CSV
-//! `sx,sy,tx,ty`. Prints one JSON object like the peer's: build time (file
-//! parsing excluded), mean query time, peak memory and the lengths.
+//! `sx,sy,tx,ty`. Prints one JSON object like the peer's: build time (the
+//! median of ROUNDS builds from the file's text, the file read before),
+//! mean query time (ROUNDS rounds of the queries), peak memory and the
+//! lengths.
 //!
 //! `cargo run --release --example bench_side -- MAP QUERIES.csv [ROUNDS] [--engine visibility|oracle] [--index F.idx]`
 //!
@@ -47,26 +49,39 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let path = std::path::Path::new(map);
     let format = io::Format::from_path(path).ok_or("unknown format")?;
     let text = std::fs::read_to_string(path)?;
-    // Build = validation, triangulation, classification (and the visibility graph).
-    let t0 = Instant::now();
-    let domain = Arc::new(io::parse_domain(&text, format)?);
     if let Some(out) = flag("--write-index") {
+        let domain = Arc::new(io::parse_domain(&text, format)?);
         let oracle = DistanceOracle::build(domain, budget)?;
         oracle.write_index(std::io::BufWriter::new(std::fs::File::create(out)?))?;
         return Ok(());
     }
-    let engine: Box<dyn ShortestPathEngine> = match (engine_name, flag("--index")) {
-        ("visibility", _) => Box::new(VisibilityEngine::new(domain)),
-        ("oracle", Some(index)) => Box::new(DistanceOracle::read_index(
-            domain,
-            std::io::BufReader::new(std::fs::File::open(index)?),
-            budget,
-        )?),
-        ("oracle", None) => Box::new(DistanceOracle::build(domain, budget)?),
-        ("mesh", _) => Box::new(MeshEngine::new(domain)),
-        (other, _) => return Err(format!("--engine {other}: mesh, visibility or oracle").into()),
-    };
-    let build = t0.elapsed().as_secs_f64();
+    // Build = parsing the text, validation, triangulation, classification
+    // and the engine's own structures (the oracle's: reading its index),
+    // ROUNDS times, each dropped before the next; the median round counts.
+    let mut times = Vec::new();
+    let mut built: Option<Box<dyn ShortestPathEngine>> = None;
+    for _ in 0..rounds.max(1) {
+        drop(built.take());
+        let t0 = Instant::now();
+        let domain = Arc::new(io::parse_domain(&text, format)?);
+        built = Some(match (engine_name, flag("--index")) {
+            ("visibility", _) => Box::new(VisibilityEngine::new(domain)),
+            ("oracle", Some(index)) => Box::new(DistanceOracle::read_index(
+                domain,
+                std::io::BufReader::new(std::fs::File::open(index)?),
+                budget,
+            )?),
+            ("oracle", None) => Box::new(DistanceOracle::build(domain, budget)?),
+            ("mesh", _) => Box::new(MeshEngine::new(domain)),
+            (other, _) => {
+                return Err(format!("--engine {other}: mesh, visibility or oracle").into())
+            }
+        });
+        times.push(t0.elapsed().as_secs_f64());
+    }
+    let engine = built.ok_or("no build")?;
+    times.sort_by(f64::total_cmp);
+    let build = times[times.len() / 2];
     let mut lengths: Vec<Option<f64>> = Vec::new();
     let t1 = Instant::now();
     for _ in 0..rounds {

@@ -1,8 +1,10 @@
 //! The peer side of the benchmark table: polyanya 0.18 on a `.poly` map
 //! (triangulated, merged and baked as polyanya documents) or a `.mesh`
 //! file (loaded directly), answering the queries of a CSV `sx,sy,tx,ty`.
-//! Prints one JSON object: build time, mean query time, peak memory and
-//! the lengths (null where polyanya finds no path).
+//! Prints one JSON object: build time (the median of ROUNDS builds from the
+//! file's text, the file read before), mean query time (ROUNDS rounds of
+//! the queries), peak memory and the lengths (null where polyanya finds no
+//! path).
 //!
 //! `cargo run --release -- MAP QUERIES.csv [ROUNDS]`
 
@@ -21,8 +23,7 @@ fn peak_kib() -> u64 {
         .unwrap_or(0)
 }
 
-fn read_poly(path: &str) -> Vec<Vec<Vec2>> {
-    let text = std::fs::read_to_string(path).expect("poly file readable");
+fn read_poly(text: &str) -> Vec<Vec<Vec2>> {
     let mut t = text.split_whitespace();
     assert_eq!(t.next(), Some("poly"));
     assert_eq!(t.next(), Some("1"));
@@ -51,29 +52,52 @@ fn main() {
         .skip(1)
         .filter(|l| !l.trim().is_empty())
         .map(|l| {
-            let f: Vec<f32> = l.split(',').map(|s| s.trim().parse().expect("number")).collect();
+            let f: Vec<f32> = l
+                .split(',')
+                .map(|s| s.trim().parse().expect("number"))
+                .collect();
             (Vec2::new(f[0], f[1]), Vec2::new(f[2], f[3]))
         })
         .collect();
-    let t0 = Instant::now();
-    let mesh: Mesh = if map.ends_with(".mesh") {
-        let mut m = Mesh::try_from(PolyanyaFile::from_file(map)).expect("polyanya accepts the mesh");
-        m.bake();
-        m
-    } else {
-        let rings = read_poly(map);
-        let mut tri = Triangulation::from_outer_edges(&rings[0]);
-        tri.add_obstacles(rings[1..].iter().cloned());
-        let mut m = tri.as_navmesh();
-        m.merge_polygons();
-        m.bake();
-        m
-    };
-    let build = t0.elapsed().as_secs_f64();
+    // Build = parsing the text (the file read before), triangulating,
+    // merging and baking, ROUNDS times, each dropped before the next; the
+    // median round counts (as on our side).
+    let text = (!map.ends_with(".mesh"))
+        .then(|| std::fs::read_to_string(map).expect("poly file readable"));
+    let mut times = Vec::new();
+    let mut built: Option<Mesh> = None;
+    for _ in 0..rounds.max(1) {
+        drop(built.take());
+        let t0 = Instant::now();
+        built = Some(match &text {
+            None => {
+                let mut m = Mesh::try_from(PolyanyaFile::from_file(map))
+                    .expect("polyanya accepts the mesh");
+                m.bake();
+                m
+            }
+            Some(text) => {
+                let rings = read_poly(text);
+                let mut tri = Triangulation::from_outer_edges(&rings[0]);
+                tri.add_obstacles(rings[1..].iter().cloned());
+                let mut m = tri.as_navmesh();
+                m.merge_polygons();
+                m.bake();
+                m
+            }
+        });
+        times.push(t0.elapsed().as_secs_f64());
+    }
+    let mesh = built.expect("one build at least");
+    times.sort_by(f64::total_cmp);
+    let build = times[times.len() / 2];
     let mut lengths: Vec<Option<f32>> = Vec::new();
     let t1 = Instant::now();
     for _ in 0..rounds {
-        lengths = qs.iter().map(|(a, b)| mesh.path(*a, *b).map(|p| p.length)).collect();
+        lengths = qs
+            .iter()
+            .map(|(a, b)| mesh.path(*a, *b).map(|p| p.length))
+            .collect();
     }
     let per_query = t1.elapsed().as_secs_f64() / (rounds * qs.len().max(1)) as f64;
     let doc = serde_json::json!({
