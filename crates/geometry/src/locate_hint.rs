@@ -9,10 +9,10 @@
 //! point several times (a move's end is checked to be in free space, then
 //! the segment to it is tested, then distances are measured from it),
 //! which is answered by the anchor kept for the same bits. The hint only
-//! decides where the walk starts: every location is still decided by exact tests, and the answer does not
-//! depend on it (an edge is named the same way whichever way it was
-//! reached, [`crate::triangulation::Anchor`]), so the anchor kept for a
-//! point is the one a location would find again.
+//! decides where the walk starts: every location is still decided by
+//! exact tests, and the answer does not depend on it (an edge is named the
+//! same way whichever way it was reached, [`crate::triangulation::Anchor`]),
+//! so the anchor kept for a point is the one a location would find again.
 
 use crate::triangulation::Anchor;
 use crate::Point;

@@ -240,18 +240,17 @@ pub fn play_obstacles_observed(
         }
         // The players in one component (both are in free space: in a
         // connected one, without a location).
-        if !world.domain.free_space_is_connected() {
-            match world.domain.connected(p, q) {
-                Ok(true) => {}
-                Ok(false) => return Err(ObstacleViolation::Disconnected { step: k }),
-                Err(e) => {
-                    return Err(ObstacleViolation::Move {
-                        step: k,
-                        who: "tracker",
-                        source: e.into(),
-                    })
-                }
-            }
+        let joined = world.domain.free_space_is_connected()
+            || world
+                .domain
+                .connected(p, q)
+                .map_err(|e| ObstacleViolation::Move {
+                    step: k,
+                    who: "tracker",
+                    source: e.into(),
+                })?;
+        if !joined {
+            return Err(ObstacleViolation::Disconnected { step: k });
         }
         // A geodesic distance is at least the straight one, and an engine's
         // length is at most `path_slack` short of the true one
