@@ -946,7 +946,7 @@ impl Triangulation {
 
     /// Whether free face `f` is one of [`Self::anchor_faces`]`(a)`, in
     /// constant time.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn anchor_has_face(&self, a: Anchor, f: u32) -> bool {
         // The comparisons first: the searches ask this of every face they
         // reach, and nearly every answer is no.
