@@ -523,13 +523,13 @@ pub(crate) type FxMap<K, V> =
 /// A min-heap key: a priority and an id, smallest priority first, ties by
 /// the smaller id. Priorities are lengths or lengths plus lower bounds, never
 /// negative: the key keeps the priority's bits, whose order as integers is
-/// the order of non-negative floats, so a comparison is two integer ones
-/// (`-0.0` is stored as `0.0`; a negative or NaN priority is a bug, checked
-/// in debug builds).
+/// the order of non-negative floats, above the id in one 128-bit integer,
+/// so a comparison is one integer comparison (`-0.0` is stored as `0.0`; a
+/// negative or NaN priority is a bug, checked in debug builds).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(crate) struct MinKey {
-    bits: u64,
-    id: u32,
+    /// The priority's bits in the high 64 bits, the id in the low 32.
+    key: u128,
 }
 
 impl MinKey {
@@ -538,21 +538,20 @@ impl MinKey {
     pub(crate) fn new(f: f64, id: u32) -> Self {
         debug_assert!(f >= 0.0, "negative or NaN heap priority {f}");
         Self {
-            bits: (f + 0.0).to_bits(),
-            id,
+            key: (u128::from((f + 0.0).to_bits()) << 64) | u128::from(id),
         }
     }
 
     /// The priority.
     #[inline]
     pub(crate) fn priority(self) -> f64 {
-        f64::from_bits(self.bits)
+        f64::from_bits((self.key >> 64) as u64)
     }
 
     /// The id.
     #[inline]
     pub(crate) fn id(self) -> u32 {
-        self.id
+        self.key as u32
     }
 }
 
@@ -565,7 +564,7 @@ impl PartialOrd for MinKey {
 impl Ord for MinKey {
     #[inline]
     fn cmp(&self, other: &Self) -> std::cmp::Ordering {
-        (other.bits, other.id).cmp(&(self.bits, self.id))
+        other.key.cmp(&self.key)
     }
 }
 
