@@ -122,6 +122,34 @@ pub(crate) const LOCATE_WALK_CAP: usize = 12;
 
 /// One entry of a vertex fan: the out-edge to `target` and the face on its
 /// left (between this out-edge and the next one counterclockwise).
+/// What a search reads of a face, in one record of 32 bytes (half a cache
+/// line) instead of four arrays: its corners (as [`Triangulation::tri`]),
+/// the faces across its edges (as `adj`), its dead end's exit (as `exit`)
+/// and whether it is free. A search reads a face's record when it decides
+/// whether to enter the face and again when it does, so one cache miss
+/// serves both (the four arrays cost up to four).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct FaceRecord {
+    pub(crate) v: [u32; 3],
+    pub(crate) adj: [u32; 3],
+    pub(crate) exit: u32,
+    pub(crate) free: bool,
+}
+
+impl FaceRecord {
+    /// Local index (0..3) of vertex `v` in the face.
+    #[inline(always)]
+    pub(crate) fn local(&self, v: u32) -> usize {
+        if self.v[0] == v {
+            0
+        } else if self.v[1] == v {
+            1
+        } else {
+            2
+        }
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FanEntry {
     pub target: u32,
@@ -170,6 +198,9 @@ pub struct Triangulation {
     /// shortened along that edge, so a search enters one only towards a
     /// goal inside it (see [`Self::build_dead_ends`]).
     pub(crate) exit: Vec<u32>,
+    /// Per face, `tri`, `adj`, `exit` and whether it is free, together
+    /// (built last, from them).
+    pub(crate) records: Vec<FaceRecord>,
     /// Whether paths may cross pinch points.
     pub(crate) pinch_points: PinchPoints,
     constraint_edges: usize,
@@ -393,10 +424,19 @@ impl Triangulation {
             component: Vec::new(),
             one_component: false,
             exit: Vec::new(),
+            records: Vec::new(),
         };
         t.build_fans();
         t.build_components();
         t.build_dead_ends();
+        t.records = (0..t.tri.len())
+            .map(|f| FaceRecord {
+                v: t.tri[f],
+                adj: t.adj[f],
+                exit: t.exit[f],
+                free: t.class[f] == FaceClass::Free,
+            })
+            .collect();
         Ok((t, nesting))
     }
 
@@ -1345,6 +1385,29 @@ mod tests {
                 for &a in &anchors {
                     for &b in &anchors {
                         prop_assert_eq!(t.connected(a, b), connected_by_faces(t, a, b));
+                    }
+                }
+            }
+        }
+
+        /// Every face's record holds what the face arrays hold: its
+        /// corners, neighbours, dead end's exit and whether it is free.
+        #[test]
+        fn face_records_hold_the_face_arrays(
+            cells in proptest::collection::btree_set((0u8..4, 0u8..4), 0..6),
+            side in 0.5f64..4.0,
+        ) {
+            let squares: Vec<_> = cells.into_iter().map(|(i, j)| (i, j, side)).collect();
+            for d in domains(&squares) {
+                let t = d.triangulation();
+                prop_assert_eq!(t.records.len(), t.tri.len());
+                for (f, r) in t.records.iter().enumerate() {
+                    prop_assert_eq!(r.v, t.tri[f]);
+                    prop_assert_eq!(r.adj, t.adj[f]);
+                    prop_assert_eq!(r.exit, t.exit[f]);
+                    prop_assert_eq!(r.free, t.is_free(f as u32));
+                    for &v in &r.v {
+                        prop_assert_eq!(r.local(v), t.local(f as u32, v));
                     }
                 }
             }

@@ -289,7 +289,7 @@ impl<'a> Search<'a> {
     /// The ends x (left) and y (right) of a node's edge.
     #[inline]
     fn ends(&self, n: &Node) -> (u32, u32) {
-        let tri = self.t.tri[n.from as usize];
+        let tri = self.t.records[n.from as usize].v;
         (tri[(n.li as usize + 1) % 3], tri[n.li as usize])
     }
 
@@ -345,10 +345,10 @@ impl<'a> Search<'a> {
         left: Ray,
         seen: u8,
     ) -> Option<Node> {
-        let beyond = self.t.adj[from as usize][li];
+        let beyond = self.t.records[from as usize].adj[li];
+        let b = &self.t.records[beyond as usize];
         // Into a dead end with no goal behind it: only the ends may turn.
-        let wall = !self.t.is_free(beyond)
-            || (self.t.exit[beyond as usize] == from && !self.s.wanted.is_marked(beyond));
+        let wall = !b.free || (b.exit == from && !self.s.wanted.is_marked(beyond));
         if wall && !(left_at_x || right_at_y) {
             return None;
         }
@@ -479,9 +479,10 @@ impl<'a> Search<'a> {
                 return;
             }
             let seen = n.seen | u8::from(n.right_at_y) | (u8::from(n.left_at_x) << 1);
-            let h = t.adj[n.from as usize][n.li as usize];
-            let li = t.local(h, x);
-            let c = t.tri[h as usize][(li + 2) % 3];
+            let h = t.records[n.from as usize].adj[n.li as usize];
+            let rh = &t.records[h as usize];
+            let li = rh.local(x);
+            let c = rh.v[(li + 2) % 3];
             let pc = t.p(c);
             sink.reach(t, h, n.root, &self.s.roots, Some((n.right, n.left)));
             let o_r = n.right.side(pc);
