@@ -120,8 +120,6 @@ impl Anchor {
 /// few faces away; the cap bounds a far one's walk).
 pub(crate) const LOCATE_WALK_CAP: usize = 12;
 
-/// One entry of a vertex fan: the out-edge to `target` and the face on its
-/// left (between this out-edge and the next one counterclockwise).
 /// What a search reads of a face, in one record of 32 bytes (half a cache
 /// line) instead of four arrays: its corners (as [`Triangulation::tri`]),
 /// the faces across its edges (as `adj`), its dead end's exit (as `exit`)
@@ -140,16 +138,25 @@ impl FaceRecord {
     /// Local index (0..3) of vertex `v` in the face.
     #[inline(always)]
     pub(crate) fn local(&self, v: u32) -> usize {
-        if self.v[0] == v {
-            0
-        } else if self.v[1] == v {
-            1
-        } else {
-            2
-        }
+        local_in(self.v, v)
     }
 }
 
+/// Local index (0..3) of vertex `v` in a face of corners `tri` (2 when `v`
+/// is neither of the first two).
+#[inline(always)]
+fn local_in(tri: [u32; 3], v: u32) -> usize {
+    if tri[0] == v {
+        0
+    } else if tri[1] == v {
+        1
+    } else {
+        2
+    }
+}
+
+/// One entry of a vertex fan: the out-edge to `target` and the face on its
+/// left (between this out-edge and the next one counterclockwise).
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct FanEntry {
     pub target: u32,
@@ -775,14 +782,7 @@ impl Triangulation {
     /// Local index (0..3) of vertex `v` in face `f`.
     #[inline]
     pub(crate) fn local(&self, f: u32, v: u32) -> usize {
-        let t = self.tri[f as usize];
-        if t[0] == v {
-            0
-        } else if t[1] == v {
-            1
-        } else {
-            2
-        }
+        local_in(self.tri[f as usize], v)
     }
 
     /// Where `p` lies in the triangulation.
