@@ -248,13 +248,14 @@ fn with_scratch<R>(f: impl FnOnce(&mut Scratch) -> R) -> R {
     })
 }
 
-/// One query's search. Its small steps (an interval's ends, a node's
-/// priority, a face reached, a corner's quick tests, a new root) are marked
-/// `#[inline(always)]`: left to itself the compiler kept them out of line
-/// in the expansion of every sink, and the calls cost 12 % of a query's
-/// instructions on the public maps (callgrind, 200 seeded queries on
-/// brc202d, 900, aurora and 6000: the same lengths to the bit). The node's
-/// push and a whole face stay out of line: inlined, they cost more.
+/// One query's search. Its small steps (an interval and its priority, a
+/// face reached, a corner's quick tests and its extension, a new root, a
+/// push from a window's rays) are marked `#[inline(always)]`: left to
+/// itself the compiler kept them out of line in the expansion of every
+/// sink, and the calls cost 12 % of a query's instructions on the public
+/// maps (callgrind, 200 seeded queries on brc202d, 900, aurora and 6000:
+/// the same lengths to the bit). `push_node` and `whole_face` stay out of
+/// line: inlined, they cost more.
 struct Search<'a> {
     t: &'a Triangulation,
     /// The containers: the thread's scratch, for the query.
