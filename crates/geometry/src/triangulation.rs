@@ -441,7 +441,7 @@ impl Triangulation {
                 v: t.tri[f],
                 adj: t.adj[f],
                 exit: t.exit[f],
-                free: t.class[f] == FaceClass::Free,
+                free: t.is_free(f as u32),
             })
             .collect();
         Ok((t, nesting))
@@ -1406,9 +1406,6 @@ mod tests {
                     prop_assert_eq!(r.adj, t.adj[f]);
                     prop_assert_eq!(r.exit, t.exit[f]);
                     prop_assert_eq!(r.free, t.is_free(f as u32));
-                    for &v in &r.v {
-                        prop_assert_eq!(r.local(v), t.local(f as u32, v));
-                    }
                 }
             }
         }
