@@ -7,6 +7,9 @@
 //!
 //! `cargo run --release --example batch_side -- MAP QUERIES.csv [ROUNDS]`
 
+#[path = "../benches/peers/queries.rs"]
+mod queries;
+
 use std::sync::Arc;
 use std::time::Instant;
 use trackability::geometry::io::{self, scenario};
@@ -26,18 +29,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .filter(|r| matches!(r, Ok(Some(_))))
         .count();
-    let mut times: Vec<f64> = (0..rounds.max(1))
+    let times: Vec<f64> = (0..rounds.max(1))
         .map(|_| {
             let t0 = Instant::now();
             std::hint::black_box(distances_batch(&engine, &pairs));
             t0.elapsed().as_secs_f64()
         })
         .collect();
-    times.sort_by(f64::total_cmp);
+    let fastest = times.iter().copied().fold(f64::INFINITY, f64::min);
     println!(
         "{{\"median_s\": {:?}, \"min_s\": {:?}, \"queries\": {}, \"found\": {found}}}",
-        times[times.len() / 2],
-        times[0],
+        queries::median(times),
+        fastest,
         pairs.len()
     );
     Ok(())

@@ -13,6 +13,9 @@
 //! (bytes, default 1 GiB) bounds the oracle built or read (below its
 //! tables' size it builds hub labels).
 
+#[path = "../benches/peers/queries.rs"]
+mod queries;
+
 use std::sync::Arc;
 use std::time::Instant;
 use trackability::geometry::io::{self, scenario};
@@ -80,8 +83,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         times.push(t0.elapsed().as_secs_f64());
     }
     let engine = built.ok_or("no build")?;
-    times.sort_by(f64::total_cmp);
-    let build = times[times.len() / 2];
+    let build = queries::median(times);
     let mut lengths: Vec<Option<f64>> = Vec::new();
     let t1 = Instant::now();
     for _ in 0..rounds {

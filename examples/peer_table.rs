@@ -15,7 +15,7 @@ use std::path::PathBuf;
 mod common;
 #[path = "../benches/peers/queries.rs"]
 mod queries;
-use queries::{map_and_points, queries_csv, run, RunDir, MAPS};
+use queries::{map_and_points, median, queries_csv, run, RunDir, MAPS};
 
 fn main() {
     let Some(data) = common::data_dir("peer_table") else {
@@ -66,10 +66,6 @@ fn main() {
             }
         }
         let f = |v: &serde_json::Value, k: &str| v[k].as_f64().unwrap_or(f64::NAN);
-        let median = |mut v: Vec<f64>| {
-            v.sort_by(f64::total_cmp);
-            v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
-        };
         let of = |k: &'static str| {
             (
                 median(pairs.iter().map(|(o, t)| f(o, k) / f(t, k)).collect()),

@@ -1,10 +1,19 @@
-//! What the peer comparisons share: the maps, the seeded queries and how a
-//! side is run (`examples/peer_table.rs`, `examples/peer_instructions.rs`).
+//! What the peer comparisons share: the maps, the seeded queries, how a
+//! side is run and how its times are summed up (`examples/peer_table.rs`,
+//! `examples/peer_instructions.rs`, `examples/bench_side.rs`,
+//! `examples/batch_side.rs`).
 #![allow(dead_code)]
 
 use std::path::Path;
 use std::process::Command;
 use trackability::geometry::{io, Domain, Point};
+
+/// The median of `v` (the upper one of an even count; NaN if empty): how a
+/// side's repeated builds and a table's alternations are summed up.
+pub fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+}
 
 /// The seed of every comparison's queries.
 pub const QUERY_SEED: u64 = 0x5eed_0001;
